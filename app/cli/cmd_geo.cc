@@ -1,0 +1,61 @@
+// aerotri-cli geo --from CRS --to CRS A B C
+// Geographic coordinates are read and printed as latitude longitude height; everything else in
+// the CRS's easting/northing (or X/Y/Z) order. Metres with 4 decimals, degrees with 9.
+
+#include <cstdio>
+
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+#include "core/geo/crs.h"
+#include "core/geo/geodesy.h"
+#include "core/util/error.h"
+#include "core/util/strings.h"
+
+namespace aerotri::cli {
+namespace {
+
+Eigen::Vector3d ToGisOrder(const geo::CrsInfo& info, const Eigen::Vector3d& user) {
+  if (info.kind == geo::CrsKind::kGeographic) return {user.y(), user.x(), user.z()};
+  return user;
+}
+
+}  // namespace
+
+int RunGeo(const Argv& argv, Progress&) {
+  const char* usage = "geo --from CRS --to CRS A B C";
+  Args args("geo", argv, {"from", "to"});
+  args.RequirePositional(3, usage);
+  const auto from_arg = args.Get("from"), to_arg = args.Get("to");
+  if (!from_arg || !to_arg)
+    throw InputError(std::string("aerotri-cli ") + usage + ": --from and --to are required");
+
+  Eigen::Vector3d input;
+  for (int i = 0; i < 3; ++i) {
+    auto v = ParseFiniteDouble(args.positional()[i]);
+    if (!v)
+      throw InputError("aerotri-cli geo: coordinate " + std::to_string(i + 1) + " '" +
+                       args.positional()[i] + "' is not a finite number");
+    input[i] = *v;
+  }
+  if (geo::IsBareUtmShorthand(*from_arg))
+    throw InputError("aerotri-cli geo: --from utm needs a zone, e.g. utm33n or EPSG:32633");
+
+  const geo::CrsInfo from = geo::DescribeCrs(*from_arg);
+  const Eigen::Vector3d p = ToGisOrder(from, input);
+
+  std::string to_def = *to_arg;
+  if (geo::IsBareUtmShorthand(to_def)) {
+    // Zone from the point itself.
+    const Eigen::Vector3d ll = geo::CrsTransform(from.definition, geo::kWgs84).Apply(p);
+    to_def = geo::UtmEpsgFor(ll.y(), ll.x());
+  }
+  const geo::CrsInfo to = geo::DescribeCrs(to_def);
+  const Eigen::Vector3d r = geo::CrsTransform(from.definition, to.definition).Apply(p);
+  if (to.kind == geo::CrsKind::kGeographic)
+    std::printf("%.9f %.9f %.4f\n", r.y(), r.x(), r.z());
+  else
+    std::printf("%.4f %.4f %.4f\n", r.x(), r.y(), r.z());
+  return 0;
+}
+
+}  // namespace aerotri::cli

@@ -1,0 +1,10 @@
+# Warning flags shared by every Aerotri target. Third-party headers are included as SYSTEM
+# (imported targets), so their warnings do not reach us.
+add_library(aerotri_warnings INTERFACE)
+target_compile_options(aerotri_warnings INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor
+    -Woverloaded-virtual -Wno-missing-field-initializers>)
+option(AEROTRI_WERROR "Treat warnings as errors" OFF)
+if(AEROTRI_WERROR)
+  target_compile_options(aerotri_warnings INTERFACE -Werror)
+endif()

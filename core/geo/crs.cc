@@ -1,0 +1,184 @@
+#include "core/geo/crs.h"
+
+#include <proj.h>
+
+#include <cmath>
+#include <mutex>
+
+#include "core/util/error.h"
+#include "core/util/strings.h"
+
+namespace aerotri::geo {
+namespace {
+
+// RAII wrappers for PROJ handles.
+struct CtxDeleter {
+  void operator()(PJ_CONTEXT* c) const { proj_context_destroy(c); }
+};
+struct PjDeleter {
+  void operator()(PJ* p) const { proj_destroy(p); }
+};
+using CtxPtr = std::unique_ptr<PJ_CONTEXT, CtxDeleter>;
+using PjPtr = std::unique_ptr<PJ, PjDeleter>;
+
+CtxPtr NewContext() {
+  CtxPtr ctx(proj_context_create());
+  // Aerotri never downloads grids: results must not depend on the network.
+  proj_context_set_enable_network(ctx.get(), 0);
+  // PROJ logs to stderr by default; we report errors ourselves.
+  proj_log_level(ctx.get(), PJ_LOG_NONE);
+  return ctx;
+}
+
+std::string LastError(PJ_CONTEXT* ctx) {
+  const int err = proj_context_errno(ctx);
+  const char* msg = proj_context_errno_string(ctx, err);
+  return msg ? msg : "unknown PROJ error";
+}
+
+PjPtr CreateCrs(PJ_CONTEXT* ctx, const std::string& definition) {
+  PjPtr crs(proj_create(ctx, definition.c_str()));
+  if (!crs || !proj_is_crs(crs.get()))
+    throw InputError(Location{"", 0, "CRS '" + definition + "'"},
+                     "unknown or invalid coordinate reference system (expected an EPSG code such "
+                     "as EPSG:32633, a PROJ string, WKT, or one of wgs84, ecef, utm, egm96)");
+  return crs;
+}
+
+CrsKind KindOf(PJ_CONTEXT* ctx, PJ* crs) {
+  PJ_TYPE type = proj_get_type(crs);
+  if (type == PJ_TYPE_COMPOUND_CRS) {
+    PjPtr horizontal(proj_crs_get_sub_crs(ctx, crs, 0));
+    if (horizontal) type = proj_get_type(horizontal.get());
+  }
+  if (type == PJ_TYPE_BOUND_CRS) {
+    PjPtr base(proj_get_source_crs(ctx, crs));
+    if (base) type = proj_get_type(base.get());
+  }
+  switch (type) {
+    case PJ_TYPE_GEOGRAPHIC_2D_CRS:
+    case PJ_TYPE_GEOGRAPHIC_3D_CRS:
+      return CrsKind::kGeographic;
+    case PJ_TYPE_PROJECTED_CRS:
+      return CrsKind::kProjected;
+    case PJ_TYPE_GEOCENTRIC_CRS:
+      return CrsKind::kGeocentric;
+    default:
+      return CrsKind::kOther;
+  }
+}
+
+}  // namespace
+
+std::string ExpandCrsShorthand(const std::string& crs) {
+  const std::string s = ToLower(Trim(crs));
+  if (s == "wgs84") return kWgs84;
+  if (s == "ecef") return kEcef;
+  if (s == "egm96") return kEgm96;
+  // utmNN[n|s]
+  if (StartsWith(s, "utm") && s.size() >= 5) {
+    const char hemi = s.back();
+    if (hemi == 'n' || hemi == 's') {
+      auto zone = ParseInt(s.substr(3, s.size() - 4));
+      if (zone && *zone >= 1 && *zone <= 60)
+        return "EPSG:" + std::to_string((hemi == 'n' ? 32600 : 32700) + *zone);
+    }
+  }
+  return Trim(crs);
+}
+
+bool IsBareUtmShorthand(const std::string& crs) {
+  return ToLower(Trim(crs)) == "utm";
+}
+
+CrsInfo DescribeCrs(const std::string& definition) {
+  CtxPtr ctx = NewContext();
+  CrsInfo info;
+  info.definition = ExpandCrsShorthand(definition);
+  PjPtr crs = CreateCrs(ctx.get(), info.definition);
+  const char* name = proj_get_name(crs.get());
+  info.name = name ? name : "";
+  info.kind = KindOf(ctx.get(), crs.get());
+  const PJ_TYPE type = proj_get_type(crs.get());
+  info.has_vertical = type == PJ_TYPE_COMPOUND_CRS || type == PJ_TYPE_GEOGRAPHIC_3D_CRS ||
+                      type == PJ_TYPE_GEOCENTRIC_CRS;
+  return info;
+}
+
+struct CrsTransform::Impl {
+  std::string from, to;
+  CtxPtr ctx;
+  PjPtr op;
+
+  Eigen::Vector3d Run(const Eigen::Vector3d& p, PJ_DIRECTION dir) const {
+    if (!p.allFinite()) throw InputError(Location{"", 0, "coordinate"}, "not a finite number");
+    PJ_COORD c = proj_coord(p.x(), p.y(), p.z(), HUGE_VAL);
+    proj_errno_reset(op.get());
+    PJ_COORD r = proj_trans(op.get(), dir, c);
+    const auto& [from_crs, to_crs] = dir == PJ_FWD ? std::pair(from, to) : std::pair(to, from);
+    if (proj_errno(op.get()) != 0 || !std::isfinite(r.xyz.x) || !std::isfinite(r.xyz.y) ||
+        !std::isfinite(r.xyz.z)) {
+      throw InputError(
+          Location{"", 0,
+                   "point (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " +
+                       std::to_string(p.z()) + ")"},
+          "cannot transform from " + from_crs + " to " + to_crs + ": " + LastError(ctx.get()));
+    }
+    // Reject ballpark operations (e.g. a geoid grid is missing): PROJ would otherwise return a
+    // result that silently ignores the vertical datum or the datum shift.
+    PjPtr used(proj_trans_get_last_used_operation(op.get()));
+    PJ* check = used ? used.get() : op.get();
+    if (proj_coordoperation_has_ballpark_transformation(ctx.get(), check)) {
+      throw InputError(Location{"", 0, "CRS '" + from_crs + "' -> '" + to_crs + "'"},
+                       "PROJ has only an approximate (ballpark) transformation between these "
+                       "systems here, probably because a datum or geoid grid is not installed "
+                       "(Debian package proj-data); refusing to return inexact coordinates");
+    }
+    return {r.xyz.x, r.xyz.y, r.xyz.z};
+  }
+};
+
+CrsTransform::CrsTransform(const std::string& from, const std::string& to)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->from = ExpandCrsShorthand(from);
+  impl_->to = ExpandCrsShorthand(to);
+  impl_->ctx = NewContext();
+  PjPtr src = CreateCrs(impl_->ctx.get(), impl_->from);
+  PjPtr dst = CreateCrs(impl_->ctx.get(), impl_->to);
+  PjPtr op(
+      proj_create_crs_to_crs_from_pj(impl_->ctx.get(), src.get(), dst.get(), nullptr, nullptr));
+  if (!op)
+    throw InputError(Location{"", 0, "CRS '" + impl_->from + "' -> '" + impl_->to + "'"},
+                     "no coordinate transformation available: " + LastError(impl_->ctx.get()));
+  impl_->op.reset(proj_normalize_for_visualization(impl_->ctx.get(), op.get()));
+  if (!impl_->op)
+    throw InputError(Location{"", 0, "CRS '" + impl_->from + "' -> '" + impl_->to + "'"},
+                     "cannot normalise axis order: " + LastError(impl_->ctx.get()));
+}
+
+CrsTransform::~CrsTransform() = default;
+CrsTransform::CrsTransform(CrsTransform&&) noexcept = default;
+CrsTransform& CrsTransform::operator=(CrsTransform&&) noexcept = default;
+
+Eigen::Vector3d CrsTransform::Apply(const Eigen::Vector3d& p) const {
+  return impl_->Run(p, PJ_FWD);
+}
+Eigen::Vector3d CrsTransform::ApplyInverse(const Eigen::Vector3d& p) const {
+  return impl_->Run(p, PJ_INV);
+}
+const std::string& CrsTransform::from() const {
+  return impl_->from;
+}
+const std::string& CrsTransform::to() const {
+  return impl_->to;
+}
+
+double Egm96Undulation(double lat_deg, double lon_deg) {
+  // One transform per thread: PROJ objects are not thread-safe.
+  thread_local CrsTransform to_egm96(kWgs84, kEgm96);
+  const Eigen::Vector3d r = to_egm96.Apply({lon_deg, lat_deg, 0.0});
+  // Orthometric H = h - N with h = 0.
+  return -r.z();
+}
+
+}  // namespace aerotri::geo

@@ -1,0 +1,67 @@
+#pragma once
+// Coordinate reference systems through PROJ.
+//
+// Axis order: every Aerotri API takes and returns coordinates in "GIS order": x = easting or
+// longitude, y = northing or latitude, z = height (PROJ's normalize-for-visualization order).
+// Only the CLI prints geographic coordinates as latitude longitude height (DESIGN.md §5).
+//
+// Accuracy: a transformation that PROJ can only do as a "ballpark" (for example, a geoid model
+// whose grid is missing, or a datum shift without parameters) throws InputError instead of
+// silently returning heights or positions that are metres off.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+namespace aerotri::geo {
+
+// Well-known definitions (shorthands of DESIGN.md §5).
+inline constexpr const char* kWgs84 = "EPSG:4979";       // lat, lon, ellipsoidal height
+inline constexpr const char* kEcef = "EPSG:4978";        // WGS84 geocentric
+inline constexpr const char* kEgm96 = "EPSG:4326+5773";  // lat, lon, EGM96 orthometric height
+
+// Expands the shorthands wgs84, ecef, egm96 and utmNN[n|s] ("utm33n"); returns anything else
+// unchanged. The bare shorthand "utm" needs a point and is resolved by ResolveUtm().
+std::string ExpandCrsShorthand(const std::string& crs);
+bool IsBareUtmShorthand(const std::string& crs);
+
+enum class CrsKind { kGeographic, kProjected, kGeocentric, kOther };
+
+struct CrsInfo {
+  std::string definition;  // as given (after shorthand expansion)
+  std::string name;        // PROJ's name, e.g. "WGS 84 / UTM zone 33N"
+  CrsKind kind = CrsKind::kOther;
+  bool has_vertical = false;  // compound CRS or 3D geographic/geocentric
+};
+
+// Parses and describes a CRS. Throws InputError naming the definition if PROJ rejects it.
+CrsInfo DescribeCrs(const std::string& crs);
+
+// A transformation between two CRS. Not thread-safe (owns a PROJ context): use one per thread.
+class CrsTransform {
+ public:
+  // Throws InputError naming the CRS if either is unknown or no transformation exists.
+  CrsTransform(const std::string& from, const std::string& to);
+  ~CrsTransform();
+  CrsTransform(CrsTransform&&) noexcept;
+  CrsTransform& operator=(CrsTransform&&) noexcept;
+
+  // Transforms one point (GIS order). Throws InputError if the point is outside the domain of
+  // the transformation or only a ballpark transformation is available.
+  Eigen::Vector3d Apply(const Eigen::Vector3d& p) const;
+  // Inverse direction (to -> from).
+  Eigen::Vector3d ApplyInverse(const Eigen::Vector3d& p) const;
+
+  const std::string& from() const;
+  const std::string& to() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// EGM96 geoid undulation N (metres) at a point: ellipsoidal height = orthometric height + N.
+// Uses PROJ with egm96_15.gtx (Debian package proj-data).
+double Egm96Undulation(double lat_deg, double lon_deg);
+
+}  // namespace aerotri::geo

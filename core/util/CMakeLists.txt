@@ -1,0 +1,3 @@
+aerotri_core_module(util
+  SOURCES error.cc progress.cc log.cc strings.cc
+  DEPENDS Threads::Threads)
