@@ -19,8 +19,6 @@ Eigen::Vector3d ToGisOrder(const geo::CrsInfo& info, const Eigen::Vector3d& user
   return user;
 }
 
-}  // namespace
-
 int RunGeo(const Argv& argv, Progress&) {
   const char* usage = "geo --from CRS --to CRS A B C";
   Args args("geo", argv, {"from", "to"});
@@ -57,5 +55,10 @@ int RunGeo(const Argv& argv, Progress&) {
     std::printf("%.4f %.4f %.4f\n", r.x(), r.y(), r.z());
   return 0;
 }
+
+const CommandRegistration kRegistration(
+    {"geo", "geo --from CRS --to CRS A B C",
+     "transform one point (metres: 4 decimals, degrees: 9; geographic as lat lon h)", &RunGeo});
+}  // namespace
 
 }  // namespace aerotri::cli

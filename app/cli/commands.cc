@@ -1,13 +1,25 @@
 #include "app/cli/commands.h"
 
+#include <algorithm>
+#include <cstring>
+
 namespace aerotri::cli {
+namespace {
+std::vector<Command>& Registry() {
+  static std::vector<Command> commands;
+  return commands;
+}
+}  // namespace
+
+CommandRegistration::CommandRegistration(const Command& command) {
+  auto& r = Registry();
+  r.push_back(command);
+  std::sort(r.begin(), r.end(),
+            [](const Command& a, const Command& b) { return std::strcmp(a.name, b.name) < 0; });
+}
 
 const std::vector<Command>& Commands() {
-  static const std::vector<Command> commands = {
-      {"geo", "geo --from CRS --to CRS A B C",
-       "transform one point (metres: 4 decimals, degrees: 9; geographic as lat lon h)", &RunGeo},
-  };
-  return commands;
+  return Registry();
 }
 
 }  // namespace aerotri::cli

@@ -18,9 +18,14 @@ struct Command {
   int (*run)(const Argv& args, Progress& progress);
 };
 
+// All registered commands, sorted by name.
 const std::vector<Command>& Commands();
 
-// One function per subcommand (cmd_*.cc).
-int RunGeo(const Argv& args, Progress& progress);
+// Registers a command at static-initialisation time. Each cmd_*.cc file registers its own
+// subcommand, so adding one touches no shared file:
+//   static const CommandRegistration kReg({"geo", "geo --from ...", "one line", &RunGeo});
+struct CommandRegistration {
+  explicit CommandRegistration(const Command& command);
+};
 
 }  // namespace aerotri::cli
