@@ -10,6 +10,13 @@ function(aerotri_core_module name)
   set_target_properties(aerotri_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
+# Shared test data (real DEMs). Tests may read it; the product never does. A clone next to the
+# shared folder finds it at ../shared; otherwise the workplace copy is used when present.
+set(AEROTRI_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Shared test data folder")
+if(NOT EXISTS "${AEROTRI_SHARED_DIR}/data" AND EXISTS "/work/shared/data")
+  set(AEROTRI_SHARED_DIR "/work/shared" CACHE PATH "Shared test data folder" FORCE)
+endif()
+
 # aerotri_add_gtest(NAME SOURCES... LINK ... LABELS ... [TIMEOUT s])
 function(aerotri_add_gtest name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LINK;LABELS" ${ARGN})
@@ -17,7 +24,7 @@ function(aerotri_add_gtest name)
   target_link_libraries(${name} PRIVATE ${ARG_LINK} GTest::gtest GTest::gtest_main aerotri_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
-    AEROTRI_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    AEROTRI_SHARED_DIR="${AEROTRI_SHARED_DIR}"
     AEROTRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AEROTRI_CLI="$<TARGET_FILE:aerotri-cli>")
   add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
