@@ -1,0 +1,3 @@
+aerotri_core_module(sfm
+  SOURCES tracks.cc triangulation.cc
+  DEPENDS aerotri_camera aerotri_util Eigen3::Eigen)
