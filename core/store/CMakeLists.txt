@@ -1,0 +1,4 @@
+aerotri_core_module(store
+  SOURCES workspace.cc
+  DEPENDS aerotri_util
+  PRIVATE_DEPENDS SQLite::SQLite3)
