@@ -1,0 +1,113 @@
+#pragma once
+// SIFT features (OpenCV cv::SIFT) with tiled extraction for huge aerial images.
+//
+// Tiling: an image larger than tile_size in either dimension is cut into a grid of "cores" that
+// partition it; each tile reads its core plus tile_overlap pixels on every side (clipped at the
+// image border) through GDAL RasterIO windows, so neither the image nor its scale space is ever
+// held whole in memory (a 14430x9420 image at tile_size 1536 peaks at ~0.4 GB per thread, the
+// 2x-upsampled first octave of one tile). A keypoint is kept only by the tile whose core contains
+// it, which removes the duplicates in the overlaps; exact duplicates (same position, size and
+// angle) are removed afterwards. Keypoints whose descriptor window (radius ~5.3 x size) reaches
+// past the overlap are computed on a window that OpenCV pads by reflection: features up to size
+// tile_overlap / 5.3 are identical to whole-image extraction, larger ones approximately so.
+//
+// Per-tile caps: with max_features > 0 each tile keeps at most its area share of max_features
+// (times tile_cap_factor) by response, so texture-rich corners cannot starve the rest of the
+// image; the image total is then capped at max_features, strongest first.
+//
+// Descriptors are stored as uint8 (core/store): the float descriptor is normalised to a unit
+// vector (L2: OpenCV's SIFT descriptor / its L2 norm; RootSIFT: sqrt of the L1-normalised
+// descriptor, which is unit in L2 by construction), then uint8 = saturate(round(512 * u)).
+// Distances between stored descriptors divided by 512 are therefore distances between unit
+// vectors, the scale on which the matchers' absolute (0.5) and ratio (0.6) tests are defined.
+// Components above 255/512 = 0.498 saturate; after SIFT's 0.2 clipping this does not occur for
+// L2 and is rare for RootSIFT.
+//
+// Pixel convention: (0,0) is the centre of the top-left pixel (as OpenCV reports keypoints).
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/store/workspace.h"
+#include "core/util/progress.h"
+
+namespace aerotri {
+
+enum class DescriptorNormalization {
+  kL2,      // unit L2 norm of OpenCV's SIFT descriptor
+  kL1Root,  // RootSIFT (Arandjelovic & Zisserman 2012)
+};
+
+struct SiftOptions {
+  // OpenCV contrastThreshold (divided by n_octave_layers inside OpenCV); lower -> more features.
+  double contrast_threshold = 0.02;
+  // OpenCV edgeThreshold: larger keeps more edge-like features.
+  double edge_threshold = 10.0;
+  int n_octave_layers = 3;  // scales per octave (Lowe: 3)
+  double sigma = 1.6;       // Gaussian sigma of octave 0, pixels
+  // Maximum keypoints per image, strongest response first; 0 = unlimited.
+  int max_features = 20000;
+  // Each tile keeps at most tile_cap_factor x its area share of max_features (>= 1).
+  double tile_cap_factor = 1.5;
+  // Keep keypoints with min_scale_px <= KeyPoint::size <= max_scale_px (pixels; 0 = no bound).
+  double min_scale_px = 0.0;
+  double max_scale_px = 0.0;
+  // Tile edge length including the overlap, pixels; images up to this size are one tile.
+  int tile_size = 1536;
+  int tile_overlap = 96;  // pixels read beyond each side of a tile's core
+  DescriptorNormalization normalization = DescriptorNormalization::kL2;
+  // Worker threads for ExtractFeatures (one image per thread); 0 = hardware concurrency.
+  int num_threads = 0;
+
+  std::vector<std::string> Check() const;
+  // Stable hash of every field that changes the output (not num_threads); stored with the
+  // features so extraction is incremental.
+  std::string Hash() const;
+};
+
+// An 8-bit grey image in memory (row-major, stride in bytes), not owned.
+struct GrayImageView {
+  const uint8_t* data = nullptr;
+  int width = 0, height = 0;
+  size_t stride = 0;
+};
+
+// In-memory extraction with exactly the same tiling as for files (used by tests and small
+// images). Checks progress for cancellation between tiles.
+FeatureSet ExtractSift(const GrayImageView& image, const SiftOptions& options,
+                       Progress& progress = Progress::Null());
+
+// Reads the image through GDAL tile windows (any GDAL raster: TIFF, JPEG, ...; RGB is
+// converted to grey with Rec. 601 weights; 16-bit and float data are scaled linearly from the
+// band's min..max to 0..255). Throws InputError naming the file if it cannot be read.
+// width/height receive the image size when non-null.
+FeatureSet ExtractSiftFromFile(const std::filesystem::path& path, const SiftOptions& options,
+                               Progress& progress = Progress::Null(), int* width = nullptr,
+                               int* height = nullptr);
+
+struct ImageToExtract {
+  std::string name;            // workspace image name (project image name)
+  std::filesystem::path path;  // file on disk
+};
+
+struct ExtractionSummary {
+  size_t extracted = 0;  // images processed now
+  size_t skipped = 0;    // images already in the workspace with the same settings hash
+  size_t features = 0;   // keypoints written now
+  double seconds = 0.0;  // wall clock
+};
+
+// The features stage: extracts every image not yet stored with options.Hash(), in parallel
+// (options.num_threads images at a time), and writes them to the workspace inside one
+// transaction. On cancellation or error nothing is written (the workspace is unchanged) and the
+// exception propagates (Cancelled, InputError naming the image file).
+ExtractionSummary ExtractFeatures(const std::vector<ImageToExtract>& images, Workspace& workspace,
+                                  const SiftOptions& options, Progress& progress);
+
+// Converts one float SIFT descriptor (128 values) to the stored uint8 form.
+void QuantizeDescriptor(const float* descriptor, DescriptorNormalization normalization,
+                        uint8_t* out);
+
+}  // namespace aerotri

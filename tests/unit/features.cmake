@@ -1,0 +1,2 @@
+aerotri_add_gtest(test_features SOURCES test_features.cc
+  LINK aerotri_features aerotri::opencv LABELS unit)
