@@ -1,0 +1,273 @@
+#include "core/adjust/bundle_adjuster.h"
+
+#include <ceres/iteration_callback.h>
+#include <ceres/solver.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "core/adjust/problem_builder.h"
+#include "core/sfm/triangulation.h"
+#include "core/util/error.h"
+#include "core/util/log.h"
+
+namespace aerotri::adjust {
+namespace {
+
+// Progress + cancel for the Ceres iterations (STYLE D.18).
+class ProgressCallback : public ceres::IterationCallback {
+ public:
+  ProgressCallback(Progress& progress, int max_iterations)
+      : progress_(progress), max_iterations_(std::max(1, max_iterations)) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    progress_.Report(
+        std::min(1.0, double(s.iteration) / max_iterations_),
+        "adjustment iteration " + std::to_string(s.iteration) + ", cost " + std::to_string(s.cost));
+    if (progress_.IsCancelled()) {
+      cancelled_ = true;
+      return ceres::SOLVER_ABORT;
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+  bool cancelled() const { return cancelled_; }
+
+ private:
+  Progress& progress_;
+  int max_iterations_;
+  bool cancelled_ = false;
+};
+
+void AppendChecks(std::vector<std::string>& out, const std::string& prefix,
+                  const std::vector<std::string>& in) {
+  for (const auto& s : in) out.push_back(prefix + s);
+}
+
+}  // namespace
+
+std::vector<std::string> AdjustOptions::Check() const {
+  std::vector<std::string> p;
+  const std::pair<const char*, const TermOptions*> terms[] = {{"reprojection", &reprojection},
+                                                              {"gps", &gps},
+                                                              {"ins", &ins},
+                                                              {"mounting_priors", &mounting_priors},
+                                                              {"camera_groups", &camera_groups},
+                                                              {"scene", &scene},
+                                                              {"gcp", &gcp}};
+  for (const auto& [name, t] : terms) AppendChecks(p, std::string(name) + ": ", t->loss.Check());
+  if (!(group_sigma_m > 0)) p.push_back("group_sigma_m must be positive");
+  if (!(group_sigma_deg > 0)) p.push_back("group_sigma_deg must be positive");
+  if (!(scene_sigma_m > 0)) p.push_back("scene_sigma_m must be positive");
+  if (scene.enabled && !scene_surface) p.push_back("scene term enabled without a scene surface");
+  if (max_iterations < 1) p.push_back("max_iterations must be >= 1");
+  if (num_threads < 1) p.push_back("num_threads must be >= 1");
+  if (!(lever_arm_sigma_m.minCoeff() >= 0) || !(boresight_sigma_deg.minCoeff() >= 0) ||
+      !(gps_bias_sigma_m.minCoeff() >= 0) || !(gps_drift_sigma_m_s.minCoeff() >= 0))
+    p.push_back("mounting prior sigmas must be >= 0 (0 = no prior)");
+  return p;
+}
+
+std::vector<std::string> OutlierOptions::Check() const {
+  std::vector<std::string> p;
+  if (rounds < 0) p.push_back("outlier rounds must be >= 0");
+  if (!(max_reprojection_px > 0)) p.push_back("max_reprojection_px must be positive");
+  if (!(max_scene_distance_m >= 0)) p.push_back("max_scene_distance_m must be >= 0");
+  if (min_observations < 2) p.push_back("min_observations must be >= 2");
+  return p;
+}
+
+AdjustSummary Adjust(Block& block, const AdjustOptions& options, Progress& progress) {
+  if (auto problems = options.Check(); !problems.empty())
+    throw InputError(Location{"", 0, "adjustment options"}, problems.front());
+  const auto t0 = std::chrono::steady_clock::now();
+  const Block backup = block;
+  internal::ProblemBuilder builder(block, options);
+  ceres::Problem& problem = builder.problem();
+
+  AdjustSummary out;
+  out.cameras = builder.num_cameras();
+  out.points = builder.num_points();
+  out.observations = builder.num_observations();
+  if (problem.NumResidualBlocks() == 0) {
+    out.termination = "nothing to adjust";
+    return out;
+  }
+
+  ceres::Solver::Options so;
+  so.max_num_iterations = options.max_iterations;
+  so.function_tolerance = options.function_tolerance;
+  so.parameter_tolerance = options.parameter_tolerance;
+  so.gradient_tolerance = options.gradient_tolerance;
+  so.num_threads = options.num_threads;
+  so.minimizer_progress_to_stdout = false;
+  so.logging_type = ceres::SILENT;
+
+  SolverChoice solver = options.solver;
+  if (solver == SolverChoice::kAuto)
+    solver = out.cameras < 60                              ? SolverChoice::kDenseSchur
+             : out.cameras < options.iterative_min_cameras ? SolverChoice::kSparseSchur
+                                                           : SolverChoice::kIterativeSchur;
+  switch (solver) {
+    case SolverChoice::kDenseSchur:
+      so.linear_solver_type = ceres::DENSE_SCHUR;
+      out.solver = "dense Schur";
+      break;
+    case SolverChoice::kIterativeSchur:
+      so.linear_solver_type = ceres::ITERATIVE_SCHUR;
+      so.preconditioner_type = ceres::SCHUR_JACOBI;
+      out.solver = "iterative Schur (Schur-Jacobi)";
+      break;
+    default:
+      so.linear_solver_type = ceres::SPARSE_SCHUR;
+      so.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+      out.solver = "sparse Schur (SuiteSparse)";
+      break;
+  }
+  // Schur ordering: points first (eliminated), everything else in the reduced system.
+  auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+  std::vector<double*> blocks;
+  problem.GetParameterBlocks(&blocks);
+  for (double* b : blocks) ordering->AddElementToGroup(b, 1);
+  bool any_point = false;
+  for (size_t p = 0; p < block.points.size(); ++p)
+    if (builder.point_in_problem(int(p)) &&
+        !problem.IsParameterBlockConstant(block.points[p].X.data())) {
+      ordering->AddElementToGroup(block.points[p].X.data(), 0);
+      any_point = true;
+    }
+  if (any_point) so.linear_solver_ordering = ordering;
+  if (!any_point) {
+    so.linear_solver_type = ceres::DENSE_QR;
+    out.solver = "dense QR";
+  }
+
+  ProgressCallback callback(progress, options.max_iterations);
+  so.callbacks.push_back(&callback);
+  std::string why;
+  if (!so.IsValid(&why)) throw InternalError("adjust: invalid Ceres options: " + why);
+
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  if (callback.cancelled()) {
+    block = backup;
+    throw Cancelled();
+  }
+  out.usable = summary.IsSolutionUsable();
+  out.termination = summary.message;
+  out.iterations = int(summary.iterations.size()) - 1;
+  out.initial_cost = summary.initial_cost;
+  out.final_cost = summary.final_cost;
+  out.residuals = problem.NumResiduals();
+  out.parameters = builder.NumFreeParameters();
+
+  // Variance factor from the plain (non-robust) whitened residuals.
+  ceres::Problem::EvaluateOptions eo;
+  eo.apply_loss_function = false;
+  eo.num_threads = options.num_threads;
+  double cost = 0;
+  problem.Evaluate(eo, &cost, nullptr, nullptr, nullptr);
+  const int redundancy = out.residuals - out.parameters;
+  out.sigma0 = redundancy > 0 ? std::sqrt(2.0 * cost / redundancy) : 0.0;
+  out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!out.usable) LogWarning("adjustment: " + out.termination);
+  return out;
+}
+
+int TriangulateCheckPoints(Block& block) {
+  const auto by_point = block.ObservationsByPoint();
+  std::vector<Intrinsics> intrinsics;
+  for (const Sensor& s : block.sensors) intrinsics.push_back(s.Current());
+  std::vector<Pose> poses;
+  for (const Camera& c : block.cameras) poses.push_back(c.pose());
+  sfm::TriangulationOptions opt;
+  opt.min_angle_deg = 0.5;
+  int n = 0;
+  for (size_t p = 0; p < block.points.size(); ++p) {
+    Point& pt = block.points[p];
+    if (pt.kind != PointKind::kCheck) continue;
+    std::vector<sfm::ViewObservation> views;
+    for (int o : by_point[p]) {
+      const Observation& ob = block.observations[o];
+      if (!ob.active) continue;
+      views.push_back({&intrinsics[block.cameras[ob.camera].sensor], &poses[ob.camera], ob.pixel});
+    }
+    const auto r = sfm::TriangulatePoint(views, opt);
+    pt.active = r.ok();
+    if (r.ok()) {
+      pt.X = r.X;
+      ++n;
+    } else if (!views.empty()) {
+      LogWarning("check point '" + pt.id + "' not triangulated: " + sfm::ToString(r.status));
+    }
+  }
+  return n;
+}
+
+OutlierLoopResult AdjustWithOutlierRemoval(Block& block, const AdjustOptions& options,
+                                           const OutlierOptions& outliers, Progress& progress) {
+  if (auto problems = outliers.Check(); !problems.empty())
+    throw InputError(Location{"", 0, "outlier options"}, problems.front());
+  OutlierLoopResult result;
+  const int total = outliers.rounds + 1;
+  const Block backup = block;
+  try {
+    for (int round = 1; round <= total; ++round) {
+      auto sub = progress.Sub(double(round - 1) / total, double(round) / total,
+                              "round " + std::to_string(round) + ": ");
+      OutlierRound r;
+      r.round = round;
+      r.adjust = Adjust(block, options, *sub);
+      result.final = r.adjust;
+      // Residuals after this round.
+      const auto by_point = block.ObservationsByPoint();
+      double sum2 = 0;
+      int n = 0;
+      for (size_t p = 0; p < block.points.size(); ++p) {
+        Point& pt = block.points[p];
+        if (pt.kind != PointKind::kTie || !pt.active) continue;
+        bool bad_px = false;
+        int active = 0;
+        for (int o : by_point[p]) {
+          const Observation& ob = block.observations[o];
+          if (!ob.active) continue;
+          ++active;
+          const auto res = ReprojectionResidual(block, ob);
+          if (!res) {
+            bad_px = true;
+            continue;
+          }
+          sum2 += res->squaredNorm();
+          ++n;
+          bad_px |= res->norm() > outliers.max_reprojection_px;
+        }
+        bool bad_scene = false;
+        if (outliers.max_scene_distance_m > 0 && options.scene_surface)
+          bad_scene = std::abs(options.scene_surface->SignedDistance(pt.X, nullptr)) >
+                      outliers.max_scene_distance_m;
+        if (round == total) continue;  // the last round only measures
+        if (bad_px || active < outliers.min_observations) {
+          pt.active = false;
+          ++r.removed_reprojection;
+        } else if (bad_scene) {
+          pt.active = false;
+          ++r.removed_scene;
+        }
+      }
+      r.rms_px = n ? std::sqrt(sum2 / n) : 0.0;
+      result.removed_total += r.removed_reprojection + r.removed_scene;
+      result.rounds.push_back(r);
+      LogInfo("adjustment round " + std::to_string(round) + ": rms " + std::to_string(r.rms_px) +
+              " px, removed " + std::to_string(r.removed_reprojection) + " (reprojection) + " +
+              std::to_string(r.removed_scene) + " (scene)");
+      if (round < total && r.removed_reprojection + r.removed_scene == 0) {
+        // Nothing removed: the solution of this round is final.
+        break;
+      }
+    }
+  } catch (const Cancelled&) {
+    block = backup;
+    throw;
+  }
+  return result;
+}
+
+}  // namespace aerotri::adjust

@@ -1,0 +1,181 @@
+#pragma once
+// Bundle adjustment on Ceres (modular: every cost term has its own switch, sigma and loss).
+//
+// State (what varies, see block.h for frames): tie/GCP points, camera centres and angle-axis
+// rotations, per-sensor intrinsics (each parameter fixable, SubsetManifold), lever arm
+// r_gps^ins, boresight, GPS bias per block or per flight, GPS drift per strip.
+// Terms:
+//   reprojection       tie-point pixels / sigma_px                    (options.reprojection)
+//   gps                antenna position through the mounting model    (options.gps)
+//   ins                attitude difference rotation vector             (options.ins)
+//   mounting_priors    lever arm / boresight / bias / drift deviations (options.mounting_priors)
+//   camera_groups      relative pose within a camera group             (options.camera_groups)
+//   scene              tie point distance to the scene surface         (options.scene)
+//   gcp                GCP pixels + GCP coordinates (sigma 0 = fixed)  (options.gcp)
+// Check points are never part of the adjusted problem: TriangulateCheckPoints intersects them
+// afterwards from their image observations with the adjusted cameras, so they measure the
+// accuracy without steering it; ComputePrecision propagates the camera covariance to them.
+//
+// The datum (gauge) comes from the GCPs and/or the GPS priors. Without either the problem is
+// rank deficient: the adjustment still converges (Levenberg-Marquardt is damped) but
+// ComputePrecision reports that no precision is available.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/adjust/block.h"
+#include "core/adjust/losses.h"
+#include "core/adjust/scene.h"
+#include "core/util/progress.h"
+
+namespace aerotri::adjust {
+
+struct TermOptions {
+  bool enabled = true;  // false: the term is not added at all
+  LossOptions loss;     // robust loss on the whitened residual
+};
+
+enum class GpsBiasMode {
+  kNone,       // bias held at its value (Block::gps_bias)
+  kBlock,      // one bias for the whole block (flight 0's entry, shared)
+  kPerFlight,  // one bias per flight
+};
+
+enum class SolverChoice {
+  kAuto,  // dense Schur < 60 cameras, sparse Schur < iterative_min_cameras, else iterative
+  kDenseSchur,
+  kSparseSchur,     // SuiteSparse Cholesky on the reduced camera system
+  kIterativeSchur,  // conjugate gradients on the Schur complement, Schur-Jacobi preconditioner
+};
+
+struct AdjustOptions {
+  TermOptions reprojection{true, {LossType::kHuber, 3.0}};
+  TermOptions gps{true, {LossType::kSquared}};
+  TermOptions ins{true, {LossType::kSquared}};
+  TermOptions mounting_priors{true, {LossType::kSquared}};
+  TermOptions camera_groups{false, {LossType::kSquared}};
+  TermOptions scene{false, {LossType::kCauchy, 3.0}};
+  TermOptions gcp{true, {LossType::kSquared}};
+
+  bool estimate_lever_arm = false;                                     // r_gps^ins
+  Eigen::Vector3d lever_arm_sigma_m = Eigen::Vector3d::Constant(0.1);  // deviation prior, m
+  bool estimate_boresight = false;
+  Eigen::Vector3d boresight_sigma_deg = Eigen::Vector3d::Constant(0.5);  // deviation prior, deg
+  GpsBiasMode gps_bias = GpsBiasMode::kNone;
+  Eigen::Vector3d gps_bias_sigma_m = Eigen::Vector3d::Constant(10.0);  // deviation prior, m
+  bool estimate_gps_drift = false;
+  Eigen::Vector3d gps_drift_sigma_m_s = Eigen::Vector3d::Constant(0.01);  // prior towards 0, m/s
+
+  double group_sigma_m = 0.005;                 // camera-group relative position sigma, metres
+  double group_sigma_deg = 0.002;               // camera-group relative rotation sigma, degrees
+  double scene_sigma_m = 2.0;                   // scene distance sigma, metres
+  const SceneSurface* scene_surface = nullptr;  // not owned; required when scene.enabled
+
+  int max_iterations = 100;            // Levenberg-Marquardt iterations
+  double function_tolerance = 1e-12;   // relative cost change to stop
+  double parameter_tolerance = 1e-12;  // relative step size to stop
+  double gradient_tolerance = 1e-14;   // max-norm of the projected gradient to stop
+  int num_threads = 2;                 // Jacobian evaluation and linear solver threads
+  SolverChoice solver = SolverChoice::kAuto;
+  int iterative_min_cameras = 1500;  // kAuto switches to iterative Schur from here
+
+  std::vector<std::string> Check() const;
+};
+
+struct AdjustSummary {
+  bool usable = false;      // Ceres Solver::Summary::IsSolutionUsable
+  std::string termination;  // Ceres message
+  std::string solver;       // linear solver used
+  int iterations = 0;
+  double initial_cost = 0, final_cost = 0;  // Ceres cost (1/2 sum rho)
+  double time_s = 0;
+  int cameras = 0, points = 0, observations = 0;  // in the problem
+  int residuals = 0;                              // scalar residuals
+  int parameters = 0;                             // free parameters (tangent space)
+  double sigma0 = 0;  // a-posteriori sigma of unit weight sqrt(sum r^2 / (m - n)),
+                      // residuals without the robust loss
+};
+
+// Adjusts the block in place. Throws Cancelled (block unchanged) when the progress is
+// cancelled, InputError for invalid options.
+AdjustSummary Adjust(Block& block, const AdjustOptions& options, Progress& progress);
+
+// Intersects every check point with at least two image observations from the current cameras
+// (DLT + Gauss-Newton, core/sfm); marks CPs without enough observations inactive.
+// Returns the number of triangulated CPs.
+int TriangulateCheckPoints(Block& block);
+
+struct OutlierOptions {
+  int rounds = 3;                    // adjust-and-remove rounds (a final adjust follows)
+  double max_reprojection_px = 3.0;  // tau_px: remove a tie point if any residual exceeds it
+  double max_scene_distance_m = 0;   // tau_m: remove if |distance to the scene| exceeds it; 0 = off
+  int min_observations = 2;          // tie points need at least this many active observations
+
+  std::vector<std::string> Check() const;
+};
+
+struct OutlierRound {
+  int round = 0;                 // 1-based
+  int removed_reprojection = 0;  // points removed for a reprojection error > tau_px
+  int removed_scene = 0;         // points removed for a scene distance > tau_m
+  double rms_px = 0;             // reprojection RMS (pixels) of the active tie observations
+  AdjustSummary adjust;
+};
+
+struct OutlierLoopResult {
+  std::vector<OutlierRound> rounds;
+  AdjustSummary final;  // the last adjustment
+  int removed_total = 0;
+};
+
+// N rounds of Adjust + removal; stops early when a round removes nothing.
+OutlierLoopResult AdjustWithOutlierRemoval(Block& block, const AdjustOptions& options,
+                                           const OutlierOptions& outliers, Progress& progress);
+
+// ---- precision --------------------------------------------------------------------------
+
+struct Ellipsoid {
+  Eigen::Vector3d semi_axes = Eigen::Vector3d::Zero();  // 1-sigma, metres, descending
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();   // columns: unit directions (world)
+};
+Ellipsoid ErrorEllipsoid(const Eigen::Matrix3d& covariance);
+
+struct CameraPrecision {
+  Eigen::Matrix3d cov_C = Eigen::Matrix3d::Zero();               // m^2, world
+  Eigen::Matrix3d cov_rotation = Eigen::Matrix3d::Zero();        // rad^2, angle-axis vector
+  Eigen::Vector3d sigma_C = Eigen::Vector3d::Zero();             // m
+  Eigen::Vector3d sigma_rotation_deg = Eigen::Vector3d::Zero();  // deg
+};
+
+struct PointPrecision {
+  int point = -1;                                 // index into Block::points
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();  // m^2, world
+  Eigen::Vector3d sigma = Eigen::Vector3d::Zero();
+  Ellipsoid ellipsoid;
+};
+
+struct PrecisionOptions {
+  bool cameras = true;          // camera centre and rotation blocks
+  bool check_points = true;     // CP covariance propagated from the cameras
+  bool scale_by_sigma0 = true;  // a-posteriori (sigma0^2 * Q) instead of a-priori (Q)
+};
+
+struct Precision {
+  bool available = false;
+  std::string message;                                  // why not, or which datum was used
+  double sigma0 = 1.0;                                  // variance factor used
+  std::vector<std::optional<CameraPrecision>> cameras;  // per Block camera (nullopt: not in BA)
+  std::vector<PointPrecision> check_points;
+  std::optional<Eigen::Vector3d> sigma_lever_arm_m, sigma_boresight_deg;
+  std::vector<Eigen::Vector3d> sigma_gps_bias_m;  // per estimated bias
+};
+
+// Covariance (ceres::Covariance, sparse QR) at the current state of an adjusted block. Every
+// Compute result is checked; a rank-deficient problem (no datum) returns available = false.
+Precision ComputePrecision(const Block& block, const AdjustOptions& options,
+                           const PrecisionOptions& precision_options, double sigma0,
+                           Progress& progress);
+
+}  // namespace aerotri::adjust

@@ -1,0 +1,45 @@
+#pragma once
+// Cost functions of the bundle adjustment (internal to core/adjust; includes Ceres).
+// All residuals are whitened: divided by their stated sigma. Frames as in core/adjust/block.h.
+// The templated formulas mirror core/camera/mounting.h and core/camera/intrinsics.h exactly;
+// tests compare them against those double implementations.
+
+#include <ceres/cost_function.h>
+
+#include <Eigen/Core>
+
+#include "core/adjust/scene.h"
+
+namespace aerotri::adjust {
+
+// Reprojection: blocks [intrinsics(8), C(3), angle_axis(3), X(3)], residual 2.
+// A point behind the camera yields a zero residual (STYLE E.21).
+ceres::CostFunction* CreateReprojectionCost(const Eigen::Vector2d& pixel, double sigma_px,
+                                            double skew);
+
+// GPS antenna: blocks [C(3), angle_axis(3), lever_arm_gps_ins(3), boresight_deg(3),
+// gps_bias(3), gps_drift(3)], residual 3.
+ceres::CostFunction* CreateGpsCost(const Eigen::Vector3d& antenna, const Eigen::Vector3d& sigma,
+                                   const Eigen::Vector3d& lever_arm_ins_cam,
+                                   const Eigen::Matrix3d& R_cam_from_ins_nominal, double dt);
+
+// INS attitude: blocks [angle_axis(3), boresight_deg(3)], residual 3 (rotation vector of
+// R_meas^T R_pred in the INS body frame, divided by sigma in radians).
+ceres::CostFunction* CreateInsCost(const Eigen::Matrix3d& R_world_from_ins,
+                                   const Eigen::Vector3d& sigma_deg,
+                                   const Eigen::Matrix3d& R_cam_from_ins_nominal);
+
+// Camera-group relative pose: blocks [C_i, aa_i, C_j, aa_j], residual 6: rotation vector of
+// R_i R_j^T (R_i R_j^T)_meas^T / sigma_rad and (R_j (C_i - C_j) - t_meas) / sigma_m.
+ceres::CostFunction* CreateRelativePoseCost(const Eigen::Matrix3d& R_ij_measured,
+                                            const Eigen::Vector3d& t_ij_measured, double sigma_m,
+                                            double sigma_deg);
+
+// (x - prior) / sigma on a 3-vector block; analytic.
+ceres::CostFunction* CreateDeviationPrior(const Eigen::Vector3d& prior,
+                                          const Eigen::Vector3d& sigma);
+
+// Scene distance: block [X(3)], residual distance / sigma_m. The surface must outlive the cost.
+ceres::CostFunction* CreateSceneCost(const SceneSurface* surface, double sigma_m);
+
+}  // namespace aerotri::adjust

@@ -1,0 +1,235 @@
+#include "core/adjust/problem_builder.h"
+
+#include <ceres/manifold.h>
+
+#include <map>
+
+#include "core/adjust/cost_functions.h"
+#include "core/util/error.h"
+
+namespace aerotri::adjust::internal {
+
+ProblemBuilder::ProblemBuilder(Block& block, const AdjustOptions& options) : block_(block) {
+  block_.Validate();
+  ceres::Problem::Options po;
+  po.enable_fast_removal = false;
+  problem_ = std::make_unique<ceres::Problem>(po);
+  camera_used_.assign(block.cameras.size(), 0);
+  point_used_.assign(block.points.size(), 0);
+  sensor_used_.assign(block.sensors.size(), 0);
+  bias_used_.assign(block.gps_bias.size(), 0);
+  drift_used_.assign(block.gps_drift.size(), 0);
+  bias_mode_ = options.gps_bias;
+  if (options.gps_bias == GpsBiasMode::kBlock && block.gps_bias.empty())
+    throw InternalError("adjust: GpsBiasMode::kBlock needs Block::gps_bias[0]");
+
+  AddReprojection(options);
+  AddControl(options);
+  AddNavigation(options);
+  AddGroups(options);
+  AddScene(options);
+  SetVariability(options);
+}
+
+double* ProblemBuilder::bias_block(int flight) {
+  const int i = bias_mode_ == GpsBiasMode::kBlock ? 0 : flight;
+  return block_.gps_bias[i].data();
+}
+
+std::vector<double*> ProblemBuilder::estimated_bias_blocks() const {
+  std::vector<double*> out;
+  if (bias_mode_ == GpsBiasMode::kNone) return out;
+  for (size_t i = 0; i < bias_used_.size(); ++i)
+    if (bias_used_[i]) out.push_back(block_.gps_bias[i].data());
+  return out;
+}
+
+void ProblemBuilder::AddReprojection(const AdjustOptions& options) {
+  if (!options.reprojection.enabled) return;
+  // Tie points need two active observations; GCPs are handled in AddControl, CPs never here.
+  const auto by_point = block_.ObservationsByPoint();
+  for (size_t p = 0; p < block_.points.size(); ++p) {
+    Point& pt = block_.points[p];
+    if (pt.kind != PointKind::kTie || !pt.active) continue;
+    int active = 0;
+    for (int o : by_point[p]) active += block_.observations[o].active;
+    if (active < 2) continue;
+    for (int o : by_point[p]) {
+      const Observation& ob = block_.observations[o];
+      if (!ob.active) continue;
+      Camera& cam = block_.cameras[ob.camera];
+      Sensor& s = block_.sensors[cam.sensor];
+      problem_->AddResidualBlock(CreateReprojectionCost(ob.pixel, ob.sigma_px, s.intrinsics.skew),
+                                 MakeLoss(options.reprojection.loss), s.params.data(), cam.C.data(),
+                                 cam.angle_axis.data(), pt.X.data());
+      camera_used_[ob.camera] = 1;
+      sensor_used_[cam.sensor] = 1;
+      ++num_observations_;
+    }
+    point_used_[p] = 1;
+    ++num_points_;
+  }
+}
+
+void ProblemBuilder::AddControl(const AdjustOptions& options) {
+  if (!options.gcp.enabled) return;
+  const auto by_point = block_.ObservationsByPoint();
+  for (size_t p = 0; p < block_.points.size(); ++p) {
+    Point& pt = block_.points[p];
+    if (pt.kind != PointKind::kGcp || !pt.active) continue;
+    int added = 0;
+    for (int o : by_point[p]) {
+      const Observation& ob = block_.observations[o];
+      if (!ob.active) continue;
+      Camera& cam = block_.cameras[ob.camera];
+      Sensor& s = block_.sensors[cam.sensor];
+      problem_->AddResidualBlock(CreateReprojectionCost(ob.pixel, ob.sigma_px, s.intrinsics.skew),
+                                 MakeLoss(options.gcp.loss), s.params.data(), cam.C.data(),
+                                 cam.angle_axis.data(), pt.X.data());
+      camera_used_[ob.camera] = 1;
+      sensor_used_[cam.sensor] = 1;
+      ++num_observations_;
+      ++added;
+    }
+    if (added == 0) continue;
+    point_used_[p] = 1;
+    ++num_points_;
+    if (pt.sigma.maxCoeff() > 0) {
+      // A zero sigma on one axis only would be a singular weight: floor it at 1 mm.
+      const Eigen::Vector3d sigma = pt.sigma.cwiseMax(1e-3);
+      problem_->AddResidualBlock(CreateDeviationPrior(pt.known, sigma), MakeLoss(options.gcp.loss),
+                                 pt.X.data());
+    } else {
+      pt.X = pt.known;
+      problem_->SetParameterBlockConstant(pt.X.data());
+    }
+  }
+}
+
+void ProblemBuilder::AddNavigation(const AdjustOptions& options) {
+  Mounting& m = block_.mounting;
+  for (size_t c = 0; c < block_.cameras.size(); ++c) {
+    Camera& cam = block_.cameras[c];
+    if (!camera_used_[c]) continue;  // a camera without image observations has no pose to fix
+    if (options.gps.enabled && cam.gps) {
+      const GpsObservation& g = *cam.gps;
+      double* drift = zero_drift_.data();
+      double dt = 0;
+      if (g.strip >= 0) {
+        drift = block_.gps_drift[g.strip].data();
+        dt = cam.time - block_.strip_t0[g.strip];
+        drift_used_[g.strip] = 1;
+      }
+      double* bias = bias_block(g.flight);
+      bias_used_[bias_mode_ == GpsBiasMode::kBlock ? 0 : g.flight] = 1;
+      problem_->AddResidualBlock(
+          CreateGpsCost(g.antenna, g.sigma, m.lever_arm_ins_cam, m.R_cam_from_ins_nominal, dt),
+          MakeLoss(options.gps.loss), cam.C.data(), cam.angle_axis.data(),
+          m.lever_arm_gps_ins.data(), m.boresight_deg.data(), bias, drift);
+      lever_arm_used_ = boresight_used_ = true;
+    }
+    if (options.ins.enabled && cam.ins) {
+      problem_->AddResidualBlock(
+          CreateInsCost(cam.ins->R_world_from_ins, cam.ins->sigma_deg, m.R_cam_from_ins_nominal),
+          MakeLoss(options.ins.loss), cam.angle_axis.data(), m.boresight_deg.data());
+      boresight_used_ = true;
+    }
+  }
+  if (!options.mounting_priors.enabled) return;
+  auto prior = [&](double* x, const Eigen::Vector3d& value, const Eigen::Vector3d& sigma) {
+    if (sigma.minCoeff() > 0)
+      problem_->AddResidualBlock(CreateDeviationPrior(value, sigma),
+                                 MakeLoss(options.mounting_priors.loss), x);
+  };
+  if (options.estimate_lever_arm && lever_arm_used_)
+    prior(m.lever_arm_gps_ins.data(), block_.mounting_prior.lever_arm_gps_ins,
+          options.lever_arm_sigma_m);
+  if (options.estimate_boresight && boresight_used_)
+    prior(m.boresight_deg.data(), block_.mounting_prior.boresight_deg, options.boresight_sigma_deg);
+  if (options.gps_bias != GpsBiasMode::kNone)
+    for (size_t i = 0; i < bias_used_.size(); ++i)
+      if (bias_used_[i])
+        prior(block_.gps_bias[i].data(), block_.gps_bias_prior[i], options.gps_bias_sigma_m);
+  if (options.estimate_gps_drift)
+    for (size_t i = 0; i < drift_used_.size(); ++i)
+      if (drift_used_[i])
+        prior(block_.gps_drift[i].data(), Eigen::Vector3d::Zero(), options.gps_drift_sigma_m_s);
+}
+
+void ProblemBuilder::AddGroups(const AdjustOptions& options) {
+  if (!options.camera_groups.enabled) return;
+  // Star per group: each member against the group's first camera in the problem.
+  std::map<int, int> first;
+  for (size_t c = 0; c < block_.cameras.size(); ++c) {
+    Camera& cam = block_.cameras[c];
+    if (cam.group < 0 || !camera_used_[c] || !cam.measured) continue;
+    auto [it, inserted] = first.emplace(cam.group, int(c));
+    if (inserted) continue;
+    Camera& ref = block_.cameras[it->second];
+    const Pose& mi = *cam.measured;
+    const Pose& mj = *ref.measured;
+    const Eigen::Matrix3d R_ij = mi.R_cam_from_world * mj.R_cam_from_world.transpose();
+    const Eigen::Vector3d t_ij = mj.R_cam_from_world * (mi.C - mj.C);
+    problem_->AddResidualBlock(
+        CreateRelativePoseCost(R_ij, t_ij, options.group_sigma_m, options.group_sigma_deg),
+        MakeLoss(options.camera_groups.loss), cam.C.data(), cam.angle_axis.data(), ref.C.data(),
+        ref.angle_axis.data());
+  }
+}
+
+void ProblemBuilder::AddScene(const AdjustOptions& options) {
+  if (!options.scene.enabled) return;
+  if (!options.scene_surface)
+    throw InputError("adjust: the scene term is enabled but no scene surface was given");
+  for (size_t p = 0; p < block_.points.size(); ++p)
+    if (point_used_[p] && block_.points[p].kind == PointKind::kTie)
+      problem_->AddResidualBlock(CreateSceneCost(options.scene_surface, options.scene_sigma_m),
+                                 MakeLoss(options.scene.loss), block_.points[p].X.data());
+}
+
+void ProblemBuilder::SetVariability(const AdjustOptions& options) {
+  for (size_t c = 0; c < block_.cameras.size(); ++c) {
+    if (!camera_used_[c]) continue;
+    ++num_cameras_;
+    if (block_.cameras[c].fixed) {
+      problem_->SetParameterBlockConstant(block_.cameras[c].C.data());
+      problem_->SetParameterBlockConstant(block_.cameras[c].angle_axis.data());
+    }
+  }
+  for (size_t s = 0; s < block_.sensors.size(); ++s) {
+    if (!sensor_used_[s]) continue;
+    Sensor& sensor = block_.sensors[s];
+    std::vector<int> fixed;
+    for (int i = 0; i < kIntrinsicsParams; ++i)
+      if (sensor.fixed[i]) fixed.push_back(i);
+    if (int(fixed.size()) == kIntrinsicsParams)
+      problem_->SetParameterBlockConstant(sensor.params.data());
+    else if (!fixed.empty())
+      problem_->SetManifold(sensor.params.data(),
+                            new ceres::SubsetManifold(kIntrinsicsParams, fixed));
+  }
+  Mounting& m = block_.mounting;
+  if (lever_arm_used_ && !options.estimate_lever_arm)
+    problem_->SetParameterBlockConstant(m.lever_arm_gps_ins.data());
+  if (boresight_used_ && !options.estimate_boresight)
+    problem_->SetParameterBlockConstant(m.boresight_deg.data());
+  for (size_t i = 0; i < bias_used_.size(); ++i)
+    if (bias_used_[i] && options.gps_bias == GpsBiasMode::kNone)
+      problem_->SetParameterBlockConstant(block_.gps_bias[i].data());
+  for (size_t i = 0; i < drift_used_.size(); ++i)
+    if (drift_used_[i] && !options.estimate_gps_drift)
+      problem_->SetParameterBlockConstant(block_.gps_drift[i].data());
+  if (problem_->HasParameterBlock(zero_drift_.data()))
+    problem_->SetParameterBlockConstant(zero_drift_.data());
+}
+
+int ProblemBuilder::NumFreeParameters() const {
+  std::vector<double*> blocks;
+  problem_->GetParameterBlocks(&blocks);
+  int n = 0;
+  for (double* b : blocks)
+    if (!problem_->IsParameterBlockConstant(b)) n += problem_->ParameterBlockTangentSize(b);
+  return n;
+}
+
+}  // namespace aerotri::adjust::internal

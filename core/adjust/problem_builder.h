@@ -1,0 +1,54 @@
+#pragma once
+// Internal to core/adjust: turns a Block + AdjustOptions into a ceres::Problem whose parameter
+// blocks are the Block's own storage. Used by Adjust and ComputePrecision so both see exactly
+// the same problem.
+
+#include <ceres/problem.h>
+
+#include <memory>
+#include <vector>
+
+#include "core/adjust/block.h"
+#include "core/adjust/bundle_adjuster.h"
+
+namespace aerotri::adjust::internal {
+
+class ProblemBuilder {
+ public:
+  // The block must outlive the builder; its storage is modified by solving the problem.
+  ProblemBuilder(Block& block, const AdjustOptions& options);
+
+  ceres::Problem& problem() { return *problem_; }
+  bool camera_in_problem(int c) const { return camera_used_[c]; }
+  bool point_in_problem(int p) const { return point_used_[p]; }
+  int num_cameras() const { return num_cameras_; }
+  int num_points() const { return num_points_; }
+  int num_observations() const { return num_observations_; }
+  // The bias block a camera's GPS observation uses (honours GpsBiasMode::kBlock).
+  double* bias_block(int flight);
+  bool lever_arm_used() const { return lever_arm_used_; }
+  bool boresight_used() const { return boresight_used_; }
+  std::vector<double*> estimated_bias_blocks() const;
+
+  // Free parameters (tangent size of the non-constant blocks).
+  int NumFreeParameters() const;
+
+ private:
+  void AddReprojection(const AdjustOptions& options);
+  void AddNavigation(const AdjustOptions& options);
+  void AddGroups(const AdjustOptions& options);
+  void AddScene(const AdjustOptions& options);
+  void AddControl(const AdjustOptions& options);
+  void SetVariability(const AdjustOptions& options);
+
+  Block& block_;
+  std::unique_ptr<ceres::Problem> problem_;
+  std::vector<char> camera_used_, point_used_, sensor_used_;
+  int num_cameras_ = 0, num_points_ = 0, num_observations_ = 0;
+  bool lever_arm_used_ = false, boresight_used_ = false;
+  std::vector<char> bias_used_, drift_used_;
+  Eigen::Vector3d zero_drift_ = Eigen::Vector3d::Zero();  // cameras without a strip
+  GpsBiasMode bias_mode_ = GpsBiasMode::kNone;
+};
+
+}  // namespace aerotri::adjust::internal

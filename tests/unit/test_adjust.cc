@@ -1,0 +1,368 @@
+// core/adjust: losses, cost functions against core/camera, and the behaviour of every term on
+// synthetic blocks with known truth.
+
+#include <ceres/loss_function.h>
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "core/adjust/bundle_adjuster.h"
+#include "core/adjust/losses.h"
+#include "core/util/error.h"
+#include "test_adjust_synthetic.h"
+
+using namespace aerotri;
+using namespace aerotri::adjust;
+
+namespace {
+
+double MaxCentreError(const Block& b, const std::vector<Pose>& truth) {
+  double worst = 0;
+  for (size_t i = 0; i < truth.size(); ++i)
+    worst = std::max(worst, (b.cameras[i].C - truth[i].C).norm());
+  return worst;
+}
+double MaxRotationErrorDeg(const Block& b, const std::vector<Pose>& truth) {
+  double worst = 0;
+  for (size_t i = 0; i < truth.size(); ++i)
+    worst = std::max(worst, RotationVectorDeg(b.cameras[i].pose().R_cam_from_world.transpose() *
+                                              truth[i].R_cam_from_world)
+                                .norm());
+  return worst;
+}
+
+}  // namespace
+
+// ---- losses ---------------------------------------------------------------------------------
+
+TEST(Losses, DerivativesMatchNumericDifferencesAndNormalisation) {
+  LossOptions o;
+  o.scale = 1.7;
+  o.outlier_ratio = 0.03;
+  o.outlier_width = 8.0;
+  for (LossType t : {LossType::kHuber, LossType::kPseudoHuber, LossType::kCauchy,
+                     LossType::kBlakeZisserman, LossType::kCorruptedGaussian}) {
+    o.type = t;
+    std::unique_ptr<ceres::LossFunction> loss(MakeLoss(o));
+    ASSERT_TRUE(loss);
+    double r0[3];
+    loss->Evaluate(0.0, r0);
+    EXPECT_NEAR(r0[0], 0.0, 1e-12) << ToString(t);
+    EXPECT_NEAR(r0[1], 1.0, 1e-12) << ToString(t);
+    for (double s : {0.01, 0.5, 2.0, 2.9, 3.1, 9.0, 40.0, 300.0}) {
+      const double h = 1e-6 * std::max(1.0, s);
+      double a[3], b[3], c[3];
+      loss->Evaluate(s, a);
+      loss->Evaluate(s + h, b);
+      loss->Evaluate(s - h, c);
+      EXPECT_NEAR(a[1], (b[0] - c[0]) / (2 * h), 1e-6 * std::max(1.0, std::abs(a[1])))
+          << ToString(t) << " s=" << s;
+      if (t != LossType::kHuber || std::abs(s - o.scale * o.scale) > 0.1) {
+        EXPECT_NEAR(a[2], (b[1] - c[1]) / (2 * h), 1e-5) << ToString(t) << " s=" << s;
+      }
+      EXPECT_GE(a[1], 0.0);
+      EXPECT_LE(a[1], 1.0 + 1e-12);  // robust: never heavier than least squares
+    }
+  }
+}
+
+TEST(Losses, PseudoHuberIsTheTextbookFunctionAndEqualsSoftLOne) {
+  const double a = 2.5;
+  PseudoHuberLoss ph(a);
+  ceres::SoftLOneLoss soft(a);
+  for (double r : {0.0, 0.3, 1.0, 4.0, 25.0}) {
+    double p[3], q[3];
+    ph.Evaluate(r * r, p);
+    soft.Evaluate(r * r, q);
+    // Ceres cost 1/2 rho(r^2) = a^2 (sqrt(1 + (r/a)^2) - 1).
+    EXPECT_NEAR(0.5 * p[0], a * a * (std::sqrt(1 + (r / a) * (r / a)) - 1), 1e-12);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(p[i], q[i], 1e-12);
+  }
+}
+
+TEST(Losses, RedescendingLossesAreBounded) {
+  BlakeZissermanLoss bz(1.0, 0.01);
+  double r[3];
+  bz.Evaluate(1e6, r);
+  EXPECT_NEAR(r[0], 1.01 * std::log(1.01 / 0.01), 1e-9);
+  EXPECT_NEAR(r[1], 0.0, 1e-12);
+  CorruptedGaussianLoss cg(1.0, 0.05, 10.0);
+  double small[3], big[3];
+  cg.Evaluate(1.0, small);
+  cg.Evaluate(1e4, big);
+  // Far outliers are weighted like the wide component: weight ratio ~ 1/w^2 of the inlier.
+  EXPECT_LT(big[1], 0.05);
+  EXPECT_GT(small[1], 0.5);
+  EXPECT_TRUE(std::isfinite(big[0]) && std::isfinite(big[2]));
+  EXPECT_EQ(LossTypeFromString("blake-zisserman"), LossType::kBlakeZisserman);
+  EXPECT_FALSE(LossTypeFromString("l1"));
+}
+
+// ---- whole adjustments ---------------------------------------------------------------------
+
+TEST(Adjust, ExactObservationsAndPerturbedPosesRecoverTruthToMicrometres) {
+  test::SynthOptions so;
+  so.noisy_priors = false;
+  test::Synth s = test::MakeSynth(so);
+  Block& b = s.block;
+  b.mounting.boresight_deg.setZero();  // truth has none either
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0, 1);
+  for (Camera& c : b.cameras) {
+    c.C += Eigen::Vector3d(n(rng), n(rng), n(rng));
+    c.angle_axis += 0.001 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+  }
+  for (Point& p : b.points) p.X += 0.5 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+  AdjustOptions o;
+  o.reprojection.loss.type = LossType::kSquared;
+  o.gps.enabled = false;  // datum from the fixed GCPs alone
+  o.ins.enabled = false;
+  const AdjustSummary sum = Adjust(b, o, Progress::Null());
+  ASSERT_TRUE(sum.usable) << sum.termination;
+  EXPECT_LT(MaxCentreError(b, s.true_poses), 1e-6);
+  EXPECT_LT(MaxRotationErrorDeg(b, s.true_poses), 1e-7);
+  EXPECT_EQ(sum.cameras, so.strips * so.per_strip);
+  EXPECT_GT(sum.observations, 1000);
+}
+
+TEST(Adjust, GpsBiasIsRecoveredWithinThreeSigmaFromGcps) {
+  test::SynthOptions so;
+  so.noise_px = 0.5;
+  so.gps_bias = {0.8, -0.5, 1.2};
+  so.gcps = 6;
+  so.gcp_sigma = 0.02;
+  so.seed = 11;
+  test::Synth s = test::MakeSynth(so);
+  Block& b = s.block;
+  b.mounting.boresight_deg.setZero();
+  s.true_mounting.boresight_deg.setZero();
+  test::InitialiseFromPriors(b);
+  AdjustOptions o;
+  o.gps_bias = GpsBiasMode::kBlock;
+  const AdjustSummary sum = Adjust(b, o, Progress::Null());
+  ASSERT_TRUE(sum.usable);
+  const Precision prec = ComputePrecision(b, o, {}, sum.sigma0, Progress::Null());
+  ASSERT_TRUE(prec.available) << prec.message;
+  ASSERT_EQ(prec.sigma_gps_bias_m.size(), 1u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT(std::abs(b.gps_bias[0][i] - so.gps_bias[i]), 3 * prec.sigma_gps_bias_m[0][i])
+        << "axis " << i << ": " << b.gps_bias[0][i] << " sigma " << prec.sigma_gps_bias_m[0][i];
+    EXPECT_LT(prec.sigma_gps_bias_m[0][i], 0.1);
+  }
+  // Without the bias parameter the cameras absorb it: worse centres.
+  EXPECT_LT(MaxCentreError(b, s.true_poses), 0.15);
+  EXPECT_NEAR(sum.sigma0, 1.0, 0.15);
+}
+
+TEST(Adjust, BoresightMisalignmentIsRecovered) {
+  test::SynthOptions so;
+  so.noise_px = 0.3;
+  so.boresight_deg = {0.1, -0.1, 0.1};  // 0.17 deg total, 0.1 deg per axis
+  so.ins_sigma_deg = 0.003;
+  so.seed = 21;
+  test::Synth s = test::MakeSynth(so);
+  Block& b = s.block;
+  test::InitialiseFromPriors(b);  // prior boresight is zero
+  AdjustOptions o;
+  o.estimate_boresight = true;
+  const AdjustSummary sum = Adjust(b, o, Progress::Null());
+  ASSERT_TRUE(sum.usable);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(b.mounting.boresight_deg[i], so.boresight_deg[i], 0.005) << "axis " << i;
+  const Precision prec = ComputePrecision(b, o, {}, sum.sigma0, Progress::Null());
+  ASSERT_TRUE(prec.available);
+  ASSERT_TRUE(prec.sigma_boresight_deg);
+  EXPECT_LT(prec.sigma_boresight_deg->maxCoeff(), 0.003);
+}
+
+TEST(Adjust, LeverArmAndGpsTermsAreConsistentWithTheMountingModel) {
+  // Exact priors: the truth has zero residual in the GPS and INS terms, so the solution must
+  // stay at the truth even with every mounting parameter free.
+  test::SynthOptions so;
+  so.noisy_priors = false;
+  so.boresight_deg = {0.05, 0.02, -0.03};
+  test::Synth s = test::MakeSynth(so);
+  Block& b = s.block;
+  b.mounting = s.true_mounting;
+  b.mounting_prior = s.true_mounting;
+  AdjustOptions o;
+  o.estimate_lever_arm = true;
+  o.estimate_boresight = true;
+  o.gps_bias = GpsBiasMode::kBlock;
+  const AdjustSummary sum = Adjust(b, o, Progress::Null());
+  ASSERT_TRUE(sum.usable);
+  EXPECT_LT(sum.final_cost, 1e-12);
+  EXPECT_LT(MaxCentreError(b, s.true_poses), 1e-6);
+  EXPECT_LT((b.mounting.lever_arm_gps_ins - so.lever_arm_gps_ins).norm(), 1e-6);
+}
+
+TEST(Adjust, OutlierLoopRemovesGrossErrorsAndMatchesTheCleanSolution) {
+  test::SynthOptions so;
+  so.noise_px = 0.5;
+  so.seed = 31;
+  test::Synth clean = test::MakeSynth(so);
+  so.outlier_fraction = 0.05;
+  // Outlier draws change the random stream, so both solutions are compared with the truth.
+  test::Synth dirty = test::MakeSynth(so);
+  test::InitialiseFromPriors(clean.block);
+  test::InitialiseFromPriors(dirty.block);
+  AdjustOptions o;
+  OutlierOptions oo;
+  oo.max_reprojection_px = 4 * so.noise_px;
+  const auto rc = AdjustWithOutlierRemoval(clean.block, o, oo, Progress::Null());
+  const auto rd = AdjustWithOutlierRemoval(dirty.block, o, oo, Progress::Null());
+  ASSERT_TRUE(rd.final.usable);
+  // Every point holding an outlier observation is gone.
+  int outliers = 0, missed = 0;
+  for (size_t i = 0; i < dirty.block.observations.size(); ++i)
+    if (dirty.outlier_obs[i]) {
+      ++outliers;
+      missed += dirty.block.points[dirty.block.observations[i].point].active;
+    }
+  EXPECT_GT(outliers, 50);
+  EXPECT_EQ(missed, 0);
+  EXPECT_GE(rd.rounds.size(), 2u);
+  EXPECT_GT(rd.rounds[0].removed_reprojection, 0);
+  EXPECT_LT(rc.removed_total, 5);  // 4 sigma: almost nothing removed from clean data
+  // Within noise: camera errors against truth comparable to the outlier-free solution.
+  const Precision prec = ComputePrecision(clean.block, o, {}, rc.final.sigma0, Progress::Null());
+  ASSERT_TRUE(prec.available);
+  double mean_sigma = 0, rms_clean = 0, rms_dirty = 0;
+  for (size_t i = 0; i < clean.true_poses.size(); ++i) {
+    mean_sigma += prec.cameras[i]->sigma_C.squaredNorm();
+    rms_clean += (clean.block.cameras[i].C - clean.true_poses[i].C).squaredNorm();
+    rms_dirty += (dirty.block.cameras[i].C - dirty.true_poses[i].C).squaredNorm();
+  }
+  const double n = double(clean.true_poses.size());
+  mean_sigma = std::sqrt(mean_sigma / n);
+  rms_clean = std::sqrt(rms_clean / n);
+  rms_dirty = std::sqrt(rms_dirty / n);
+  EXPECT_LT(rms_dirty, 2.0 * mean_sigma) << "clean " << rms_clean << " dirty " << rms_dirty;
+  EXPECT_LT(rms_dirty, 1.5 * rms_clean + 0.2 * mean_sigma);
+  EXPECT_NEAR(rd.final.sigma0, 1.0, 0.2);
+}
+
+TEST(Adjust, CheckPointErrorsAgreeWithPropagatedCovariance) {
+  test::SynthOptions so;
+  so.noise_px = 0.5;
+  so.cps = 40;
+  so.gcps = 6;
+  so.seed = 41;
+  test::Synth s = test::MakeSynth(so);
+  Block& b = s.block;
+  b.mounting.boresight_deg.setZero();
+  test::InitialiseFromPriors(b);
+  AdjustOptions o;
+  const AdjustSummary sum = Adjust(b, o, Progress::Null());
+  ASSERT_TRUE(sum.usable);
+  const std::vector<Point> before = b.points;
+  EXPECT_EQ(TriangulateCheckPoints(b), so.cps);
+  const Precision prec = ComputePrecision(b, o, {}, sum.sigma0, Progress::Null());
+  ASSERT_TRUE(prec.available) << prec.message;
+  ASSERT_EQ(int(prec.check_points.size()), so.cps);
+  double chi2 = 0;
+  for (const PointPrecision& pp : prec.check_points) {
+    const Eigen::Vector3d e = b.points[pp.point].X - s.true_points[pp.point];
+    chi2 += e.dot(pp.cov.inverse() * e);
+    EXPECT_NEAR(pp.ellipsoid.semi_axes.squaredNorm(), pp.cov.trace(), 1e-12);
+  }
+  // Mean Mahalanobis^2 per coordinate ~ 1 (120 dof: 0.7 .. 1.35 at ~99 %).
+  const double ratio = chi2 / (3.0 * so.cps);
+  EXPECT_GT(ratio, 0.6);
+  EXPECT_LT(ratio, 1.45);
+  // Check points never steer: adjusting again after triangulating them changes nothing.
+  Block again = b;
+  Adjust(again, o, Progress::Null());
+  for (size_t c = 0; c < b.cameras.size(); ++c)
+    EXPECT_LT((again.cameras[c].C - b.cameras[c].C).norm(), 1e-6);
+}
+
+TEST(Adjust, NoDatumMeansNoPrecision) {
+  test::SynthOptions so;
+  so.gcps = 0;
+  so.noise_px = 0.5;
+  test::Synth s = test::MakeSynth(so);
+  test::InitialiseFromPriors(s.block);
+  AdjustOptions o;
+  o.gps.enabled = false;
+  o.ins.enabled = false;
+  const AdjustSummary sum = Adjust(s.block, o, Progress::Null());
+  const Precision prec = ComputePrecision(s.block, o, {}, sum.sigma0, Progress::Null());
+  EXPECT_FALSE(prec.available);
+  EXPECT_NE(prec.message.find("datum"), std::string::npos);
+}
+
+TEST(Adjust, SceneTermPullsPointsOntoTheSurface) {
+  test::SynthOptions so;
+  so.noise_px = 0.5;
+  test::Synth s = test::MakeSynth(so);
+  Block& b = s.block;
+  // Flat ground: replace the terrain by the plane z = 0 and re-project.
+  for (size_t p = 0; p < b.points.size(); ++p) s.true_points[p].z() = 0;
+  for (Observation& ob : b.observations)
+    ob.pixel =
+        *ProjectPoint(b.sensors[0].Current(), s.true_poses[ob.camera], s.true_points[ob.point]);
+  for (Point& p : b.points) {
+    p.known.z() = 0;
+    p.X.z() = 0;
+  }
+  b.mounting.boresight_deg.setZero();
+  test::InitialiseFromPriors(b);
+  PlaneSurface plane(0.0);
+  AdjustOptions o;
+  o.scene.enabled = true;
+  o.scene.loss.type = LossType::kSquared;
+  o.scene_sigma_m = 0.001;
+  o.scene_surface = &plane;
+  Adjust(b, o, Progress::Null());
+  double worst = 0;
+  for (const Point& p : b.points)
+    if (p.kind == PointKind::kTie && p.active) worst = std::max(worst, std::abs(p.X.z()));
+  EXPECT_LT(worst, 0.005);
+  o.scene.enabled = true;
+  o.scene_surface = nullptr;
+  EXPECT_FALSE(o.Check().empty());
+}
+
+TEST(Adjust, CameraGroupTermKeepsRelativePoses) {
+  test::SynthOptions so;
+  so.noise_px = 0.5;
+  so.gps_sigma = 2.0;  // weak GPS: the group term has to carry the relative geometry
+  test::Synth s = test::MakeSynth(so);
+  Block& b = s.block;
+  b.mounting.boresight_deg.setZero();
+  test::InitialiseFromPriors(b);
+  for (size_t c = 0; c < b.cameras.size(); ++c) {
+    b.cameras[c].group = int(c) / 2;  // pairs
+    // The group's relative pose is known exactly (rig calibration): measured = truth.
+    b.cameras[c].measured = s.true_poses[c];
+  }
+  AdjustOptions o;
+  o.camera_groups.enabled = true;
+  o.group_sigma_m = 1e-4;
+  o.group_sigma_deg = 1e-5;
+  Adjust(b, o, Progress::Null());
+  for (size_t c = 1; c < b.cameras.size(); c += 2) {
+    const Pose pi = b.cameras[c].pose(), pj = b.cameras[c - 1].pose();
+    const Eigen::Vector3d t = pj.R_cam_from_world * (pi.C - pj.C);
+    const Eigen::Vector3d t_true =
+        s.true_poses[c - 1].R_cam_from_world * (s.true_poses[c].C - s.true_poses[c - 1].C);
+    EXPECT_LT((t - t_true).norm(), 1e-3);
+  }
+}
+
+TEST(Adjust, CancelLeavesTheBlockUnchanged) {
+  test::SynthOptions so;
+  so.noise_px = 0.5;
+  test::Synth s = test::MakeSynth(so);
+  test::InitialiseFromPriors(s.block);
+  const Block before = s.block;
+  CallbackProgress progress([](double, const std::string&) {});
+  progress.RequestCancel();
+  EXPECT_THROW(Adjust(s.block, {}, progress), Cancelled);
+  for (size_t c = 0; c < before.cameras.size(); ++c)
+    EXPECT_EQ(before.cameras[c].C, s.block.cameras[c].C);
+  AdjustOptions bad;
+  bad.reprojection.loss.scale = -1;
+  EXPECT_THROW(Adjust(s.block, bad, Progress::Null()), InputError);
+}
