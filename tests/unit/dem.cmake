@@ -1,1 +1,2 @@
-aerotri_add_gtest(test_dem SOURCES test_dem_raster.cc LINK aerotri_dem GDAL::GDAL LABELS unit)
+aerotri_add_gtest(test_dem SOURCES test_dem_raster.cc test_dem_surface.cc
+  LINK aerotri_dem GDAL::GDAL LABELS unit)
