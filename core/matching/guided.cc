@@ -1,0 +1,341 @@
+// Guided matchers: homography (plane) and DEM. See matcher.h for the algorithm.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+
+#include "core/matching/bucketing.h"
+#include "core/matching/matcher.h"
+#include "core/matching/refine.h"
+
+namespace aerotri::matching {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+Eigen::Vector2d P(const MatchImage& im, uint32_t i) {
+  return im.points[i].cast<double>();
+}
+
+// Predicts a feature's position in image 2.
+using Predictor = std::function<std::optional<Eigen::Vector2d>(uint32_t index1)>;
+
+struct Predictions {
+  std::vector<Eigen::Vector2d> at;  // per feature of a
+  std::vector<uint8_t> valid;       // prediction exists and lies inside b
+};
+
+Predictions PredictAll(const MatchImage& a, const MatchImage& b, const Predictor& predict) {
+  Predictions p;
+  p.at.assign(a.features.size(), Eigen::Vector2d::Zero());
+  p.valid.assign(a.features.size(), 0);
+  for (uint32_t i = 0; i < a.features.size(); ++i) {
+    if (const auto x = predict(i)) {
+      p.at[i] = *x;
+      p.valid[i] = b.Contains(*x);
+    }
+  }
+  return p;
+}
+
+std::vector<uint32_t> ValidIndices(const Predictions& p) {
+  std::vector<uint32_t> out;
+  for (uint32_t i = 0; i < p.valid.size(); ++i)
+    if (p.valid[i]) out.push_back(i);
+  return out;
+}
+
+std::vector<uint32_t> PrimaryDraw(const MatchImage& a, const Predictions& pred,
+                                  const MatchingOptions& o, uint64_t seed) {
+  BucketGrid grid;
+  grid.region =
+      Eigen::AlignedBox2f(Eigen::Vector2f(-0.5f, -0.5f),
+                          Eigen::Vector2f(a.intrinsics.width - 0.5f, a.intrinsics.height - 0.5f));
+  grid.cols = o.bucket_cols;
+  grid.rows = o.bucket_rows;
+  // Undistorted positions may leave the nominal frame slightly; clamp into the grid.
+  std::vector<Eigen::Vector2f> pos(a.points.size());
+  for (size_t i = 0; i < pos.size(); ++i)
+    pos[i] = a.points[i].cwiseMax(grid.region.min()).cwiseMin(grid.region.max());
+  return SelectByBuckets(pos, ValidIndices(pred), grid, static_cast<size_t>(o.primary_count), seed);
+}
+
+std::vector<WindowQuery> Queries(const std::vector<uint32_t>& idx, const Predictions& pred) {
+  std::vector<WindowQuery> q;
+  q.reserve(idx.size());
+  for (uint32_t i : idx)
+    if (pred.valid[i]) q.push_back({i, pred.at[i]});
+  return q;
+}
+
+// Coarse F from the primary matches: loose threshold, used only for the epipolar band.
+FundamentalResult CoarseFundamental(const MatchImage& a, const MatchImage& b,
+                                    const std::vector<FeatureMatch>& m, const MatchingOptions& o) {
+  std::vector<Eigen::Vector2d> x1, x2;
+  for (const auto& fm : m) {
+    x1.push_back(P(a, fm.index1));
+    x2.push_back(P(b, fm.index2));
+  }
+  VerificationOptions v = o.verification;
+  v.max_sampson_px2 = o.coarse_threshold_px * o.coarse_threshold_px;
+  v.min_inliers = std::max(8, o.min_primary_matches);
+  return EstimateFundamental(x1, x2, v);
+}
+
+// Merges primary and secondary matches one-to-one, verifies with F and fills the result.
+void Verify(const MatchImage& a, const MatchImage& b, const std::vector<FeatureMatch>& primary,
+            const std::vector<FeatureMatch>& secondary, const MatchingOptions& o, PairResult* r,
+            std::vector<uint8_t>* secondary_verified) {
+  std::vector<FeatureMatch> all = primary;
+  std::vector<uint8_t> used2(b.features.size(), 0), used1(a.features.size(), 0);
+  for (const auto& m : primary) used1[m.index1] = used2[m.index2] = 1;
+  std::vector<int> secondary_slot;  // index into `all` of each secondary match, -1 if dropped
+  for (const auto& m : secondary) {
+    if (used1[m.index1] || used2[m.index2]) {
+      secondary_slot.push_back(-1);
+      continue;
+    }
+    used1[m.index1] = used2[m.index2] = 1;
+    secondary_slot.push_back(static_cast<int>(all.size()));
+    all.push_back(m);
+  }
+  r->correspondences_all = all.size();
+  std::vector<Eigen::Vector2d> x1, x2;
+  for (const auto& m : all) {
+    x1.push_back(P(a, m.index1));
+    x2.push_back(P(b, m.index2));
+  }
+  const FundamentalResult f = EstimateFundamental(x1, x2, o.verification);
+  secondary_verified->assign(secondary.size(), 0);
+  if (!f.ok) {
+    r->failure = "verification: " + std::to_string(f.num_inliers) + " inliers of " +
+                 std::to_string(all.size());
+    return;
+  }
+  for (size_t k = 0; k < all.size(); ++k)
+    if (f.inliers[k]) r->matches.matches.push_back(all[k]);
+  for (size_t s = 0; s < secondary.size(); ++s)
+    (*secondary_verified)[s] = secondary_slot[s] >= 0 && f.inliers[secondary_slot[s]];
+  r->matches.verified = true;
+  std::array<double, 9> F{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) F[3 * i + j] = f.F(i, j);
+  r->matches.fundamental = F;
+  r->correspondences_verified = r->matches.matches.size();
+  r->ok = true;
+}
+
+PairResult NewResult(const MatchImage& a, const MatchImage& b, const char* method) {
+  PairResult r;
+  r.matches.image1 = a.name;
+  r.matches.image2 = b.name;
+  r.matches.method = method;
+  return r;
+}
+
+// Back-projects feature i of `im` (pose) onto the scene.
+std::optional<Eigen::Vector3d> BackProject(const MatchImage& im, const Pose& pose,
+                                           const SceneModel& scene, uint32_t i) {
+  return scene.Intersect(pose.C, UndistortedPixelRay(im.K_inv, pose, P(im, i)));
+}
+
+}  // namespace
+
+MatchImage MatchImage::Make(std::string name, const Intrinsics& intrinsics, const Pose& pose,
+                            FeatureSet features) {
+  MatchImage m;
+  m.name = std::move(name);
+  m.intrinsics = intrinsics;
+  m.pose = pose;
+  m.features = std::move(features);
+  m.points.resize(m.features.size());
+  const bool distorted = intrinsics.HasDistortion();
+  for (size_t i = 0; i < m.points.size(); ++i) {
+    const auto& k = m.features.keypoints[i];
+    const Eigen::Vector2d px(k.x, k.y);
+    m.points[i] = (distorted ? intrinsics.UndistortPixel(px) : px).cast<float>();
+  }
+  m.tree = KdTree2D(m.points);
+  m.K = CalibrationMatrix(intrinsics);
+  m.K_inv = m.K.inverse();
+  return m;
+}
+
+bool MatchImage::Contains(const Eigen::Vector2d& x, double margin) const {
+  return x.x() >= -0.5 - margin && x.y() >= -0.5 - margin &&
+         x.x() <= intrinsics.width - 0.5 + margin && x.y() <= intrinsics.height - 0.5 + margin;
+}
+
+std::vector<FeatureMatch> MatchInWindows(const MatchImage& a, const MatchImage& b,
+                                         const std::vector<WindowQuery>& queries, double radius,
+                                         const Eigen::Matrix3d* F, double band,
+                                         const DescriptorTests& tests) {
+  struct Found {
+    FeatureMatch m;
+    int sq;
+  };
+  std::vector<Found> found;
+  std::vector<uint32_t> window, kept;
+  for (const WindowQuery& q : queries) {
+    b.tree.RadiusSearch(q.predicted.cast<float>(), static_cast<float>(radius), &window);
+    const std::vector<uint32_t>* cand = &window;
+    if (F) {
+      // Epipolar line l = F x1, normalised so that l . x2 is the distance in pixels.
+      Eigen::Vector3d l = *F * P(a, q.index1).homogeneous();
+      const double n = std::hypot(l.x(), l.y());
+      if (!(n > 0)) continue;
+      l /= n;
+      kept.clear();
+      for (uint32_t c : window) {
+        const Eigen::Vector2f& x = b.points[c];
+        if (std::abs(l.x() * x.x() + l.y() * x.y() + l.z()) <= band) kept.push_back(c);
+      }
+      cand = &kept;
+    }
+    if (cand->empty()) continue;
+    const NearestTwo n = FindNearestTwo(a.features.Descriptor(q.index1), b.features, *cand, tests);
+    if (tests.Pass(n)) found.push_back({{q.index1, (*cand)[n.best]}, n.best_sq});
+  }
+  // One-to-one in b: the closest descriptor wins.
+  std::sort(found.begin(), found.end(), [](const Found& x, const Found& y) {
+    return x.m.index2 != y.m.index2 ? x.m.index2 < y.m.index2 : x.sq < y.sq;
+  });
+  std::vector<FeatureMatch> out;
+  for (size_t k = 0; k < found.size(); ++k)
+    if (k == 0 || found[k].m.index2 != found[k - 1].m.index2) out.push_back(found[k].m);
+  return out;
+}
+
+PairResult MatchPairHomography(const MatchImage& a, const MatchImage& b, double plane_height,
+                               const MatchingOptions& o, uint64_t seed) {
+  PairResult r = NewResult(a, b, MatcherName(MatcherKind::kHomography));
+  const DescriptorTests tests(o.descriptor);
+  auto t = Clock::now();
+  const Eigen::Matrix3d H0 =
+      PlaneHomography(a.intrinsics, a.pose, b.intrinsics, b.pose, plane_height);
+  const Predictions pred0 = PredictAll(a, b, [&](uint32_t i) -> std::optional<Eigen::Vector2d> {
+    return ApplyHomography(H0, P(a, i));
+  });
+  const auto primary = MatchInWindows(a, b, Queries(PrimaryDraw(a, pred0, o, seed), pred0),
+                                      o.primary_radius_px, nullptr, 0, tests);
+  r.primary_matches = primary.size();
+  r.matching_s += Since(t);
+  if (primary.size() < static_cast<size_t>(o.min_primary_matches)) {
+    r.failure = "primary set: " + std::to_string(primary.size()) + " matches";
+    return r;
+  }
+  // Robust H (prediction) and F (epipolar band) from the primary matches.
+  t = Clock::now();
+  const FundamentalResult coarse = CoarseFundamental(a, b, primary, o);
+  std::vector<Eigen::Vector2d> x1, x2;
+  for (size_t k = 0; k < primary.size(); ++k) {
+    x1.push_back(P(a, primary[k].index1));
+    x2.push_back(P(b, primary[k].index2));
+  }
+  const auto H = EstimateHomography(x1, x2, o.coarse_threshold_px);
+  r.verification_s += Since(t);
+  if (!coarse.ok || !H) {
+    r.failure = "no robust F/H from " + std::to_string(primary.size()) + " primary matches";
+    return r;
+  }
+  t = Clock::now();
+  const Predictions pred = PredictAll(a, b, [&](uint32_t i) -> std::optional<Eigen::Vector2d> {
+    return ApplyHomography(*H, P(a, i));
+  });
+  std::vector<uint8_t> in_primary(a.features.size(), 0);
+  for (const auto& m : primary) in_primary[m.index1] = 1;
+  std::vector<uint32_t> rest;
+  for (uint32_t i : ValidIndices(pred))
+    if (!in_primary[i]) rest.push_back(i);
+  const auto secondary = MatchInWindows(a, b, Queries(rest, pred), o.secondary_radius_px, &coarse.F,
+                                        o.epipolar_band_px, tests);
+  r.matching_s += Since(t);
+  t = Clock::now();
+  std::vector<uint8_t> sec_ok;
+  Verify(a, b, primary, secondary, o, &r, &sec_ok);
+  r.verification_s += Since(t);
+  for (size_t s = 0; s < secondary.size(); ++s) {
+    if (!sec_ok[s]) continue;
+    const Eigen::Vector2d x = P(a, secondary[s].index1), y = P(b, secondary[s].index2);
+    r.error_before_px.push_back((ApplyHomography(H0, x) - y).norm());
+    r.error_after_px.push_back((ApplyHomography(*H, x) - y).norm());
+  }
+  return r;
+}
+
+PairResult MatchPairDem(const MatchImage& a, const MatchImage& b, const SceneModel& scene,
+                        const MatchingOptions& o, uint64_t seed) {
+  PairResult r = NewResult(a, b, MatcherName(MatcherKind::kDem));
+  const DescriptorTests tests(o.descriptor);
+  auto t = Clock::now();
+  // Back-projection of image a's features with the measured pose (reused for the BA start).
+  std::vector<std::optional<Eigen::Vector3d>> X0(a.features.size());
+  const auto predict_with = [&a, &b, &scene](const Pose& pa, const Pose& pb,
+                                             std::vector<std::optional<Eigen::Vector3d>>* cache) {
+    return [&a, &b, &scene, pa, pb, cache](uint32_t i) -> std::optional<Eigen::Vector2d> {
+      const auto X = BackProject(a, pa, scene, i);
+      if (cache) (*cache)[i] = X;
+      if (!X) return std::nullopt;
+      return ProjectUndistorted(b.K, pb, *X);
+    };
+  };
+  const Predictions pred0 = PredictAll(a, b, predict_with(a.pose, b.pose, &X0));
+  const auto primary = MatchInWindows(a, b, Queries(PrimaryDraw(a, pred0, o, seed), pred0),
+                                      o.primary_radius_px, nullptr, 0, tests);
+  r.primary_matches = primary.size();
+  r.matching_s += Since(t);
+  if (primary.size() < static_cast<size_t>(o.min_primary_matches)) {
+    r.failure = "primary set: " + std::to_string(primary.size()) + " matches";
+    return r;
+  }
+  // F separately (epipolar band), then the pose refinement over F's inliers.
+  t = Clock::now();
+  const FundamentalResult coarse = CoarseFundamental(a, b, primary, o);
+  r.verification_s += Since(t);
+  if (!coarse.ok) {
+    r.failure = "no robust F from " + std::to_string(primary.size()) + " primary matches";
+    return r;
+  }
+  t = Clock::now();
+  std::vector<Eigen::Vector2d> x1, x2;
+  std::vector<Eigen::Vector3d> Xs;
+  for (size_t k = 0; k < primary.size(); ++k) {
+    if (!coarse.inliers[k] || !X0[primary[k].index1]) continue;
+    x1.push_back(P(a, primary[k].index1));
+    x2.push_back(P(b, primary[k].index2));
+    Xs.push_back(*X0[primary[k].index1]);
+  }
+  const PairRefinementResult refined =
+      RefinePairPoses(a.K, a.pose, b.K, b.pose, x1, x2, Xs, scene, o.refinement);
+  r.adjustment_s += Since(t);
+  r.refined1 = refined.ok ? refined.pose1 : a.pose;
+  r.refined2 = refined.ok ? refined.pose2 : b.pose;
+  t = Clock::now();
+  const Predictions pred = PredictAll(a, b, predict_with(r.refined1, r.refined2, nullptr));
+  std::vector<uint8_t> in_primary(a.features.size(), 0);
+  for (const auto& m : primary) in_primary[m.index1] = 1;
+  std::vector<uint32_t> rest;
+  for (uint32_t i : ValidIndices(pred))
+    if (!in_primary[i]) rest.push_back(i);
+  const auto secondary = MatchInWindows(a, b, Queries(rest, pred), o.secondary_radius_px, &coarse.F,
+                                        o.epipolar_band_px, tests);
+  r.matching_s += Since(t);
+  t = Clock::now();
+  std::vector<uint8_t> sec_ok;
+  Verify(a, b, primary, secondary, o, &r, &sec_ok);
+  r.verification_s += Since(t);
+  for (size_t s = 0; s < secondary.size(); ++s) {
+    if (!sec_ok[s]) continue;
+    const uint32_t i = secondary[s].index1;
+    const Eigen::Vector2d y = P(b, secondary[s].index2);
+    if (pred0.valid[i]) r.error_before_px.push_back((pred0.at[i] - y).norm());
+    r.error_after_px.push_back((pred.at[i] - y).norm());
+  }
+  return r;
+}
+
+}  // namespace aerotri::matching

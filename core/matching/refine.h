@@ -1,0 +1,39 @@
+#pragma once
+// Two-view pose refinement of the DEM matcher: a small Ceres bundle adjustment over the
+// primary matches.
+//
+// Unknowns: both poses (angle-axis of R_cam_from_world and centre C, ENU) and one 3D point per
+// match (initialised by intersecting image 1's ray with the scene). Residuals:
+//   reprojection   (K R (X - C))^ - x_obs, in both images, / reprojection_sigma_px, Huber loss;
+//   pose prior     C - C_measured (/ position_sigma_m) and the rotation vector of
+//                  R R_measured^T (/ rotation_sigma_deg) per camera;
+//   scene error    (X.z - scene height at X.xy) / scene_sigma_m per point.
+// The priors fix the gauge (datum) of the two-view problem; the scene term ties the scale of
+// the baseline to the terrain. Observations are undistorted pixels (pinhole K).
+// This is the minimal local problem the issue allows until core/adjust's functors can be
+// shared; core/adjust links above matching, so matching cannot reuse them directly.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/camera/pose.h"
+#include "core/matching/geometry.h"
+#include "core/matching/matcher.h"
+
+namespace aerotri::matching {
+
+struct PairRefinementResult {
+  bool ok = false;
+  Pose pose1, pose2;
+  int iterations = 0;
+  double initial_cost = 0, final_cost = 0;
+};
+
+PairRefinementResult RefinePairPoses(const Eigen::Matrix3d& K1, const Pose& pose1,
+                                     const Eigen::Matrix3d& K2, const Pose& pose2,
+                                     const std::vector<Eigen::Vector2d>& x1,
+                                     const std::vector<Eigen::Vector2d>& x2,
+                                     const std::vector<Eigen::Vector3d>& X0,
+                                     const SceneModel& scene, const PairRefinementOptions& options);
+
+}  // namespace aerotri::matching

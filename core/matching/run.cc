@@ -1,0 +1,205 @@
+// Matching stage driver: one matcher over many pairs, in parallel, with statistics.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "core/matching/flann.h"
+#include "core/matching/matcher.h"
+#include "core/sfm/tracks.h"
+#include "core/util/error.h"
+#include "core/util/log.h"
+
+namespace aerotri::matching {
+namespace {
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return -1;
+  const size_t m = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + m, v.end());
+  double med = v[m];
+  if (v.size() % 2 == 0) med = 0.5 * (med + *std::max_element(v.begin(), v.begin() + m));
+  return med;
+}
+
+bool IsFlann(MatcherKind k) {
+  return k == MatcherKind::kFlannKdTree || k == MatcherKind::kFlannKMeans ||
+         k == MatcherKind::kFlannAuto;
+}
+
+}  // namespace
+
+const char* MatcherName(MatcherKind kind) {
+  switch (kind) {
+    case MatcherKind::kFlannKdTree:
+      return "flann-kdtree";
+    case MatcherKind::kFlannKMeans:
+      return "flann-kmeans";
+    case MatcherKind::kFlannAuto:
+      return "flann-auto";
+    case MatcherKind::kHomography:
+      return "homography";
+    case MatcherKind::kDem:
+      return "dem";
+  }
+  return "?";
+}
+
+std::optional<MatcherKind> ParseMatcher(const std::string& name) {
+  if (name == "flann") return MatcherKind::kFlannKdTree;
+  for (auto k : {MatcherKind::kFlannKdTree, MatcherKind::kFlannKMeans, MatcherKind::kFlannAuto,
+                 MatcherKind::kHomography, MatcherKind::kDem})
+    if (name == MatcherName(k)) return k;
+  return std::nullopt;
+}
+
+std::vector<std::string> MatchingOptions::Check() const {
+  std::vector<std::string> p = descriptor.Check();
+  for (auto& s : verification.Check()) p.push_back(s);
+  auto positive = [&p](const char* field, double v) {
+    if (!(v > 0)) {
+      std::ostringstream s;
+      s << field << " must be positive (got " << v << ")";
+      p.push_back(s.str());
+    }
+  };
+  positive("primary_radius_px", primary_radius_px);
+  positive("secondary_radius_px", secondary_radius_px);
+  positive("reconstructing_primary_radius_px", reconstructing_primary_radius_px);
+  positive("epipolar_band_px", epipolar_band_px);
+  positive("primary_count", primary_count);
+  positive("bucket_cols", bucket_cols);
+  positive("bucket_rows", bucket_rows);
+  positive("coarse_threshold_px", coarse_threshold_px);
+  positive("refinement.reprojection_sigma_px", refinement.reprojection_sigma_px);
+  positive("refinement.huber_px", refinement.huber_px);
+  positive("refinement.position_sigma_m", refinement.position_sigma_m);
+  positive("refinement.rotation_sigma_deg", refinement.rotation_sigma_deg);
+  positive("refinement.scene_sigma_m", refinement.scene_sigma_m);
+  positive("flann.checks", flann.checks);
+  positive("flann.kdtree_trees", flann.kdtree_trees);
+  if (min_primary_matches < 8) p.push_back("min_primary_matches must be >= 8");
+  if (num_threads < 0) p.push_back("num_threads must be >= 0");
+  return p;
+}
+
+MatchingRun MatchPairs(const std::vector<MatchImage>& images,
+                       const std::vector<std::pair<int, int>>& pairs, MatcherKind kind,
+                       const SceneModel* scene, double plane_height, const MatchingOptions& o,
+                       Progress& progress) {
+  const auto problems = o.Check();
+  if (!problems.empty()) throw InputError("matching settings: " + problems.front());
+  if (kind == MatcherKind::kDem && !scene)
+    throw InputError("matching: the DEM matcher needs a scene (DEM or ground plane)");
+  for (const auto& [i, j] : pairs)
+    if (i < 0 || j < 0 || i >= static_cast<int>(images.size()) ||
+        j >= static_cast<int>(images.size()) || i == j)
+      throw InputError("matching: invalid image pair (" + std::to_string(i) + ", " +
+                       std::to_string(j) + ")");
+  const auto t0 = std::chrono::steady_clock::now();
+  MatchingRun run;
+  run.pairs.resize(pairs.size());
+  run.statistics.method = MatcherName(kind);
+  run.statistics.pairs = pairs.size();
+
+  // FLANN: one index per image that appears as the second image of a pair, built lazily.
+  std::vector<std::unique_ptr<FlannIndex>> indices(images.size());
+  std::vector<std::once_flag> built(images.size());
+  std::atomic<double> index_seconds{0};
+
+  std::atomic<size_t> next{0}, done{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (;;) {
+      const size_t p = next++;
+      if (p >= pairs.size()) return;
+      try {
+        progress.ThrowIfCancelled();
+        const auto [i, j] = pairs[p];
+        const uint64_t seed = o.seed * 1000003ull + p;
+        if (IsFlann(kind)) {
+          std::call_once(built[j], [&, j = j] {
+            indices[j] = std::make_unique<FlannIndex>(images[j].features, kind, o.flann);
+            double cur = index_seconds.load();
+            while (!index_seconds.compare_exchange_weak(cur, cur + indices[j]->build_seconds())) {
+            }
+          });
+          run.pairs[p] = MatchPairFlann(images[i], images[j], *indices[j], kind, o);
+        } else if (kind == MatcherKind::kHomography) {
+          run.pairs[p] = MatchPairHomography(images[i], images[j], plane_height, o, seed);
+        } else {
+          run.pairs[p] = MatchPairDem(images[i], images[j], *scene, o, seed);
+        }
+        const size_t n = ++done;
+        progress.Report(
+            static_cast<double>(n) / pairs.size(),
+            std::string(MatcherName(kind)) + ": " + images[i].name + " - " + images[j].name);
+      } catch (...) {
+        std::lock_guard lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next = pairs.size();
+        return;
+      }
+    }
+  };
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const size_t nthreads =
+      std::min<size_t>(pairs.size(), o.num_threads > 0 ? static_cast<size_t>(o.num_threads) : hw);
+  std::vector<std::thread> threads;
+  for (size_t t = 1; t < nthreads; ++t) threads.emplace_back(worker);
+  if (nthreads > 0) worker();
+  for (auto& th : threads) th.join();
+  if (error) std::rethrow_exception(error);
+
+  MatchingStatistics& s = run.statistics;
+  s.matching_s = index_seconds.load();  // FLANN index builds are part of matching
+  std::vector<double> before, after;
+  std::vector<sfm::PairMatches> for_tracks;
+  for (size_t p = 0; p < pairs.size(); ++p) {
+    const PairResult& r = run.pairs[p];
+    s.matching_s += r.matching_s;
+    s.adjustment_s += r.adjustment_s;
+    s.verification_s += r.verification_s;
+    s.correspondences_all += r.correspondences_all;
+    s.correspondences_verified += r.correspondences_verified;
+    if (r.ok) ++s.pairs_verified;
+    before.insert(before.end(), r.error_before_px.begin(), r.error_before_px.end());
+    after.insert(after.end(), r.error_after_px.begin(), r.error_after_px.end());
+    if (!r.ok && !r.failure.empty())
+      LogInfo(std::string(MatcherName(kind)) + ": pair " + images[pairs[p].first].name + " - " +
+              images[pairs[p].second].name + " not verified (" + r.failure + ")");
+    if (r.ok) {
+      sfm::PairMatches pm;
+      pm.image_a = pairs[p].first;
+      pm.image_b = pairs[p].second;
+      for (const auto& m : r.matches.matches)
+        pm.matches.emplace_back(static_cast<int>(m.index1), static_cast<int>(m.index2));
+      for_tracks.push_back(std::move(pm));
+    }
+  }
+  s.prediction_before_median_px = Median(before);
+  s.prediction_after_median_px = Median(after);
+  if (!for_tracks.empty()) {
+    sfm::TrackStats ts;
+    sfm::BuildTracks(for_tracks, sfm::TrackOptions{}, &ts);
+    s.tracks = ts.tracks;
+    s.mean_observations_per_point = ts.mean_track_length;
+  }
+  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return run;
+}
+
+void StoreMatches(Workspace& workspace, const MatchingRun& run) {
+  Workspace::Transaction tx(workspace);
+  workspace.DeleteMatches(run.statistics.method);
+  for (const PairResult& r : run.pairs)
+    if (r.ok) workspace.WriteMatches(r.matches);
+  tx.Commit();
+}
+
+}  // namespace aerotri::matching

@@ -1,0 +1,159 @@
+// Guided matchers and the FLANN baseline on synthetic pairs with known truth: which matches are
+// correct (same scene point), prediction errors before/after refinement, refined poses.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/matching/flann.h"
+#include "core/matching/matcher.h"
+#include "core/matching/refine.h"
+#include "core/util/error.h"
+#include "tests/unit/test_matching_support.h"
+
+namespace aerotri::matching {
+namespace {
+
+struct Truth {
+  size_t correct = 0, wrong = 0, possible = 0;
+};
+
+Truth Score(const testing::SynthView& a, const testing::SynthView& b, const PairResult& r) {
+  Truth t;
+  for (const auto& m : r.matches.matches) {
+    const int pa = a.point_id[m.index1], pb = b.point_id[m.index2];
+    (pa >= 0 && pa == pb ? t.correct : t.wrong)++;
+  }
+  std::vector<int> in_b(100000, 0);
+  for (int id : b.point_id)
+    if (id >= 0) in_b[id] = 1;
+  for (int id : a.point_id)
+    if (id >= 0 && in_b[id]) ++t.possible;
+  return t;
+}
+
+double Median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+class SyntheticPair : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    views_ = testing::MakeSurvey(scene_, testing::SynthOptions{});
+    a_ = testing::ToMatchImage(views_[0], "a");
+    b_ = testing::ToMatchImage(views_[1], "b");
+  }
+  testing::WavyScene scene_{20, 15, 60};
+  std::vector<testing::SynthView> views_;
+  MatchImage a_, b_;
+  MatchingOptions options_;
+};
+
+TEST_F(SyntheticPair, DemMatcherFindsTheTruthAndRefinesPoses) {
+  const PairResult r = MatchPairDem(a_, b_, scene_, options_, 1);
+  ASSERT_TRUE(r.ok) << r.failure;
+  const Truth t = Score(views_[0], views_[1], r);
+  // Keypoint noise of 0.3 px puts ~10 % of the true matches above the 0.25 px^2 Sampson bound.
+  EXPECT_GT(t.correct, 0.85 * t.possible) << t.correct << " of " << t.possible;
+  EXPECT_LT(t.wrong, 0.01 * t.correct + 2);
+  EXPECT_GE(r.primary_matches, 200u);
+  ASSERT_GT(r.error_after_px.size(), 500u);
+  const double before = Median(r.error_before_px), after = Median(r.error_after_px);
+  EXPECT_GT(before, 3.0);  // measured poses: metres and tenths of a degree off
+  EXPECT_LE(after, 0.25 * before) << before << " -> " << after;
+  EXPECT_LT(after, 1.0);
+  // The refined relative orientation is closer to the truth than the measured one.
+  auto rel = [](const Pose& p, const Pose& q) {
+    return Eigen::Matrix3d(q.R_cam_from_world * p.R_cam_from_world.transpose());
+  };
+  const double err_measured = RotationAngleDeg(rel(views_[0].measured, views_[1].measured),
+                                               rel(views_[0].truth, views_[1].truth));
+  const double err_refined =
+      RotationAngleDeg(rel(r.refined1, r.refined2), rel(views_[0].truth, views_[1].truth));
+  EXPECT_LT(err_refined, 0.5 * err_measured) << err_measured << " -> " << err_refined;
+}
+
+TEST_F(SyntheticPair, HomographyMatcherOnWavyTerrain) {
+  const PairResult r = MatchPairHomography(a_, b_, 20, options_, 1);
+  ASSERT_TRUE(r.ok) << r.failure;
+  const Truth t = Score(views_[0], views_[1], r);
+  // Terrain relief of +-15 m at 500 m altitude shifts points off the plane's homography by up
+  // to ~10 px, well inside the 100 px secondary window.
+  EXPECT_GT(t.correct, 0.8 * t.possible) << t.correct << " of " << t.possible;
+  EXPECT_LT(t.wrong, 0.01 * t.correct + 2);
+  EXPECT_LT(Median(r.error_after_px), Median(r.error_before_px));
+}
+
+TEST_F(SyntheticPair, FlannBaselineAgreesWithTruth) {
+  const size_t guided = MatchPairDem(a_, b_, scene_, options_, 1).correspondences_verified;
+  for (MatcherKind kind : {MatcherKind::kFlannKdTree, MatcherKind::kFlannKMeans}) {
+    const FlannIndex index(b_.features, kind, options_.flann);
+    const PairResult r = MatchPairFlann(a_, b_, index, kind, options_);
+    ASSERT_TRUE(r.ok) << r.failure;
+    const Truth t = Score(views_[0], views_[1], r);
+    // The global ratio test against every distractor loses more true matches than the
+    // windowed one: the guided matcher finds more.
+    EXPECT_GT(t.correct, 0.6 * t.possible) << MatcherName(kind);
+    EXPECT_LT(r.correspondences_verified, guided) << MatcherName(kind);
+    EXPECT_LT(t.wrong, 0.01 * t.correct + 2) << MatcherName(kind);
+  }
+}
+
+TEST_F(SyntheticPair, WindowQueriesRespectRadiusAndBand) {
+  // Queries predicted exactly at the truth match; shifted 50 px they must not match with a
+  // 30 px radius, and an epipolar band excludes off-line candidates.
+  const Pose& ta = views_[0].truth;
+  const Pose& tb = views_[1].truth;
+  const Eigen::Matrix3d F = FundamentalFromPoses(a_.intrinsics, ta, b_.intrinsics, tb);
+  std::vector<WindowQuery> exact, shifted;
+  std::vector<int> where_in_b(100000, -1);
+  for (uint32_t j = 0; j < b_.features.size(); ++j)
+    if (views_[1].point_id[j] >= 0) where_in_b[views_[1].point_id[j]] = static_cast<int>(j);
+  for (uint32_t i = 0; i < a_.features.size(); ++i) {
+    const int id = views_[0].point_id[i];
+    if (id < 0 || where_in_b[id] < 0) continue;
+    const Eigen::Vector2d x2 = b_.points[where_in_b[id]].cast<double>();
+    exact.push_back({i, x2});
+    shifted.push_back({i, x2 + Eigen::Vector2d(50, 0)});
+  }
+  const DescriptorTests tests(options_.descriptor);
+  const auto m1 = MatchInWindows(a_, b_, exact, 30, &F, 15, tests);
+  EXPECT_GT(m1.size(), 0.95 * exact.size());
+  const auto m2 = MatchInWindows(a_, b_, shifted, 30, nullptr, 0, tests);
+  for (const auto& m : m2) EXPECT_NE(views_[0].point_id[m.index1], views_[1].point_id[m.index2]);
+  std::set<uint32_t> used;
+  for (const auto& m : m1) EXPECT_TRUE(used.insert(m.index2).second);  // one-to-one
+}
+
+TEST_F(SyntheticPair, MatchPairsRunsAllMatchersWithStatistics) {
+  const std::vector<MatchImage> images = {a_, b_};
+  for (MatcherKind kind :
+       {MatcherKind::kFlannKdTree, MatcherKind::kHomography, MatcherKind::kDem}) {
+    const MatchingRun run =
+        MatchPairs(images, {{0, 1}}, kind, &scene_, 20, options_, Progress::Null());
+    const MatchingStatistics& s = run.statistics;
+    EXPECT_EQ(s.method, MatcherName(kind));
+    EXPECT_EQ(s.pairs_verified, 1u);
+    EXPECT_GT(s.correspondences_verified, 500u);
+    EXPECT_GE(s.correspondences_all, s.correspondences_verified);
+    EXPECT_NEAR(s.mean_observations_per_point, 2.0, 1e-9);
+    EXPECT_GT(s.matching_s, 0);
+    if (kind == MatcherKind::kDem) {
+      EXPECT_GT(s.adjustment_s, 0);
+      EXPECT_LE(s.prediction_after_median_px, 0.25 * s.prediction_before_median_px);
+    }
+  }
+  EXPECT_THROW(
+      MatchPairs(images, {{0, 1}}, MatcherKind::kDem, nullptr, 0, options_, Progress::Null()),
+      InputError);
+  EXPECT_THROW(
+      MatchPairs(images, {{0, 2}}, MatcherKind::kDem, &scene_, 0, options_, Progress::Null()),
+      InputError);
+  Progress cancelled;
+  cancelled.RequestCancel();
+  EXPECT_THROW(MatchPairs(images, {{0, 1}}, MatcherKind::kDem, &scene_, 0, options_, cancelled),
+               Cancelled);
+}
+
+}  // namespace
+}  // namespace aerotri::matching
