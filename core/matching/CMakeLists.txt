@@ -1,6 +1,7 @@
-#core / matching : FLANN baseline, guided matchers(homography, DEM), verification.
-#Ceres is confined to refine.cc, OpenCV to verification.cc and flann.cc.
-aerotri_core_module(matching SOURCES kdtree2d.cc descriptor_search.cc bucketing.cc verification
-                        .cc geometry.cc guided.cc refine.cc flann.cc run.cc DEPENDS aerotri_store
-                            aerotri_camera aerotri_util Eigen3::Eigen PRIVATE_DEPENDS aerotri_sfm
-                                aerotri::opencv Ceres::ceres Threads::Threads)
+# core/matching: FLANN baseline, guided matchers (homography, DEM), verification.
+# Ceres is confined to refine.cc, OpenCV to verification.cc and flann.cc.
+aerotri_core_module(matching
+  SOURCES kdtree2d.cc descriptor_search.cc bucketing.cc verification.cc geometry.cc guided.cc
+          refine.cc flann.cc run.cc
+  DEPENDS aerotri_store aerotri_camera aerotri_util Eigen3::Eigen
+  PRIVATE_DEPENDS aerotri_sfm aerotri::opencv Ceres::ceres Threads::Threads)
