@@ -254,14 +254,21 @@ DemSurface DemSurface::FromGrid(const DemGrid& grid, const TinOptions& options,
     if (options.max_error_m > 0.0) stop.max_cost = options.max_error_m * options.max_error_m;
     using GH = SMS::GarlandHeckbert_plane_policies<Mesh, K>;
     GH gh(mesh);
-    const double bound =
-        options.max_error_m > 0.0 ? options.max_error_m : std::numeric_limits<double>::infinity();
-    SMS::Bounded_distance_placement<GH::Get_placement, K> placement(bound, gh.get_placement());
-    SMS::edge_collapse(mesh, stop,
-                       CGAL::parameters::get_cost(gh.get_cost())
-                           .get_placement(placement)
-                           .filter(HeightFieldFilter())
-                           .edge_is_constrained_map(constrained));
+    auto collapse = [&](const auto& placement) {
+      SMS::edge_collapse(mesh, stop,
+                         CGAL::parameters::get_cost(gh.get_cost())
+                             .get_placement(placement)
+                             .filter(HeightFieldFilter())
+                             .edge_is_constrained_map(constrained));
+    };
+    if (options.max_error_m > 0.0) {
+      // Rejects placements farther than the bound from the input surface (an AABB query per
+      // candidate, paid only when an error bound is asked for).
+      collapse(SMS::Bounded_distance_placement<GH::Get_placement, K>(options.max_error_m,
+                                                                     gh.get_placement()));
+    } else {
+      collapse(gh.get_placement());
+    }
     mesh.collect_garbage();
     progress.ThrowIfCancelled();
   }
