@@ -102,6 +102,32 @@ Polygon2 ClipConvex(const Polygon2& subject, const Polygon2& clip) {
   return out;
 }
 
+namespace {
+// True if some edge of `a` has all of `b` on its outer side (or on the line, within eps).
+bool SeparatedByEdgeOf(const Polygon2& a, const Polygon2& b, double eps) {
+  const size_t n = a.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& p = a[i];
+    const Eigen::Vector2d e = a[(i + 1) % n] - p;
+    const double tol = eps * e.squaredNorm();
+    bool all_outside = true;
+    for (const auto& q : b) {
+      if (e.x() * (q.y() - p.y()) - e.y() * (q.x() - p.x()) > tol) {
+        all_outside = false;
+        break;
+      }
+    }
+    if (all_outside) return true;
+  }
+  return false;
+}
+}  // namespace
+
+bool ConvexOverlap(const Polygon2& a, const Polygon2& b, double eps) {
+  if (a.size() < 3 || b.size() < 3) return false;
+  return !SeparatedByEdgeOf(a, b, eps) && !SeparatedByEdgeOf(b, a, eps);
+}
+
 void Normalize(Polygon2* p, double eps) {
   Polygon2& r = *p;
   if (r.size() > 1) {

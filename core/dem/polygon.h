@@ -24,6 +24,10 @@ Polygon2 ClipHalfPlane(const Polygon2& subject, const Eigen::Vector2d& n, double
 // subject ∩ clip for a convex, counter-clockwise clip polygon (subject convex too for a convex
 // result). Returns an empty polygon when the intersection has (numerically) no area.
 Polygon2 ClipConvex(const Polygon2& subject, const Polygon2& clip);
+// Whether two convex counter-clockwise polygons overlap with positive area (separating-axis
+// test; polygons that only touch along an edge or at a vertex, within `eps` in the edge-normal
+// direction relative to the edge length, do not overlap).
+bool ConvexOverlap(const Polygon2& a, const Polygon2& b, double eps = 1e-12);
 // Makes the ring counter-clockwise and removes (near-)duplicate consecutive vertices.
 void Normalize(Polygon2* p, double eps = 1e-12);
 

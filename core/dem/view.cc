@@ -193,6 +193,7 @@ SceneView ViewPlane(const Intrinsics& k, const Pose& pose, double plane_z,
   if (piece.xy.size() < 3) return v;
   for (const auto& p : piece.xy) v.box.extend(p);
   v.visible_area = std::abs(SignedArea(seen));
+  piece.image_area = v.visible_area;
   v.pieces.push_back(std::move(piece));
   v.valid = true;
   return v;
@@ -231,6 +232,7 @@ SceneView ViewDem(const Intrinsics& k, const Pose& pose, const DemSurface& surfa
     Polygon2 img;
     Eigen::AlignedBox2d box;
     std::vector<Polygon2> occluders;
+    bool whole = false;  // neither near- nor image-clipped
   };
   std::vector<Cand> cands;
   std::array<Eigen::Vector3d, 8> clipped;
@@ -261,6 +263,8 @@ SceneView ViewDem(const Intrinsics& k, const Pose& pose, const DemSurface& surfa
     Polygon2 in = ClipConvex(img, clip);
     if (in.size() < 3) continue;
     Cand c;
+    c.whole = m == 3 && in.size() == 3 &&
+              std::abs(SignedArea(in) - SignedArea(img)) <= 1e-12 * std::abs(SignedArea(img));
     c.face = f;
     c.plane = FacePlane(V[tri[0]], nrm);
     c.img = std::move(in);
@@ -282,6 +286,7 @@ SceneView ViewDem(const Intrinsics& k, const Pose& pose, const DemSurface& surfa
       Cand& b = cands[order[oj]];
       if (b.box.min().x() > a.box.max().x()) break;
       if (b.box.min().y() > a.box.max().y() || b.box.max().y() < a.box.min().y()) continue;
+      if (!ConvexOverlap(a.img, b.img, 1e-9)) continue;
       const Polygon2 both = ClipConvex(a.img, b.img);
       if (both.size() < 3 || std::abs(SignedArea(both)) <= min_overlap) continue;
       const Eigen::Vector3d d = RayDir(pose, Centroid(both));
@@ -301,13 +306,16 @@ SceneView ViewDem(const Intrinsics& k, const Pose& pose, const DemSurface& surfa
     if (c.occluders.empty()) {
       piece.xy = LiftPolygon(pose, c.plane, c.img);
       if (piece.xy.size() < 3) continue;
-      v.visible_area += std::abs(SignedArea(c.img));
+      piece.full = c.whole;
+      piece.image_area = std::abs(SignedArea(c.img));
+      v.visible_area += piece.image_area;
     } else {
       const PolygonSet2 vis = Difference(c.img, c.occluders);
       const double a = Area(vis);
       if (a <= min_overlap) continue;
       ++v.occluded_faces;
       v.visible_area += a;
+      piece.image_area = a;
       for (const auto& pwh : vis) {
         PolygonWithHoles2 lifted;
         lifted.outer = LiftPolygon(pose, c.plane, pwh.outer);

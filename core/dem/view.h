@@ -64,10 +64,12 @@ std::optional<Eigen::Vector3d> BackProjectToPlane(
 
 // One scene face seen by a camera: the visible part as XY polygons.
 struct ViewPiece {
-  int face = 0;           // DEM face index (0 for the ground plane)
-  Eigen::Vector3d plane;  // z = plane[0] + plane[1] x + plane[2] y
-  Polygon2 xy;            // visible part when it is one convex polygon...
-  PolygonSet2 xy_set;     // ...or else the visible set (hidden parts removed)
+  int face = 0;             // DEM face index (0 for the ground plane)
+  Eigen::Vector3d plane;    // z = plane[0] + plane[1] x + plane[2] y
+  Polygon2 xy;              // visible part when it is one convex polygon...
+  PolygonSet2 xy_set;       // ...or else the visible set (hidden parts removed)
+  bool full = false;        // the whole face is visible (xy is the face triangle)
+  double image_area = 0.0;  // area of the visible part in this camera's image (normalised)
   bool complex() const { return xy.empty(); }
 };
 
