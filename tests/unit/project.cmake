@@ -1,1 +1,9 @@
 aerotri_add_gtest(test_project SOURCES test_project.cc LINK aerotri_project LABELS unit)
+aerotri_add_gtest(test_project_import SOURCES test_project_import.cc
+  LINK aerotri_project aerotri::opencv aerotri::exiv2 LABELS unit)
+aerotri_add_gtest(test_project_validation SOURCES test_project_validation.cc
+  LINK aerotri_project aerotri::opencv LABELS unit)
+# Through the real aerotri-cli binary (new, check).
+aerotri_add_gtest(test_project_cli SOURCES test_project_cli.cc
+  LINK aerotri_project aerotri::opencv LABELS unit)
+add_dependencies(test_project_cli aerotri-cli)

@@ -1,0 +1,96 @@
+// aerotri-cli new PROJECT --images DIR [--poses CSV --poses-crs CRS --attitude rpy|opk]
+//     [--sensor f_mm=F,pixel_um=P | --sensor f_px=F] [--control FILE [--control-crs CRS]]
+//     [--dem FILE --dem-vertical egm96|ellipsoidal] [--crs CRS] [--force]
+// Builds a project headless from the importers (core/project/new_project.h), saves it and
+// prints the validation problems (as `check` would). Exit 0 even with validation problems:
+// the project was created; `check` decides whether it can run.
+
+#include <cstdio>
+
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+#include "core/project/new_project.h"
+#include "core/project/validation.h"
+#include "core/util/error.h"
+#include "core/util/strings.h"
+
+namespace aerotri::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "new PROJECT --images DIR [--poses CSV --poses-crs CRS --attitude rpy|opk] "
+    "[--sensor f_mm=F,pixel_um=P | --sensor f_px=F] [--control FILE [--control-crs CRS]] "
+    "[--dem FILE --dem-vertical egm96|ellipsoidal] [--crs CRS] [--force]";
+
+// "f_mm=35,pixel_um=4.6" or "f_px=7600".
+void ParseSensor(const std::string& text, NewProjectOptions& o) {
+  for (const std::string& part : Split(text, ",")) {
+    const auto kv = Split(part, "=");
+    const std::string key = kv.empty() ? "" : ToLower(Trim(kv[0]));
+    const auto value = kv.size() == 2 ? ParseFiniteDouble(kv[1]) : std::nullopt;
+    if (!value)
+      throw InputError("aerotri-cli new: --sensor '" + text + "': '" + part +
+                       "' is not KEY=NUMBER (keys f_mm, pixel_um, f_px)");
+    if (key == "f_mm")
+      o.f_mm = *value;
+    else if (key == "pixel_um")
+      o.pixel_um = *value;
+    else if (key == "f_px")
+      o.f_px = *value;
+    else
+      throw InputError("aerotri-cli new: --sensor: unknown key '" + key +
+                       "' (keys f_mm, pixel_um, f_px)");
+  }
+}
+
+int RunNew(const Argv& argv, Progress& progress) {
+  Args args("new", argv,
+            {"images", "poses", "poses-crs", "attitude", "sensor", "control", "control-crs", "dem",
+             "dem-vertical", "crs"},
+            {"force"});
+  args.RequirePositional(1, kUsage);
+  NewProjectOptions o;
+  o.project_file = args.positional()[0];
+  if (std::filesystem::exists(o.project_file) && !args.Has("force"))
+    throw InputError(Location{o.project_file.string(), 0, ""},
+                     "exists already; use --force to overwrite it");
+  if (!args.Get("images"))
+    throw InputError(std::string("aerotri-cli ") + kUsage + ": --images DIR is required");
+  o.images_dir = *args.Get("images");
+  if (auto v = args.Get("poses")) o.poses_csv = *v;
+  o.poses_crs = args.GetOr("poses-crs", "");
+  if (auto v = args.Get("attitude")) o.attitude = ParseAttitudeConvention(*v);
+  if (auto v = args.Get("sensor")) ParseSensor(*v, o);
+  if (auto v = args.Get("control")) o.control_file = *v;
+  o.control_crs = args.GetOr("control-crs", "");
+  if (auto v = args.Get("dem")) o.dem = *v;
+  if (auto v = args.Get("dem-vertical")) {
+    if (*v == "egm96")
+      o.dem_vertical = DemRef::Vertical::kEgm96;
+    else if (*v == "ellipsoidal")
+      o.dem_vertical = DemRef::Vertical::kEllipsoidal;
+    else
+      throw InputError("aerotri-cli new: --dem-vertical '" + *v + "' is not egm96 or ellipsoidal");
+  }
+  o.crs = args.GetOr("crs", "");
+
+  auto build = progress.Sub(0.0, 0.8, "new");
+  const Project project = CreateProject(o, *build);
+  if (o.project_file.has_parent_path())
+    std::filesystem::create_directories(o.project_file.parent_path());
+  SaveProject(project, o.project_file);
+  std::printf("created %s: %zu images, %zu sensors, %zu control points, CRS %s\n",
+              o.project_file.string().c_str(), project.images.size(), project.sensors.size(),
+              project.control_points.size(), project.crs.c_str());
+  auto check = progress.Sub(0.8, 1.0, "check");
+  ValidationOptions vo;
+  vo.progress = check.get();
+  for (const Problem& p : ValidateProject(project, vo)) std::printf("%s\n", p.ToString().c_str());
+  return 0;
+}
+
+const CommandRegistration kRegistration(
+    {"new", kUsage, "create a project headless from images, poses, control points and a DEM",
+     &RunNew});
+}  // namespace
+}  // namespace aerotri::cli

@@ -1,0 +1,135 @@
+#include "core/project/csv_table.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "core/util/strings.h"
+
+namespace aerotri::internal {
+
+namespace {
+
+// Splits one line on `sep` (0 = whitespace), honouring double quotes ("a,b" and "" escapes).
+std::vector<std::string> SplitLine(const std::string& line, char sep) {
+  if (sep == 0) return SplitWhitespace(line);
+  std::vector<std::string> out;
+  std::string field;
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        field += c;
+      }
+    } else if (c == '"' && Trim(field).empty()) {
+      field.clear();
+      quoted = true;
+    } else if (c == sep) {
+      out.push_back(Trim(field));
+      field.clear();
+    } else {
+      field += c;
+    }
+  }
+  out.push_back(Trim(field));
+  return out;
+}
+
+char DetectSeparator(const std::string& header) {
+  for (char c : {'\t', ';', ','})
+    if (header.find(c) != std::string::npos) return c;
+  return 0;
+}
+
+}  // namespace
+
+CsvTable CsvTable::Read(const std::filesystem::path& file) {
+  CsvTable t;
+  t.file_ = file.string();
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw InputError(Location{t.file_, 0, ""},
+                     std::string("cannot open file: ") + std::strerror(errno));
+  std::string line;
+  int n = 0;
+  char sep = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (n == 1 && StartsWith(line, "\xEF\xBB\xBF")) line.erase(0, 3);
+    const std::string trimmed = Trim(line);
+    if (trimmed.empty() || trimmed[0] == '#') continue;
+    if (t.header_line_ == 0) {
+      sep = DetectSeparator(trimmed);
+      t.header_ = SplitLine(trimmed, sep);
+      t.header_line_ = n;
+      continue;
+    }
+    CsvRow row{n, SplitLine(trimmed, sep)};
+    if (row.fields.size() != t.header_.size())
+      throw InputError(Location{t.file_, n, ""}, "expected " + std::to_string(t.header_.size()) +
+                                                     " fields as in the header (line " +
+                                                     std::to_string(t.header_line_) + "), got " +
+                                                     std::to_string(row.fields.size()));
+    t.rows_.push_back(std::move(row));
+  }
+  if (t.header_line_ == 0) throw InputError(Location{t.file_, 0, ""}, "empty file (no header)");
+  return t;
+}
+
+std::optional<int> CsvTable::Find(std::initializer_list<const char*> aliases) const {
+  std::optional<int> found;
+  for (size_t i = 0; i < header_.size(); ++i) {
+    const std::string name = ToLower(header_[i]);
+    for (const char* a : aliases)
+      if (name == a) {
+        if (found)
+          throw InputError(Location{file_, header_line_, "column '" + header_[i] + "'"},
+                           "means the same as column '" + header_[static_cast<size_t>(*found)] +
+                               "'; keep only one");
+        found = static_cast<int>(i);
+      }
+  }
+  return found;
+}
+
+int CsvTable::Require(const char* what, std::initializer_list<const char*> aliases) const {
+  if (auto c = Find(aliases)) return *c;
+  std::string names;
+  for (const char* a : aliases) names += (names.empty() ? "" : ", ") + std::string(a);
+  throw InputError(Location{file_, header_line_, ""},
+                   std::string("missing column for ") + what + " (accepted names: " + names + ")");
+}
+
+Location CsvTable::Where(const CsvRow& row, int col) const {
+  return Location{file_, row.line, col >= 0 ? "column '" + ColumnName(col) + "'" : ""};
+}
+
+std::optional<double> CsvTable::OptionalNumber(const CsvRow& row, int col) const {
+  if (Trim(row.fields[static_cast<size_t>(col)]).empty()) return std::nullopt;
+  return Number(row, col);
+}
+
+double CsvTable::Number(const CsvRow& row, int col) const {
+  const std::string& f = row.fields[static_cast<size_t>(col)];
+  if (Trim(f).empty()) throw InputError(Where(row, col), "empty, a number is required");
+  const auto v = ParseDouble(f);
+  if (!v) throw InputError(Where(row, col), "'" + f + "' is not a number");
+  if (!std::isfinite(*v)) throw InputError(Where(row, col), "'" + f + "' is not a finite number");
+  return *v;
+}
+
+std::string CsvTable::Text(const CsvRow& row, int col, bool required) const {
+  std::string s = Trim(row.fields[static_cast<size_t>(col)]);
+  if (s.empty() && required) throw InputError(Where(row, col), "empty");
+  return s;
+}
+
+}  // namespace aerotri::internal

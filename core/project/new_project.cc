@@ -1,0 +1,152 @@
+#include "core/project/new_project.h"
+
+#include <cmath>
+#include <map>
+
+#include "core/geo/crs.h"
+#include "core/util/error.h"
+#include "core/util/log.h"
+
+namespace aerotri {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> NewProjectOptions::Check() const {
+  std::vector<std::string> p;
+  if (project_file.empty()) p.push_back("the project file is required");
+  if (images_dir.empty()) p.push_back("--images DIR is required");
+  if (poses_csv && poses_crs.empty()) p.push_back("--poses needs --poses-crs CRS");
+  if (!poses_csv && !poses_crs.empty()) p.push_back("--poses-crs without --poses");
+  if (f_px && (f_mm || pixel_um))
+    p.push_back("--sensor: give f_px or f_mm with pixel_um, not both");
+  if (f_px && !(*f_px > 0)) p.push_back("--sensor: f_px must be positive");
+  if (f_mm.has_value() != pixel_um.has_value())
+    p.push_back("--sensor: f_mm and pixel_um go together");
+  if (f_mm && !(*f_mm > 0)) p.push_back("--sensor: f_mm must be positive");
+  if (pixel_um && !(*pixel_um > 0)) p.push_back("--sensor: pixel_um must be positive");
+  if (dem && !dem_vertical)
+    p.push_back("--dem needs --dem-vertical egm96|ellipsoidal (heights are never guessed)");
+  if (!dem && dem_vertical) p.push_back("--dem-vertical without --dem");
+  for (int i = 0; i < 3; ++i)
+    if (!(exif_sigma_m[i] > 0)) p.push_back("exif_sigma_m must be positive");
+  return p;
+}
+
+namespace {
+
+std::string RelativeTo(const fs::path& file, const fs::path& dir) {
+  std::error_code ec;
+  const fs::path a = fs::weakly_canonical(fs::absolute(file), ec);
+  const fs::path d = fs::weakly_canonical(fs::absolute(dir), ec);
+  const fs::path rel = a.lexically_relative(d);
+  return rel.empty() ? a.string() : rel.generic_string();
+}
+
+Intrinsics SensorFor(const NewProjectOptions& o, const ImageSize& size, const fs::path& sample) {
+  if (o.f_px) return Intrinsics::Ideal(size.width, size.height, *o.f_px);
+  if (o.f_mm) return Intrinsics::FromMillimetres(size.width, size.height, *o.f_mm, *o.pixel_um);
+  const ExifFocal f = ReadExifFocal(sample);
+  if (f.f_px) {
+    LogInfo(sample.string() + ": focal length " + std::to_string(*f.f_px) +
+            " px from EXIF FocalLength and FocalPlaneXResolution");
+    return Intrinsics::Ideal(size.width, size.height, *f.f_px);
+  }
+  if (f.f_35mm_mm) {
+    // 35 mm equivalent: the same diagonal field of view as a 36 x 24 mm frame.
+    const double f_px = *f.f_35mm_mm * std::hypot(size.width, size.height) / std::hypot(36.0, 24.0);
+    LogWarning(sample.string() + ": focal length " + std::to_string(f_px) +
+               " px approximated from EXIF FocalLengthIn35mmFilm; give --sensor for accuracy");
+    return Intrinsics::Ideal(size.width, size.height, f_px);
+  }
+  throw InputError(Location{sample.string(), 0, "sensor"},
+                   "no focal length in EXIF; give --sensor f_mm=F,pixel_um=P or --sensor f_px=F");
+}
+
+}  // namespace
+
+Project CreateProject(const NewProjectOptions& o, Progress& progress) {
+  if (const auto problems = o.Check(); !problems.empty()) {
+    std::string m = "aerotri-cli new: ";
+    for (size_t i = 0; i < problems.size(); ++i) m += (i ? "; " : "") + problems[i];
+    throw InputError(m);
+  }
+  Project p;
+  p.file = o.project_file;
+  const fs::path project_dir =
+      o.project_file.parent_path().empty() ? fs::path(".") : o.project_file.parent_path();
+
+  // ---- images and sensors
+  const std::vector<fs::path> files = ListImageFiles(o.images_dir);
+  if (files.empty())
+    throw InputError(Location{o.images_dir.string(), 0, ""},
+                     "no images (tif, tiff, jpg, jpeg, png) in this folder");
+  std::map<std::pair<int, int>, std::string> sensor_of_size;
+  for (size_t i = 0; i < files.size(); ++i) {
+    progress.ThrowIfCancelled();
+    progress.Report(0.5 * i / files.size(), "reading image headers");
+    const ImageSize size = ReadImageSize(files[i]);
+    auto [it, inserted] = sensor_of_size.emplace(std::pair{size.width, size.height}, "");
+    if (inserted) {
+      it->second = "cam" + std::to_string(p.sensors.size());
+      p.sensors.push_back(Sensor{it->second, SensorFor(o, size, files[i])});
+    }
+    Image im;
+    im.name = files[i].filename().string();
+    im.path = RelativeTo(files[i], project_dir);
+    im.sensor = it->second;
+    p.images.push_back(std::move(im));
+  }
+
+  // ---- poses and the project CRS
+  if (o.poses_csv) {
+    PoseCsvOptions po;
+    po.crs = o.poses_crs;
+    po.attitude = o.attitude;
+    PoseTable table = ReadPoseCsv(*o.poses_csv, po);
+    if (o.crs.empty()) {
+      std::vector<Eigen::Vector3d> pts;
+      for (const auto& r : table.rows) pts.push_back(r.gps.xyz);
+      p.crs = BlockUtmCrs(pts, table.crs);
+    } else {
+      p.crs = geo::DescribeCrs(geo::ExpandCrsShorthand(o.crs)).definition;
+    }
+    TransformPoses(table, p.crs);
+    const int n = ApplyPoses(table, p);
+    LogInfo(o.poses_csv->string() + ": poses for " + std::to_string(n) + " of " +
+            std::to_string(p.images.size()) + " images");
+  } else {
+    if (o.crs.empty()) {
+      std::vector<Eigen::Vector3d> pts;
+      for (const auto& f : files)
+        if (auto g = ReadExifGps(f)) pts.emplace_back(g->lon_deg, g->lat_deg, 0.0);
+      if (pts.empty())
+        throw InputError(Location{o.images_dir.string(), 0, ""},
+                         "no poses: give --poses CSV --poses-crs CRS, images with EXIF GPS, "
+                         "or the project CRS");
+      p.crs = BlockUtmCrs(pts, "EPSG:4326");
+    } else {
+      p.crs = geo::DescribeCrs(geo::ExpandCrsShorthand(o.crs)).definition;
+    }
+    auto sub = progress.Sub(0.5, 0.9, "EXIF");
+    ImportExifGps(p, o.exif_sigma_m, *sub);
+  }
+
+  // ---- control points
+  if (o.control_file) {
+    ControlImportOptions co;
+    co.crs = o.control_crs;
+    for (auto& cp : ReadControlFile(*o.control_file, p, co)) p.control_points.push_back(cp);
+  }
+
+  // ---- DEM
+  if (o.dem) {
+    if (!fs::exists(*o.dem))
+      throw InputError(Location{o.dem->string(), 0, ""}, "DEM file not found");
+    ReadImageSize(*o.dem);  // GDAL must be able to open it
+    p.dem = DemRef{RelativeTo(*o.dem, project_dir), *o.dem_vertical};
+  }
+  progress.Report(1.0, "project created");
+  return p;
+}
+
+}  // namespace aerotri

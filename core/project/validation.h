@@ -1,0 +1,68 @@
+#pragma once
+// Project validation: ONE function used by `aerotri-cli check` and the GUI problems dock.
+//
+// ValidateProject never throws on project content: everything it finds becomes a Problem that
+// names the item (kind + id) so the GUI can navigate to it. Errors block a run; warnings are
+// worth a look but do not. What is checked:
+//  - project: CRS unknown, no sensors, no images;
+//  - sensors: duplicate ids, invalid intrinsics (Intrinsics::Check);
+//  - images: duplicate names, unknown sensor, missing or unreadable file, size that disagrees
+//    with its sensor, GPS null/NaN, not transformable or with an absurd height, sigma <= 0,
+//    attitude null/NaN or out of range; images without GPS (warning);
+//  - control points: duplicate ids, null/NaN coordinates, sigma <= 0, CP with fewer than 2
+//    observations (error: it cannot be intersected, so it cannot check anything), GCP without
+//    observations (warning: it is unused), observations naming an unknown image, lying outside
+//    their image, observing the same image twice, or with sigma_px <= 0;
+//  - DEM: file missing or unreadable; coverage through ValidationOptions::dem_coverage.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/project/project.h"
+#include "core/util/progress.h"
+
+namespace aerotri {
+
+struct Problem {
+  enum class Severity { kError, kWarning };
+  Severity severity = Severity::kError;
+  // The item: "project", "sensor", "image", "control point", "observation", "dem".
+  std::string kind;
+  // Its id (sensor id, image name, point id; for an observation "POINT@IMAGE"); empty for
+  // project-level problems.
+  std::string id;
+  std::string message;
+
+  bool IsError() const { return severity == Severity::kError; }
+  // One readable line: "error: image 'IMG_3.tif': file not found: images/IMG_3.tif".
+  std::string ToString() const;
+};
+
+struct ValidationOptions {
+  // Open image files (header only, GDAL) to check that they exist, are readable and match
+  // their sensor's size. Off: no file access for images (fast live validation in the GUI).
+  bool check_image_files = true;
+  // Check that the DEM file exists and GDAL can open it.
+  bool check_dem_file = true;
+  // Plausible antenna heights in the project CRS, metres. Outside: error ("height absurd").
+  double min_height_m = -500.0;
+  double max_height_m = 15000.0;
+  // Hook for DEM coverage (core/dem does not depend on core/project, so the caller supplies
+  // it): given the project, return problems such as "image footprint outside the DEM". Called
+  // only when the project has a DEM whose file passed the checks above. The GUI and the CLI
+  // set it to a lambda over core/dem's coverage function once that exists.
+  std::function<std::vector<Problem>(const Project&)> dem_coverage;
+  // Progress for the file checks (may be null).
+  Progress* progress = nullptr;
+
+  std::vector<std::string> Check() const;
+};
+
+// All problems of a project, errors and warnings, in a stable order (project, sensors, images,
+// control points, DEM).
+std::vector<Problem> ValidateProject(const Project& project, const ValidationOptions& options = {});
+
+bool HasErrors(const std::vector<Problem>& problems);
+
+}  // namespace aerotri

@@ -1,0 +1,184 @@
+// aerotri-cli new / check through the real binary (acceptance of issue #2, items 4 and 5).
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "core/geo/geodesy.h"
+#include "core/project/project.h"
+#include "tests/support/run_cli.h"
+#include "tests/unit/test_project_util.h"
+
+using namespace aerotri;
+namespace fs = std::filesystem;
+using aerotri::test::RunCli;
+using aerotri::test::TempDir;
+using aerotri::test::WriteText;
+
+namespace {
+
+std::vector<std::string> LinesStartingWith(const std::string& text, const std::string& prefix) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(prefix, 0) == 0) out.push_back(line);
+  return out;
+}
+
+std::string Q(const fs::path& p) {
+  std::string s(1, '\'');  // (not "'" + ...: GCC 12 -Wrestrict false positive)
+  s += p.string();
+  s += '\'';
+  return s;
+}
+
+// Three 64x48 images (two TIFF, one JPEG), lat/lon poses and a control CSV in a temp folder.
+void WriteSurvey(const fs::path& dir) {
+  fs::create_directories(dir / "images");
+  cv::imwrite((dir / "images" / "IMG_1.tif").string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(10)));
+  cv::imwrite((dir / "images" / "IMG_2.tif").string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(20)));
+  cv::imwrite((dir / "images" / "IMG_3.jpg").string(),
+              cv::Mat(48, 64, CV_8UC3, cv::Scalar(30, 40, 50)));
+  WriteText(dir / "poses.csv",
+            "name,lat,lon,alt,omega,phi,kappa\n"
+            "IMG_1,48.2000,16.3700,1000,0,0,0\n"
+            "IMG_2,48.2005,16.3700,1000,1,2,3\n"
+            "IMG_3,48.2010,16.3700,1000,0,0,180\n");
+  WriteText(dir / "control.csv",
+            "id;type;lat;lon;h;sigma\n"
+            "G1;gcp;48.2003;16.3701;180;0.02\n"
+            "C1;cp;48.2007;16.3699;181;0.03\n");
+}
+
+}  // namespace
+
+TEST(CliNew, BuildsAProjectFromImagesPosesAndControl) {
+  TempDir tmp;
+  WriteSurvey(tmp.path());
+  const fs::path project = tmp.path() / "proj" / "project.json";
+  const auto r = RunCli("new " + Q(project) + " --images " + Q(tmp.path() / "images") +
+                        " --poses " + Q(tmp.path() / "poses.csv") +
+                        " --poses-crs EPSG:4326 --attitude opk --sensor f_mm=8,pixel_um=4 "
+                        "--control " +
+                        Q(tmp.path() / "control.csv") + " --control-crs EPSG:4326");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const Project p = LoadProject(project);
+  // Default CRS: the UTM zone of the block centre on WGS84.
+  EXPECT_EQ(p.crs, "EPSG:32633");
+  ASSERT_EQ(p.sensors.size(), 1u);
+  EXPECT_EQ(p.sensors[0].intrinsics.width, 64);
+  EXPECT_EQ(p.sensors[0].intrinsics.height, 48);
+  EXPECT_DOUBLE_EQ(p.sensors[0].intrinsics.f, 2000.0);  // 8 mm / 4 um
+  ASSERT_EQ(p.images.size(), 3u);
+  EXPECT_EQ(p.images[2].name, "IMG_3.jpg");
+  EXPECT_EQ(p.images[2].path, "../images/IMG_3.jpg");  // relative to the project file
+  EXPECT_TRUE(fs::exists(p.Resolve(p.images[2].path)));
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_TRUE(p.images[i].gps.has_value()) << i;
+    const geo::UtmResult u = geo::ToUtm(48.2000 + 0.0005 * i, 16.37);
+    EXPECT_NEAR(p.images[i].gps->xyz.x(), u.easting, 1e-3) << i;
+    EXPECT_NEAR(p.images[i].gps->xyz.y(), u.northing, 1e-3) << i;
+    EXPECT_NEAR(p.images[i].gps->xyz.z(), 1000.0, 1e-6) << i;
+    ASSERT_TRUE(p.images[i].attitude && p.images[i].attitude->opk) << i;
+  }
+  // kappa re-expressed against the UTM grid: + convergence (about -0.47 deg at 16.37 E).
+  const double gamma = geo::ToUtm(48.2, 16.37).convergence_deg;
+  EXPECT_NEAR(p.images[0].attitude->opk->kappa_deg, gamma, 1e-4);
+  ASSERT_EQ(p.control_points.size(), 2u);
+  EXPECT_EQ(p.control_points[1].id, "C1");
+  EXPECT_EQ(p.control_points[1].type, PointType::kCp);
+  EXPECT_NEAR(p.control_points[1].xyz.x(), geo::ToUtm(48.2007, 16.3699).easting, 1e-3);
+  EXPECT_EQ(p.control_points[1].sigma, Eigen::Vector3d::Constant(0.03));
+  // `new` reports the validation problems of what it built (points without observations).
+  EXPECT_NE(r.out.find("error: control point 'C1': check point has 0 observations"),
+            std::string::npos)
+      << r.out;
+
+  // An existing project is not overwritten without --force.
+  const auto again = RunCli("new " + Q(project) + " --images " + Q(tmp.path() / "images") +
+                            " --sensor f_px=100 --crs EPSG:32633");
+  EXPECT_EQ(again.status, 1) << again.out;
+  EXPECT_NE(again.out.find("--force"), std::string::npos) << again.out;
+}
+
+TEST(CliNew, BadInputExitsOneNamingFileLineAndField) {
+  TempDir tmp;
+  WriteSurvey(tmp.path());
+  WriteText(tmp.path() / "bad.csv",
+            "name,lat,lon,alt\nIMG_1,48.2,16.37,1000\nIMG_9,48.2,16.37,1000\n");
+  const std::string base = "new " + Q(tmp.path() / "p.json") + " --images " +
+                           Q(tmp.path() / "images") + " --sensor f_px=100 ";
+  auto r = RunCli(base + "--poses " + Q(tmp.path() / "bad.csv") + " --poses-crs EPSG:4326");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("bad.csv:3: image 'IMG_9': not found"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(tmp.path() / "p.json"));
+
+  r = RunCli(base + "--poses " + Q(tmp.path() / "poses.csv") +
+             " --poses-crs EPSG:4326 --dem x.tif");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("--dem-vertical"), std::string::npos) << r.out;
+
+  r = RunCli(base + "--poses " + Q(tmp.path() / "poses.csv") +
+             " --poses-crs EPSG:4326 --sensor f_px=abc");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("--sensor 'f_px=abc'"), std::string::npos) << r.out;
+}
+
+TEST(CliCheck, OneObservationCpMissingImageAndNanGpsGiveThreeErrors) {
+  TempDir tmp;
+  fs::create_directories(tmp.path() / "images");
+  cv::imwrite((tmp.path() / "images" / "IMG_1.tif").string(),
+              cv::Mat(48, 64, CV_8UC1, cv::Scalar(1)));
+  cv::imwrite((tmp.path() / "images" / "IMG_2.tif").string(),
+              cv::Mat(48, 64, CV_8UC1, cv::Scalar(2)));
+  // IMG_3.tif is listed but not on disk; IMG_2's GPS northing is null; C1 has one observation.
+  WriteText(tmp.path() / "project.json", R"({
+  "format": "aerotri-project", "version": 1, "crs": "EPSG:32633",
+  "sensors": [{"id": "cam0", "width": 64, "height": 48, "f_px": 50, "cx": 31.5, "cy": 23.5,
+               "k1": 0, "k2": 0, "k3": 0, "p1": 0, "p2": 0}],
+  "images": [
+    {"name": "IMG_1.tif", "path": "images/IMG_1.tif", "sensor": "cam0",
+     "gps": {"x": 601000.0, "y": 5340000.0, "z": 900.0},
+     "attitude": {"roll": 0, "pitch": 0, "heading": 90}},
+    {"name": "IMG_2.tif", "path": "images/IMG_2.tif", "sensor": "cam0",
+     "gps": {"x": 601020.0, "y": null, "z": 900.0},
+     "attitude": {"roll": 0, "pitch": 0, "heading": 90}},
+    {"name": "IMG_3.tif", "path": "images/IMG_3.tif", "sensor": "cam0",
+     "gps": {"x": 601040.0, "y": 5340000.0, "z": 900.0},
+     "attitude": {"roll": 0, "pitch": 0, "heading": 90}}],
+  "control_points": [
+    {"id": "G1", "type": "gcp", "x": 601010, "y": 5340000, "z": 180,
+     "observations": [{"image": "IMG_1.tif", "x": 10, "y": 10}, {"image": "IMG_2.tif", "x": 20, "y": 20}]},
+    {"id": "C1", "type": "cp", "x": 601030, "y": 5340000, "z": 181,
+     "observations": [{"image": "IMG_2.tif", "x": 30, "y": 30}]}],
+  "dem": null, "settings": {}, "truth": null })");
+  const auto r = RunCli("check " + Q(tmp.path() / "project.json"));
+  EXPECT_EQ(r.status, 1) << r.out;
+  const auto errors = LinesStartingWith(r.out, "error: ");
+  ASSERT_EQ(errors.size(), 3u) << r.out;
+  EXPECT_EQ(errors[0], "error: image 'IMG_2.tif': GPS y is null/NaN");
+  EXPECT_EQ(errors[1], "error: image 'IMG_3.tif': file not found: images/IMG_3.tif");
+  EXPECT_EQ(errors[2],
+            "error: control point 'C1': check point has 1 observation; it needs at least 2 to be "
+            "intersected and checked");
+}
+
+TEST(CliCheck, CleanProjectExitsZeroAndUnparseableFileExitsOne) {
+  TempDir tmp;
+  WriteSurvey(tmp.path());
+  const fs::path project = tmp.path() / "project.json";
+  ASSERT_EQ(RunCli("new " + Q(project) + " --images " + Q(tmp.path() / "images") + " --poses " +
+                   Q(tmp.path() / "poses.csv") + " --poses-crs EPSG:4326 --sensor f_px=60")
+                .status,
+            0);
+  auto r = RunCli("check " + Q(project));
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(LinesStartingWith(r.out, "error: ").empty()) << r.out;
+
+  WriteText(tmp.path() / "broken.json", "{\"crs\": \"EPSG:32633\",\n \"images\": [}\n");
+  r = RunCli("check " + Q(tmp.path() / "broken.json"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("broken.json:2: not valid JSON"), std::string::npos) << r.out;
+}

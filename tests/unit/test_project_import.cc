@@ -1,0 +1,398 @@
+// core/project importers: values checked against independent references (GeographicLib UTM,
+// hand-computed DMS, meridian convergence), and every error names file, line and field.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <exiv2/exiv2.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/geo/crs.h"
+#include "core/geo/geodesy.h"
+#include "core/project/importers.h"
+#include "core/util/error.h"
+#include "tests/unit/test_project_util.h"
+
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"  // exiv2 0.27 std::auto_ptr
+
+using namespace aerotri;
+namespace fs = std::filesystem;
+using aerotri::test::TempDir;
+using aerotri::test::WriteText;
+
+namespace {
+
+// Runs f and returns the InputError message ("" + test failure if nothing was thrown).
+template <typename F>
+std::string ErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError thrown";
+  return "";
+}
+
+#define EXPECT_CONTAINS(haystack, needle) \
+  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << (haystack)
+
+Project ProjectWithImages(const std::vector<std::string>& names, const std::string& crs) {
+  Project p;
+  p.crs = crs;
+  for (const auto& n : names) {
+    Image im;
+    im.name = n;
+    im.path = "images/" + n;
+    im.sensor = "cam0";
+    p.images.push_back(im);
+  }
+  return p;
+}
+
+void WriteJpegWithGps(const fs::path& file, double lat, double lon, std::optional<double> alt) {
+  cv::Mat img(48, 64, CV_8UC3, cv::Scalar(40, 80, 120));
+  ASSERT_TRUE(cv::imwrite(file.string(), img));
+  auto image = Exiv2::ImageFactory::open(file.string());
+  image->readMetadata();
+  Exiv2::ExifData& exif = image->exifData();
+  auto dms = [](double deg) {
+    deg = std::abs(deg);
+    const int d = static_cast<int>(deg);
+    const int m = static_cast<int>((deg - d) * 60);
+    const double s = (deg - d - m / 60.0) * 3600;
+    return std::to_string(d) + "/1 " + std::to_string(m) + "/1 " +
+           std::to_string(static_cast<long>(std::llround(s * 10000))) + "/10000";
+  };
+  Exiv2::URationalValue vlat, vlon;
+  vlat.read(dms(lat));
+  vlon.read(dms(lon));
+  exif["Exif.GPSInfo.GPSLatitude"] = vlat;
+  exif["Exif.GPSInfo.GPSLatitudeRef"] = lat < 0 ? "S" : "N";
+  exif["Exif.GPSInfo.GPSLongitude"] = vlon;
+  exif["Exif.GPSInfo.GPSLongitudeRef"] = lon < 0 ? "W" : "E";
+  if (alt) {
+    Exiv2::URationalValue valt;
+    valt.read(std::to_string(static_cast<long>(std::llround(std::abs(*alt) * 100))) + "/100");
+    exif["Exif.GPSInfo.GPSAltitude"] = valt;
+    Exiv2::DataValue ref(Exiv2::unsignedByte);
+    ref.read(*alt < 0 ? "1" : "0");
+    exif["Exif.GPSInfo.GPSAltitudeRef"] = ref;
+  }
+  Exiv2::URationalValue focal;
+  focal.read("88/10");  // 8.8 mm
+  exif["Exif.Photo.FocalLength"] = focal;
+  Exiv2::URationalValue res;
+  res.read("250/1");  // 250 px per cm -> 40 um pixels
+  exif["Exif.Photo.FocalPlaneXResolution"] = res;
+  exif["Exif.Photo.FocalPlaneResolutionUnit"] = uint16_t(3);
+  image->writeMetadata();
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------ pose CSV
+
+TEST(PoseCsv, LatLonToUtmMatchesGeographicLib) {
+  TempDir tmp;
+  const fs::path csv = tmp.path() / "poses.csv";
+  // Semicolons, lat before lon, a name without extension, per-row sigmas.
+  WriteText(csv,
+            "Name;Lat;Lon;Alt;Roll;Pitch;Yaw;sigma_xy;sigma_z;time;strip\n"
+            "IMG_1;48.2082;16.3738;512.5;1.0;-2.0;45.0;0.05;0.1;100.5;A\n"
+            "IMG_2.tif;48.2090;16.3750;513.0;0;0;90;;;101.5;A\n");
+  PoseCsvOptions o;
+  o.crs = "EPSG:4326";
+  PoseTable t = ReadPoseCsv(csv, o);
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0].gps.xyz.x(), 16.3738);  // GIS order: x = longitude
+  EXPECT_EQ(t.rows[0].gps.xyz.y(), 48.2082);
+  TransformPoses(t, "EPSG:32633");
+  const geo::UtmResult u = geo::ToUtm(48.2082, 16.3738);
+  EXPECT_NEAR(t.rows[0].gps.xyz.x(), u.easting, 1e-3);
+  EXPECT_NEAR(t.rows[0].gps.xyz.y(), u.northing, 1e-3);
+  EXPECT_NEAR(t.rows[0].gps.xyz.z(), 512.5, 1e-9);  // EPSG:4326 is 2D: heights pass through
+  // Roll/pitch/heading are against local NED: unchanged by the CRS change.
+  EXPECT_EQ(t.rows[0].attitude->rph->heading_deg, 45.0);
+
+  Project p = ProjectWithImages({"IMG_1.tif", "IMG_2.tif", "IMG_3.tif"}, "EPSG:32633");
+  EXPECT_EQ(ApplyPoses(t, p), 2);
+  EXPECT_EQ(p.images[0].gps->sigma, Eigen::Vector3d(0.05, 0.05, 0.1));
+  EXPECT_EQ(p.images[1].gps->sigma, o.default_sigma_m);
+  EXPECT_EQ(p.images[0].time, 100.5);
+  EXPECT_EQ(p.images[0].group, "A");
+  EXPECT_FALSE(p.images[2].gps.has_value());
+}
+
+TEST(PoseCsv, Egm96HeightsBecomeEllipsoidalInA2dProjectCrs) {
+  // PROJ alone would drop the vertical datum between a compound and a 2D CRS; the importer must
+  // add the geoid undulation (project heights are ellipsoidal).
+  TempDir tmp;
+  WriteText(tmp.path() / "p.csv", "name,lat,lon,h\nA,48.2082,16.3738,300\n");
+  PoseCsvOptions o;
+  o.crs = "egm96";
+  PoseTable t = ReadPoseCsv(tmp.path() / "p.csv", o);
+  TransformPoses(t, "EPSG:32633");
+  EXPECT_NEAR(t.rows[0].gps.xyz.z(), 300.0 + geo::Egm96Undulation(48.2082, 16.3738), 1e-3);
+  EXPECT_NEAR(t.rows[0].gps.xyz.x(), geo::ToUtm(48.2082, 16.3738).easting, 1e-3);
+  // And back into a compound target with EGM96 heights.
+  TransformPoses(t, "EPSG:32633+5773");
+  EXPECT_NEAR(t.rows[0].gps.xyz.z(), 300.0, 1e-3);
+}
+
+TEST(PoseCsv, OmegaPhiKappaFollowTheGridConvergence) {
+  // A camera with kappa = 0 against the lat/lon grid (true north) has, in UTM, its image top
+  // rotated from grid north by the convergence: kappa_utm = gamma (counter-clockwise positive,
+  // gamma = bearing of grid north clockwise from true north). Checked with GeographicLib's gamma.
+  TempDir tmp;
+  const fs::path csv = tmp.path() / "opk.csv";
+  WriteText(csv, "image,lon,lat,h,omega,phi,kappa\nA,17.5,47.0,1500,0,0,0\n");
+  PoseCsvOptions o;
+  o.crs = "EPSG:4326";
+  PoseTable t = ReadPoseCsv(csv, o);
+  TransformPoses(t, "EPSG:32633");
+  const double gamma = geo::ToUtm(47.0, 17.5).convergence_deg;
+  EXPECT_GT(gamma, 1.0);  // 2.5 degrees east of the central meridian
+  ASSERT_TRUE(t.rows[0].attitude->opk.has_value());
+  EXPECT_NEAR(t.rows[0].attitude->opk->kappa_deg, gamma, 1e-4);
+  EXPECT_NEAR(t.rows[0].attitude->opk->omega_deg, 0.0, 1e-4);
+  EXPECT_NEAR(t.rows[0].attitude->opk->phi_deg, 0.0, 1e-4);
+}
+
+TEST(PoseCsv, TabAndCommaSeparatorsAndUtmShorthand) {
+  TempDir tmp;
+  WriteText(tmp.path() / "t.txt", "name\teasting\tnorthing\theight\nA\t601000\t5340000\t900\n");
+  PoseCsvOptions o;
+  o.crs = "utm33n";
+  const PoseTable t = ReadPoseCsv(tmp.path() / "t.txt", o);
+  EXPECT_EQ(t.rows[0].gps.xyz, Eigen::Vector3d(601000, 5340000, 900));
+  EXPECT_FALSE(t.rows[0].attitude.has_value());
+  WriteText(tmp.path() / "c.csv", "\xEF\xBB\xBF# comment\nimage,x,y,z\n\"A\",1,2,3\n");
+  o.crs = "EPSG:32633";
+  EXPECT_EQ(ReadPoseCsv(tmp.path() / "c.csv", o).rows[0].name, "A");
+}
+
+TEST(PoseCsv, ErrorsNameFileLineAndColumn) {
+  TempDir tmp;
+  const fs::path csv = tmp.path() / "poses.csv";
+  PoseCsvOptions o;
+  o.crs = "EPSG:32633";
+  auto read = [&](const std::string& text) {
+    WriteText(csv, text);
+    return ErrorOf([&] { ReadPoseCsv(csv, o); });
+  };
+  std::string e = read("name,x,y\nA,1,2\n");
+  EXPECT_CONTAINS(e, csv.string() + ":1: missing column for the height");
+  e = read("name,x,y,z\nA,1,2,3\nB,1,nan,3\n");
+  EXPECT_CONTAINS(e, "poses.csv:3: column 'y': 'nan' is not a finite number");
+  e = read("name,x,y,z\nA,1,,3\n");
+  EXPECT_CONTAINS(e, "poses.csv:2: column 'y': empty");
+  e = read("name,x,y,z\nA,1,2x,3\n");
+  EXPECT_CONTAINS(e, "poses.csv:2: column 'y': '2x' is not a number");
+  e = read("name,x,y,z\nA,1,2,3\nA,4,5,6\n");
+  EXPECT_CONTAINS(e, "poses.csv:3: column 'name': image 'A' is listed twice (also line 2)");
+  e = read("name,x,y,z\nA,1,2\n");
+  EXPECT_CONTAINS(e, "poses.csv:2: expected 4 fields");
+  e = read("name,x,y,z,roll,pitch\nA,1,2,3,0,0\n");
+  EXPECT_CONTAINS(e, "poses.csv:1: missing column for heading");
+  e = read("name,lat,lon,z\nA,1,2,3\n");
+  EXPECT_CONTAINS(e, "column 'lon': geographic coordinates, but the pose CRS");
+  o.crs = "EPSG:999999";
+  e = read("name,x,y,z\nA,1,2,3\n");
+  EXPECT_CONTAINS(e, "poses.csv: CRS 'EPSG:999999'");
+  o.crs = "EPSG:32633";
+  o.attitude = AttitudeConvention::kOmegaPhiKappa;
+  e = read("name,x,y,z,roll,pitch,heading\nA,1,2,3,0,0,0\n");
+  EXPECT_CONTAINS(e, "missing column for omega");
+  EXPECT_CONTAINS(ErrorOf([] { ParseAttitudeConvention("ypk"); }), "'ypk'");
+
+  // An image the project does not have.
+  o.attitude = AttitudeConvention::kAuto;
+  WriteText(csv, "name,x,y,z\nIMG_1,601000,5340000,900\nIMG_9,601000,5340000,900\n");
+  const PoseTable t = ReadPoseCsv(csv, o);
+  Project p = ProjectWithImages({"IMG_1.tif"}, "EPSG:32633");
+  EXPECT_CONTAINS(ErrorOf([&] { ApplyPoses(t, p); }),
+                  "poses.csv:3: image 'IMG_9': not found among the project's images");
+}
+
+TEST(PoseCsv, BlockUtmZone) {
+  EXPECT_EQ(BlockUtmCrs({{16.37, 48.2, 0}, {16.38, 48.21, 0}}, "EPSG:4326"), "EPSG:32633");
+  EXPECT_EQ(BlockUtmCrs({{-71.3, -33.4, 0}}, "EPSG:4326"), "EPSG:32719");
+  EXPECT_THROW(BlockUtmCrs({}, "EPSG:4326"), InputError);
+}
+
+// ------------------------------------------------------------------ EXIF
+
+TEST(ExifGps, ReadsDmsRefsAndSeaLevelAltitude) {
+  TempDir tmp;
+  const fs::path jpg = tmp.path() / "a.jpg";
+  WriteJpegWithGps(jpg, -33.45678, -70.654321, 610.25);
+  const auto g = ReadExifGps(jpg);
+  ASSERT_TRUE(g.has_value());
+  // Seconds stored with 1e-4 s resolution = 3e-9 degrees.
+  EXPECT_NEAR(g->lat_deg, -33.45678, 1e-7);
+  EXPECT_NEAR(g->lon_deg, -70.654321, 1e-7);
+  ASSERT_TRUE(g->altitude_msl.has_value());
+  EXPECT_NEAR(*g->altitude_msl, 610.25, 1e-9);
+  // FocalLength 8.8 mm at 250 px/cm = 220 px.
+  const ExifFocal f = ReadExifFocal(jpg);
+  ASSERT_TRUE(f.f_px.has_value());
+  EXPECT_NEAR(*f.f_px, 220.0, 1e-9);
+
+  const fs::path below = tmp.path() / "b.jpg";
+  WriteJpegWithGps(below, 31.5, 35.5, -400.0);  // Dead Sea shore
+  EXPECT_NEAR(*ReadExifGps(below)->altitude_msl, -400.0, 1e-9);
+
+  cv::imwrite((tmp.path() / "none.jpg").string(), cv::Mat(8, 8, CV_8UC1, cv::Scalar(0)));
+  EXPECT_FALSE(ReadExifGps(tmp.path() / "none.jpg").has_value());
+  EXPECT_CONTAINS(ErrorOf([&] { ReadExifGps(tmp.path() / "missing.jpg"); }), "missing.jpg");
+}
+
+TEST(ExifGps, ImportConvertsSeaLevelHeightsToTheProjectCrs) {
+  TempDir tmp;
+  fs::create_directories(tmp.path() / "images");
+  WriteJpegWithGps(tmp.path() / "images" / "a.jpg", 48.2082, 16.3738, 300.0);
+  WriteJpegWithGps(tmp.path() / "images" / "b.jpg", 48.2, 16.37, std::nullopt);
+  Project p = ProjectWithImages({"a.jpg", "b.jpg"}, "EPSG:32633");
+  p.file = tmp.path() / "project.json";
+  EXPECT_EQ(ImportExifGps(p, {5, 5, 10}, Progress::Null()), 1);
+  ASSERT_TRUE(p.images[0].gps.has_value());
+  EXPECT_FALSE(p.images[1].gps.has_value());  // no altitude: not guessed
+  const geo::UtmResult u = geo::ToUtm(48.2082, 16.3738);
+  EXPECT_NEAR(p.images[0].gps->xyz.x(), u.easting, 1e-2);
+  EXPECT_NEAR(p.images[0].gps->xyz.y(), u.northing, 1e-2);
+  // Ellipsoidal = orthometric + N; N is about 45 m over Austria.
+  const double N = geo::Egm96Undulation(48.2082, 16.3738);
+  EXPECT_GT(N, 40.0);
+  EXPECT_LT(N, 50.0);
+  EXPECT_NEAR(p.images[0].gps->xyz.z(), 300.0 + N, 1e-2);
+}
+
+// ------------------------------------------------------------------ image files
+
+TEST(ImageFiles, SizeFromHeaderForTiffAndJpeg) {
+  TempDir tmp;
+  cv::imwrite((tmp.path() / "a.tif").string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(1)));
+  cv::imwrite((tmp.path() / "b.JPG").string(), cv::Mat(30, 70, CV_8UC3, cv::Scalar(1, 2, 3)));
+  WriteText(tmp.path() / "c.tif", "this is not a TIFF");
+  WriteText(tmp.path() / "notes.txt", "x");
+  const ImageSize a = ReadImageSize(tmp.path() / "a.tif");
+  EXPECT_EQ(a.width, 64);
+  EXPECT_EQ(a.height, 48);
+  const ImageSize b = ReadImageSize(tmp.path() / "b.JPG");
+  EXPECT_EQ(b.width, 70);
+  EXPECT_EQ(b.height, 30);
+  EXPECT_CONTAINS(ErrorOf([&] { ReadImageSize(tmp.path() / "c.tif"); }),
+                  "c.tif: not a readable image");
+  EXPECT_CONTAINS(ErrorOf([&] { ReadImageSize(tmp.path() / "d.tif"); }), "d.tif: file not found");
+  const auto files = ListImageFiles(tmp.path());
+  ASSERT_EQ(files.size(), 3u);
+  EXPECT_EQ(files[0].filename(), "a.tif");
+  EXPECT_EQ(files[1].filename(), "b.JPG");
+}
+
+// ------------------------------------------------------------------ control points
+
+TEST(ControlCsv, ReadsTypesSigmasAndTransforms) {
+  TempDir tmp;
+  const fs::path csv = tmp.path() / "gcp.csv";
+  WriteText(csv,
+            "id,type,lat,lon,h,sigma_xy,sigma_z\n"
+            "G1,GCP,48.2082,16.3738,200,0.01,0.02\n"
+            "C1,cp,48.2090,16.3750,201,,\n");
+  const Project p = ProjectWithImages({"a.tif"}, "EPSG:32633");
+  ControlImportOptions o;
+  o.crs = "EPSG:4326";
+  const auto pts = ReadControlCsv(csv, p, o);
+  ASSERT_EQ(pts.size(), 2u);
+  EXPECT_EQ(pts[0].type, PointType::kGcp);
+  EXPECT_EQ(pts[1].type, PointType::kCp);
+  const geo::UtmResult u = geo::ToUtm(48.2082, 16.3738);
+  EXPECT_NEAR(pts[0].xyz.x(), u.easting, 1e-3);
+  EXPECT_NEAR(pts[0].xyz.y(), u.northing, 1e-3);
+  EXPECT_EQ(pts[0].sigma, Eigen::Vector3d(0.01, 0.01, 0.02));
+  EXPECT_EQ(pts[1].sigma, o.default_sigma);
+}
+
+TEST(ControlCsv, ErrorsNameFileLineAndColumn) {
+  TempDir tmp;
+  const fs::path csv = tmp.path() / "gcp.csv";
+  Project p = ProjectWithImages({"a.tif"}, "EPSG:32633");
+  auto read = [&](const std::string& text) {
+    WriteText(csv, text);
+    return ErrorOf([&] { ReadControlCsv(csv, p); });
+  };
+  EXPECT_CONTAINS(read("id,x,y,z\nG1,1,2,3\n"), "gcp.csv:1: missing column for the type");
+  EXPECT_CONTAINS(read("id,type,x,y,z\nG1,gcp,1,2,3\nG1,cp,1,2,3\n"),
+                  "gcp.csv:3: column 'id': duplicate point id 'G1' (also line 2)");
+  EXPECT_CONTAINS(read("id,type,x,y,z\nG1,tie,1,2,3\n"), "gcp.csv:2: column 'type': 'tie'");
+  EXPECT_CONTAINS(read("id,type,x,y,z\nG1,gcp,1,2,NaN\n"),
+                  "gcp.csv:2: column 'z': 'NaN' is not a finite number");
+  EXPECT_CONTAINS(read("id,type,x,y,z,sigma\nG1,gcp,1,2,3,-1\n"),
+                  "gcp.csv:2: column 'sigma': a sigma must be positive");
+  p.control_points.push_back(ControlPoint{"G7", PointType::kGcp, {1, 2, 3}, {1, 1, 1}, {}});
+  EXPECT_CONTAINS(read("id,type,x,y,z\nG7,gcp,1,2,3\n"), "already in the project");
+  ControlImportOptions o;
+  o.crs = "EPSG:0";
+  WriteText(csv, "id,type,x,y,z\nG1,gcp,1,2,3\n");
+  EXPECT_CONTAINS(ErrorOf([&] { ReadControlCsv(csv, p, o); }), "gcp.csv: CRS 'EPSG:0'");
+}
+
+TEST(OdmGcpList, GroupsObservationsAndShiftsToPixelCentres) {
+  TempDir tmp;
+  const fs::path f = tmp.path() / "gcp_list.txt";
+  WriteText(f,
+            "WGS84 UTM 33N\n"
+            "601000.0 5340000.0 180.5 10.5 20.5 a.tif G1\n"
+            "601000.0 5340000.0 180.5 30 40 b.tif G1\n"
+            "601100.0 5340100.0 181 5 6 a.tif\n"
+            "601100.0 5340100.0 181 7 8 b.tif\n");
+  const Project p = ProjectWithImages({"a.tif", "b.tif"}, "EPSG:32633");
+  const auto pts = ReadOdmGcpList(f, p);
+  ASSERT_EQ(pts.size(), 2u);
+  EXPECT_EQ(pts[0].id, "G1");
+  EXPECT_EQ(pts[1].id, "gcp_2");
+  ASSERT_EQ(pts[0].observations.size(), 2u);
+  ASSERT_EQ(pts[1].observations.size(), 2u);
+  EXPECT_EQ(pts[0].observations[0].px, Eigen::Vector2d(10.0, 20.0));  // corner -> centre origin
+  EXPECT_EQ(pts[0].observations[1].image, "b.tif");
+  EXPECT_NEAR(pts[0].xyz.x(), 601000.0, 1e-6);
+  EXPECT_EQ(pts[0].type, PointType::kGcp);
+  // Format detection.
+  EXPECT_EQ(ReadControlFile(f, p).size(), 2u);
+  EXPECT_EQ(OdmCrsLine("WGS84 UTM 19S"), "EPSG:32719");
+  EXPECT_EQ(OdmCrsLine("EPSG:4326"), "EPSG:4326");
+}
+
+TEST(OdmGcpList, LatLonFileIsTransformed) {
+  TempDir tmp;
+  const fs::path f = tmp.path() / "gcp_list.txt";
+  WriteText(f, "+proj=longlat +datum=WGS84 +no_defs\n16.3738 48.2082 200 1 1 a.tif P\n");
+  const Project p = ProjectWithImages({"a.tif"}, "EPSG:32633");
+  const auto pts = ReadOdmGcpList(f, p);
+  const geo::UtmResult u = geo::ToUtm(48.2082, 16.3738);
+  EXPECT_NEAR(pts[0].xyz.x(), u.easting, 1e-3);
+  EXPECT_NEAR(pts[0].xyz.y(), u.northing, 1e-3);
+}
+
+TEST(OdmGcpList, ErrorsNameFileLineAndField) {
+  TempDir tmp;
+  const fs::path f = tmp.path() / "gcp_list.txt";
+  const Project p = ProjectWithImages({"a.tif"}, "EPSG:32633");
+  auto read = [&](const std::string& text) {
+    WriteText(f, text);
+    return ErrorOf([&] { ReadOdmGcpList(f, p); });
+  };
+  EXPECT_CONTAINS(read("EPSG:32633\n1 2 3 4 5\n"), "gcp_list.txt:2: expected 'x y z px py image");
+  EXPECT_CONTAINS(read("EPSG:32633\n1 2 3 4 5\n"), "missing 'image'");
+  EXPECT_CONTAINS(read("EPSG:32633\n1 nan 3 4 5 a.tif\n"),
+                  "gcp_list.txt:2: field 'y': 'nan' is not a finite number");
+  EXPECT_CONTAINS(read("EPSG:32633\n601000 5340000 3 4 5 z.tif\n"),
+                  "gcp_list.txt:2: image 'z.tif': not found");
+  EXPECT_CONTAINS(read("EPSG:999999\n601000 5340000 3 4 5 a.tif\n"),
+                  "gcp_list.txt:1: CRS 'EPSG:999999'");
+  EXPECT_CONTAINS(read("EPSG:32633\n601000 5340000 3 4 5 a.tif G\n601000 5340000 3 6 7 a.tif G\n"),
+                  "gcp_list.txt:3: point 'G': observed twice in image 'a.tif'");
+  EXPECT_CONTAINS(read("EPSG:32633\n601000 5340000 3 4 5 a.tif G\n601050 5340000 3 6 7 a.tif G\n"),
+                  "gcp_list.txt:3: point 'G': coordinates differ");
+}
