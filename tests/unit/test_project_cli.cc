@@ -1,6 +1,8 @@
 // aerotri-cli new / check through the real binary (acceptance of issue #2, items 4 and 5).
 
+#include <gdal_priv.h>
 #include <gtest/gtest.h>
+#include <ogr_spatialref.h>
 
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
@@ -181,4 +183,51 @@ TEST(CliCheck, CleanProjectExitsZeroAndUnparseableFileExitsOne) {
   r = RunCli("check " + Q(tmp.path() / "broken.json"));
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("broken.json:2: not valid JSON"), std::string::npos) << r.out;
+}
+
+TEST(CliCheck, DemCoverageOfFootprints) {
+  // A 1 km x 1 km DEM around IMG_1 (UTM 33N); IMG_2 flies 5 km away. Nadir images 300 m above
+  // the ground, f = 50 px: footprints ~ 384 m x 288 m.
+  TempDir tmp;
+  GDALAllRegister();
+  const double e0 = 600500.0, n0 = 5340500.0;
+  {
+    GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(
+        (tmp.path() / "dem.tif").c_str(), 100, 100, 1, GDT_Float32, nullptr);
+    ASSERT_NE(ds, nullptr);
+    double gt[6] = {e0, 10.0, 0.0, n0 + 1000.0, 0.0, -10.0};
+    ds->SetGeoTransform(gt);
+    OGRSpatialReference srs;
+    srs.importFromEPSG(32633);
+    ds->SetSpatialRef(&srs);
+    std::vector<float> z(100 * 100, 180.0f);
+    ASSERT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, 100, 100, z.data(), 100, 100,
+                                             GDT_Float32, 0, 0),
+              CE_None);
+    GDALClose(ds);
+  }
+  fs::create_directories(tmp.path() / "images");
+  for (const char* n : {"IMG_1.tif", "IMG_2.tif"})
+    cv::imwrite((tmp.path() / "images" / n).string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(1)));
+  auto image = [](const char* name, double e, double n) {
+    return std::string(R"({"name": ")") + name + R"(", "path": "images/)" + name +
+           R"(", "sensor": "cam0", "gps": {"x": )" + std::to_string(e) + R"(, "y": )" +
+           std::to_string(n) + R"(, "z": 480}, "attitude": {"roll": 0, "pitch": 0, "heading": 0}})";
+  };
+  WriteText(tmp.path() / "project.json",
+            std::string(R"({"format": "aerotri-project", "version": 1, "crs": "EPSG:32633",
+  "sensors": [{"id": "cam0", "width": 64, "height": 48, "f_px": 50}],
+  "images": [)") +
+                image("IMG_1.tif", e0 + 500, n0 + 500) + ", " +
+                image("IMG_2.tif", e0 + 5500, n0 + 500) +
+                R"(], "dem": {"path": "dem.tif", "vertical": "ellipsoidal"},
+  "ground_plane_height": 180})");
+  const auto r = RunCli("check " + Q(tmp.path() / "project.json"));
+  EXPECT_EQ(r.status, 1) << r.out;
+  const auto errors = LinesStartingWith(r.out, "error: ");
+  ASSERT_EQ(errors.size(), 1u) << r.out;
+  EXPECT_EQ(errors[0].rfind(
+                "error: image 'IMG_2.tif': footprint not covered by the DEM dem.tif (5 of", 0),
+            0u)
+      << errors[0];
 }
