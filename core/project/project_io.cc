@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <Eigen/LU>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -321,6 +322,42 @@ std::vector<T> ReadArray(const Ctx& ctx, const json& root, const char* key, F&& 
   return out;
 }
 
+// JSON has no NaN, but Python's json module (and others) write NaN, Infinity and -Infinity as
+// bare tokens. A project file is not rejected for that: outside strings such tokens become
+// null, which the reader turns into NaN for validation to report. Line structure is kept, so
+// parse errors still name the right line. Returns the number of tokens replaced.
+int ReplaceNonFiniteTokens(std::string& text) {
+  int replaced = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+      continue;
+    }
+    for (const char* token : {"-Infinity", "Infinity", "NaN"}) {
+      const size_t n = std::strlen(token);
+      if (text.compare(i, n, token) != 0) continue;
+      const bool start_ok = i == 0 || !std::isalnum(static_cast<unsigned char>(text[i - 1]));
+      const bool end_ok =
+          i + n >= text.size() || !std::isalnum(static_cast<unsigned char>(text[i + n]));
+      if (!start_ok || !end_ok) continue;
+      text.replace(i, n, "null");
+      i += 3;
+      ++replaced;
+      break;
+    }
+  }
+  return replaced;
+}
+
 int LineOfByte(const std::string& text, size_t byte) {
   byte = std::min(byte, text.size());
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + byte, '\n'));
@@ -352,8 +389,12 @@ std::string RebasePath(const Project& project, const std::string& stored, const 
 
 }  // namespace
 
-Project ParseProject(const std::string& text, const fs::path& file) {
+Project ParseProject(const std::string& original, const fs::path& file) {
   const Ctx ctx{file.string()};
+  std::string text = original;
+  if (const int n = ReplaceNonFiniteTokens(text); n > 0)
+    LogWarning(ctx.file + ": " + std::to_string(n) +
+               " NaN/Infinity value(s), which JSON does not allow, read as null");
   json root;
   try {
     root = json::parse(text);

@@ -123,6 +123,25 @@ TEST(ProjectFile, NullAndNanCoordinatesLoadAsNan) {
   EXPECT_NE(text.find("\"y\": null"), std::string::npos);
 }
 
+TEST(ProjectFile, BareNanAndInfinityTokensLoadAsNan) {
+  // As Python's json.dump writes them; strings containing the words are left alone.
+  const Project p = ParseProject(
+      R"({"version":1,"crs":"EPSG:32633","images":[
+          {"name":"NaN Infinity","gps":{"x":NaN,"y":-Infinity,"z":Infinity}}]})",
+      "p.json");
+  EXPECT_EQ(p.images[0].name, "NaN Infinity");
+  EXPECT_TRUE(std::isnan(p.images[0].gps->xyz.x()));
+  EXPECT_TRUE(std::isnan(p.images[0].gps->xyz.y()));
+  EXPECT_TRUE(std::isnan(p.images[0].gps->xyz.z()));
+  // Parse errors after a replacement still point at the right line.
+  try {
+    ParseProject("{\"crs\": NaN,\n\"images\": [,]}", "q.json");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("q.json:2:"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ProjectFile, PathsAreRelativeAndRebasedOnSaveAs) {
   TempDir tmp;
   Project p = SampleProject();

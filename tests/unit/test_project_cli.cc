@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <ogr_spatialref.h>
 
+#include <exiv2/exiv2.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -11,6 +12,8 @@
 #include "core/project/project.h"
 #include "tests/support/run_cli.h"
 #include "tests/unit/test_project_util.h"
+
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"  // exiv2 0.27 std::auto_ptr
 
 using namespace aerotri;
 namespace fs = std::filesystem;
@@ -103,6 +106,47 @@ TEST(CliNew, BuildsAProjectFromImagesPosesAndControl) {
                             " --sensor f_px=100 --crs EPSG:32633");
   EXPECT_EQ(again.status, 1) << again.out;
   EXPECT_NE(again.out.find("--force"), std::string::npos) << again.out;
+}
+
+TEST(CliNew, GpsAndFocalLengthFromExif) {
+  // No --poses and no --sensor: positions from EXIF GPS (sea-level altitude -> EGM96 ->
+  // ellipsoidal), focal length from FocalLength + FocalPlaneXResolution.
+  TempDir tmp;
+  fs::create_directories(tmp.path() / "images");
+  for (int i = 0; i < 2; ++i) {
+    const fs::path f = tmp.path() / "images" / ("DJI_" + std::to_string(i) + ".jpg");
+    ASSERT_TRUE(cv::imwrite(f.string(), cv::Mat(48, 64, CV_8UC3, cv::Scalar(1, 2, 3))));
+    auto image = Exiv2::ImageFactory::open(f.string());
+    image->readMetadata();
+    Exiv2::ExifData& exif = image->exifData();
+    Exiv2::URationalValue lat, lon, alt, focal, res;
+    lat.read(i == 0 ? "47/1 30/1 0/1" : "47/1 30/1 18/1");  // 47.5, 47.505
+    lon.read("9/1 0/1 0/1");
+    alt.read("45000/100");
+    focal.read("44/10");
+    res.read("500/1");
+    exif["Exif.GPSInfo.GPSLatitude"] = lat;
+    exif["Exif.GPSInfo.GPSLatitudeRef"] = "N";
+    exif["Exif.GPSInfo.GPSLongitude"] = lon;
+    exif["Exif.GPSInfo.GPSLongitudeRef"] = "E";
+    exif["Exif.GPSInfo.GPSAltitude"] = alt;
+    exif["Exif.Photo.FocalLength"] = focal;          // 4.4 mm
+    exif["Exif.Photo.FocalPlaneXResolution"] = res;  // 500 px/cm
+    exif["Exif.Photo.FocalPlaneResolutionUnit"] = uint16_t(3);
+    image->writeMetadata();
+  }
+  const fs::path project = tmp.path() / "project.json";
+  const auto r = RunCli("new " + Q(project) + " --images " + Q(tmp.path() / "images"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const Project p = LoadProject(project);
+  EXPECT_EQ(p.crs, "EPSG:32632");                       // 9 E: zone 32
+  EXPECT_NEAR(p.sensors[0].intrinsics.f, 220.0, 1e-9);  // 4.4 mm * 50 px/mm
+  ASSERT_TRUE(p.images[1].gps.has_value());
+  const geo::UtmResult u = geo::ToUtm(47.505, 9.0);
+  EXPECT_NEAR(p.images[1].gps->xyz.x(), u.easting, 1e-2);
+  EXPECT_NEAR(p.images[1].gps->xyz.y(), u.northing, 1e-2);
+  EXPECT_NEAR(p.images[1].gps->xyz.z(), 450.0 + geo::Egm96Undulation(47.505, 9.0), 1e-2);
+  EXPECT_FALSE(p.images[1].attitude.has_value());
 }
 
 TEST(CliNew, BadInputExitsOneNamingFileLineAndField) {

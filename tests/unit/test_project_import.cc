@@ -50,7 +50,7 @@ Project ProjectWithImages(const std::vector<std::string>& names, const std::stri
   return p;
 }
 
-void WriteJpegWithGps(const fs::path& file, double lat, double lon, std::optional<double> alt) {
+void WriteImageWithGps(const fs::path& file, double lat, double lon, std::optional<double> alt) {
   cv::Mat img(48, 64, CV_8UC3, cv::Scalar(40, 80, 120));
   ASSERT_TRUE(cv::imwrite(file.string(), img));
   auto image = Exiv2::ImageFactory::open(file.string());
@@ -226,7 +226,7 @@ TEST(PoseCsv, BlockUtmZone) {
 TEST(ExifGps, ReadsDmsRefsAndSeaLevelAltitude) {
   TempDir tmp;
   const fs::path jpg = tmp.path() / "a.jpg";
-  WriteJpegWithGps(jpg, -33.45678, -70.654321, 610.25);
+  WriteImageWithGps(jpg, -33.45678, -70.654321, 610.25);
   const auto g = ReadExifGps(jpg);
   ASSERT_TRUE(g.has_value());
   // Seconds stored with 1e-4 s resolution = 3e-9 degrees.
@@ -239,9 +239,12 @@ TEST(ExifGps, ReadsDmsRefsAndSeaLevelAltitude) {
   ASSERT_TRUE(f.f_px.has_value());
   EXPECT_NEAR(*f.f_px, 220.0, 1e-9);
 
-  const fs::path below = tmp.path() / "b.jpg";
-  WriteJpegWithGps(below, 31.5, 35.5, -400.0);  // Dead Sea shore
+  // TIFF carries the same tags in its IFDs.
+  const fs::path below = tmp.path() / "b.tif";
+  WriteImageWithGps(below, 31.5, 35.5, -400.0);  // Dead Sea shore
+  EXPECT_NEAR(ReadExifGps(below)->lat_deg, 31.5, 1e-7);
   EXPECT_NEAR(*ReadExifGps(below)->altitude_msl, -400.0, 1e-9);
+  EXPECT_EQ(ReadImageSize(below).width, 64);
 
   cv::imwrite((tmp.path() / "none.jpg").string(), cv::Mat(8, 8, CV_8UC1, cv::Scalar(0)));
   EXPECT_FALSE(ReadExifGps(tmp.path() / "none.jpg").has_value());
@@ -251,8 +254,8 @@ TEST(ExifGps, ReadsDmsRefsAndSeaLevelAltitude) {
 TEST(ExifGps, ImportConvertsSeaLevelHeightsToTheProjectCrs) {
   TempDir tmp;
   fs::create_directories(tmp.path() / "images");
-  WriteJpegWithGps(tmp.path() / "images" / "a.jpg", 48.2082, 16.3738, 300.0);
-  WriteJpegWithGps(tmp.path() / "images" / "b.jpg", 48.2, 16.37, std::nullopt);
+  WriteImageWithGps(tmp.path() / "images" / "a.jpg", 48.2082, 16.3738, 300.0);
+  WriteImageWithGps(tmp.path() / "images" / "b.jpg", 48.2, 16.37, std::nullopt);
   Project p = ProjectWithImages({"a.jpg", "b.jpg"}, "EPSG:32633");
   p.file = tmp.path() / "project.json";
   EXPECT_EQ(ImportExifGps(p, {5, 5, 10}, Progress::Null()), 1);
