@@ -61,7 +61,7 @@ std::vector<ControlPoint> ReadControlCsv(const fs::path& file, const Project& pr
   const int c_y = t.Require("y", {"y", "northing", "north", "n", "lat", "latitude"});
   const int c_z = t.Require("z", {"z", "h", "height", "alt", "altitude", "elevation"});
   const auto c_sigma = t.Find({"sigma", "sigma_m", "sigma_xyz"});
-  const auto c_sxy = t.Find({"sigma_xy", "sigma_h", "sigma_horizontal"});
+  const auto c_sxy = t.Find({"sigma_xy", "sigma_horizontal"});
   const auto c_sx = t.Find({"sigma_x", "sigma_e"}), c_sy = t.Find({"sigma_y", "sigma_n"});
   const auto c_sz = t.Find({"sigma_z", "sigma_v", "sigma_up", "sigma_height"});
 

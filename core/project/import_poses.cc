@@ -143,7 +143,7 @@ PoseTable ReadPoseCsv(const fs::path& file, const PoseCsvOptions& options) {
 
   SigmaColumns pos_sigma;
   pos_sigma.all = t.Find({"sigma", "sigma_m", "sigma_xyz"});
-  pos_sigma.xy = t.Find({"sigma_xy", "sigma_h", "sigma_horizontal"});
+  pos_sigma.xy = t.Find({"sigma_xy", "sigma_horizontal"});
   pos_sigma.x = t.Find({"sigma_x", "sigma_e", "sigma_east", "sigma_lon"});
   pos_sigma.y = t.Find({"sigma_y", "sigma_n", "sigma_north", "sigma_lat"});
   pos_sigma.z = t.Find({"sigma_z", "sigma_v", "sigma_up", "sigma_height", "sigma_alt"});
