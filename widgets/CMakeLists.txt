@@ -7,7 +7,7 @@ add_library(aerotri_widgets STATIC
   scene_view.cc scene_view.h)
 target_include_directories(aerotri_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aerotri_widgets
-  PUBLIC aerotri_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL Eigen3::Eigen
+  PUBLIC aerotri_util Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL Eigen3::Eigen
   PRIVATE GDAL::GDAL ${VTK_LIBRARIES} aerotri_warnings)
 # VTK's object factories (OpenGL2 render window, FreeType text) register through autoinit.
 vtk_module_autoinit(TARGETS aerotri_widgets MODULES ${VTK_LIBRARIES})

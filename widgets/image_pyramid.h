@@ -30,7 +30,8 @@
 
 #include "core/util/progress.h"
 
-namespace aerotri::widgets {
+namespace aerotri {
+namespace widgets {
 
 inline constexpr int kTileSize = 256;  // pixels per tile side at every level
 
@@ -82,4 +83,5 @@ class ImagePyramid {
   std::unique_ptr<Pool> pool_;
 };
 
-}  // namespace aerotri::widgets
+}  // namespace widgets
+}  // namespace aerotri

@@ -25,7 +25,8 @@
 #include <memory>
 #include <vector>
 
-namespace aerotri::widgets {
+namespace aerotri {
+namespace widgets {
 
 class ImagePyramid;
 
@@ -136,4 +137,5 @@ class ImageView : public QWidget {
   double last_paint_ms_ = 0.0;
 };
 
-}  // namespace aerotri::widgets
+}  // namespace widgets
+}  // namespace aerotri

@@ -22,7 +22,8 @@
 #include <memory>
 #include <vector>
 
-namespace aerotri::widgets {
+namespace aerotri {
+namespace widgets {
 
 struct SceneCamera {
   QString name;                                                    // image name
@@ -96,4 +97,5 @@ class SceneView : public QOpenGLWidget {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace aerotri::widgets
+}  // namespace widgets
+}  // namespace aerotri

@@ -1,19 +1,124 @@
-// aerotri: the workstation GUI.
+// aerotri: the workstation GUI (DESIGN.md §7). Parses the command line, installs the
+// translation and the log sink, and hands over to MainWindow (or to the automation).
 #include <QApplication>
-#include <QMainWindow>
+#include <QCommandLineParser>
+#include <QLibraryInfo>
+#include <QLocale>
 #include <QSurfaceFormat>
+#include <QTranslator>
+
+#include "app/gui/automation.h"
+#include "app/gui/docks.h"
+#include "app/gui/main_window.h"
+#include "core/util/log.h"
 
 int main(int argc, char** argv) {
   // VTK's OpenGL2 backend needs a 3.2 core profile; must be set before QApplication.
   QSurfaceFormat format;
   format.setVersion(3, 2);
   format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
   QSurfaceFormat::setDefaultFormat(format);
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("Aerotri"));
-  QMainWindow window;
-  window.setWindowTitle(QApplication::translate("MainWindow", "Aerotri"));
-  window.resize(1280, 800);
-  window.show();
-  return app.exec();
+  QApplication::setOrganizationName(QStringLiteral("Aerotri"));
+  QApplication::setApplicationVersion(QStringLiteral(AEROTRI_VERSION));
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      QApplication::translate("main", "Aerial triangulation workstation"));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  const QCommandLineOption project_opt(QStringLiteral("project"),
+                                       QApplication::translate("main", "Project file to open."),
+                                       QStringLiteral("file"));
+  const QCommandLineOption view_opt(
+      QStringLiteral("view"),
+      QApplication::translate("main", "View to show: image, scene, points."),
+      QStringLiteral("name"));
+  const QCommandLineOption shot_opt(
+      QStringLiteral("screenshot"),
+      QApplication::translate("main", "Render the view into this PNG and exit."),
+      QStringLiteral("file"));
+  const QCommandLineOption image_opt(
+      QStringLiteral("image"), QApplication::translate("main", "Image to show in the image view."),
+      QStringLiteral("name"));
+  const QCommandLineOption point_opt(
+      QStringLiteral("point"),
+      QApplication::translate("main", "Control point to select and centre on."),
+      QStringLiteral("id"));
+  const QCommandLineOption lang_opt(
+      QStringLiteral("lang"),
+      QApplication::translate("main",
+                              "User interface language (e.g. de, en); default: system locale."),
+      QStringLiteral("code"));
+  const QCommandLineOption size_opt(
+      QStringLiteral("size"),
+      QApplication::translate("main", "Window size for screenshots, WIDTHxHEIGHT."),
+      QStringLiteral("size"), QStringLiteral("1600x1000"));
+  parser.addOptions({project_opt, view_opt, shot_opt, image_opt, point_opt, lang_opt, size_opt});
+  parser.addPositionalArgument(QStringLiteral("project"),
+                               QApplication::translate("main", "Project file to open."),
+                               QStringLiteral("[project]"));
+  parser.process(app);
+
+  // Language: --lang, else the system locale. English is the source language (no file).
+  const QLocale locale =
+      parser.isSet(lang_opt) ? QLocale(parser.value(lang_opt)) : QLocale::system();
+  QLocale::setDefault(locale);
+  QTranslator qt_translator, translator;
+  if (qt_translator.load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
+                         QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+    QApplication::installTranslator(&qt_translator);
+  if (translator.load(locale, QStringLiteral("aerotri"), QStringLiteral("_"),
+                      QStringLiteral(":/i18n")))
+    QApplication::installTranslator(&translator);
+
+  aerotri::gui::MainWindow window;
+  // Core logs go to the log dock (queued: core may log from worker threads) and stderr.
+  aerotri::gui::LogView* log_view = window.logView();
+  aerotri::SetLogSink([log_view](aerotri::LogLevel level, const std::string& message) {
+    std::fprintf(stderr, "%s\n", message.c_str());
+    QMetaObject::invokeMethod(log_view, "Append", Qt::QueuedConnection,
+                              Q_ARG(int, static_cast<int>(level)),
+                              Q_ARG(QString, QString::fromStdString(message)));
+  });
+
+  QString project = parser.value(project_opt);
+  if (project.isEmpty() && !parser.positionalArguments().isEmpty())
+    project = parser.positionalArguments().front();
+
+  int code;
+  if (parser.isSet(shot_opt)) {
+    if (project.isEmpty()) {
+      std::fprintf(stderr, "aerotri: --screenshot needs --project\n");
+      return 1;
+    }
+    const QStringList wh = parser.value(size_opt).split(QLatin1Char('x'));
+    if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());
+    window.show();
+    aerotri::gui::AutomationOptions o;
+    o.project = project;
+    o.view = parser.value(view_opt);
+    o.screenshot = parser.value(shot_opt);
+    o.image = parser.value(image_opt);
+    o.point = parser.value(point_opt);
+    aerotri::gui::StartAutomation(&window, o);
+    code = app.exec();
+  } else {
+    window.show();
+    if (!project.isEmpty() && window.OpenProject(project)) {
+      if (parser.isSet(view_opt)) window.ShowView(parser.value(view_opt));
+      if (parser.isSet(point_opt)) {
+        // Same navigation as a double-click on the point in the problems dock.
+        window.Navigate({"control point", parser.value(point_opt).toStdString()});
+        window.ShowView(QStringLiteral("image"));
+      }
+      if (parser.isSet(image_opt))
+        window.Navigate({"image", parser.value(image_opt).toStdString()});
+    }
+    code = app.exec();
+  }
+  aerotri::SetLogSink(nullptr);
+  return code;
 }

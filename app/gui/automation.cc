@@ -1,0 +1,115 @@
+#include "app/gui/automation.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QPixmap>
+#include <QTabWidget>
+#include <QThread>
+#include <QTimer>
+#include <cstdio>
+
+#include "app/gui/document.h"
+#include "app/gui/image_tab.h"
+#include "app/gui/main_window.h"
+#include "app/gui/scene_tab.h"
+#include "widgets/image_view.h"
+
+namespace aerotri::gui {
+namespace {
+
+void Fail(int code, const QString& message) {
+  std::fprintf(stderr, "aerotri: %s\n", message.toLocal8Bit().constData());
+  QCoreApplication::exit(code);
+}
+
+bool Drawn(MainWindow* w) {
+  QWidget* current = w->tabs()->currentWidget();
+  if (current == w->imageTab()) {
+    ImageTab* t = w->imageTab();
+    if (t->currentImage().empty()) return true;
+    widgets::ImageView* v = t->view();
+    return t->IsImageReady() && v->PendingTiles() == 0 && v->LastFrameComplete();
+  }
+  if (current == w->sceneTab()) return !w->sceneTab()->DemLoading();
+  return true;
+}
+
+}  // namespace
+
+bool WaitUntilDrawn(MainWindow* w, int timeout_ms) {
+  QElapsedTimer timer;
+  timer.start();
+  // Two consecutive "drawn" checks with a repaint in between: a paint may have been pending.
+  int stable = 0;
+  while (timer.elapsed() < timeout_ms) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    if (w->tabs()->currentWidget() == w->imageTab()) w->imageTab()->view()->repaint();
+    stable = Drawn(w) ? stable + 1 : 0;
+    if (stable >= 3) return true;
+    QThread::msleep(10);
+  }
+  return false;
+}
+
+void StartAutomation(MainWindow* w, const AutomationOptions& o) {
+  w->SetInteractive(false);
+  QTimer::singleShot(0, w, [w, o] {
+    if (!w->OpenProject(o.project, /*ask=*/false)) {
+      Fail(1, QStringLiteral("cannot open project %1").arg(o.project));
+      return;
+    }
+    if (!w->ShowView(o.view.isEmpty() ? QStringLiteral("image") : o.view)) {
+      Fail(1, QStringLiteral("unknown view '%1' (image, scene, points, graph, adjustment)")
+                  .arg(o.view));
+      return;
+    }
+    Document* doc = w->document();
+    ImageTab* tab = w->imageTab();
+    const std::string point = o.point.toStdString();
+    if (!point.empty()) {
+      if (!doc->project().FindControlPoint(point)) {
+        Fail(1, QStringLiteral("unknown control point '%1'").arg(o.point));
+        return;
+      }
+      tab->SetCurrentPoint(point);
+    }
+    std::string image = o.image.toStdString();
+    if (image.empty() && !point.empty()) {
+      for (const Suggestion& s : doc->Suggestions(point))
+        if (s.inside) {
+          image = s.image;
+          break;
+        }
+    }
+    if (image.empty() && !doc->project().images.empty()) image = doc->project().images.front().name;
+    if (!image.empty()) {
+      if (!doc->project().FindImage(image)) {
+        Fail(1, QStringLiteral("unknown image '%1'").arg(QString::fromStdString(image)));
+        return;
+      }
+      tab->OpenImage(image);
+    }
+    // Wait for the image pyramid, then centre on the point and wait for the tiles.
+    QElapsedTimer timer;
+    timer.start();
+    while (!image.empty() && !tab->IsImageReady() && timer.elapsed() < o.timeout_ms) {
+      QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+      QThread::msleep(5);
+    }
+    if (!point.empty()) tab->JumpToSuggestion();
+    if (!WaitUntilDrawn(w, std::max(1000, o.timeout_ms - int(timer.elapsed())))) {
+      Fail(2, QStringLiteral("timed out waiting for the view to be drawn"));
+      return;
+    }
+    const QPixmap shot = w->grab();
+    if (!shot.save(o.screenshot)) {
+      Fail(2, QStringLiteral("cannot write %1").arg(o.screenshot));
+      return;
+    }
+    std::fprintf(stderr, "aerotri: wrote %s (%dx%d)\n", o.screenshot.toLocal8Bit().constData(),
+                 shot.width(), shot.height());
+    QCoreApplication::exit(0);
+  });
+}
+
+}  // namespace aerotri::gui

@@ -1,0 +1,138 @@
+#pragma once
+// Document: the project being edited in the GUI, its file, undo stack and derived geometry.
+//
+// Every edit goes through a QUndoCommand on undoStack() (defined in document.cc); the commands are
+// the only code that mutates the Project. After any edit, undo or redo the document emits
+// changed(); views re-read what they show from it. "Modified" is the undo stack's clean state.
+//
+// Derived geometry (computed lazily, cached until the next edit that can change it):
+//  - the georeference (MakeGeoreference) and each image's measured pose (MeasuredPose);
+//  - each control point's position for suggestions (PointPosition): the point triangulated
+//    from its observations (core/sfm) once it has >= 2, else its surveyed coordinates;
+//    with exactly one observation, the ray of that observation cut at the surveyed height;
+//  - suggestions: the projection of that position into every image (ProjectPoint).
+// Poses are the measured ones until an adjustment exists (a later issue wires adjusted poses
+// in through SetPoseOverride()).
+//
+// GUI-thread only.
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/camera/pose.h"
+#include "core/geo/georeference.h"
+#include "core/project/project.h"
+
+namespace aerotri {
+namespace gui {
+
+// Where a suggestion for a point falls in one image.
+struct Suggestion {
+  std::string image;
+  Eigen::Vector2d px = Eigen::Vector2d::Zero();  // pixels (DESIGN.md §3)
+  double centre_distance = 0;                    // pixels from the image centre
+  bool inside = false;                           // within the image
+  bool observed = false;                         // the point has an observation in this image
+};
+
+enum class PointSource {
+  kNone,          // no usable position
+  kSurveyed,      // the control point's coordinates
+  kSingleRay,     // one observation, cut at the surveyed height
+  kTriangulated,  // >= 2 observations (core/sfm TriangulatePoint)
+};
+
+struct PointPosition {
+  PointSource source = PointSource::kNone;
+  Eigen::Vector3d enu = Eigen::Vector3d::Zero();
+  double max_reprojection_px = 0;  // for kTriangulated
+};
+
+class Document : public QObject {
+  Q_OBJECT
+ public:
+  explicit Document(QObject* parent = nullptr);
+  ~Document() override;
+
+  const Project& project() const { return project_; }
+  QUndoStack* undoStack() { return &undo_; }
+  // Path of the project file; empty for a new, never saved project.
+  QString filePath() const { return file_path_; }
+  bool isModified() const { return !undo_.isClean(); }
+  // "project.json" or "Untitled" (translated).
+  QString displayName() const;
+
+  // Replaces the document with an empty project (clears undo history).
+  void NewProject();
+  // Loads a project file; on failure returns false with a message naming file and item.
+  bool Load(const QString& path, QString* error);
+  // Loads `recovered` (an autosave) as if it were the file at `path`, marked modified.
+  bool LoadRecovered(const QString& path, const QString& autosave, QString* error);
+  // Saves atomically; on success the undo stack becomes clean and filePath() is `path`.
+  bool Save(const QString& path, QString* error);
+
+  // Folder for pyramids and other GUI caches: <project dir>/workspace (or a temp folder for
+  // an unsaved project).
+  std::filesystem::path WorkspaceDir() const;
+  std::filesystem::path PyramidDir() const { return WorkspaceDir() / "pyramids"; }
+
+  // Derived geometry (see the header comment). nullptr / nullopt when not computable.
+  const geo::Georeference* georef() const;
+  QString georefError() const;  // why georef() is null
+  std::optional<Pose> ImagePose(const std::string& image) const;
+  const Intrinsics* ImageIntrinsics(const std::string& image) const;
+  PointPosition PointPositionOf(const std::string& point_id) const;
+  // Suggestions for a point in every image with a pose, inside ones first by distance from the
+  // image centre, then the rest.
+  std::vector<Suggestion> Suggestions(const std::string& point_id) const;
+  // The surveyed point in ENU, nullopt if not finite or no georeference.
+  std::optional<Eigen::Vector3d> SurveyedEnu(const ControlPoint& p) const;
+
+  // Replaces a measured pose (adjusted poses, later issue); nullopt removes the override.
+  void SetPoseOverride(const std::string& image, std::optional<Pose> pose);
+
+  // ---- edits (each pushes one undoable command)
+  void SetObservation(const std::string& point_id, const std::string& image, Eigen::Vector2d px);
+  void RemoveObservation(const std::string& point_id, const std::string& image);
+  void AddPoint(const ControlPoint& point);
+  void UpdatePoint(const std::string& old_id, const ControlPoint& point);
+  void RemovePoint(const std::string& point_id);
+  // Replaces the whole project (imports); `text` names the command in the Edit menu.
+  void ReplaceProject(const Project& project, const QString& text);
+
+  // ---- for commands only
+  Project& mutableProject() { return project_; }
+  // Called by commands after they changed the project. geometry: images/sensors/CRS changed.
+  void NotifyChanged(bool geometry);
+
+ signals:
+  void changed();
+  void fileChanged();  // path or modified state changed (window title)
+
+ private:
+  void Reset(Project project, const QString& path);
+  void EnsureGeometry() const;
+
+  Project project_;
+  QString file_path_;
+  QUndoStack undo_;
+  std::map<std::string, Pose> pose_override_;
+  std::filesystem::path temp_workspace_;
+
+  // Lazily computed caches.
+  mutable bool geometry_valid_ = false;
+  mutable std::unique_ptr<geo::Georeference> georef_;
+  mutable QString georef_error_;
+  mutable std::map<std::string, Pose> poses_;
+  mutable std::map<std::string, PointPosition> positions_;
+};
+
+}  // namespace gui
+}  // namespace aerotri

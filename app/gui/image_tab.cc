@@ -1,0 +1,369 @@
+#include "app/gui/image_tab.h"
+
+#include <QAction>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QProgressBar>
+#include <QSlider>
+#include <QSplitter>
+#include <QToolBar>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrent>
+#include <cmath>
+
+#include "app/gui/document.h"
+#include "core/util/log.h"
+#include "widgets/image_pyramid.h"
+#include "widgets/image_view.h"
+
+namespace aerotri::gui {
+namespace {
+
+constexpr size_t kKeepOpen = 6;     // pyramids kept open for next/previous
+constexpr double kJumpScale = 2.0;  // widget px per image px after "jump to suggestion"
+
+QString Q(const std::string& s) {
+  return QString::fromStdString(s);
+}
+
+}  // namespace
+
+ImageTab::ImageTab(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
+  view_ = new widgets::ImageView(this);
+  list_ = new QTreeWidget(this);
+  list_->setHeaderLabels({tr("Image"), tr("Status"), tr("From centre [px]")});
+  list_->setRootIsDecorated(false);
+  list_->setUniformRowHeights(true);
+  list_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  point_label_ = new QLabel(this);
+  point_label_->setWordWrap(true);
+  cursor_label_ = new QLabel(this);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 0);
+  progress_->setVisible(false);
+
+  auto* toolbar = new QToolBar(this);
+  toolbar->addAction(tr("Fit"), view_, &widgets::ImageView::FitToWindow);
+  toolbar->addAction(tr("1:1"), this, [this] { view_->SetView(view_->CentrePx(), 1.0); });
+  loupe_action_ = toolbar->addAction(tr("Loupe"));
+  loupe_action_->setCheckable(true);
+  loupe_action_->setShortcut(QKeySequence(Qt::Key_L));
+  loupe_action_->setToolTip(tr("Magnifier next to the cursor (L)"));
+  connect(loupe_action_, &QAction::toggled, view_, &widgets::ImageView::SetLoupeEnabled);
+  toolbar->addSeparator();
+  toolbar->addWidget(new QLabel(tr("Brightness"), this));
+  brightness_ = new QSlider(Qt::Horizontal, this);
+  brightness_->setRange(-100, 100);
+  brightness_->setMaximumWidth(140);
+  toolbar->addWidget(brightness_);
+  toolbar->addWidget(new QLabel(tr("Contrast"), this));
+  contrast_ = new QSlider(Qt::Horizontal, this);
+  contrast_->setRange(-100, 100);  // gain 2^(v/50): 0.25 .. 4
+  contrast_->setMaximumWidth(140);
+  toolbar->addWidget(contrast_);
+  toolbar->addAction(tr("Reset display"), this, [this] {
+    brightness_->setValue(0);
+    contrast_->setValue(0);
+  });
+  auto apply_display = [this] {
+    view_->SetBrightnessContrast(brightness_->value(), std::pow(2.0, contrast_->value() / 50.0));
+  };
+  connect(brightness_, &QSlider::valueChanged, this, apply_display);
+  connect(contrast_, &QSlider::valueChanged, this, apply_display);
+
+  auto add_action = [this](const QString& text, QList<QKeySequence> keys, auto slot) {
+    auto* a = new QAction(text, this);
+    a->setShortcuts(keys);
+    a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    connect(a, &QAction::triggered, this, slot);
+    addAction(a);
+    return a;
+  };
+  add_action(tr("Next image"), {QKeySequence(Qt::Key_N), QKeySequence(Qt::Key_PageDown)},
+             [this] { Step(+1); });
+  add_action(tr("Previous image"), {QKeySequence(Qt::Key_P), QKeySequence(Qt::Key_PageUp)},
+             [this] { Step(-1); });
+  add_action(tr("Jump to suggestion"), {QKeySequence(Qt::Key_J), QKeySequence(Qt::Key_Space)},
+             [this] { JumpToSuggestion(); });
+  add_action(tr("Delete observation"), {QKeySequence(QKeySequence::Delete)},
+             [this] { DeleteObservation(); });
+  addAction(loupe_action_);
+  loupe_action_->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+
+  auto* left = new QWidget(this);
+  auto* left_layout = new QVBoxLayout(left);
+  left_layout->setContentsMargins(0, 0, 0, 0);
+  left_layout->addWidget(point_label_);
+  left_layout->addWidget(list_, 1);
+  auto* right = new QWidget(this);
+  auto* right_layout = new QVBoxLayout(right);
+  right_layout->setContentsMargins(0, 0, 0, 0);
+  right_layout->setSpacing(2);
+  right_layout->addWidget(toolbar);
+  right_layout->addWidget(view_, 1);
+  auto* status_row = new QHBoxLayout();
+  status_row->addWidget(cursor_label_, 1);
+  status_row->addWidget(progress_);
+  right_layout->addLayout(status_row);
+  auto* split = new QSplitter(this);
+  split->addWidget(left);
+  split->addWidget(right);
+  split->setStretchFactor(1, 4);
+  split->setSizes({260, 1000});
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(split);
+
+  connect(list_, &QTreeWidget::currentItemChanged, this,
+          [this](QTreeWidgetItem* item, QTreeWidgetItem*) {
+            if (!item) return;
+            const std::string name = item->data(0, Qt::UserRole).toString().toStdString();
+            if (name != image_) {
+              jump_on_show_ = !point_.empty();
+              OpenImage(name);
+            }
+          });
+  connect(view_, &widgets::ImageView::placeRequested, this, &ImageTab::OnPlace);
+  connect(view_, &widgets::ImageView::cursorMoved, this, [this](QPointF px) {
+    if (std::isnan(px.x())) {
+      cursor_label_->clear();
+      return;
+    }
+    cursor_label_->setText(tr("x %1  y %2 px   zoom %3")
+                               .arg(px.x(), 0, 'f', 2)
+                               .arg(px.y(), 0, 'f', 2)
+                               .arg(view_->scale(), 0, 'g', 3));
+  });
+  connect(doc_, &Document::changed, this, &ImageTab::Refresh);
+  Refresh();
+}
+
+ImageTab::~ImageTab() {
+  for (auto& [name, w] : loading_) w->waitForFinished();
+}
+
+bool ImageTab::IsImageReady() const {
+  return view_->pyramid() != nullptr && !image_.empty() && loading_.count(image_) == 0;
+}
+
+void ImageTab::Refresh() {
+  const Project& p = doc_->project();
+  if (!image_.empty() && !p.FindImage(image_)) {
+    image_.clear();
+    view_->SetPyramid(nullptr);
+  }
+  if (!point_.empty() && !p.FindControlPoint(point_)) point_.clear();
+  view_->SetPlacementEnabled(!point_.empty() && !image_.empty());
+  RefreshList();
+  RefreshMarkers();
+}
+
+void ImageTab::RefreshList() {
+  const Project& p = doc_->project();
+  QSignalBlocker block(list_);
+  list_->clear();
+  QTreeWidgetItem* current = nullptr;
+  auto add = [&](const std::string& name, const QString& status, double dist) {
+    auto* item = new QTreeWidgetItem(list_);
+    item->setText(0, Q(name));
+    item->setData(0, Qt::UserRole, Q(name));
+    item->setText(1, status);
+    if (dist >= 0) item->setText(2, QString::number(dist, 'f', 0));
+    if (name == image_) current = item;
+  };
+  if (point_.empty()) {
+    point_label_->setText(tr("No control point selected: all images."));
+    for (const Image& img : p.images) add(img.name, QString(), -1);
+  } else {
+    const PointPosition pos = doc_->PointPositionOf(point_);
+    QString source;
+    switch (pos.source) {
+      case PointSource::kNone:
+        source = tr("no position (check CRS and poses)");
+        break;
+      case PointSource::kSurveyed:
+        source = tr("from surveyed coordinates");
+        break;
+      case PointSource::kSingleRay:
+        source = tr("from 1 observation at the surveyed height");
+        break;
+      case PointSource::kTriangulated:
+        source = tr("triangulated, max. residual %1 px").arg(pos.max_reprojection_px, 0, 'f', 2);
+        break;
+    }
+    point_label_->setText(tr("Point %1: suggestions %2").arg(Q(point_), source));
+    for (const Suggestion& s : doc_->Suggestions(point_)) {
+      if (!s.inside && !s.observed) continue;
+      add(s.image, s.observed ? tr("placed") : tr("suggested"), s.centre_distance);
+    }
+  }
+  if (current) list_->setCurrentItem(current);
+}
+
+void ImageTab::RefreshMarkers() {
+  std::vector<widgets::ImageMarker> markers;
+  if (image_.empty()) {
+    view_->SetMarkers({});
+    return;
+  }
+  const Project& p = doc_->project();
+  const auto pose = doc_->ImagePose(image_);
+  const Intrinsics* k = doc_->ImageIntrinsics(image_);
+  for (const ControlPoint& cp : p.control_points) {
+    const bool active = cp.id == point_;
+    bool observed = false;
+    for (const Observation& o : cp.observations) {
+      if (o.image != image_) continue;
+      observed = true;
+      widgets::ImageMarker m;
+      m.px = QPointF(o.px.x(), o.px.y());
+      m.kind = widgets::ImageMarker::Kind::kObservation;
+      m.label = Q(cp.id);
+      m.active = active;
+      markers.push_back(m);
+    }
+    // Suggestions of the selected point always; of other points only where not yet placed.
+    if (!pose || !k || (observed && !active)) continue;
+    const PointPosition pos = doc_->PointPositionOf(cp.id);
+    if (pos.source == PointSource::kNone) continue;
+    if (auto px = ProjectPoint(*k, *pose, pos.enu); px && k->Contains(*px)) {
+      widgets::ImageMarker m;
+      m.px = QPointF(px->x(), px->y());
+      m.kind = widgets::ImageMarker::Kind::kSuggestion;
+      m.label = observed ? QString() : Q(cp.id);
+      m.active = active;
+      markers.push_back(m);
+    }
+  }
+  view_->SetMarkers(std::move(markers));
+}
+
+bool ImageTab::OpenImage(const std::string& name) {
+  const Image* img = doc_->project().FindImage(name);
+  if (!img) return false;
+  image_ = name;
+  view_->SetPlacementEnabled(!point_.empty());
+  RefreshList();
+  for (auto& [n, pyr] : open_) {
+    if (n == name) {
+      ShowPyramid(name, pyr);
+      return true;
+    }
+  }
+  if (!loading_.count(name)) StartLoad(name, /*report=*/true);
+  progress_->setVisible(true);
+  emit status(tr("Opening %1 ...").arg(Q(name)));
+  return true;
+}
+
+void ImageTab::Prefetch(const std::string& name) {
+  if (name.empty() || loading_.count(name)) return;
+  for (auto& [n, pyr] : open_)
+    if (n == name) return;
+  // Build/open the next image's pyramid in the background; failures are reported when the
+  // operator opens it.
+  StartLoad(name, /*report=*/false);
+}
+
+void ImageTab::StartLoad(const std::string& name, bool report) {
+  const Image* img = doc_->project().FindImage(name);
+  if (!img) return;
+  const std::filesystem::path source = doc_->project().Resolve(img->path);
+  const std::filesystem::path cache = doc_->PyramidDir();
+  auto watcher = std::make_unique<QFutureWatcher<PyramidResult>>();
+  auto* w = watcher.get();
+  connect(w, &QFutureWatcherBase::finished, this, [this, name, w, report] {
+    const PyramidResult r = w->result();
+    std::shared_ptr<widgets::ImagePyramid> pyr = r.pyramid;
+    if (!pyr && (report || name == image_)) {
+      LogError("image '" + name + "': " + r.error);
+      emit status(tr("Cannot open image %1: %2").arg(Q(name), QString::fromStdString(r.error)));
+    }
+    auto node = loading_.extract(name);
+    progress_->setVisible(!loading_.empty());
+    if (pyr) {
+      open_.emplace_back(name, pyr);
+      if (open_.size() > kKeepOpen) open_.erase(open_.begin());
+      if (name == image_) ShowPyramid(name, pyr);
+    }
+    node.mapped().release()->deleteLater();
+  });
+  watcher->setFuture(QtConcurrent::run([source, cache] {
+    // Exceptions must not cross the thread boundary as QUnhandledException: carry the text.
+    PyramidResult r;
+    try {
+      r.pyramid = widgets::ImagePyramid::Open(source, cache, Progress::Null());
+    } catch (const std::exception& e) {
+      r.error = e.what();
+    }
+    return r;
+  }));
+  loading_[name] = std::move(watcher);
+}
+
+void ImageTab::ShowPyramid(const std::string& name, std::shared_ptr<widgets::ImagePyramid> p) {
+  view_->SetPyramid(std::move(p), /*keep_view=*/!jump_on_show_);
+  RefreshMarkers();
+  if (jump_on_show_) JumpToSuggestion();
+  jump_on_show_ = false;
+  emit status(tr("Image %1").arg(Q(name)));
+  emit imageShown(Q(name));
+  // Warm the next image in the list.
+  const int row = list_->currentItem() ? list_->indexOfTopLevelItem(list_->currentItem()) : -1;
+  if (row >= 0 && row + 1 < list_->topLevelItemCount())
+    Prefetch(list_->topLevelItem(row + 1)->data(0, Qt::UserRole).toString().toStdString());
+}
+
+void ImageTab::SetCurrentPoint(const std::string& id) {
+  if (id == point_) return;
+  point_ = id;
+  Refresh();
+  emit currentPointChanged(Q(id));
+  if (!point_.empty()) JumpToSuggestion();
+}
+
+bool ImageTab::JumpToSuggestion() {
+  if (point_.empty() || image_.empty() || !view_->pyramid()) return false;
+  const ControlPoint* cp = doc_->project().FindControlPoint(point_);
+  if (!cp) return false;
+  QPointF target(qQNaN(), qQNaN());
+  for (const Observation& o : cp->observations)
+    if (o.image == image_) target = QPointF(o.px.x(), o.px.y());
+  if (std::isnan(target.x())) {
+    const auto pose = doc_->ImagePose(image_);
+    const Intrinsics* k = doc_->ImageIntrinsics(image_);
+    const PointPosition pos = doc_->PointPositionOf(point_);
+    if (!pose || !k || pos.source == PointSource::kNone) return false;
+    auto px = ProjectPoint(*k, *pose, pos.enu);
+    if (!px) return false;
+    target = QPointF(px->x(), px->y());
+  }
+  view_->SetView(target, std::max(view_->scale(), kJumpScale));
+  return true;
+}
+
+void ImageTab::Step(int delta) {
+  const int n = list_->topLevelItemCount();
+  if (n == 0) return;
+  int row = list_->currentItem() ? list_->indexOfTopLevelItem(list_->currentItem()) : -1;
+  row = std::clamp(row + delta, 0, n - 1);
+  list_->setCurrentItem(list_->topLevelItem(row));
+}
+
+void ImageTab::OnPlace(QPointF px) {
+  if (point_.empty() || image_.empty()) return;
+  doc_->SetObservation(point_, image_, Eigen::Vector2d(px.x(), px.y()));
+  emit status(tr("Placed %1 in %2 at %3, %4")
+                  .arg(Q(point_), Q(image_))
+                  .arg(px.x(), 0, 'f', 2)
+                  .arg(px.y(), 0, 'f', 2));
+}
+
+void ImageTab::DeleteObservation() {
+  if (point_.empty() || image_.empty()) return;
+  doc_->RemoveObservation(point_, image_);
+}
+
+}  // namespace aerotri::gui

@@ -1,0 +1,105 @@
+#pragma once
+// ImageTab: CP/GCP placement. An image list (left) and the tiled ImageView (right).
+//
+// With a control point selected, the list holds the images whose projected suggestion falls
+// inside the image (plus images where the point is already observed), ordered by the
+// suggestion's distance from the image centre. The view shows a green marker at the suggestion
+// and a cyan one at a placed observation; a click (or dragging the cyan marker) places the
+// observation through the document's undo stack. After every edit the document re-triangulates
+// the point, so the suggestions in the remaining images move as the operator clicks.
+//
+// Keyboard (shortcuts active anywhere in the tab): N / Page Down next image, P / Page Up
+// previous image, J / Space jump to the suggestion (auto-zoom), Delete remove the observation,
+// L loupe; the view itself handles + / - / arrows / Home / 1.
+//
+// Pyramids are opened (and built once) off the GUI thread; imageShown() fires when an image is
+// on screen.
+
+#include <QFutureWatcher>
+#include <QWidget>
+#include <map>
+#include <memory>
+#include <string>
+
+class QAction;
+class QLabel;
+class QSlider;
+class QTreeWidget;
+class QTreeWidgetItem;
+class QProgressBar;
+
+namespace aerotri {
+namespace widgets {
+class ImagePyramid;
+class ImageView;
+}  // namespace widgets
+}  // namespace aerotri
+
+namespace aerotri {
+namespace gui {
+
+class Document;
+
+// Outcome of opening a pyramid on a worker thread.
+struct PyramidResult {
+  std::shared_ptr<widgets::ImagePyramid> pyramid;
+  std::string error;  // empty on success
+};
+
+class ImageTab : public QWidget {
+  Q_OBJECT
+ public:
+  ImageTab(Document* doc, QWidget* parent = nullptr);
+  ~ImageTab() override;
+
+  widgets::ImageView* view() const { return view_; }
+  const std::string& currentImage() const { return image_; }
+  const std::string& currentPoint() const { return point_; }
+
+  // Opens an image (asynchronously when its pyramid is not open yet). Returns false if the
+  // project has no such image.
+  bool OpenImage(const std::string& name);
+  // Selects the control point to place ("" = none).
+  void SetCurrentPoint(const std::string& id);
+  // Centres the view on the current point's suggestion (or observation) at >= 2x zoom.
+  bool JumpToSuggestion();
+  // The image currently shown has its pyramid loaded.
+  bool IsImageReady() const;
+
+ signals:
+  void imageShown(const QString& name);
+  void currentPointChanged(const QString& id);
+  void status(const QString& message);
+
+ private slots:
+  void Refresh();
+
+ private:
+  void RefreshList();
+  void RefreshMarkers();
+  void Step(int delta);
+  void OnPlace(QPointF px);
+  void DeleteObservation();
+  void ShowPyramid(const std::string& name, std::shared_ptr<widgets::ImagePyramid> p);
+  void Prefetch(const std::string& name);
+  void StartLoad(const std::string& name, bool report);
+
+  Document* doc_;
+  widgets::ImageView* view_;
+  QTreeWidget* list_;
+  QLabel* point_label_;
+  QLabel* cursor_label_;
+  QProgressBar* progress_;
+  QSlider* brightness_;
+  QSlider* contrast_;
+  QAction* loupe_action_;
+  std::string image_, point_;
+  bool jump_on_show_ = false;
+
+  // Open pyramids, most recent last (a handful are kept for quick next/previous).
+  std::vector<std::pair<std::string, std::shared_ptr<widgets::ImagePyramid>>> open_;
+  std::map<std::string, std::unique_ptr<QFutureWatcher<PyramidResult>>> loading_;
+};
+
+}  // namespace gui
+}  // namespace aerotri

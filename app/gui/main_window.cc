@@ -1,0 +1,324 @@
+#include "app/gui/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTabWidget>
+
+#include "app/gui/autosave.h"
+#include "app/gui/docks.h"
+#include "app/gui/document.h"
+#include "app/gui/image_tab.h"
+#include "app/gui/points_tab.h"
+#include "app/gui/scene_tab.h"
+#include "core/util/log.h"
+
+namespace aerotri::gui {
+namespace {
+
+constexpr int kMaxRecent = 8;
+const char* kRecentKey = "recentProjects";
+
+// A central tab whose stage has not been run for this project (later issues fill them).
+QWidget* NotRunPlaceholder(const QString& text, QWidget* parent) {
+  auto* label = new QLabel(text, parent);
+  label->setAlignment(Qt::AlignCenter);
+  label->setWordWrap(true);
+  label->setStyleSheet(QStringLiteral("color: gray; font-size: 15px"));
+  return label;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  qRegisterMetaType<ItemRef>();
+  doc_ = new Document(this);
+  autosaver_ = new Autosaver(doc_, 30000, this);
+
+  tabs_ = new QTabWidget(this);
+  image_tab_ = new ImageTab(doc_, tabs_);
+  scene_tab_ = new SceneTab(doc_, tabs_);
+  points_tab_ = new PointsTab(doc_, tabs_);
+  tabs_->addTab(image_tab_, tr("Image"));
+  tabs_->addTab(scene_tab_, tr("Scene 3D"));
+  tabs_->addTab(points_tab_, tr("Control points"));
+  tabs_->addTab(NotRunPlaceholder(tr("View graph: not yet run.\nRun view selection to see which "
+                                     "images overlap."),
+                                  tabs_),
+                tr("View graph"));
+  tabs_->addTab(NotRunPlaceholder(tr("Adjustment: not yet run.\nRun the bundle adjustment to "
+                                     "see residuals and check point errors."),
+                                  tabs_),
+                tr("Adjustment"));
+  setCentralWidget(tabs_);
+
+  auto dock = [this](const QString& title, const QString& object_name, QWidget* w,
+                     Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(object_name);
+    d->setWidget(w);
+    addDockWidget(area, d);
+    return d;
+  };
+  tree_ = new ProjectTree(doc_, this);
+  problems_ = new ProblemsList(doc_, this);
+  log_ = new LogView(this);
+  properties_ = new PropertiesView(doc_, this);
+  QDockWidget* project_dock =
+      dock(tr("Project"), QStringLiteral("project"), tree_, Qt::LeftDockWidgetArea);
+  QDockWidget* props_dock =
+      dock(tr("Properties"), QStringLiteral("properties"), properties_, Qt::LeftDockWidgetArea);
+  QDockWidget* problems_dock =
+      dock(tr("Problems"), QStringLiteral("problems"), problems_, Qt::BottomDockWidgetArea);
+  QDockWidget* log_dock = dock(tr("Log"), QStringLiteral("log"), log_, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(problems_dock, log_dock);
+  problems_dock->raise();
+  resizeDocks({project_dock, props_dock}, {300, 300}, Qt::Horizontal);
+  resizeDocks({problems_dock}, {170}, Qt::Vertical);
+
+  problem_counts_ = new QLabel(this);
+  statusBar()->addPermanentWidget(problem_counts_);
+
+  connect(problems_, &ProblemsList::navigate, this, &MainWindow::Navigate);
+  connect(problems_, &ProblemsList::countsChanged, this, [this](int errors, int warnings) {
+    problem_counts_->setText(tr("%n error(s)", "", errors) + QStringLiteral(", ") +
+                             tr("%n warning(s)", "", warnings));
+  });
+  connect(tree_, &ProjectTree::itemSelected, properties_, &PropertiesView::Show);
+  connect(tree_, &ProjectTree::itemOpened, this, &MainWindow::Navigate);
+  connect(points_tab_, &PointsTab::currentPointChanged, this, [this](const QString& id) {
+    image_tab_->SetCurrentPoint(id.toStdString());
+    properties_->Show({"control point", id.toStdString()});
+  });
+  connect(image_tab_, &ImageTab::currentPointChanged, this,
+          [this](const QString& id) { points_tab_->SelectPoint(id.toStdString()); });
+  connect(image_tab_, &ImageTab::imageShown, this,
+          [this](const QString& name) { scene_tab_->SetHighlightedImage(name.toStdString()); });
+  connect(image_tab_, &ImageTab::status, this, &MainWindow::ShowStatus);
+  connect(scene_tab_, &SceneTab::imagePicked, this, [this](const QString& name) {
+    tabs_->setCurrentWidget(image_tab_);
+    image_tab_->OpenImage(name.toStdString());
+  });
+  connect(doc_, &Document::fileChanged, this, &MainWindow::UpdateTitle);
+  connect(autosaver_, &Autosaver::autosaved, this,
+          [this](const QString& path) { ShowStatus(tr("Autosaved to %1").arg(path)); });
+
+  CreateActions();
+  UpdateTitle();
+  resize(1440, 900);
+  QSettings settings;
+  restoreState(settings.value(QStringLiteral("windowState")).toByteArray());
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::CreateActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* a = file->addAction(tr("&New project"), this, [this] {
+    if (!MaybeSave()) return;
+    autosaver_->Discard();
+    doc_->NewProject();
+  });
+  a->setShortcut(QKeySequence::New);
+  a = file->addAction(tr("&Open..."), this, [this] {
+    if (!MaybeSave()) return;
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open project"), QString(), tr("Aerotri projects (*.json);;All files (*)"));
+    if (!path.isEmpty()) OpenProject(path);
+  });
+  a->setShortcut(QKeySequence::Open);
+  recent_menu_ = file->addMenu(tr("Open &recent"));
+  RebuildRecentMenu();
+  file->addSeparator();
+  a = file->addAction(tr("&Save"), this, [this] {
+    if (doc_->filePath().isEmpty()) {
+      const QString path =
+          QFileDialog::getSaveFileName(this, tr("Save project"), QStringLiteral("project.json"),
+                                       tr("Aerotri projects (*.json)"));
+      if (!path.isEmpty()) SaveProjectAs(path);
+    } else {
+      SaveProjectAs(doc_->filePath());
+    }
+  });
+  a->setShortcut(QKeySequence::Save);
+  a = file->addAction(tr("Save &as..."), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save project as"), doc_->filePath(),
+                                                      tr("Aerotri projects (*.json)"));
+    if (!path.isEmpty()) SaveProjectAs(path);
+  });
+  a->setShortcut(QKeySequence::SaveAs);
+  file->addSeparator();
+  a = file->addAction(tr("&Quit"), this, &QWidget::close);
+  a->setShortcut(QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  edit->addAction(tr("Check image &files"), problems_, &ProblemsList::CheckFiles);
+
+  AddImportActions(this, menuBar()->addMenu(tr("&Import")));
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  const std::pair<QString, QString> views[] = {{tr("&Image"), QStringLiteral("image")},
+                                               {tr("&Scene 3D"), QStringLiteral("scene")},
+                                               {tr("&Control points"), QStringLiteral("points")},
+                                               {tr("View &graph"), QStringLiteral("graph")},
+                                               {tr("&Adjustment"), QStringLiteral("adjustment")}};
+  int n = 1;
+  for (const auto& [text, name] : views) {
+    a = view->addAction(text, this, [this, name = name] { ShowView(name); });
+    a->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_0 + n++)));
+  }
+  view->addSeparator();
+  for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+
+  QMenu* place = menuBar()->addMenu(tr("&Placement"));
+  place->addActions(image_tab_->actions());
+}
+
+void MainWindow::UpdateTitle() {
+  setWindowTitle(tr("%1[*] - Aerotri").arg(doc_->displayName()));
+  setWindowModified(doc_->isModified());
+}
+
+void MainWindow::ShowStatus(const QString& message) {
+  statusBar()->showMessage(message, 8000);
+}
+
+bool MainWindow::OpenProject(const QString& path, bool ask) {
+  QString error;
+  const QString recovery = Autosaver::RecoveryFileFor(QFileInfo(path).absoluteFilePath());
+  bool ok = false;
+  if (!recovery.isEmpty() && ask) {
+    const auto answer = QMessageBox::question(
+        this, tr("Recover unsaved changes?"),
+        tr("An autosave of %1 is newer than the project file. Aerotri may have been closed "
+           "without saving.\n\nRecover the autosaved changes?")
+            .arg(QFileInfo(path).fileName()),
+        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+    if (answer == QMessageBox::Yes) {
+      ok = doc_->LoadRecovered(path, recovery, &error);
+      if (ok) ShowStatus(tr("Recovered autosaved changes from %1").arg(recovery));
+    }
+  }
+  if (!ok) ok = doc_->Load(path, &error);
+  if (!ok) {
+    LogError(error.toStdString());
+    if (interactive_) QMessageBox::warning(this, tr("Cannot open project"), error);
+    return false;
+  }
+  AddRecent(doc_->filePath());
+  if (!doc_->project().images.empty()) image_tab_->OpenImage(doc_->project().images.front().name);
+  return true;
+}
+
+bool MainWindow::SaveProjectAs(const QString& path) {
+  QString error;
+  if (!doc_->Save(path, &error)) {
+    LogError(error.toStdString());
+    if (interactive_) QMessageBox::warning(this, tr("Cannot save project"), error);
+    return false;
+  }
+  autosaver_->Discard();
+  AddRecent(doc_->filePath());
+  ShowStatus(tr("Saved %1").arg(doc_->filePath()));
+  return true;
+}
+
+bool MainWindow::ShowView(const QString& name) {
+  const QStringList names = {QStringLiteral("image"), QStringLiteral("scene"),
+                             QStringLiteral("points"), QStringLiteral("graph"),
+                             QStringLiteral("adjustment")};
+  const int i = names.indexOf(name);
+  if (i < 0) return false;
+  tabs_->setCurrentIndex(i);
+  return true;
+}
+
+void MainWindow::Navigate(const ItemRef& ref) {
+  tree_->SelectItem(ref);
+  properties_->Show(ref);
+  if (ref.kind == "image") {
+    tabs_->setCurrentWidget(image_tab_);
+    image_tab_->OpenImage(ref.id);
+  } else if (ref.kind == "control point") {
+    tabs_->setCurrentWidget(points_tab_);
+    points_tab_->SelectPoint(ref.id);
+    image_tab_->SetCurrentPoint(ref.id);
+  } else if (ref.kind == "observation") {
+    const size_t at = ref.id.find('@');
+    const std::string point = ref.id.substr(0, at);
+    tabs_->setCurrentWidget(image_tab_);
+    image_tab_->SetCurrentPoint(point);
+    if (at != std::string::npos) image_tab_->OpenImage(ref.id.substr(at + 1));
+    image_tab_->JumpToSuggestion();
+  }
+}
+
+bool MainWindow::MaybeSave() {
+  if (!doc_->isModified()) return true;
+  const auto answer = QMessageBox::warning(
+      this, tr("Unsaved changes"),
+      tr("%1 has unsaved changes. Save them?").arg(doc_->displayName()),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) {
+    QString path = doc_->filePath();
+    if (path.isEmpty())
+      path = QFileDialog::getSaveFileName(this, tr("Save project"), QStringLiteral("project.json"),
+                                          tr("Aerotri projects (*.json)"));
+    return !path.isEmpty() && SaveProjectAs(path);
+  }
+  autosaver_->Discard();  // a deliberate discard leaves nothing to recover
+  return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!MaybeSave()) {
+    e->ignore();
+    return;
+  }
+  QSettings settings;
+  settings.setValue(QStringLiteral("windowState"), saveState());
+  e->accept();
+}
+
+void MainWindow::AddRecent(const QString& path) {
+  if (path.isEmpty()) return;
+  QSettings settings;
+  QStringList list = settings.value(QString::fromLatin1(kRecentKey)).toStringList();
+  list.removeAll(path);
+  list.prepend(path);
+  while (list.size() > kMaxRecent) list.removeLast();
+  settings.setValue(QString::fromLatin1(kRecentKey), list);
+  RebuildRecentMenu();
+}
+
+void MainWindow::RebuildRecentMenu() {
+  if (!recent_menu_) return;
+  recent_menu_->clear();
+  const QStringList list = QSettings().value(QString::fromLatin1(kRecentKey)).toStringList();
+  for (const QString& path : list) {
+    recent_menu_->addAction(
+        QFileInfo(path).fileName() + QStringLiteral("  (") + path + QStringLiteral(")"), this,
+        [this, path] {
+          if (MaybeSave()) OpenProject(path);
+        });
+  }
+  recent_menu_->setEnabled(!list.isEmpty());
+}
+
+}  // namespace aerotri::gui

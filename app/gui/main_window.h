@@ -1,0 +1,90 @@
+#pragma once
+// MainWindow: the workstation shell (DESIGN.md §7). Docks: project tree, problems, log,
+// properties. Central tabs: Image, Scene 3D, Control points, View graph, Adjustment. Menus:
+// File (new/open/save/save as/recent/quit), Edit (undo/redo), Import, View.
+//
+// The window only wires parts together: the Document owns the project and the undo stack,
+// each tab/dock reads it, import actions live in import_actions.cc, autosave in autosave.h.
+
+#include <QMainWindow>
+#include <QString>
+#include <string>
+
+class QTabWidget;
+class QMenu;
+class QLabel;
+class QCloseEvent;
+
+namespace aerotri {
+namespace gui {
+
+class Autosaver;
+class Document;
+class ImageTab;
+class SceneTab;
+class PointsTab;
+class ProjectTree;
+class ProblemsList;
+class LogView;
+class PropertiesView;
+struct ItemRef;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  Document* document() const { return doc_; }
+  ImageTab* imageTab() const { return image_tab_; }
+  SceneTab* sceneTab() const { return scene_tab_; }
+  PointsTab* pointsTab() const { return points_tab_; }
+  ProblemsList* problems() const { return problems_; }
+  LogView* logView() const { return log_; }
+  QTabWidget* tabs() const { return tabs_; }
+  Autosaver* autosaver() const { return autosaver_; }
+
+  // Opens a project file (offering recovery of a newer autosave when `ask` is true). Returns
+  // false and shows/logs the error otherwise.
+  bool OpenProject(const QString& path, bool ask = true);
+  bool SaveProjectAs(const QString& path);
+  // Switches to a central tab by name: "image", "scene", "points", "graph", "adjustment".
+  bool ShowView(const QString& name);
+  // Goes to a project item (problems dock double-click, project tree activation).
+  void Navigate(const ItemRef& ref);
+  // Asks to save unsaved changes. false = the user cancelled.
+  bool MaybeSave();
+  // Off (automation): errors are logged instead of shown in message boxes.
+  void SetInteractive(bool on) { interactive_ = on; }
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+
+ private:
+  void CreateActions();
+  void UpdateTitle();
+  void AddRecent(const QString& path);
+  void RebuildRecentMenu();
+  void ShowStatus(const QString& message);
+
+  Document* doc_;
+  Autosaver* autosaver_;
+  QTabWidget* tabs_;
+  ImageTab* image_tab_;
+  SceneTab* scene_tab_;
+  PointsTab* points_tab_;
+  ProjectTree* tree_;
+  ProblemsList* problems_;
+  LogView* log_;
+  PropertiesView* properties_;
+  QMenu* recent_menu_ = nullptr;
+  QLabel* problem_counts_ = nullptr;
+  bool interactive_ = true;
+};
+
+// Import menu (import_actions.cc): adds the actions to `menu`, each editing the window's
+// document through one undoable command.
+void AddImportActions(MainWindow* window, QMenu* menu);
+
+}  // namespace gui
+}  // namespace aerotri

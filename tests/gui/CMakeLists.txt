@@ -1,0 +1,32 @@
+# GUI tests (DESIGN.md §8): QtTest executables driving the real main window, label gui.
+# QOpenGLWidget needs an X server: every test runs under `xvfb-run -a` (Mesa llvmpipe).
+find_program(XVFB_RUN xvfb-run)
+if(NOT XVFB_RUN)
+  message(WARNING "xvfb-run not found: GUI tests are not registered")
+  return()
+endif()
+
+set(AEROTRI_GUI_TEST_OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/output)
+add_executable(test_gui_workstation test_gui_workstation.cc test_project.cc test_project.h)
+set_target_properties(test_gui_workstation PROPERTIES AUTOMOC ON)
+target_link_libraries(test_gui_workstation PRIVATE aerotri_gui_lib Qt6::Test GDAL::GDAL aerotri_warnings)
+target_include_directories(test_gui_workstation PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_gui_workstation PRIVATE
+  AEROTRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  AEROTRI_GUI_TEST_OUTPUT="${AEROTRI_GUI_TEST_OUTPUT}"
+  AEROTRI_LUPDATE="$<TARGET_FILE:Qt6::lupdate>")
+add_test(NAME test_gui_workstation
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:test_gui_workstation>
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(test_gui_workstation PROPERTIES LABELS gui TIMEOUT 600
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
+
+# `aerotri --screenshot` end to end: the automation renders each view of the test block.
+add_executable(make_gui_test_block make_test_block.cc test_project.cc test_project.h)
+target_link_libraries(make_gui_test_block PRIVATE aerotri_project GDAL::GDAL aerotri_warnings)
+target_include_directories(make_gui_test_block PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME gui_screenshot_cli
+  COMMAND ${CMAKE_COMMAND} -DBLOCK=$<TARGET_FILE:make_gui_test_block> -DAEROTRI=$<TARGET_FILE:aerotri>
+          -DXVFB_RUN=${XVFB_RUN} -DOUT=${AEROTRI_GUI_TEST_OUTPUT}/cli
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_cli.cmake)
+set_tests_properties(gui_screenshot_cli PROPERTIES LABELS gui TIMEOUT 600)
