@@ -1,0 +1,100 @@
+// aerotri-cli run PROJECT [--matcher M] [--scene plane|dem] [--out DIR] [...]
+// Chains the stages after matching (core/pipeline/run.h) and writes report.json, report.html and
+// cameras.csv into the output folder (default: <project dir>/run).
+
+#include <cstdio>
+#include <filesystem>
+
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+#include "core/pipeline/run.h"
+#include "core/project/project.h"
+#include "core/store/workspace.h"
+#include "core/util/error.h"
+
+namespace aerotri::cli {
+namespace {
+
+const char* kUsage =
+    "run PROJECT [--matcher flann|homography|dem|reconstructing] [--scene plane|dem] [--out DIR]"
+    " [--scene-term] [--rounds N] [--tau-px PX] [--tau-m M] [--loss NAME] [--no-precision]"
+    " [--correspondences-from-truth [--truth-noise-px PX] [--truth-points-per-image N]"
+    " [--truth-outliers F] [--seed N]]";
+
+int RunRun(const Argv& argv, Progress& progress) {
+  Args args("run", argv,
+            {"matcher", "scene", "out", "rounds", "tau-px", "tau-m", "loss", "truth-noise-px",
+             "truth-points-per-image", "truth-outliers", "seed"},
+            {"correspondences-from-truth", "scene-term", "no-precision"});
+  args.RequirePositional(1, kUsage);
+  const Project project = LoadProject(args.positional()[0]);
+
+  pipeline::RunOptions o;
+  std::string matcher = args.GetOr("matcher", "flann");
+  if (matcher == "flann") matcher = "flann-kdtree";
+  o.matcher = matcher;
+  const std::string scene = args.GetOr("scene", "plane");
+  if (scene == "plane")
+    o.scene = pipeline::SceneKind::kPlane;
+  else if (scene == "dem")
+    o.scene = pipeline::SceneKind::kDem;
+  else
+    throw InputError("aerotri-cli run: --scene must be plane or dem (got '" + scene + "')");
+  o.scene_term = args.Has("scene-term");
+  if (const auto v = args.GetInt("rounds")) o.adjustment.outliers.rounds = int(*v);
+  if (const auto v = args.GetDouble("tau-px")) o.adjustment.outliers.max_reprojection_px = *v;
+  if (const auto v = args.GetDouble("tau-m")) o.adjustment.outliers.max_scene_distance_m = *v;
+  if (const auto v = args.Get("loss")) {
+    const auto t = adjust::LossTypeFromString(*v);
+    if (!t)
+      throw InputError(
+          "aerotri-cli run: --loss must be squared, huber, pseudo-huber, cauchy, "
+          "blake-zisserman or corrupted-gaussian (got '" +
+          *v + "')");
+    o.adjustment.adjust.reprojection.loss.type = *t;
+  }
+  o.adjustment.compute_precision = !args.Has("no-precision");
+  o.correspondences_from_truth = args.Has("correspondences-from-truth");
+  if (const auto v = args.GetDouble("truth-noise-px")) o.truth_correspondences.noise_px = *v;
+  if (const auto v = args.GetInt("truth-points-per-image"))
+    o.truth_correspondences.points_per_image = int(*v);
+  if (const auto v = args.GetDouble("truth-outliers"))
+    o.truth_correspondences.outlier_fraction = *v;
+  if (const auto v = args.GetInt("seed")) o.truth_correspondences.seed = uint64_t(*v);
+  if (o.correspondences_from_truth)  // the keypoint sigma is the simulated noise
+    o.triangulation.tie_sigma_px = std::max(0.05, o.truth_correspondences.noise_px);
+
+  const std::filesystem::path out = args.GetOr("out", (project.dir() / "run").string());
+  Workspace workspace(Workspace::PathForProject(project.file));
+  const pipeline::RunResult r = pipeline::RunPipeline(project, workspace, o, progress);
+  pipeline::WriteReport(r.report, r.state, out);
+
+  const auto& a = r.report.adjustment;
+  std::printf("run: %d images, %zu points, %d observations, %d outliers removed, sigma0 %.3f\n",
+              r.report.images, size_t(a.points), a.observations, a.loop.removed_total,
+              a.loop.final.sigma0);
+  std::printf("reprojection rms %.3f px; check points %zu: rmse horizontal %.4f m, vertical %.4f m",
+              a.reprojection.rms, a.check_points.count, a.check_points.rmse_horizontal,
+              a.check_points.rmse_vertical);
+  if (a.check_points.predicted_horizontal)
+    std::printf(" (predicted %.4f / %.4f m)", *a.check_points.predicted_horizontal,
+                *a.check_points.predicted_vertical);
+  std::printf("\n");
+  if (r.report.ground_truth)
+    std::printf(
+        "ground truth: camera position rmse %.4f m, rotation rmse %.5f deg, control point "
+        "rmse %.4f m\n",
+        r.report.ground_truth->camera_position_rmse_m,
+        r.report.ground_truth->camera_rotation_rmse_deg, r.report.ground_truth->point_rmse_m);
+  if (r.report.matching_from_truth)
+    std::printf("NOTE: test-only correspondences synthesized from truth.json\n");
+  std::printf("wrote %s/report.json, report.html, cameras.csv\n", out.string().c_str());
+  return 0;
+}
+
+const CommandRegistration kRegistration(
+    {"run", kUsage,
+     "triangulate and adjust the block, write report.json, report.html and cameras.csv", &RunRun});
+}  // namespace
+
+}  // namespace aerotri::cli

@@ -1,0 +1,89 @@
+#pragma once
+// Accuracy evaluation of an adjusted block: reprojection statistics, residual patterns over the
+// image (tiles, radial), check-point and GCP errors, histograms with Gauss and Laplace maximum
+// likelihood fits. Pure functions over core/adjust types; the report (report.h) prints them.
+//
+// Units: pixels for reprojection, metres (world ENU: x east, y north, z up) for points.
+// Residual convention: observed minus predicted is NOT used; everything is predicted - observed
+// (projection of the adjusted point minus the measured pixel) and adjusted - known for points.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/adjust/block.h"
+#include "core/adjust/bundle_adjuster.h"
+
+namespace aerotri::pipeline {
+
+struct Stats {
+  size_t count = 0;
+  double mean = 0, median = 0, std = 0;  // std: population (ML) standard deviation
+  double min = 0, max = 0;
+  double max_abs = 0;  // max |value|: the "max" of the report
+  double rms = 0;
+};
+Stats ComputeStats(std::vector<double> values);
+
+// Histogram with the maximum-likelihood Gauss (mean, ML sigma) and Laplace (median, mean
+// absolute deviation from the median) fits and their mean log-likelihoods per sample.
+struct Histogram {
+  double lo = 0, hi = 0, bin_width = 0;
+  std::vector<size_t> counts;
+  size_t total = 0;
+  double gauss_mean = 0, gauss_sigma = 0, gauss_loglik = 0;
+  double laplace_median = 0, laplace_b = 0, laplace_loglik = 0;
+  // Expected count in a bin [a, b) under each fit (for plotting the curves).
+  double GaussCount(double a, double b) const;
+  double LaplaceCount(double a, double b) const;
+};
+// Bins symmetric around 0 up to the 99th percentile of |value| (outliers go to the end bins).
+Histogram MakeHistogram(const std::vector<double>& values, int bins = 40);
+
+struct TileResidual {
+  int col = 0, row = 0;
+  size_t count = 0;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();  // mean residual vector, pixels
+};
+struct RadialBin {
+  double r_lo = 0, r_hi = 0;  // distance from the principal point, pixels
+  size_t count = 0;
+  double mean_dr = 0;  // mean radial component of the residual (+ outwards), pixels
+  double rms_dr = 0;
+};
+
+struct ReprojectionEvaluation {
+  size_t count = 0;
+  Stats x, y;
+  double rms = 0;              // sqrt(mean(dx^2 + dy^2))
+  std::vector<double> dx, dy;  // every active tie observation (histograms)
+  int tiles_x = 0, tiles_y = 0;
+  std::vector<TileResidual> tiles;  // over all sensors, in fractions of the image size
+  std::vector<RadialBin> radial;
+};
+// Active tie-point observations of active points.
+ReprojectionEvaluation EvaluateReprojection(const adjust::Block& block, int tiles_x = 8,
+                                            int tiles_y = 6, int radial_bins = 10);
+
+struct PointError {
+  std::string id;
+  int observations = 0;
+  Eigen::Vector3d error = Eigen::Vector3d::Zero();  // triangulated - known, metres
+  std::optional<Eigen::Vector3d> sigma;             // predicted (covariance), metres
+};
+struct ControlEvaluation {
+  size_t count = 0;
+  Stats x, y, z, norm;
+  double rmse_horizontal = 0, rmse_vertical = 0;
+  // RMS of the predicted sigmas over the points that have them (horizontal: sqrt(sx^2+sy^2)).
+  std::optional<double> predicted_horizontal, predicted_vertical;
+  std::vector<PointError> points;
+};
+// Errors of the control points of one kind. Check points must have been triangulated
+// (adjust::TriangulateCheckPoints); GCPs are re-intersected here from their image observations
+// with the adjusted cameras, so their error shows the misfit rather than the fixed coordinate.
+ControlEvaluation EvaluateControl(const adjust::Block& block, adjust::PointKind kind,
+                                  const adjust::Precision* precision);
+
+}  // namespace aerotri::pipeline

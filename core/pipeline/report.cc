@@ -1,0 +1,136 @@
+#include "core/pipeline/report.h"
+
+#include <cstdio>
+#include <fstream>
+
+#include "core/camera/attitude.h"
+#include "core/util/error.h"
+
+namespace aerotri::pipeline {
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+template <typename T>
+ojson Opt(const std::optional<T>& v) {
+  return v ? ojson(*v) : ojson(nullptr);
+}
+
+ojson Vec(const Eigen::Vector3d& v) {
+  return ojson::array({v.x(), v.y(), v.z()});
+}
+
+ojson Component(const Stats& s) {
+  return {{"mean", s.mean}, {"median", s.median}, {"std", s.std}, {"max", s.max_abs}};
+}
+
+ojson Control(const ControlEvaluation& e) {
+  return {{"count", e.count},
+          {"x", Component(e.x)},
+          {"y", Component(e.y)},
+          {"z", Component(e.z)},
+          {"norm",
+           {{"mean", e.norm.mean},
+            {"median", e.norm.median},
+            {"max", e.norm.max},
+            {"rms", e.norm.rms}}}};
+}
+
+void WriteFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(Location{path.string(), 0, ""}, "cannot write the file");
+  out << text;
+  if (!out) throw InputError(Location{path.string(), 0, ""}, "write failed");
+}
+
+}  // namespace
+
+nlohmann::ordered_json ReportToJson(const RunReport& r) {
+  const AdjustmentSummary& a = r.adjustment;
+  ojson j;
+  j["images"] = r.images;
+  j["timings_s"] = {
+      {"features", Opt(r.timings.features)}, {"view_selection", Opt(r.timings.view_selection)},
+      {"matching", Opt(r.timings.matching)}, {"triangulation", r.timings.triangulation},
+      {"adjustment", r.timings.adjustment},  {"total", r.timings.total}};
+  j["view_selection"] = {{"scene", r.scene},
+                         {"pairs", Opt(r.pairs)},
+                         {"min_overlap", Opt(r.min_overlap)},
+                         {"max_angle_deg", Opt(r.max_angle_deg)}};
+  j["matching"] = {{"method", r.matching_method},
+                   {"correspondences_all", r.correspondences_all},
+                   {"correspondences_verified", r.correspondences_verified},
+                   {"prediction_error_px",
+                    {{"before_median", Opt(r.prediction_before_median_px)},
+                     {"after_median", Opt(r.prediction_after_median_px)}}},
+                   {"mean_observations_per_point", r.triangulation.mean_observations_per_point}};
+  ojson bias = ojson::array();
+  if (r.gps_bias_m.size() == 1)
+    bias = Vec(r.gps_bias_m[0]);
+  else
+    for (const auto& b : r.gps_bias_m) bias.push_back(Vec(b));
+  j["adjustment"] = {{"iterations", a.loop.final.iterations},
+                     {"points", a.points},
+                     {"observations", a.observations},
+                     {"outliers_removed", a.loop.removed_total},
+                     {"reprojection_px",
+                      {{"x",
+                        {{"mean", a.reprojection.x.mean},
+                         {"std", a.reprojection.x.std},
+                         {"max", a.reprojection.x.max_abs}}},
+                       {"y",
+                        {{"mean", a.reprojection.y.mean},
+                         {"std", a.reprojection.y.std},
+                         {"max", a.reprojection.y.max_abs}}},
+                       {"rms", a.reprojection.rms}}},
+                     {"check_points", Control(a.check_points)},
+                     {"gcps", Control(a.gcps)},
+                     {"gps_bias_m", bias},
+                     {"lever_arm_m", Vec(r.lever_arm_m)},
+                     {"boresight_deg", Vec(r.boresight_deg)}};
+  if (r.ground_truth)
+    j["ground_truth"] = {{"camera_position_rmse_m", r.ground_truth->camera_position_rmse_m},
+                         {"camera_rotation_rmse_deg", r.ground_truth->camera_rotation_rmse_deg},
+                         {"point_rmse_m", r.ground_truth->point_rmse_m}};
+  return j;
+}
+
+std::string CamerasCsv(const PipelineState& state) {
+  const geo::Georeference& g = *state.georef;
+  const bool geographic = g.crs_info().kind == geo::CrsKind::kGeographic;
+  std::string out = "name,x,y,z,omega,phi,kappa\n";
+  char line[512];
+  for (size_t c = 0; c < state.block.cameras.size(); ++c) {
+    if (!state.has_pose[c]) continue;
+    const adjust::Camera& cam = state.block.cameras[c];
+    const Eigen::Vector3d map = g.EnuToMap(cam.C);
+    const OmegaPhiKappa opk =
+        OpkFromCameraRotation(cam.pose().R_cam_from_world, g.R_enu_from_grid(map));
+    std::string name = cam.name;
+    if (name.find_first_of(",\"") != std::string::npos) {
+      std::string q = "\"";
+      for (char ch : name) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+      name = q + "\"";
+    }
+    if (geographic)
+      std::snprintf(line, sizeof line, ",%.9f,%.9f,%.4f,%.9f,%.9f,%.9f\n", map.x(), map.y(),
+                    map.z(), opk.omega_deg, opk.phi_deg, opk.kappa_deg);
+    else
+      std::snprintf(line, sizeof line, ",%.4f,%.4f,%.4f,%.9f,%.9f,%.9f\n", map.x(), map.y(),
+                    map.z(), opk.omega_deg, opk.phi_deg, opk.kappa_deg);
+    out += name + line;
+  }
+  return out;
+}
+
+void WriteReport(const RunReport& report, const PipelineState& state,
+                 const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(Location{dir.string(), 0, ""}, "cannot create the output folder");
+  WriteFile(dir / "report.json", ReportToJson(report).dump(2) + "\n");
+  WriteFile(dir / "report.html", ReportToHtml(report, state.block));
+  WriteFile(dir / "cameras.csv", CamerasCsv(state));
+}
+
+}  // namespace aerotri::pipeline

@@ -1,0 +1,149 @@
+#include "core/pipeline/run.h"
+
+#include <chrono>
+#include <map>
+
+#include "core/util/error.h"
+#include "core/util/log.h"
+
+namespace aerotri::pipeline {
+
+std::vector<std::string> RunOptions::Check() const {
+  auto p = truth_correspondences.Check();
+  for (auto& s : block.Check()) p.push_back(s);
+  for (auto& s : triangulation.Check()) p.push_back(s);
+  for (auto& s : adjustment.Check()) p.push_back(s);
+  return p;
+}
+
+Correspondences LoadCorrespondences(const Project& project, Workspace& workspace,
+                                    const std::string& method) {
+  Correspondences c;
+  c.method = method;
+  c.keypoints.resize(project.images.size());
+  std::map<std::string, int> index;
+  for (size_t i = 0; i < project.images.size(); ++i) index[project.images[i].name] = int(i);
+  const std::vector<PairMatches> all = workspace.ReadAllMatches(method);
+  if (all.empty())
+    throw InputError(Location{workspace.path().string(), 0, "matches '" + method + "'"},
+                     "the workspace holds no matches of this method: run feature extraction and "
+                     "matching first");
+  std::vector<char> loaded(project.images.size(), 0);
+  for (const PairMatches& pm : all) {
+    auto a = index.find(pm.image1), b = index.find(pm.image2);
+    if (a == index.end() || b == index.end()) continue;  // image removed from the project
+    c.all += pm.matches.size();
+    if (!pm.verified) continue;
+    for (int i : {a->second, b->second})
+      if (!loaded[i]) {
+        const FeatureSet f = workspace.ReadFeatures(project.images[i].name);
+        for (const Keypoint& k : f.keypoints) c.keypoints[i].push_back({k.x, k.y});
+        loaded[i] = 1;
+      }
+    sfm::PairMatches m{a->second, b->second, {}};
+    for (const FeatureMatch& fm : pm.matches) m.matches.push_back({int(fm.index1), int(fm.index2)});
+    c.verified += m.matches.size();
+    c.pairs.push_back(std::move(m));
+  }
+  return c;
+}
+
+RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOptions& options,
+                      Progress& progress) {
+  if (auto p = options.Check(); !p.empty())
+    throw InputError(Location{"", 0, "run options"}, p.front());
+  const auto t_start = std::chrono::steady_clock::now();
+  auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  RunResult result;
+  RunReport& r = result.report;
+  PipelineState& state = result.state;
+  r.project = project.file.string();
+  r.images = int(project.images.size());
+
+  InitialiseBlock(project, options.block, state);
+  if (project.truth) {
+    state.truth = LoadTruth(project.Resolve(*project.truth), *state.georef);
+    r.gsd_m = state.truth->gsd_m;
+  }
+
+  // Correspondences.
+  Correspondences corr;
+  if (options.correspondences_from_truth) {
+    if (!state.truth)
+      throw InputError(Location{project.file.string(), 0, "truth"},
+                       "--correspondences-from-truth needs a project with a truth file");
+    // Seed the points on the median height of the truth points (the targets lie on the ground),
+    // else on the ground plane.
+    std::vector<double> zs;
+    for (const auto& p : state.truth->points) zs.push_back(p.X.z());
+    double ground = 0;
+    if (!zs.empty()) {
+      std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
+      ground = zs[zs.size() / 2];
+    }
+    auto sub = progress.Sub(0.0, 0.05, "correspondences: ");
+    corr = SynthesizeCorrespondences(project, *state.truth, ground, options.truth_correspondences,
+                                     *sub);
+    r.notes.push_back("Correspondences: test-only, projected from truth.json with " +
+                      std::to_string(options.truth_correspondences.noise_px) + " px noise.");
+  } else {
+    const auto t = std::chrono::steady_clock::now();
+    corr = LoadCorrespondences(project, workspace, options.matcher);
+    r.notes.push_back("Matches read from the workspace (method " + options.matcher + ").");
+    (void)since(t);
+  }
+  r.matching_method = corr.method;
+  r.matching_from_truth = corr.from_truth;
+  r.correspondences_all = corr.all;
+  r.correspondences_verified = corr.verified;
+
+  // Triangulation.
+  {
+    auto sub = progress.Sub(0.05, 0.15, "triangulation: ");
+    r.triangulation =
+        run_triangulation(project, workspace, corr, options.triangulation, state, *sub);
+    r.timings.triangulation = r.triangulation.time_s;
+  }
+  {
+    auto sub = progress.Sub(0.15, 0.2, "scene: ");
+    PrepareScene(project, options.scene, state, *sub);
+    r.scene = state.scene_kind;
+  }
+
+  // Adjustment.
+  AdjustmentStageOptions ao = options.adjustment;
+  ao.adjust.scene.enabled = options.scene_term;
+  int gcps_observed = 0;
+  bool attitude = false;
+  {
+    const auto by_point = state.block.ObservationsByPoint();
+    for (size_t p = 0; p < state.block.points.size(); ++p)
+      gcps_observed +=
+          state.block.points[p].kind == adjust::PointKind::kGcp && by_point[p].size() >= 2;
+    for (const auto& c : state.block.cameras) attitude |= c.ins.has_value();
+  }
+  if (options.auto_systematics && gcps_observed >= 3) {
+    if (ao.adjust.gps_bias == adjust::GpsBiasMode::kNone)
+      ao.adjust.gps_bias = adjust::GpsBiasMode::kBlock;
+    if (attitude) ao.adjust.estimate_boresight = true;
+  }
+  {
+    auto sub = progress.Sub(0.2, 0.98, "");
+    r.adjustment = run_adjustment(project, workspace, ao, state, *sub);
+    r.timings.adjustment = r.adjustment.time_s;
+  }
+  r.gps_bias_m = state.block.gps_bias;
+  r.lever_arm_m = state.block.mounting.lever_arm_gps_ins;
+  r.boresight_deg = state.block.mounting.boresight_deg;
+  r.estimated_gps_bias = ao.adjust.gps_bias != adjust::GpsBiasMode::kNone;
+  r.estimated_lever_arm = ao.adjust.estimate_lever_arm;
+  r.estimated_boresight = ao.adjust.estimate_boresight;
+  if (state.truth) r.ground_truth = EvaluateAgainstTruth(project, state);
+  r.timings.total = since(t_start);
+  progress.Report(1.0, "run done");
+  return result;
+}
+
+}  // namespace aerotri::pipeline

@@ -1,0 +1,55 @@
+#pragma once
+// `aerotri-cli run`: the stages that exist, chained (DESIGN.md §2, §5).
+//
+//   correspondences  matches from the workspace (written by the matching stage), or — test
+//                    only — synthesized from truth.json (RunOptions::correspondences_from_truth)
+//   triangulation    tracks + DLT (run_triangulation)
+//   scene            ground plane or DEM (PrepareScene)
+//   adjustment       outlier loop, check points, precision, evaluation (run_adjustment)
+//   report           report.json / report.html / cameras.csv (WriteReport)
+// Feature extraction, view selection and matching run before this in their own stages; when
+// they have not written matches, `run` says so instead of pretending.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/pipeline/report.h"
+#include "core/pipeline/stages.h"
+#include "core/project/project.h"
+#include "core/store/workspace.h"
+#include "core/util/progress.h"
+
+namespace aerotri::pipeline {
+
+struct RunOptions {
+  std::string matcher = "flann-kdtree";     // workspace match method to read
+  SceneKind scene = SceneKind::kPlane;      // scene approximation (scene term, report)
+  bool scene_term = false;                  // add the scene-error term to the adjustment
+  bool correspondences_from_truth = false;  // TEST ONLY: correspondences from truth.json
+  TruthCorrespondenceOptions truth_correspondences;
+  // Estimate a block GPS bias and the boresight when the GCPs can carry them (>= 3 GCPs with
+  // observations; boresight also needs attitude observations).
+  bool auto_systematics = true;
+  BlockOptions block;
+  TriangulationStageOptions triangulation;
+  AdjustmentStageOptions adjustment;
+
+  std::vector<std::string> Check() const;
+};
+
+struct RunResult {
+  RunReport report;
+  PipelineState state;
+};
+
+// Reads the matches of one method and the keypoints they index from the workspace. Throws
+// InputError when there are none (naming the method and what to run first).
+Correspondences LoadCorrespondences(const Project& project, Workspace& workspace,
+                                    const std::string& method);
+
+// Runs the chain and fills the report (does not write files: see WriteReport).
+RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOptions& options,
+                      Progress& progress);
+
+}  // namespace aerotri::pipeline

@@ -1,0 +1,157 @@
+// Scene preparation, the adjustment stage and the ground-truth comparison.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "core/dem/raster.h"
+#include "core/pipeline/stages.h"
+#include "core/util/error.h"
+#include "core/util/log.h"
+
+namespace aerotri::pipeline {
+namespace {
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+void PrepareScene(const Project& project, SceneKind kind, PipelineState& state,
+                  Progress& progress) {
+  const adjust::Block& b = state.block;
+  if (kind == SceneKind::kDem) {
+    if (!project.dem)
+      throw InputError(Location{project.file.string(), 0, "dem"},
+                       "--scene dem needs a DEM in the project");
+    dem::EnuBox roi;
+    for (size_t c = 0; c < b.cameras.size(); ++c)
+      if (state.has_pose[c]) roi.extend(b.cameras[c].C.head<2>());
+    for (const auto& p : b.points) roi.extend(p.X.head<2>());
+    const auto vertical = project.dem->vertical == DemRef::Vertical::kEgm96
+                              ? dem::VerticalDatum::kEgm96
+                              : dem::VerticalDatum::kEllipsoidal;
+    dem::DemLoadOptions lo;
+    lo.margin_m = 300;
+    auto sub = progress.Sub(0.0, 0.5, "DEM: ");
+    const dem::DemGrid grid = dem::LoadDem(project.Resolve(project.dem->path).string(), vertical,
+                                           state.georef->frame(), roi, lo, *sub);
+    auto sub2 = progress.Sub(0.5, 1.0, "TIN: ");
+    state.scene = std::make_unique<DemSceneSurface>(dem::DemSurface::FromGrid(grid, {}, *sub2));
+    state.scene_kind = "dem";
+    return;
+  }
+  double z = 0;
+  if (project.ground_plane_height) {
+    // The plane height is a project-CRS height; its ENU z at the block centre.
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (size_t c = 0; c < b.cameras.size(); ++c)
+      if (state.has_pose[c]) {
+        centre += b.cameras[c].C;
+        ++n;
+      }
+    if (n) centre /= n;
+    Eigen::Vector3d map = state.georef->EnuToMap(centre);
+    map.z() = *project.ground_plane_height;
+    z = state.georef->MapToEnu(map).z();
+  } else {
+    std::vector<double> zs;
+    for (const auto& p : b.points)
+      if (p.active) zs.push_back(p.kind == adjust::PointKind::kTie ? p.X.z() : p.known.z());
+    z = Median(zs);
+  }
+  state.scene = std::make_unique<adjust::PlaneSurface>(z);
+  state.scene_kind = "plane";
+}
+
+AdjustmentSummary run_adjustment(const Project& project, Workspace& workspace,
+                                 const AdjustmentStageOptions& options, PipelineState& state,
+                                 Progress& progress) {
+  (void)project;
+  if (auto p = options.Check(); !p.empty())
+    throw InputError(Location{"", 0, "adjustment options"}, p.front());
+  const auto t0 = std::chrono::steady_clock::now();
+  AdjustmentSummary out;
+  adjust::AdjustOptions ao = options.adjust;
+  if (ao.scene.enabled && !ao.scene_surface) ao.scene_surface = state.scene.get();
+  adjust::OutlierOptions oo = options.outliers;
+
+  // Work on a copy: a cancelled adjustment leaves the state as it was.
+  adjust::Block block = state.block;
+  auto sub = progress.Sub(0.0, 0.85, "adjustment ");
+  out.loop = adjust::AdjustWithOutlierRemoval(block, ao, oo, *sub);
+  progress.ThrowIfCancelled();
+  adjust::TriangulateCheckPoints(block);
+  if (options.compute_precision) {
+    auto psub = progress.Sub(0.85, 0.98, "precision ");
+    out.precision =
+        adjust::ComputePrecision(block, ao, options.precision, out.loop.final.sigma0, *psub);
+  }
+  out.reprojection = EvaluateReprojection(block);
+  out.check_points = EvaluateControl(block, adjust::PointKind::kCheck,
+                                     out.precision.available ? &out.precision : nullptr);
+  out.gcps = EvaluateControl(block, adjust::PointKind::kGcp, nullptr);
+  for (const auto& p : block.points) out.points += p.active && p.kind == adjust::PointKind::kTie;
+  out.observations = int(out.reprojection.count);
+  state.block = std::move(block);
+  out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::json rec = {{"iterations", out.loop.final.iterations},
+                        {"sigma0", out.loop.final.sigma0},
+                        {"outliers_removed", out.loop.removed_total},
+                        {"reprojection_rms_px", out.reprojection.rms},
+                        {"check_points", out.check_points.count},
+                        {"precision", out.precision.message},
+                        {"time_s", out.time_s}};
+  workspace.AddRun("adjustment", rec.dump());
+  progress.Report(1.0, "adjustment done");
+  return out;
+}
+
+GroundTruthEvaluation EvaluateAgainstTruth(const Project& project, const PipelineState& state) {
+  (void)project;
+  GroundTruthEvaluation g;
+  if (!state.truth) return g;
+  const Truth& t = *state.truth;
+  double c2 = 0, r2 = 0, p2 = 0;
+  for (size_t c = 0; c < state.block.cameras.size(); ++c) {
+    if (!state.has_pose[c]) continue;
+    const adjust::Camera& cam = state.block.cameras[c];
+    const TruthCamera* tc = t.FindCamera(cam.name);
+    if (!tc) continue;
+    c2 += (cam.C - tc->pose.C).squaredNorm();
+    const double a =
+        RotationVectorDeg(cam.pose().R_cam_from_world.transpose() * tc->pose.R_cam_from_world)
+            .norm();
+    r2 += a * a;
+    ++g.cameras;
+  }
+  // Control points: CPs as triangulated, GCPs re-intersected (as in the evaluation).
+  const ControlEvaluation cps = EvaluateControl(state.block, adjust::PointKind::kCheck, nullptr);
+  const ControlEvaluation gcps = EvaluateControl(state.block, adjust::PointKind::kGcp, nullptr);
+  for (const ControlEvaluation* e : {&cps, &gcps})
+    for (const PointError& pe : e->points) {
+      const TruthPoint* tp = t.FindPoint(pe.id);
+      const adjust::Point* bp = nullptr;
+      for (const auto& p : state.block.points)
+        if (p.id == pe.id) bp = &p;
+      if (!tp || !bp) continue;
+      // pe.error is relative to the surveyed coordinate; against the truth point instead.
+      const Eigen::Vector3d estimated = bp->known + pe.error;
+      p2 += (estimated - tp->X).squaredNorm();
+      ++g.points;
+    }
+  if (g.cameras) {
+    g.camera_position_rmse_m = std::sqrt(c2 / double(g.cameras));
+    g.camera_rotation_rmse_deg = std::sqrt(r2 / double(g.cameras));
+  }
+  if (g.points) g.point_rmse_m = std::sqrt(p2 / double(g.points));
+  return g;
+}
+
+}  // namespace aerotri::pipeline

@@ -1,0 +1,127 @@
+#pragma once
+// Pipeline stages after matching (DESIGN.md §2): triangulation and adjustment.
+//
+// Each stage is `Summary run_X(const Project&, Workspace&, const XOptions&, PipelineState&,
+// Progress&)`. PipelineState carries the in-memory results between the stages of one run (the
+// block being adjusted, the scene surface, the truth); the workspace keeps what other tools
+// read (tracks, run records). A cancelled stage throws Cancelled and leaves both unchanged.
+//
+// Frames: everything in the project's ENU computation frame (MakeGeoreference); the block's
+// camera index is the project's image index.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/adjust/block.h"
+#include "core/adjust/bundle_adjuster.h"
+#include "core/adjust/scene.h"
+#include "core/dem/surface.h"
+#include "core/geo/georeference.h"
+#include "core/pipeline/evaluation.h"
+#include "core/pipeline/truth.h"
+#include "core/project/project.h"
+#include "core/sfm/tracks.h"
+#include "core/sfm/triangulation.h"
+#include "core/store/workspace.h"
+#include "core/util/progress.h"
+
+namespace aerotri::pipeline {
+
+// The DEM as a scene surface for the adjustment (Euclidean signed distance via CGAL AABB tree).
+class DemSceneSurface : public adjust::SceneSurface {
+ public:
+  explicit DemSceneSurface(dem::DemSurface surface) : surface_(std::move(surface)) {}
+  double SignedDistance(const Eigen::Vector3d& X, Eigen::Vector3d* gradient) const override;
+  const dem::DemSurface& surface() const { return surface_; }
+
+ private:
+  dem::DemSurface surface_;
+};
+
+struct PipelineState {
+  std::shared_ptr<const geo::Georeference> georef;  // shared: not copyable (PROJ handle)
+  adjust::Block block;                              // cameras = project images (same order)
+  std::vector<char> has_pose;                       // per image: a measured pose exists
+  std::unique_ptr<adjust::SceneSurface> scene;
+  std::string scene_kind;  // "plane" | "dem"
+  std::optional<Truth> truth;
+};
+
+struct BlockOptions {
+  bool use_gps = true;              // GPS antenna observations
+  bool use_attitude = true;         // INS attitude observations
+  bool gps_bias_per_group = false;  // one GPS bias per image group (flight) instead of per block
+  bool drift_per_group = false;     // one GPS drift per image group (strip)
+  bool estimate_focal = false;      // intrinsics to estimate (all others fixed)
+  bool estimate_principal_point = false;
+  bool estimate_distortion = false;
+
+  std::vector<std::string> Check() const;
+};
+
+// Cameras (measured poses and priors), sensors, mounting and control points of a project.
+// GCP/CP observations naming unknown images are InputErrors (validation should have caught them).
+void InitialiseBlock(const Project& project, const BlockOptions& options, PipelineState& state);
+
+struct TriangulationStageOptions {
+  sfm::TrackOptions tracks;
+  sfm::TriangulationOptions triangulation;
+  double tie_sigma_px = 0.5;  // sigma of tie-point keypoints in the adjustment, pixels
+  std::vector<std::string> Check() const;
+};
+
+struct TriangulationSummary {
+  sfm::TrackStats tracks;
+  size_t triangulated = 0;
+  size_t rejected = 0;                     // tracks that failed triangulation
+  std::vector<size_t> rejected_by_status;  // indexed by sfm::TriangulationStatus
+  double mean_observations_per_point = 0;
+  double time_s = 0;
+};
+
+// Tracks from the correspondences, triangulated with the measured poses; adds tie points and
+// their observations to state.block. Writes the tracks into the workspace unless the
+// correspondences come from truth (they name no stored keypoints).
+TriangulationSummary run_triangulation(const Project& project, Workspace& workspace,
+                                       const Correspondences& correspondences,
+                                       const TriangulationStageOptions& options,
+                                       PipelineState& state, Progress& progress);
+
+enum class SceneKind { kPlane, kDem };
+
+// Builds state.scene: the ground plane (project.ground_plane_height, else the median tie/control
+// point height) or the project DEM as a TIN. Throws InputError for kDem without a DEM.
+void PrepareScene(const Project& project, SceneKind kind, PipelineState& state, Progress& progress);
+
+struct AdjustmentStageOptions {
+  adjust::AdjustOptions adjust;
+  adjust::OutlierOptions outliers;
+  adjust::PrecisionOptions precision;
+  bool compute_precision = true;
+  std::vector<std::string> Check() const;
+};
+
+struct AdjustmentSummary {
+  adjust::OutlierLoopResult loop;
+  adjust::Precision precision;
+  ReprojectionEvaluation reprojection;
+  ControlEvaluation check_points, gcps;
+  int points = 0, observations = 0;  // active tie points / their active observations
+  double time_s = 0;
+};
+
+AdjustmentSummary run_adjustment(const Project& project, Workspace& workspace,
+                                 const AdjustmentStageOptions& options, PipelineState& state,
+                                 Progress& progress);
+
+struct GroundTruthEvaluation {
+  size_t cameras = 0, points = 0;
+  double camera_position_rmse_m = 0;
+  double camera_rotation_rmse_deg = 0;
+  double point_rmse_m = 0;  // control points (GCPs re-intersected + CPs) against truth points
+};
+GroundTruthEvaluation EvaluateAgainstTruth(const Project& project, const PipelineState& state);
+
+}  // namespace aerotri::pipeline
