@@ -2,6 +2,8 @@
 # Ceres is confined to refine.cc, OpenCV to verification.cc and flann.cc.
 aerotri_core_module(matching
   SOURCES kdtree2d.cc descriptor_search.cc bucketing.cc verification.cc geometry.cc guided.cc
-          refine.cc flann.cc run.cc
-  DEPENDS aerotri_store aerotri_camera aerotri_util Eigen3::Eigen
+          refine.cc flann.cc run.cc stage.cc
+          reconstructing.cc
+  DEPENDS aerotri_features aerotri_store aerotri_project aerotri_dem aerotri_camera aerotri_util
+          Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPENDS aerotri_sfm aerotri::opencv Ceres::ceres Threads::Threads)

@@ -170,25 +170,23 @@ bool MatchImage::Contains(const Eigen::Vector2d& x, double margin) const {
          x.x() <= intrinsics.width - 0.5 + margin && x.y() <= intrinsics.height - 0.5 + margin;
 }
 
-std::vector<FeatureMatch> MatchInWindows(const MatchImage& a, const MatchImage& b,
-                                         const std::vector<WindowQuery>& queries, double radius,
-                                         const Eigen::Matrix3d* F, double band,
-                                         const DescriptorTests& tests) {
+std::vector<FeatureMatch> MatchQueriesInWindows(const FeatureSet& query_descriptors,
+                                                const std::vector<WindowQuery>& queries,
+                                                const std::vector<Eigen::Vector3d>* lines,
+                                                const MatchImage& b, double radius, double band,
+                                                const DescriptorTests& tests) {
   struct Found {
     FeatureMatch m;
     int sq;
   };
   std::vector<Found> found;
   std::vector<uint32_t> window, kept;
-  for (const WindowQuery& q : queries) {
+  for (size_t k = 0; k < queries.size(); ++k) {
+    const WindowQuery& q = queries[k];
     b.tree.RadiusSearch(q.predicted.cast<float>(), static_cast<float>(radius), &window);
     const std::vector<uint32_t>* cand = &window;
-    if (F) {
-      // Epipolar line l = F x1, normalised so that l . x2 is the distance in pixels.
-      Eigen::Vector3d l = *F * P(a, q.index1).homogeneous();
-      const double n = std::hypot(l.x(), l.y());
-      if (!(n > 0)) continue;
-      l /= n;
+    if (lines) {
+      const Eigen::Vector3d& l = (*lines)[k];
       kept.clear();
       for (uint32_t c : window) {
         const Eigen::Vector2f& x = b.points[c];
@@ -197,7 +195,8 @@ std::vector<FeatureMatch> MatchInWindows(const MatchImage& a, const MatchImage& 
       cand = &kept;
     }
     if (cand->empty()) continue;
-    const NearestTwo n = FindNearestTwo(a.features.Descriptor(q.index1), b.features, *cand, tests);
+    const NearestTwo n =
+        FindNearestTwo(query_descriptors.Descriptor(q.index1), b.features, *cand, tests);
     if (tests.Pass(n)) found.push_back({{q.index1, (*cand)[n.best]}, n.best_sq});
   }
   // One-to-one in b: the closest descriptor wins.
@@ -208,6 +207,26 @@ std::vector<FeatureMatch> MatchInWindows(const MatchImage& a, const MatchImage& 
   for (size_t k = 0; k < found.size(); ++k)
     if (k == 0 || found[k].m.index2 != found[k - 1].m.index2) out.push_back(found[k].m);
   return out;
+}
+
+std::vector<FeatureMatch> MatchInWindows(const MatchImage& a, const MatchImage& b,
+                                         const std::vector<WindowQuery>& queries, double radius,
+                                         const Eigen::Matrix3d* F, double band,
+                                         const DescriptorTests& tests) {
+  if (!F) return MatchQueriesInWindows(a.features, queries, nullptr, b, radius, band, tests);
+  // Epipolar lines l = F x1, normalised so that l . x2 is the distance in pixels.
+  std::vector<WindowQuery> q;
+  std::vector<Eigen::Vector3d> lines;
+  q.reserve(queries.size());
+  lines.reserve(queries.size());
+  for (const WindowQuery& w : queries) {
+    const Eigen::Vector3d l = *F * P(a, w.index1).homogeneous();
+    const double n = std::hypot(l.x(), l.y());
+    if (!(n > 0)) continue;
+    q.push_back(w);
+    lines.push_back(l / n);
+  }
+  return MatchQueriesInWindows(a.features, q, &lines, b, radius, band, tests);
 }
 
 PairResult MatchPairHomography(const MatchImage& a, const MatchImage& b, double plane_height,

@@ -36,8 +36,15 @@
 
 namespace aerotri::matching {
 
-enum class MatcherKind { kFlannKdTree, kFlannKMeans, kFlannAuto, kHomography, kDem };
-// "flann-kdtree", "flann-kmeans", "flann-auto", "homography", "dem".
+enum class MatcherKind {
+  kFlannKdTree,
+  kFlannKMeans,
+  kFlannAuto,
+  kHomography,
+  kDem,
+  kReconstructing
+};
+// "flann-kdtree", "flann-kmeans", "flann-auto", "homography", "dem", "reconstructing".
 const char* MatcherName(MatcherKind kind);
 std::optional<MatcherKind> ParseMatcher(const std::string& name);  // also "flann" = kd-tree
 
@@ -129,6 +136,14 @@ std::vector<FeatureMatch> MatchInWindows(const MatchImage& a, const MatchImage& 
                                          const Eigen::Matrix3d* F, double band,
                                          const DescriptorTests& tests);
 
+// Lower level: query descriptors from any FeatureSet (index1 indexes it), optional epipolar
+// line per query in b (a, b, c with a^2 + b^2 = 1, so l . x is the distance in pixels).
+std::vector<FeatureMatch> MatchQueriesInWindows(const FeatureSet& query_descriptors,
+                                                const std::vector<WindowQuery>& queries,
+                                                const std::vector<Eigen::Vector3d>* lines,
+                                                const MatchImage& b, double radius, double band,
+                                                const DescriptorTests& tests);
+
 // Statistics of one matcher over all pairs (DESIGN.md §6 "matching").
 struct MatchingStatistics {
   std::string method;
@@ -148,8 +163,10 @@ struct MatchingRun {
 };
 
 // Matches the given pairs (indices into images) with one matcher, in parallel over pairs.
-// scene: required for kDem (else InputError); plane_height: for kHomography. Checks progress
-// for cancellation between pairs (throws Cancelled).
+// kReconstructing is not pairwise: it runs MatchReconstructing (reconstructing.h) over the
+// pairs as adjacency and returns its per-pair matches and statistics.
+// scene: required for kDem and kReconstructing (else InputError); plane_height: for kHomography.
+// Checks progress for cancellation between pairs (throws Cancelled).
 MatchingRun MatchPairs(const std::vector<MatchImage>& images,
                        const std::vector<std::pair<int, int>>& pairs, MatcherKind kind,
                        const SceneModel* scene, double plane_height, const MatchingOptions& options,

@@ -157,4 +157,47 @@ PairRefinementResult RefinePairPoses(const Eigen::Matrix3d& K1, const Pose& pose
   return result;
 }
 
+PairRefinementResult RefineSinglePose(const Eigen::Matrix3d& K, const Pose& measured,
+                                      const std::vector<Eigen::Vector2d>& x,
+                                      const std::vector<Eigen::Vector3d>& X,
+                                      const PairRefinementOptions& o) {
+  PairRefinementResult result;
+  result.pose1 = measured;
+  if (x.size() < 3 || x.size() != X.size()) return result;
+  double p[6];
+  const Eigen::Vector3d a = measured.AngleAxis();
+  for (int i = 0; i < 3; ++i) {
+    p[i] = a[i];
+    p[3 + i] = measured.C[i];
+  }
+  std::vector<Eigen::Vector3d> pts = X;  // constant blocks, but Ceres needs mutable storage
+  const auto huber = std::make_unique<ceres::HuberLoss>(o.huber_px);
+  ceres::Problem::Options po;
+  po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  problem.AddResidualBlock(
+      PosePriorCost::Create(measured, o.position_sigma_m, o.rotation_sigma_deg * M_PI / 180.0),
+      nullptr, p);
+  for (size_t k = 0; k < pts.size(); ++k) {
+    problem.AddResidualBlock(ReprojectionCost::Create(K, x[k], o.reprojection_sigma_px),
+                             huber.get(), p, pts[k].data());
+    problem.SetParameterBlockConstant(pts[k].data());
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = o.max_iterations;
+  so.num_threads = 1;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  result.ok = summary.IsSolutionUsable();
+  result.iterations = static_cast<int>(summary.iterations.size());
+  result.initial_cost = summary.initial_cost;
+  result.final_cost = summary.final_cost;
+  if (result.ok)
+    result.pose1 =
+        Pose::FromAngleAxis(Eigen::Vector3d(p[3], p[4], p[5]), Eigen::Vector3d(p[0], p[1], p[2]));
+  return result;
+}
+
 }  // namespace aerotri::matching

@@ -36,4 +36,11 @@ PairRefinementResult RefinePairPoses(const Eigen::Matrix3d& K1, const Pose& pose
                                      const std::vector<Eigen::Vector3d>& X0,
                                      const SceneModel& scene, const PairRefinementOptions& options);
 
+// One camera against fixed 3D points (the reconstructing matcher's "bundle adjustment of the
+// current camera"): reprojection (Huber) + the same pose prior. ok = false with < 3 points.
+PairRefinementResult RefineSinglePose(const Eigen::Matrix3d& K, const Pose& measured,
+                                      const std::vector<Eigen::Vector2d>& x,
+                                      const std::vector<Eigen::Vector3d>& X,
+                                      const PairRefinementOptions& options);
+
 }  // namespace aerotri::matching

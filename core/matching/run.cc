@@ -10,6 +10,7 @@
 
 #include "core/matching/flann.h"
 #include "core/matching/matcher.h"
+#include "core/matching/reconstructing.h"
 #include "core/sfm/tracks.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
@@ -45,6 +46,8 @@ const char* MatcherName(MatcherKind kind) {
       return "homography";
     case MatcherKind::kDem:
       return "dem";
+    case MatcherKind::kReconstructing:
+      return "reconstructing";
   }
   return "?";
 }
@@ -52,7 +55,7 @@ const char* MatcherName(MatcherKind kind) {
 std::optional<MatcherKind> ParseMatcher(const std::string& name) {
   if (name == "flann") return MatcherKind::kFlannKdTree;
   for (auto k : {MatcherKind::kFlannKdTree, MatcherKind::kFlannKMeans, MatcherKind::kFlannAuto,
-                 MatcherKind::kHomography, MatcherKind::kDem})
+                 MatcherKind::kHomography, MatcherKind::kDem, MatcherKind::kReconstructing})
     if (name == MatcherName(k)) return k;
   return std::nullopt;
 }
@@ -93,8 +96,11 @@ MatchingRun MatchPairs(const std::vector<MatchImage>& images,
                        Progress& progress) {
   const auto problems = o.Check();
   if (!problems.empty()) throw InputError("matching settings: " + problems.front());
-  if (kind == MatcherKind::kDem && !scene)
-    throw InputError("matching: the DEM matcher needs a scene (DEM or ground plane)");
+  if ((kind == MatcherKind::kDem || kind == MatcherKind::kReconstructing) && !scene)
+    throw InputError(std::string("matching: the ") + MatcherName(kind) +
+                     " matcher needs a scene (DEM or ground plane)");
+  if (kind == MatcherKind::kReconstructing)
+    return MatchReconstructing(images, pairs, *scene, o, progress).run;
   for (const auto& [i, j] : pairs)
     if (i < 0 || j < 0 || i >= static_cast<int>(images.size()) ||
         j >= static_cast<int>(images.size()) || i == j)

@@ -6,6 +6,7 @@
 
 #include "core/matching/flann.h"
 #include "core/matching/matcher.h"
+#include "core/matching/reconstructing.h"
 #include "core/matching/refine.h"
 #include "core/util/error.h"
 #include "tests/unit/test_matching_support.h"
@@ -153,6 +154,50 @@ TEST_F(SyntheticPair, MatchPairsRunsAllMatchersWithStatistics) {
   cancelled.RequestCancel();
   EXPECT_THROW(MatchPairs(images, {{0, 1}}, MatcherKind::kDem, &scene_, 0, options_, cancelled),
                Cancelled);
+}
+
+}  // namespace
+}  // namespace aerotri::matching
+
+namespace aerotri::matching {
+namespace {
+
+TEST(ReconstructingMatcher, ThreeViewTracksAndRefinedPoses) {
+  const testing::WavyScene scene(20, 15, 60);
+  testing::SynthOptions so;
+  so.views = 3;
+  so.spacing_m = 100;
+  so.seed = 21;
+  const auto views = testing::MakeSurvey(scene, so);
+  std::vector<MatchImage> images;
+  for (size_t v = 0; v < views.size(); ++v)
+    images.push_back(testing::ToMatchImage(views[v], "v" + std::to_string(v)));
+  MatchingOptions o;
+  const ReconstructingRun r =
+      MatchReconstructing(images, {{0, 1}, {1, 2}, {0, 2}}, scene, o, Progress::Null());
+  ASSERT_FALSE(r.tracks.empty());
+  size_t correct = 0, wrong = 0, three = 0;
+  for (const auto& t : r.tracks) {
+    ASSERT_GE(t.size(), 2u);
+    three += t.size() == 3;
+    const int id = views[t[0].first].point_id[t[0].second];
+    bool same = id >= 0;
+    for (const auto& [v, f] : t) same = same && views[v].point_id[f] == id;
+    (same ? correct : wrong)++;
+  }
+  EXPECT_GT(correct, 1000u);
+  EXPECT_LT(wrong, 0.02 * correct);
+  EXPECT_GT(three, 300u);  // points seen in all three views are found in all three
+  EXPECT_GT(r.run.statistics.mean_observations_per_point, 2.1);
+  EXPECT_LE(r.run.statistics.prediction_after_median_px,
+            0.5 * r.run.statistics.prediction_before_median_px);
+  // Images after the first are resected against the scene points: closer to the truth.
+  for (size_t k = 1; k < r.order.size(); ++k) {
+    const int v = r.order[k];
+    EXPECT_LT(RotationAngleDeg(r.refined[v].R_cam_from_world, views[v].truth.R_cam_from_world),
+              RotationAngleDeg(views[v].measured.R_cam_from_world, views[v].truth.R_cam_from_world))
+        << "view " << v;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,220 @@
+#include "core/matching/stage.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/dem/raster.h"
+#include "core/dem/surface.h"
+#include "core/util/error.h"
+#include "core/util/log.h"
+
+namespace aerotri::matching {
+namespace {
+
+const nlohmann::json* Section(const Project& p, const char* stage) {
+  if (!p.settings.is_object()) return nullptr;
+  const auto it = p.settings.find(stage);
+  if (it == p.settings.end() || it->is_null()) return nullptr;
+  if (!it->is_object())
+    throw InputError(Location{p.file.string(), 0, std::string("settings.") + stage},
+                     "must be an object");
+  return &*it;
+}
+
+template <typename T>
+void Read(const Project& p, const nlohmann::json* s, const char* stage, const char* key, T* out) {
+  if (!s) return;
+  const auto it = s->find(key);
+  if (it == s->end() || it->is_null()) return;
+  const Location where{p.file.string(), 0, std::string("settings.") + stage + "." + key};
+  if constexpr (std::is_same_v<T, bool>) {
+    if (!it->is_boolean()) throw InputError(where, "must be true or false");
+  } else {
+    if (!it->is_number()) throw InputError(where, "must be a number");
+  }
+  *out = it->get<T>();
+}
+
+}  // namespace
+
+SiftOptions SiftOptionsFromProject(const Project& p) {
+  SiftOptions o;
+  const auto* s = Section(p, "features");
+  Read(p, s, "features", "contrast_threshold", &o.contrast_threshold);
+  Read(p, s, "features", "max_features", &o.max_features);
+  Read(p, s, "features", "tile_size", &o.tile_size);
+  Read(p, s, "features", "tile_overlap", &o.tile_overlap);
+  Read(p, s, "features", "min_scale_px", &o.min_scale_px);
+  Read(p, s, "features", "max_scale_px", &o.max_scale_px);
+  Read(p, s, "features", "num_threads", &o.num_threads);
+  bool root = false;
+  Read(p, s, "features", "root_sift", &root);
+  if (root) o.normalization = DescriptorNormalization::kL1Root;
+  const auto problems = o.Check();
+  if (!problems.empty())
+    throw InputError(Location{p.file.string(), 0, "settings.features"}, problems.front());
+  return o;
+}
+
+MatchingOptions MatchingOptionsFromProject(const Project& p) {
+  MatchingOptions o;
+  const auto* s = Section(p, "matching");
+  Read(p, s, "matching", "max_distance", &o.descriptor.max_distance);
+  Read(p, s, "matching", "max_ratio", &o.descriptor.max_ratio);
+  Read(p, s, "matching", "primary_radius_px", &o.primary_radius_px);
+  Read(p, s, "matching", "secondary_radius_px", &o.secondary_radius_px);
+  Read(p, s, "matching", "reconstructing_primary_radius_px", &o.reconstructing_primary_radius_px);
+  Read(p, s, "matching", "epipolar_band_px", &o.epipolar_band_px);
+  Read(p, s, "matching", "primary_count", &o.primary_count);
+  Read(p, s, "matching", "max_sampson_px2", &o.verification.max_sampson_px2);
+  Read(p, s, "matching", "num_threads", &o.num_threads);
+  Read(p, s, "matching", "seed", &o.seed);
+  const auto problems = o.Check();
+  if (!problems.empty())
+    throw InputError(Location{p.file.string(), 0, "settings.matching"}, problems.front());
+  return o;
+}
+
+std::vector<ImageToExtract> ImagesToExtract(const Project& project) {
+  std::vector<ImageToExtract> out;
+  for (const Image& im : project.images) out.push_back({im.name, project.Resolve(im.path)});
+  return out;
+}
+
+DemScene::DemScene(std::shared_ptr<const dem::DemSurface> surface) : surface_(std::move(surface)) {}
+
+std::optional<Eigen::Vector3d> DemScene::Intersect(const Eigen::Vector3d& origin,
+                                                   const Eigen::Vector3d& direction) const {
+  const auto hit = surface_->IntersectRay(origin, direction);
+  if (!hit) return std::nullopt;
+  return hit->point;
+}
+
+std::optional<double> DemScene::Height(double x, double y) const {
+  return surface_->HeightAt(x, y);
+}
+
+MatchingInputs PrepareMatching(const Project& project, const Workspace& workspace,
+                               Progress& progress) {
+  MatchingInputs in;
+  const geo::Georeference georef = MakeGeoreference(project);
+  struct Cam {
+    int index;
+    Intrinsics k;
+    Pose pose;
+  };
+  std::vector<Cam> cams;
+  for (size_t i = 0; i < project.images.size(); ++i) {
+    const Image& im = project.images[i];
+    const Sensor* sensor = project.FindSensor(im.sensor);
+    const auto pose = MeasuredPose(project, im, georef);
+    if (!sensor || !pose) {
+      LogWarning("matching: image '" + im.name + "' skipped (no sensor or no measured pose)");
+      continue;
+    }
+    if (workspace.FeatureCount(im.name) == 0 && !workspace.FeatureSettingsHash(im.name)) {
+      LogWarning("matching: image '" + im.name + "' skipped (no features; run features first)");
+      continue;
+    }
+    cams.push_back({static_cast<int>(i), sensor->intrinsics, *pose});
+  }
+  // Ground plane in ENU z at the block centre.
+  std::optional<double> plane;
+  if (project.ground_plane_height) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const Cam& c : cams) centre += c.pose.C;
+    if (!cams.empty()) centre /= static_cast<double>(cams.size());
+    Eigen::Vector3d map = georef.EnuToMap(Eigen::Vector3d(centre.x(), centre.y(), 0));
+    map.z() = *project.ground_plane_height;
+    plane = georef.MapToEnu(map).z();
+  }
+  std::shared_ptr<const dem::DemSurface> surface;
+  if (project.dem) {
+    // Region: footprints of all cameras on the plane (or 1.5 x flying height around the centres).
+    dem::EnuBox roi;
+    for (const Cam& c : cams) {
+      const double range = 1.5 * std::max(50.0, c.pose.C.z() - plane.value_or(0.0));
+      roi.extend(Eigen::Vector2d(c.pose.C.x() - range, c.pose.C.y() - range));
+      roi.extend(Eigen::Vector2d(c.pose.C.x() + range, c.pose.C.y() + range));
+    }
+    const auto vertical = project.dem->vertical == DemRef::Vertical::kEgm96
+                              ? dem::VerticalDatum::kEgm96
+                              : dem::VerticalDatum::kEllipsoidal;
+    auto sub = progress.Sub(0.0, 0.5, "DEM: ");
+    const dem::DemGrid grid = dem::LoadDem(project.Resolve(project.dem->path).string(), vertical,
+                                           georef.frame(), roi, dem::DemLoadOptions{}, *sub);
+    auto sub2 = progress.Sub(0.5, 0.7, "TIN: ");
+    surface = std::make_shared<dem::DemSurface>(
+        dem::DemSurface::FromGrid(grid, dem::TinOptions{}, *sub2));
+    if (!plane) {
+      double sum = 0;
+      for (double z : grid.values()) sum += z;
+      plane = grid.values().empty() ? 0.0 : sum / grid.values().size();
+    }
+  }
+  if (!plane)
+    throw InputError(Location{project.file.string(), 0, "ground_plane_height"},
+                     "matching needs a ground plane height or a DEM");
+  in.plane_height = *plane;
+  if (surface)
+    in.scene = std::make_unique<DemScene>(surface);
+  else
+    in.scene = std::make_unique<PlaneScene>(*plane);
+  for (size_t k = 0; k < cams.size(); ++k) {
+    progress.ThrowIfCancelled();
+    const Image& im = project.images[cams[k].index];
+    in.images.push_back(
+        MatchImage::Make(im.name, cams[k].k, cams[k].pose, workspace.ReadFeatures(im.name)));
+    in.project_index.push_back(cams[k].index);
+    progress.Report(0.7 + 0.3 * (k + 1) / cams.size(), "loading features");
+  }
+  return in;
+}
+
+std::vector<std::pair<int, int>> OverlappingPairs(const std::vector<MatchImage>& images,
+                                                  double plane_height, double min_overlap) {
+  auto fraction = [plane_height](const MatchImage& a, const MatchImage& b) {
+    // Grid of image a intersected with the plane, projected into b (rays that miss the plane
+    // in front of a count as outside).
+    int inside = 0, total = 0;
+    for (int gy = 0; gy < 12; ++gy)
+      for (int gx = 0; gx < 16; ++gx) {
+        ++total;
+        const Eigen::Vector2d x((gx + 0.5) * a.intrinsics.width / 16.0,
+                                (gy + 0.5) * a.intrinsics.height / 12.0);
+        const Eigen::Vector3d ray = UndistortedPixelRay(a.K_inv, a.pose, x);
+        if (!(ray.z() < 0) || a.pose.C.z() <= plane_height) continue;
+        const Eigen::Vector3d X = a.pose.C + (plane_height - a.pose.C.z()) / ray.z() * ray;
+        const auto y = ProjectUndistorted(b.K, b.pose, X);
+        if (y && b.Contains(*y)) ++inside;
+      }
+    return static_cast<double>(inside) / total;
+  };
+  std::vector<std::pair<int, int>> pairs;
+  for (int i = 0; i < static_cast<int>(images.size()); ++i)
+    for (int j = i + 1; j < static_cast<int>(images.size()); ++j)
+      if (std::min(fraction(images[i], images[j]), fraction(images[j], images[i])) >= min_overlap)
+        pairs.emplace_back(i, j);
+  return pairs;
+}
+
+nlohmann::json StatisticsToJson(const MatchingStatistics& s) {
+  auto num = [](double v) { return v < 0 ? nlohmann::json(nullptr) : nlohmann::json(v); };
+  return {{"method", s.method},
+          {"pairs", s.pairs},
+          {"pairs_verified", s.pairs_verified},
+          {"timings_s",
+           {{"matching", s.matching_s},
+            {"adjustment", s.adjustment_s},
+            {"verification", s.verification_s},
+            {"wall", s.wall_s}}},
+          {"correspondences_all", s.correspondences_all},
+          {"correspondences_verified", s.correspondences_verified},
+          {"prediction_error_px",
+           {{"before_median", num(s.prediction_before_median_px)},
+            {"after_median", num(s.prediction_after_median_px)}}},
+          {"mean_observations_per_point", s.mean_observations_per_point},
+          {"tracks", s.tracks}};
+}
+
+}  // namespace aerotri::matching

@@ -1,0 +1,73 @@
+#pragma once
+// The matching stage on a project: preparing images (intrinsics, measured poses, stored
+// features, undistorted positions), the scene (DEM TIN or ground plane), candidate pairs, and
+// the statistics in report.json form (DESIGN.md §6 "matching").
+//
+// Settings (Project::settings, all optional; defaults = the options structs' defaults):
+//   "features": {"contrast_threshold", "max_features", "tile_size", "tile_overlap",
+//                "min_scale_px", "max_scale_px", "root_sift" (bool), "num_threads"}
+//   "matching": {"max_distance", "max_ratio", "primary_radius_px", "secondary_radius_px",
+//                "reconstructing_primary_radius_px", "epipolar_band_px", "primary_count",
+//                "max_sampson_px2", "num_threads", "seed", "min_overlap"}
+// A setting of the wrong type throws InputError naming "settings.<stage>.<key>".
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/features/sift.h"
+#include "core/matching/matcher.h"
+#include "core/project/project.h"
+#include "core/store/workspace.h"
+#include "core/util/progress.h"
+
+namespace aerotri::dem {
+class DemSurface;
+}
+
+namespace aerotri::matching {
+
+SiftOptions SiftOptionsFromProject(const Project& project);
+MatchingOptions MatchingOptionsFromProject(const Project& project);
+
+// Images of the project with their files, for ExtractFeatures.
+std::vector<ImageToExtract> ImagesToExtract(const Project& project);
+
+// A SceneModel over a DEM TIN (core/dem), ENU metres. Thread-safe (the TIN is immutable).
+class DemScene final : public SceneModel {
+ public:
+  explicit DemScene(std::shared_ptr<const dem::DemSurface> surface);
+  std::optional<Eigen::Vector3d> Intersect(const Eigen::Vector3d& origin,
+                                           const Eigen::Vector3d& direction) const override;
+  std::optional<double> Height(double x, double y) const override;
+  std::string Name() const override { return "dem"; }
+
+ private:
+  std::shared_ptr<const dem::DemSurface> surface_;
+};
+
+struct MatchingInputs {
+  std::vector<MatchImage> images;     // images with a measured pose and stored features
+  std::vector<int> project_index;     // index of images[k] in project.images
+  double plane_height = 0;            // ground plane, ENU z
+  std::unique_ptr<SceneModel> scene;  // DEM when the project has one, else the ground plane
+};
+
+// Loads everything the matchers need. Images without a measured pose or without stored
+// features are skipped with a warning. The ground plane: project.ground_plane_height (project
+// CRS heights, converted to ENU z at the block centre), else the DEM's mean height, else an
+// InputError. The DEM (if any) is loaded over the cameras' footprints and triangulated.
+MatchingInputs PrepareMatching(const Project& project, const Workspace& workspace,
+                               Progress& progress);
+
+// Fallback pair selection until core/selection provides O_ij: pairs (i < j) for which at least
+// min_overlap of a 16 x 12 grid over image i lands inside image j through the ground-plane
+// homography of the measured poses (in both directions, the smaller value counts).
+std::vector<std::pair<int, int>> OverlappingPairs(const std::vector<MatchImage>& images,
+                                                  double plane_height, double min_overlap);
+
+// DESIGN.md §6 "matching" object (+ timings and pair counts).
+nlohmann::json StatisticsToJson(const MatchingStatistics& s);
+
+}  // namespace aerotri::matching
