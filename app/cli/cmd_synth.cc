@@ -1,0 +1,59 @@
+// aerotri-cli synth --preset NAME --out DIR [--seed N] [--scale S] [--dem FILE]
+// Writes a synthetic survey with ground truth (core/synth/survey.h) and prints a summary.
+
+#include <cstdio>
+
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+#include "core/synth/survey.h"
+#include "core/util/error.h"
+
+namespace aerotri::cli {
+namespace {
+
+int RunSynth(const Argv& argv, Progress& progress) {
+  const char* usage =
+      "synth --preset NAME --out DIR [--seed N] [--scale S] [--dem FILE] [--dem-vertical "
+      "egm96|ellipsoidal]"
+      " [--nav ca|dgps|rtk|ppk] [--no-images]";
+  Args args("synth", argv, {"preset", "out", "seed", "scale", "dem", "dem-vertical", "nav"},
+            {"no-images"});
+  args.RequirePositional(0, usage);
+  const auto out = args.Get("out");
+  if (!out) throw InputError(std::string("aerotri-cli ") + usage + ": --out is required");
+  synth::SurveyOptions options = synth::SurveyPreset(args.GetOr("preset", "demo"));
+  if (const auto seed = args.GetInt("seed")) {
+    if (*seed < 0)
+      throw InputError("aerotri-cli synth: --seed must be >= 0 (got " + std::to_string(*seed) +
+                       ")");
+    options.seed = static_cast<uint64_t>(*seed);
+  }
+  if (const auto scale = args.GetDouble("scale")) options.scale = *scale;
+  if (const auto dem = args.Get("dem")) options.dem_file = *dem;
+  if (const auto v = args.Get("dem-vertical")) options.dem_vertical = *v;
+  if (const auto nav = args.Get("nav"))
+    options.nav = synth::NavErrorOptions::Preset(synth::ParseNavGrade(*nav));
+  if (args.Has("no-images")) options.render_images = false;
+
+  const synth::SurveyReport r = synth::GenerateSurvey(options, *out, progress);
+  std::printf(
+      "synth %s: %d images (%d rendered, %dx%d px, GSD %.3f m, flying height %.0f m), "
+      "%d control observations, %zu buildings, %zu trees\n",
+      options.preset.c_str(), r.images, r.rendered, options.sensor.Scaled(options.scale).width,
+      options.sensor.Scaled(options.scale).height, r.gsd_m, r.flying_height_m, r.observations,
+      r.buildings, r.trees);
+  std::printf("time: scene %.1f s, rendering %.1f s, total %.1f s\n", r.seconds_scene,
+              r.seconds_render, r.seconds_total);
+  std::printf("wrote %s/project.json\n", out->c_str());
+  return 0;
+}
+
+const CommandRegistration kRegistration(
+    {"synth",
+     "synth --preset demo|mountain|oblique|block-10k --out DIR [--seed N] [--scale S] [--dem FILE]"
+     " [--dem-vertical egm96|ellipsoidal] [--nav ca|dgps|rtk|ppk] [--no-images]",
+     "generate a synthetic survey with ground truth (project.json, truth.json, images/)",
+     &RunSynth});
+}  // namespace
+
+}  // namespace aerotri::cli
