@@ -1,0 +1,60 @@
+// aerotri-cli select PROJECT [--scene plane|dem] [--out FILE]
+// Pose-based view selection. Writes the pairs as JSON to FILE (if given) and to
+// <project dir>/workspace/selection.json, and prints the number of selected pairs.
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+#include "core/project/project.h"
+#include "core/selection/project_selection.h"
+#include "core/util/error.h"
+
+namespace aerotri::cli {
+namespace {
+
+void WriteJson(const std::filesystem::path& path, const nlohmann::ordered_json& j) {
+  std::error_code ec;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << j.dump(1) << "\n";
+    if (!out) throw InputError(Location{path.string(), 0, "output"}, "cannot write the file");
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw InputError(Location{path.string(), 0, "output"}, "cannot write: " + ec.message());
+}
+
+int RunSelect(const Argv& argv, Progress& progress) {
+  const char* usage = "select PROJECT [--scene plane|dem] [--out FILE]";
+  Args args("select", argv, {"scene", "out"});
+  args.RequirePositional(1, usage);
+  const std::string scene_name = args.GetOr("scene", "plane");
+  selection::SceneKind scene;
+  if (scene_name == "plane")
+    scene = selection::SceneKind::kPlane;
+  else if (scene_name == "dem")
+    scene = selection::SceneKind::kDem;
+  else
+    throw InputError("aerotri-cli select: --scene must be 'plane' or 'dem' (got '" + scene_name +
+                     "')");
+  const Project project = LoadProject(args.positional()[0]);
+  const auto options = selection::ProjectSelectionOptions::FromProject(project);
+  const selection::ProjectSelection s =
+      selection::SelectViewsForProject(project, scene, options, progress);
+  const nlohmann::ordered_json j = selection::SelectionToJson(s, options.selection);
+  WriteJson(project.dir() / "workspace" / "selection.json", j);
+  if (const auto out = args.Get("out")) WriteJson(*out, j);
+  std::printf("%zu pairs\n", s.result.pairs.size());
+  return 0;
+}
+
+const CommandRegistration kRegistration(
+    {"select", "select PROJECT [--scene plane|dem] [--out FILE]",
+     "pose-based view selection; writes the pairs as JSON and prints their count", &RunSelect});
+}  // namespace
+
+}  // namespace aerotri::cli
