@@ -50,27 +50,51 @@ char DetectSeparator(const std::string& header) {
 
 }  // namespace
 
-CsvTable CsvTable::Read(const std::filesystem::path& file) {
+namespace {
+
+bool HasHeaderWord(const std::vector<std::string>& fields, const std::vector<std::string>& words) {
+  for (const auto& f : fields)
+    for (const auto& w : words)
+      if (ToLower(f) == w) return true;
+  return false;
+}
+
+}  // namespace
+
+CsvTable CsvTable::Read(const std::filesystem::path& file,
+                        const std::vector<std::string>& header_words) {
   CsvTable t;
   t.file_ = file.string();
   std::ifstream in(file, std::ios::binary);
   if (!in)
     throw InputError(Location{t.file_, 0, ""},
                      std::string("cannot open file: ") + std::strerror(errno));
-  std::string line;
-  int n = 0;
+  std::string line, last_comment;
+  int n = 0, last_comment_line = 0;
   char sep = 0;
   while (std::getline(in, line)) {
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (n == 1 && StartsWith(line, "\xEF\xBB\xBF")) line.erase(0, 3);
     const std::string trimmed = Trim(line);
-    if (trimmed.empty() || trimmed[0] == '#') continue;
+    if (trimmed.empty()) continue;
+    if (trimmed[0] == '#') {
+      if (t.header_line_ == 0) last_comment = Trim(trimmed.substr(1)), last_comment_line = n;
+      continue;
+    }
     if (t.header_line_ == 0) {
       sep = DetectSeparator(trimmed);
       t.header_ = SplitLine(trimmed, sep);
       t.header_line_ = n;
-      continue;
+      if (header_words.empty() || HasHeaderWord(t.header_, header_words) || last_comment.empty())
+        continue;
+      const char comment_sep = DetectSeparator(last_comment);
+      std::vector<std::string> commented = SplitLine(last_comment, comment_sep);
+      if (!HasHeaderWord(commented, header_words)) continue;
+      // The commented header; this line is the first data row.
+      sep = comment_sep;
+      t.header_ = std::move(commented);
+      t.header_line_ = last_comment_line;
     }
     CsvRow row{n, SplitLine(trimmed, sep)};
     if (row.fields.size() != t.header_.size())

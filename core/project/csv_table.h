@@ -25,7 +25,11 @@ class CsvTable {
  public:
   // Throws InputError naming the file if it cannot be read, has no header, or a row has a
   // different number of fields than the header.
-  static CsvTable Read(const std::filesystem::path& file);
+  // header_words: column names the caller knows. When given and the first non-comment line
+  // has none of them but the comment line just before it has (Agisoft Metashape writes
+  // "# Label,X/Longitude,..."), that comment is the header.
+  static CsvTable Read(const std::filesystem::path& file,
+                       const std::vector<std::string>& header_words = {});
 
   const std::string& file() const { return file_; }
   int header_line() const { return header_line_; }

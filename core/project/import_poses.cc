@@ -84,9 +84,10 @@ PoseTable ReadPoseCsv(const fs::path& file, const PoseCsvOptions& options) {
   }
   out.crs = info.definition;
 
-  const CsvTable t = CsvTable::Read(file);
-  const int c_name = t.Require(
-      "the image name", {"name", "image", "filename", "file", "label", "image_name", "photo"});
+  const CsvTable t = CsvTable::Read(file, {"name", "image", "imagename", "label", "x", "lat"});
+  // Column names of Pix4D (imageName), Agisoft Metashape (Label, X/Longitude, ...) and others.
+  const int c_name = t.Require("the image name", {"name", "image", "filename", "file", "label",
+                                                  "image_name", "imagename", "photo"});
   // Geographic names are accepted only for a geographic CRS and projected names only for a
   // projected one: "lat" in a UTM file is a mix-up worth stopping for.
   const auto lon = t.Find({"lon", "longitude", "long"});
@@ -99,17 +100,17 @@ PoseTable ReadPoseCsv(const fs::path& file, const PoseCsvOptions& options) {
         Location{out.file, t.header_line(), "column '" + t.ColumnName(lon ? *lon : *lat) + "'"},
         "geographic coordinates, but the pose CRS '" + options.crs + "' (" + info.name +
             ") is not geographic");
-  const int c_x =
-      lon ? *lon
-          : t.Require("x / easting / longitude", {"x", "easting", "east", "e", "lon", "longitude"});
+  const int c_x = lon ? *lon
+                      : t.Require("x / easting / longitude",
+                                  {"x", "easting", "east", "e", "lon", "longitude", "x/longitude"});
   const int c_y = lat ? *lat
                       : t.Require("y / northing / latitude",
-                                  {"y", "northing", "north", "n", "lat", "latitude"});
+                                  {"y", "northing", "north", "n", "lat", "latitude", "y/latitude"});
   if ((lon && east) || (lat && north))
     throw InputError(Location{out.file, t.header_line(), ""},
                      "both x/y and lon/lat columns; keep one pair");
-  const int c_z = t.Require(
-      "the height", {"z", "h", "height", "alt", "altitude", "elevation", "ellipsoidal_height"});
+  const int c_z = t.Require("the height", {"z", "h", "height", "alt", "altitude", "elevation",
+                                           "ellipsoidal_height", "z/altitude"});
 
   const auto c_roll = t.Find({"roll"}), c_pitch = t.Find({"pitch"});
   const auto c_heading = t.Find({"heading", "yaw"});

@@ -399,3 +399,40 @@ TEST(OdmGcpList, ErrorsNameFileLineAndField) {
   EXPECT_CONTAINS(read("EPSG:32633\n601000 5340000 3 4 5 a.tif G\n601050 5340000 3 6 7 a.tif G\n"),
                   "gcp_list.txt:3: point 'G': coordinates differ");
 }
+
+// ------------------------------------------------------------------ files as other tools write
+// them
+
+TEST(ForeignFormats, MetashapePix4dAndOdmFixtures) {
+  const fs::path dir = fs::path(AEROTRI_SOURCE_DIR) / "tests/data/project";
+  Project p = ProjectWithImages({"DJI_0001.JPG", "DJI_0002.JPG"}, "EPSG:32633");
+  PoseCsvOptions o;
+  // Metashape: header in a comment line, X/Longitude names, yaw/pitch/roll.
+  o.crs = "EPSG:4326";
+  PoseTable m = ReadPoseCsv(dir / "metashape_reference.txt", o);
+  ASSERT_EQ(m.rows.size(), 2u);
+  EXPECT_EQ(m.rows[0].line, 3);
+  EXPECT_EQ(m.rows[0].gps.xyz, Eigen::Vector3d(16.37, 48.2, 412.3));
+  ASSERT_TRUE(m.rows[0].attitude && m.rows[0].attitude->rph);
+  EXPECT_EQ(m.rows[0].attitude->rph->heading_deg, 90.0);
+  EXPECT_EQ(m.rows[0].attitude->rph->roll_deg, -0.25);
+  TransformPoses(m, p.crs);
+  EXPECT_EQ(ApplyPoses(m, p), 2);
+  EXPECT_NEAR(p.images[1].gps->xyz.x(), geo::ToUtm(48.2, 16.371).easting, 1e-3);
+  // Pix4D: whitespace separated, imageName, omega/phi/kappa in the project CRS.
+  o.crs = "EPSG:32633";
+  const PoseTable x = ReadPoseCsv(dir / "pix4d_external.txt", o);
+  ASSERT_EQ(x.rows.size(), 2u);
+  EXPECT_EQ(x.rows[1].name, "DJI_0002.JPG");
+  EXPECT_EQ(x.rows[1].gps.xyz, Eigen::Vector3d(601074.456, 5340001.789, 512.8));
+  ASSERT_TRUE(x.rows[1].attitude && x.rows[1].attitude->opk);
+  EXPECT_EQ(x.rows[1].attitude->opk->kappa_deg, 90.1);
+  // ODM: two observations of gcp01, one of cp01 (extra columns ignored).
+  const auto pts = ReadControlFile(dir / "odm_gcp_list.txt", p);
+  ASSERT_EQ(pts.size(), 2u);
+  EXPECT_EQ(pts[0].id, "gcp01");
+  EXPECT_EQ(pts[0].observations.size(), 2u);
+  EXPECT_EQ(pts[0].observations[0].px, Eigen::Vector2d(1024.0, 767.75));
+  EXPECT_EQ(pts[1].id, "cp01");
+  EXPECT_NEAR(pts[1].xyz.z(), 182.0, 1e-9);
+}
