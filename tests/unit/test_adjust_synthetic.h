@@ -160,12 +160,12 @@ inline Synth MakeSynth(const SynthOptions& o) {
   // GCPs on a ring around the block, CPs inside.
   for (int i = 0; i < o.gcps; ++i) {
     const double a = 2 * M_PI * i / o.gcps + 0.3;
-    add_point(adjust::PointKind::kGcp, "G" + std::to_string(i), 0.75 * half_x * std::cos(a),
-              0.75 * half_y * std::sin(a));
+    add_point(adjust::PointKind::kGcp, std::string("G").append(std::to_string(i)),
+              0.75 * half_x * std::cos(a), 0.75 * half_y * std::sin(a));
   }
   for (int i = 0; i < o.cps; ++i)
-    add_point(adjust::PointKind::kCheck, "C" + std::to_string(i), (2 * u01(rng) - 1) * half_x * 0.6,
-              (2 * u01(rng) - 1) * half_y * 0.6);
+    add_point(adjust::PointKind::kCheck, std::string("C").append(std::to_string(i)),
+              (2 * u01(rng) - 1) * half_x * 0.6, (2 * u01(rng) - 1) * half_y * 0.6);
   return s;
 }
 
