@@ -71,35 +71,46 @@ Polygon2 ConvexHull(std::vector<Eigen::Vector2d> pts) {
   return h;
 }
 
-Polygon2 ClipHalfPlane(const Polygon2& s, const Eigen::Vector2d& n, double c) {
-  Polygon2 out;
+namespace {
+void ClipHalfPlaneInto(const Polygon2& s, const Eigen::Vector2d& n, double c, Polygon2* out) {
+  out->clear();
   const size_t m = s.size();
-  if (m == 0) return out;
-  out.reserve(m + 2);
+  if (m == 0) return;
+  double da = n.dot(s[0]) + c;
   for (size_t i = 0; i < m; ++i) {
     const Eigen::Vector2d& a = s[i];
-    const Eigen::Vector2d& b = s[(i + 1) % m];
-    const double da = n.dot(a) + c, db = n.dot(b) + c;
-    if (da >= 0) out.push_back(a);
-    if ((da >= 0) != (db >= 0)) out.push_back(a + (b - a) * (da / (da - db)));
+    const Eigen::Vector2d& b = s[i + 1 == m ? 0 : i + 1];
+    const double db = n.dot(b) + c;
+    if (da >= 0) out->push_back(a);
+    if ((da >= 0) != (db >= 0)) out->push_back(a + (b - a) * (da / (da - db)));
+    da = db;
   }
+}
+}  // namespace
+
+Polygon2 ClipHalfPlane(const Polygon2& s, const Eigen::Vector2d& n, double c) {
+  Polygon2 out;
+  out.reserve(s.size() + 2);
+  ClipHalfPlaneInto(s, n, c, &out);
   return out;
 }
 
 Polygon2 ClipConvex(const Polygon2& subject, const Polygon2& clip) {
-  Polygon2 out = subject;
+  // Ping-pong between two buffers: one allocation each instead of one per clip edge.
+  Polygon2 a = subject, b;
+  a.reserve(subject.size() + clip.size());
+  b.reserve(subject.size() + clip.size());
   const size_t m = clip.size();
-  for (size_t i = 0; i < m && out.size() >= 3; ++i) {
-    const Eigen::Vector2d& a = clip[i];
-    const Eigen::Vector2d& b = clip[(i + 1) % m];
-    // Inside = left of a->b: n . x + c >= 0 with n = perp(b - a).
-    const Eigen::Vector2d e = b - a;
+  for (size_t i = 0; i < m && a.size() >= 3; ++i) {
+    const Eigen::Vector2d& p = clip[i];
+    const Eigen::Vector2d e = clip[i + 1 == m ? 0 : i + 1] - p;
+    // Inside = left of p -> p + e: n . x + c >= 0 with n = perp(e).
     const Eigen::Vector2d n(-e.y(), e.x());
-    out = ClipHalfPlane(out, n, -n.dot(a));
+    ClipHalfPlaneInto(a, n, -n.dot(p), &b);
+    a.swap(b);
   }
-  if (out.size() < 3 || std::abs(SignedArea(out)) <= 1e-14 * std::abs(SignedArea(subject)))
-    out.clear();
-  return out;
+  if (a.size() < 3 || std::abs(SignedArea(a)) <= 1e-14 * std::abs(SignedArea(subject))) a.clear();
+  return a;
 }
 
 namespace {

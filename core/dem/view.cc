@@ -286,6 +286,12 @@ SceneView ViewDem(const Intrinsics& k, const Pose& pose, const DemSurface& surfa
       Cand& b = cands[order[oj]];
       if (b.box.min().x() > a.box.max().x()) break;
       if (b.box.min().y() > a.box.max().y() || b.box.max().y() < a.box.min().y()) continue;
+      // Front faces sharing an edge lie on opposite sides of it in the image: no overlap.
+      const auto& fa = surface.faces()[a.face];
+      const auto& fb = surface.faces()[b.face];
+      int shared = 0;
+      for (int x : fa) shared += x == fb[0] || x == fb[1] || x == fb[2];
+      if (shared >= 2) continue;
       if (!ConvexOverlap(a.img, b.img, 1e-9)) continue;
       const Polygon2 both = ClipConvex(a.img, b.img);
       if (both.size() < 3 || std::abs(SignedArea(both)) <= min_overlap) continue;
