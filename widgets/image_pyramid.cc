@@ -21,8 +21,17 @@ namespace {
 // 256 x 256 tile from them would decode (and cache) a huge block.
 constexpr long long kMaxSourceBlockPixels = 1024LL * 1024LL;
 
+// GDAL's block cache defaults to 5% of RAM, enough to hold a whole 14430 x 9420 RGB image
+// while the pyramid is built. The view keeps its own bounded tile cache, so GDAL gets a small one
+// unless the user set GDAL_CACHEMAX.
+constexpr long long kGdalCacheBytes = 96LL << 20;
+
 struct GdalInit {
-  GdalInit() { GDALAllRegister(); }
+  GdalInit() {
+    GDALAllRegister();
+    if (!CPLGetConfigOption("GDAL_CACHEMAX", nullptr) && GDALGetCacheMax64() > kGdalCacheBytes)
+      GDALSetCacheMax64(kGdalCacheBytes);
+  }
 };
 void EnsureGdal() {
   static GdalInit init;

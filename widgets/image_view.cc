@@ -35,10 +35,11 @@ int KeyX(TileKey k) {
 }
 
 constexpr double kMaxScale = 64.0;
-constexpr int kCacheKiB = 384 * 1024;  // raw + display tiles, KiB
-constexpr double kClickSlop = 4.0;     // widget px a press may move and still be a click
-constexpr double kMarkerGrab = 10.0;   // widget px around the active marker that start a drag
-constexpr int kLoupeSize = 220;        // widget px
+constexpr int kCacheKiB = 384 * 1024;     // raw + display tiles, KiB
+constexpr double kClickSlop = 4.0;        // widget px a press may move and still be a click
+constexpr double kMarkerGrab = 10.0;      // widget px around the active marker that start a drag
+constexpr int kLoupeSize = 220;           // widget px
+constexpr double kMinLevelDensity = 0.8;  // level px per widget px when minified
 
 }  // namespace
 
@@ -265,11 +266,15 @@ int ImageView::PendingTiles() const {
 
 int ImageView::LevelForScale(double scale) const {
   if (!pyramid_) return 0;
-  // The coarsest level that still has at least one level pixel per widget pixel.
+  // The coarsest level with at least kMinLevelDensity level pixels per widget pixel: a slight
+  // magnification (<= 1.25x) of a coarser level costs little sharpness but draws up to 4x fewer
+  // pixels at intermediate zooms. At 1:1 and above level 0 is always used (placement).
   int level = 0;
-  for (int l = 1; l < pyramid_->levels(); ++l) {
-    const double f = pyramid_->LevelSize(l).width() / double(pyramid_->width());
-    if (f >= scale * 0.999) level = l;
+  if (scale < 0.999) {
+    for (int l = 1; l < pyramid_->levels(); ++l) {
+      const double f = pyramid_->LevelSize(l).width() / double(pyramid_->width());
+      if (f >= scale * kMinLevelDensity) level = l;
+    }
   }
   return level;
 }

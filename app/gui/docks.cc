@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include "app/gui/document.h"
+#include "core/dem/raster.h"
 
 namespace aerotri::gui {
 namespace {
@@ -130,10 +131,73 @@ ProblemsList::ProblemsList(Document* doc, QWidget* parent) : QTreeWidget(parent)
   Refresh();
 }
 
+// DEM coverage for ValidateProject (core/project cannot depend on core/dem): the image corners
+// cut with the ground plane (ground_plane_height, else the mean surveyed control point height,
+// else the ENU origin height) must lie on the DEM.
+static std::vector<Problem> DemCoverageProblems(const Document& doc, const Project& p) {
+  std::vector<Problem> out;
+  const geo::Georeference* g = doc.georef();
+  if (!p.dem || !g) return out;
+  double ground = 0;
+  int n = 0;
+  for (const ControlPoint& cp : p.control_points)
+    if (auto X = doc.SurveyedEnu(cp)) {
+      ground += X->z();
+      ++n;
+    }
+  if (p.ground_plane_height) {
+    Eigen::Vector3d m = g->EnuToMap(Eigen::Vector3d::Zero());
+    m.z() = *p.ground_plane_height;
+    ground = g->MapToEnu(m).z();
+  } else if (n) {
+    ground /= n;
+  }
+  std::vector<Eigen::Vector3d> corners;
+  std::vector<std::string> owner;
+  for (const Image& img : p.images) {
+    auto pose = doc.ImagePose(img.name);
+    const Intrinsics* k = doc.ImageIntrinsics(img.name);
+    if (!pose || !k) continue;
+    for (const Eigen::Vector2d& uv :
+         {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(k->width - 0.5, -0.5),
+          Eigen::Vector2d(k->width - 0.5, k->height - 0.5),
+          Eigen::Vector2d(-0.5, k->height - 0.5)}) {
+      const Eigen::Vector3d d = PixelRay(*k, *pose, uv);
+      if (d.z() > -1e-6) continue;
+      corners.push_back(pose->C + ((ground - pose->C.z()) / d.z()) * d);
+      owner.push_back(img.name);
+    }
+  }
+  if (corners.empty()) return out;
+  try {
+    const dem::DemCoverage cov =
+        dem::CheckDemCoverage(p.Resolve(p.dem->path).string(), g->frame(), corners);
+    std::string last;
+    for (size_t i : cov.outside) {
+      if (owner[i] == last) continue;
+      last = owner[i];
+      Problem pr;
+      pr.severity = Problem::Severity::kWarning;
+      pr.kind = "image";
+      pr.id = owner[i];
+      pr.message = "footprint reaches outside the DEM (the plane is used there)";
+      out.push_back(pr);
+    }
+  } catch (const std::exception& e) {
+    Problem pr;
+    pr.kind = "dem";
+    pr.id = p.dem->path;
+    pr.message = e.what();
+    out.push_back(pr);
+  }
+  return out;
+}
+
 void ProblemsList::CheckFiles() {
   ValidationOptions fast;
   fast.check_image_files = false;
   ValidationOptions full;
+  full.dem_coverage = [this](const Project& p) { return DemCoverageProblems(*doc_, p); };
   const std::vector<Problem> all = ValidateProject(doc_->project(), full);
   const std::vector<Problem> quick = ValidateProject(doc_->project(), fast);
   file_problems_.clear();
@@ -198,9 +262,17 @@ PropertiesView::PropertiesView(Document* doc, QWidget* parent) : QWidget(parent)
   Show({"project", ""});
 }
 
-void PropertiesView::Show(const ItemRef& ref) {
-  current_ = ref;
+void PropertiesView::Show(const ItemRef& ref_in) {
   const Project& p = doc_->project();
+  // An item that no longer exists (deleted, undone) falls back to the project.
+  const std::string point_id = ref_in.id.substr(0, ref_in.id.find('@'));
+  const bool exists = (ref_in.kind == "sensor" && p.FindSensor(ref_in.id)) ||
+                      (ref_in.kind == "image" && p.FindImage(ref_in.id)) ||
+                      ((ref_in.kind == "control point" || ref_in.kind == "observation") &&
+                       p.FindControlPoint(point_id)) ||
+                      (ref_in.kind == "dem" && p.dem);
+  const ItemRef ref = exists ? ref_in : ItemRef{"project", ""};
+  current_ = ref;
   QString html;
   auto row = [&](const QString& k, const QString& v) {
     html += QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>").arg(k, v);

@@ -37,10 +37,11 @@ namespace {
 
 void WriteBigImage(const fs::path& file, int w, int h) {
   GDALAllRegister();
+  GDALSetCacheMax64(64LL << 20);  // the writer must not hold the image either
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
   char** opts = CSLSetNameValue(nullptr, "INTERLEAVE", "PIXEL");
   opts = CSLSetNameValue(opts, "BIGTIFF", "IF_SAFER");
-  opts = CSLSetNameValue(opts, "ROWSPERSTRIP", "16");
+  opts = CSLSetNameValue(opts, "BLOCKYSIZE", "16");  // strips of 16 rows
   GDALDataset* ds = drv->Create(file.c_str(), w, h, 3, GDT_Byte, opts);
   CSLDestroy(opts);
   const int band_rows = 256;
@@ -66,11 +67,12 @@ void WriteBigImage(const fs::path& file, int w, int h) {
   GDALClose(ds);
 }
 
-long PeakRssKiB() {
+// VmHWM (peak) or VmRSS (current) of this process, KiB.
+long RssKiB(const char* key = "VmHWM:") {
   std::ifstream f("/proc/self/status");
   std::string line;
   while (std::getline(f, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+    if (line.rfind(key, 0) == 0) return std::stol(line.substr(std::string(key).size()));
   return -1;
 }
 
@@ -132,7 +134,7 @@ PanStats Pan(ImageView& view, double scale, int frames, double step_px) {
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
-  fs::path dir = fs::current_path() / "bench_image_view";
+  fs::path dir = fs::current_path() / "bench_image_view_data";
   std::string out;
   int w = 14430, h = 9420;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -189,9 +191,11 @@ int main(int argc, char** argv) {
       "complete frames %.0f%%; settle %.0f ms\n",
       p2.paint_mean, p2.paint_p95, p2.paint_max, p2.frame_mean, p2.frame_p95,
       100 * p2.complete_fraction, p2.settle_ms);
-  const long rss = PeakRssKiB();
-  std::printf("peak RSS %.0f MiB (full-resolution RGB image: %.0f MiB)\n", rss / 1024.0,
-              double(w) * h * 3 / (1 << 20));
+  const long rss = RssKiB("VmHWM:");
+  const long rss_now = RssKiB("VmRSS:");
+  std::printf(
+      "peak RSS %.0f MiB, RSS after panning %.0f MiB (full-resolution RGB image: %.0f MiB)\n",
+      rss / 1024.0, rss_now / 1024.0, double(w) * h * 3 / (1 << 20));
   if (!out.empty()) {
     std::ofstream f(out);
     f << "{\"width\":" << w << ",\"height\":" << h << ",\"pyramid_build_s\":" << build_s

@@ -8,7 +8,7 @@ if(TARGET aerotri_widgets)
   if(XVFB_RUN)
     add_test(NAME bench_image_view
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:bench_image_view>
-              --dir ${CMAKE_CURRENT_BINARY_DIR}/bench_image_view
+              --dir ${CMAKE_CURRENT_BINARY_DIR}/bench_image_view_data
               --out ${CMAKE_CURRENT_BINARY_DIR}/bench_image_view.json
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(bench_image_view PROPERTIES LABELS bench TIMEOUT 1800)

@@ -14,11 +14,12 @@ target_include_directories(test_gui_workstation PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_gui_workstation PRIVATE
   AEROTRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   AEROTRI_GUI_TEST_OUTPUT="${AEROTRI_GUI_TEST_OUTPUT}"
-  AEROTRI_LUPDATE="$<TARGET_FILE:Qt6::lupdate>")
+  AEROTRI_LUPDATE="$<TARGET_FILE:Qt6::lupdate>"
+  AEROTRI_CLI="$<TARGET_FILE:aerotri-cli>")
 add_test(NAME test_gui_workstation
   COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:test_gui_workstation>
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(test_gui_workstation PROPERTIES LABELS gui TIMEOUT 600
+set_tests_properties(test_gui_workstation PROPERTIES LABELS gui TIMEOUT 900
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
 
 # `aerotri --screenshot` end to end: the automation renders each view of the test block.

@@ -290,6 +290,61 @@ class GuiWorkstationTest : public QObject {
     QVERIFY2(green, "no green suggestion marker at the projected point");
   }
 
+  // The synthetic demo survey (aerotri-cli synth --preset demo, reduced resolution): loads,
+  // the scene has one camera actor per image, a click on a GCP suggestion is stored at the
+  // click, and each view is written to the test output. Skipped when the CLI cannot synthesise.
+  void demoSurvey() {
+    QTemporaryDir dir;
+    const QString out = dir.path() + QStringLiteral("/demo");
+    QProcess synth;
+    synth.start(QStringLiteral(AEROTRI_CLI),
+                {QStringLiteral("synth"), QStringLiteral("--preset"), QStringLiteral("demo"),
+                 QStringLiteral("--out"), out, QStringLiteral("--scale"), QStringLiteral("0.05")});
+    if (!synth.waitForFinished(420000) || synth.exitStatus() != QProcess::NormalExit ||
+        synth.exitCode() != 0)
+      QSKIP(qPrintable(QStringLiteral("aerotri-cli synth --preset demo unavailable: ") +
+                       QString::fromLocal8Bit(synth.readAllStandardError()).left(300)));
+    doc()->undoStack()->setClean();
+    QVERIFY(window_->OpenProject(out + QStringLiteral("/project.json"), false));
+    const Project& p = doc()->project();
+    QVERIFY(p.images.size() >= 10);
+    window_->ShowView(QStringLiteral("scene"));
+    QVERIFY(gui::WaitUntilDrawn(window_.get(), 120000));
+    QCOMPARE(window_->sceneTab()->view()->CameraActorCount(), static_cast<int>(p.images.size()));
+    QVERIFY(window_->grab().save(OutputDir() + QStringLiteral("/demo_scene.png")));
+    // The first GCP in its best image.
+    const ControlPoint* gcp = nullptr;
+    for (const ControlPoint& cp : p.control_points)
+      if (cp.type == PointType::kGcp) {
+        gcp = &cp;
+        break;
+      }
+    QVERIFY(gcp);
+    const std::string id = gcp->id;
+    const auto sugg = doc()->Suggestions(id);
+    QVERIFY(!sugg.empty() && sugg.front().inside);
+    const gui::Suggestion s = sugg.front();
+    window_->ShowView(QStringLiteral("image"));
+    QVERIFY(WaitImage(s.image));
+    window_->imageTab()->SetCurrentPoint(id);
+    widgets::ImageView* view = window_->imageTab()->view();
+    view->SetView(QPointF(s.px.x() + 3, s.px.y() - 2), 4.0);
+    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier,
+                      view->ImageToWidget(QPointF(s.px.x(), s.px.y())).toPoint());
+    const Observation* o = FindObservation(doc()->project(), id, s.image);
+    QVERIFY(o);
+    QVERIFY2((o->px - s.px).cwiseAbs().maxCoeff() <= 0.5,
+             qPrintable(QStringLiteral("%1 vs %2").arg(o->px.x()).arg(s.px.x())));
+    window_->imageTab()->JumpToSuggestion();
+    QVERIFY(gui::WaitUntilDrawn(window_.get(), 60000));
+    QVERIFY(window_->grab().save(OutputDir() + QStringLiteral("/demo_image.png")));
+    window_->ShowView(QStringLiteral("points"));
+    QVERIFY(gui::WaitUntilDrawn(window_.get(), 60000));
+    QVERIFY(window_->grab().save(OutputDir() + QStringLiteral("/demo_points.png")));
+    doc()->undoStack()->undo();
+    QVERIFY(!doc()->isModified());
+  }
+
   // translations/aerotri_de.ts holds every tr() string of the sources, all finished.
   void germanTranslationComplete() {
     QTemporaryDir dir;
