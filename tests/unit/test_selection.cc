@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <set>
 
@@ -178,6 +179,10 @@ TEST(Selection, SrtmTerrainChangesOverlapsInTheDirectionItExplains) {
       ++decided;
       agree += (dz > 0) == (std::min(da, db) < std::min(pa, pb));
     }
+  std::printf(
+      "SRTM strip: %d of %d neighbour pairs over terrain >150 m off the plane move in the "
+      "terrain's direction\n",
+      agree, decided);
   EXPECT_GT(decided, 15);
   EXPECT_GE(agree, decided * 9 / 10);
   // Whole selections: with a 0.6 threshold the plane keeps every neighbour pair (0.70); over
@@ -197,6 +202,10 @@ TEST(Selection, SrtmTerrainChangesOverlapsInTheDirectionItExplains) {
     dropped_dz += *surface.HeightAt(mid.x(), mid.y()) - mean;
     ++dropped;
   }
+  std::printf(
+      "SRTM strip: plane %zu pairs, DEM %zu pairs; %d dropped, terrain under them %.0f m "
+      "above the plane on average\n",
+      plane.pairs.size(), dem.pairs.size(), dropped, dropped ? dropped_dz / dropped : 0.0);
   ASSERT_GT(dropped, 0);
   EXPECT_GT(dropped_dz / dropped, 200.0);
 }
