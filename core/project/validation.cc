@@ -113,7 +113,7 @@ std::vector<Problem> ValidateProject(const Project& project, const ValidationOpt
   }
   // To test that every position can be transformed to WGS84 (and so into the ENU frame).
   std::optional<geo::CrsTransform> to_wgs84;
-  if (crs_info) {
+  if (crs_info && options.check_transforms) {
     try {
       to_wgs84.emplace(project.crs, geo::kWgs84);
     } catch (const InputError& e) {

@@ -43,6 +43,10 @@ struct ValidationOptions {
   // Open image files (header only, GDAL) to check that they exist, are readable and match
   // their sensor's size. Off: no file access for images (fast live validation in the GUI).
   bool check_image_files = true;
+  // Transform every GPS position to WGS84 to find positions outside the CRS's domain. Costs
+  // ~0.15 ms per image (geo::CrsTransform's per-point exactness check); a live GUI check may
+  // turn it off and leave it to the full check.
+  bool check_transforms = true;
   // Check that the DEM file exists and GDAL can open it.
   bool check_dem_file = true;
   // Plausible antenna heights in the project CRS, metres. Outside: error ("height absurd").
