@@ -25,14 +25,16 @@ TEST_P(SynthPresetTime, Generate) {
       GetParam().c_str(), o.scale, r.images, r.rendered, r.seconds_scene, r.seconds_render,
       r.seconds_total);
   RecordProperty("seconds_total", std::to_string(r.seconds_total));
-  if (GetParam() == "demo") EXPECT_LT(r.seconds_total, 120.0);
+  if (GetParam() == "demo") {
+    EXPECT_LT(r.seconds_total, 120.0);
+  }
   fs::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, SynthPresetTime,
                          ::testing::Values("demo", "mountain", "oblique", "block-10k"),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const ::testing::TestParamInfo<std::string>& preset) {
+                           std::string n = preset.param;
                            for (char& c : n)
                              if (c == '-') c = '_';
                            return n;
