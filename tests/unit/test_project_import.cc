@@ -10,6 +10,7 @@
 #include "core/geo/crs.h"
 #include "core/geo/geodesy.h"
 #include "core/project/importers.h"
+#include "core/project/new_project.h"
 #include "core/util/error.h"
 #include "tests/unit/test_project_util.h"
 
@@ -435,4 +436,40 @@ TEST(ForeignFormats, MetashapePix4dAndOdmFixtures) {
   EXPECT_EQ(pts[0].observations[0].px, Eigen::Vector2d(1024.0, 767.75));
   EXPECT_EQ(pts[1].id, "cp01");
   EXPECT_NEAR(pts[1].xyz.z(), 182.0, 1e-9);
+}
+
+// ------------------------------------------------------------------ CreateProject
+
+TEST(NewProject, OneSensorPerImageSizeAndOptionChecks) {
+  TempDir tmp;
+  fs::create_directories(tmp.path() / "img");
+  cv::imwrite((tmp.path() / "img" / "a.tif").string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(1)));
+  cv::imwrite((tmp.path() / "img" / "b.tif").string(), cv::Mat(30, 40, CV_8UC1, cv::Scalar(1)));
+  cv::imwrite((tmp.path() / "img" / "c.tif").string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(1)));
+  NewProjectOptions o;
+  o.project_file = tmp.path() / "p.json";
+  o.images_dir = tmp.path() / "img";
+  o.f_mm = 10.0;
+  o.pixel_um = 5.0;
+  o.crs = "EPSG:32633";
+  EXPECT_TRUE(o.Check().empty());
+  const Project p = CreateProject(o, Progress::Null());
+  ASSERT_EQ(p.sensors.size(), 2u);
+  EXPECT_EQ(p.images[0].sensor, "cam0");
+  EXPECT_EQ(p.images[1].sensor, "cam1");
+  EXPECT_EQ(p.images[2].sensor, "cam0");
+  EXPECT_EQ(p.sensors[1].intrinsics.width, 40);
+  EXPECT_DOUBLE_EQ(p.sensors[1].intrinsics.f, 2000.0);
+  EXPECT_EQ(p.images[1].path, "img/b.tif");
+
+  NewProjectOptions bad = o;
+  bad.dem = tmp.path() / "dem.tif";
+  bad.f_px = 100;
+  const auto problems = bad.Check();
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_CONTAINS(problems[0], "not both");
+  EXPECT_CONTAINS(problems[1], "--dem-vertical");
+  bad = o;
+  bad.images_dir = tmp.path() / "nothing";
+  EXPECT_CONTAINS(ErrorOf([&] { CreateProject(bad, Progress::Null()); }), "nothing: not a folder");
 }
