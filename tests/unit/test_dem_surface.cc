@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <thread>
 
 #include "core/dem/raster.h"
 #include "core/dem/surface.h"
@@ -147,4 +148,30 @@ TEST(DemSurface, SimplifiesRealTerrainToAFaceTarget) {
   for (size_t k = 0; k < s.num_faces(); ++k) ASSERT_GT(s.FaceNormal(k).z(), 0.09);
   EXPECT_NEAR(s.top(), grid.max_z(), s.max_vertical_error() + 1e-9);
   EXPECT_THROW(DemSurface::FromGrid(grid, TinOptions{0, -1.0}, Progress::Null()), InputError);
+}
+
+TEST(DemSurface, ConstQueriesAreThreadSafe) {
+  const DemGrid grid = DemGrid::FromFunction(Box(2000), 40.0, [](double x, double y) {
+    return 80.0 * std::sin(x / 300.0) * std::cos(y / 250.0);
+  });
+  const DemSurface s = DemSurface::FromGrid(grid, {}, Progress::Null());
+  std::vector<Eigen::Vector3d> pts;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1900, 1900), h(-200, 400);
+  for (int i = 0; i < 4000; ++i) pts.emplace_back(u(rng), u(rng), h(rng));
+  // Serial reference, then the same queries from two threads at once.
+  std::vector<double> ref(pts.size()), a(pts.size()), b(pts.size());
+  auto run = [&](std::vector<double>* out, size_t begin, size_t step) {
+    for (size_t k = begin; k < pts.size(); k += step) {
+      const auto hit = s.IntersectRay(pts[k] + Eigen::Vector3d(0, 0, 1000), {0.1, 0.0, -1.0});
+      (*out)[k] =
+          s.SignedDistance(pts[k]) + *s.HeightAt(pts[k].x(), pts[k].y()) + (hit ? hit->t : -1.0);
+    }
+  };
+  run(&ref, 0, 1);
+  std::thread t1(run, &a, 0, 1), t2(run, &b, 0, 1);
+  t1.join();
+  t2.join();
+  EXPECT_EQ(ref, a);
+  EXPECT_EQ(ref, b);
 }
