@@ -17,7 +17,8 @@ namespace {
 
 const char* kUsage =
     "run PROJECT [--matcher flann|homography|dem|reconstructing] [--scene plane|dem] [--out DIR]"
-    " [--scene-term] [--rounds N] [--tau-px PX] [--tau-m M] [--loss NAME] [--no-precision]"
+    " [--stored-matches] [--scene-term] [--rounds N] [--tau-px PX] [--tau-m M] [--loss NAME] "
+    "[--no-precision]"
     " [--correspondences-from-truth [--truth-noise-px PX] [--truth-points-per-image N]"
     " [--truth-outliers F] [--seed N]]";
 
@@ -25,14 +26,13 @@ int RunRun(const Argv& argv, Progress& progress) {
   Args args("run", argv,
             {"matcher", "scene", "out", "rounds", "tau-px", "tau-m", "loss", "truth-noise-px",
              "truth-points-per-image", "truth-outliers", "seed"},
-            {"correspondences-from-truth", "scene-term", "no-precision"});
+            {"correspondences-from-truth", "scene-term", "no-precision", "stored-matches"});
   args.RequirePositional(1, kUsage);
   const Project project = LoadProject(args.positional()[0]);
 
   pipeline::RunOptions o;
-  std::string matcher = args.GetOr("matcher", "flann");
-  if (matcher == "flann") matcher = "flann-kdtree";
-  o.matcher = matcher;
+  o.matcher = args.GetOr("matcher", "flann");
+  o.run_matching = !args.Has("stored-matches");
   const std::string scene = args.GetOr("scene", "plane");
   if (scene == "plane")
     o.scene = pipeline::SceneKind::kPlane;

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <map>
 
+#include "core/matching/matcher.h"
+#include "core/pipeline/matching_stage.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
 
@@ -89,10 +91,27 @@ RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOpt
     r.notes.push_back("Correspondences: test-only, projected from truth.json with " +
                       std::to_string(options.truth_correspondences.noise_px) + " px noise.");
   } else {
-    const auto t = std::chrono::steady_clock::now();
-    corr = LoadCorrespondences(project, workspace, options.matcher);
-    r.notes.push_back("Matches read from the workspace (method " + options.matcher + ").");
-    (void)since(t);
+    std::string method = options.matcher;
+    if (const auto kind = matching::ParseMatcher(method)) method = matching::MatcherName(*kind);
+    if (options.run_matching) {
+      MatchingStageOptions mo;
+      mo.method = options.matcher;
+      mo.dem_scene = options.scene == SceneKind::kDem;
+      auto sub = progress.Sub(0.0, 0.6, "");
+      const MatchingStageSummary m = run_matching(project, workspace, mo, *sub);
+      method = m.method;
+      r.timings.features = m.features_s;
+      r.timings.view_selection = m.view_selection_s;
+      r.timings.matching = m.matching_s;
+      r.pairs = m.pairs;
+      r.min_overlap = m.min_overlap;
+      r.max_angle_deg = m.max_angle_deg;
+      r.prediction_before_median_px = m.prediction_before_median_px;
+      r.prediction_after_median_px = m.prediction_after_median_px;
+    } else {
+      r.notes.push_back("Matches read from the workspace (method " + method + ").");
+    }
+    corr = LoadCorrespondences(project, workspace, method);
   }
   r.matching_method = corr.method;
   r.matching_from_truth = corr.from_truth;
@@ -101,13 +120,13 @@ RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOpt
 
   // Triangulation.
   {
-    auto sub = progress.Sub(0.05, 0.15, "triangulation: ");
+    auto sub = progress.Sub(0.6, 0.65, "triangulation: ");
     r.triangulation =
         run_triangulation(project, workspace, corr, options.triangulation, state, *sub);
     r.timings.triangulation = r.triangulation.time_s;
   }
   {
-    auto sub = progress.Sub(0.15, 0.2, "scene: ");
+    auto sub = progress.Sub(0.65, 0.7, "scene: ");
     PrepareScene(project, options.scene, state, *sub);
     r.scene = state.scene_kind;
   }
@@ -130,7 +149,7 @@ RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOpt
     if (attitude) ao.adjust.estimate_boresight = true;
   }
   {
-    auto sub = progress.Sub(0.2, 0.98, "");
+    auto sub = progress.Sub(0.7, 0.98, "");
     r.adjustment = run_adjustment(project, workspace, ao, state, *sub);
     r.timings.adjustment = r.adjustment.time_s;
   }

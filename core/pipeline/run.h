@@ -7,8 +7,8 @@
 //   scene            ground plane or DEM (PrepareScene)
 //   adjustment       outlier loop, check points, precision, evaluation (run_adjustment)
 //   report           report.json / report.html / cameras.csv (WriteReport)
-// Feature extraction, view selection and matching run before this in their own stages; when
-// they have not written matches, `run` says so instead of pretending.
+// Features, view selection and matching come from their modules (matching_stage.h); with
+// run_matching = false the matches already in the workspace are used.
 
 #include <filesystem>
 #include <string>
@@ -23,7 +23,8 @@
 namespace aerotri::pipeline {
 
 struct RunOptions {
-  std::string matcher = "flann-kdtree";     // workspace match method to read
+  std::string matcher = "flann-kdtree";  // matching method (matching::ParseMatcher names)
+  bool run_matching = true;  // extract features + select views + match (else: stored matches)
   SceneKind scene = SceneKind::kPlane;      // scene approximation (scene term, report)
   bool scene_term = false;                  // add the scene-error term to the adjustment
   bool correspondences_from_truth = false;  // TEST ONLY: correspondences from truth.json

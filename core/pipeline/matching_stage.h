@@ -1,0 +1,34 @@
+#pragma once
+// The stages before triangulation, chained from the modules that provide them: features
+// (core/features, SIFT into the workspace), view selection (core/selection, O_ij pairs) and
+// guided matching (core/matching, verified matches into the workspace). Settings come from the
+// project ("features", "selection", "matching"; see those modules).
+
+#include <optional>
+#include <string>
+
+#include "core/project/project.h"
+#include "core/store/workspace.h"
+#include "core/util/progress.h"
+
+namespace aerotri::pipeline {
+
+struct MatchingStageOptions {
+  std::string method = "flann-kdtree";  // matching::ParseMatcher name
+  bool dem_scene = false;               // view selection and guided matching over the DEM
+};
+
+struct MatchingStageSummary {
+  std::string method;  // stored method name (workspace matches)
+  double features_s = 0, view_selection_s = 0, matching_s = 0;  // wall clock
+  size_t pairs = 0;
+  double min_overlap = 0, max_angle_deg = 0;
+  size_t correspondences_all = 0, correspondences_verified = 0;
+  std::optional<double> prediction_before_median_px, prediction_after_median_px;
+};
+
+// Throws InputError for an unknown method or when no image pair overlaps.
+MatchingStageSummary run_matching(const Project& project, Workspace& workspace,
+                                  const MatchingStageOptions& options, Progress& progress);
+
+}  // namespace aerotri::pipeline
