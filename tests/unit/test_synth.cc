@@ -12,6 +12,7 @@
 
 #include "core/camera/attitude.h"
 #include "core/project/project.h"
+#include "core/project/validation.h"
 #include "core/synth/flight.h"
 #include "core/synth/noise.h"
 #include "core/synth/render.h"
@@ -45,10 +46,11 @@ SurveyOptions TinySurvey() {
   o.scale = 0.02;
   o.flight.strips = 2;
   o.flight.images_per_strip = 3;
+  o.flight.gsd_m = 0.02;  // a small block: 290 x 190 m footprints
   o.gcps = 3;
   o.cps = 2;
-  o.target_size_m = 8.0;
-  o.truth_dem_cell_m = 8.0;
+  o.target_size_m = 3.0;
+  o.truth_dem_cell_m = 4.0;
   return o;
 }
 
@@ -454,6 +456,16 @@ TEST(SynthSurvey, ProjectHasControlWithObservations) {
       EXPECT_LE(cp.observations[j].sigma_px, o.click_sigma_max_px);
     }
   }
+}
+
+// `aerotri-cli check` runs ValidateProject: a generated survey has no errors and no warnings.
+TEST(SynthSurvey, GeneratedProjectValidates) {
+  const fs::path dir = TempDir("validate");
+  GenerateSurvey(TinySurvey(), dir, Progress::Null());
+  const Project p = LoadProject(dir / "project.json");
+  const auto problems = ValidateProject(p);
+  for (const auto& problem : problems) ADD_FAILURE() << problem.ToString();
+  EXPECT_FALSE(HasErrors(problems));
 }
 
 TEST(SynthSurvey, PresetsAndOptionChecks) {
