@@ -35,7 +35,9 @@ int KeyX(TileKey k) {
 }
 
 constexpr double kMaxScale = 64.0;
-constexpr int kCacheKiB = 384 * 1024;     // raw + display tiles, KiB
+// Tile caches, KiB: ~500 raw and ~250 display tiles, about ten screens of a 1600 x 1000 view.
+constexpr int kRawCacheKiB = 96 * 1024;
+constexpr int kDisplayCacheKiB = 64 * 1024;
 constexpr double kClickSlop = 4.0;        // widget px a press may move and still be a click
 constexpr double kMarkerGrab = 10.0;      // widget px around the active marker that start a drag
 constexpr int kLoupeSize = 220;           // widget px
@@ -57,8 +59,8 @@ struct LoaderState {
 struct ImageView::Tiles {
   QThreadPool pool;
   std::shared_ptr<LoaderState> state = std::make_shared<LoaderState>();
-  QCache<TileKey, QImage> raw{kCacheKiB / 2};
-  QCache<TileKey, QImage> display{kCacheKiB / 2};
+  QCache<TileKey, QImage> raw{kRawCacheKiB};
+  QCache<TileKey, QImage> display{kDisplayCacheKiB};
   std::array<uchar, 256> lut{};
   std::vector<TileKey> wanted;  // collected during one paint
 
