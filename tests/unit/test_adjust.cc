@@ -366,3 +366,28 @@ TEST(Adjust, CancelLeavesTheBlockUnchanged) {
   bad.reprojection.loss.scale = -1;
   EXPECT_THROW(Adjust(s.block, bad, Progress::Null()), InputError);
 }
+
+TEST(Adjust, SparseAndIterativeSchurAgreeWithDenseSchur) {
+  test::SynthOptions so;
+  so.noise_px = 0.5;
+  so.seed = 51;
+  test::Synth s = test::MakeSynth(so);
+  s.block.mounting.boresight_deg.setZero();
+  test::InitialiseFromPriors(s.block);
+  Block dense = s.block, sparse = s.block, iterative = s.block;
+  AdjustOptions o;
+  o.solver = SolverChoice::kDenseSchur;
+  const AdjustSummary a = Adjust(dense, o, Progress::Null());
+  o.solver = SolverChoice::kSparseSchur;
+  const AdjustSummary b = Adjust(sparse, o, Progress::Null());
+  o.solver = SolverChoice::kIterativeSchur;
+  const AdjustSummary c = Adjust(iterative, o, Progress::Null());
+  EXPECT_NE(a.solver, b.solver);
+  EXPECT_NE(b.solver, c.solver);
+  EXPECT_NEAR(a.final_cost, b.final_cost, 1e-6 * a.final_cost);
+  EXPECT_NEAR(a.final_cost, c.final_cost, 1e-4 * a.final_cost);
+  for (size_t i = 0; i < dense.cameras.size(); ++i) {
+    EXPECT_LT((dense.cameras[i].C - sparse.cameras[i].C).norm(), 1e-5);
+    EXPECT_LT((dense.cameras[i].C - iterative.cameras[i].C).norm(), 1e-3);
+  }
+}
