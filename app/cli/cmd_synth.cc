@@ -42,8 +42,8 @@ int RunSynth(const Argv& argv, Progress& progress) {
       options.preset.c_str(), r.images, r.rendered, options.sensor.Scaled(options.scale).width,
       options.sensor.Scaled(options.scale).height, r.gsd_m, r.flying_height_m, r.observations,
       r.buildings, r.trees);
-  std::printf("time: scene %.1f s, rendering %.1f s, total %.1f s\n", r.seconds_scene,
-              r.seconds_render, r.seconds_total);
+  std::printf("time: scene %.1f s, rendering %.1f s, total %.1f s (CPU %.1f s)\n", r.seconds_scene,
+              r.seconds_render, r.seconds_total, r.cpu_seconds);
   std::printf("wrote %s/project.json\n", out->c_str());
   return 0;
 }

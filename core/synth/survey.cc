@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -386,6 +387,7 @@ GeoRaster MakeUserDem(const SurveyOptions& o, const geo::Georeference& georef, c
 SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path& out_dir,
                             Progress& progress) {
   const auto t_start = Clock::now();
+  const std::clock_t cpu_start = std::clock();
   if (const auto p = o.Check(); !p.empty()) throw InputError("synth options: " + p.front());
   SurveyReport report;
   std::error_code ec;
@@ -716,6 +718,7 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
   project.file = out_dir / "project.json";
   SaveProject(project, out_dir / "project.json");
   report.seconds_total = Since(t_start);
+  report.cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   progress.Report(1.0, "done");
   return report;
 }

@@ -117,7 +117,8 @@ struct SurveyReport {
   double gsd_m = 0.0;  // rendered nadir GSD over the mean terrain, metres
   double flying_height_m = 0.0;
   size_t buildings = 0, trees = 0;
-  double seconds_scene = 0, seconds_render = 0, seconds_total = 0;
+  double seconds_scene = 0, seconds_render = 0, seconds_total = 0;  // wall clock
+  double cpu_seconds = 0;  // process CPU time (all threads) spent in GenerateSurvey
 };
 
 // Writes the survey into out_dir (created if missing; existing files are overwritten).
