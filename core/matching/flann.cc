@@ -5,14 +5,11 @@
 #include <opencv2/core.hpp>
 #include <opencv2/flann.hpp>
 
+#include "core/matching/cpu_timer.h"
 #include "core/util/error.h"
 
 namespace aerotri::matching {
 namespace {
-using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 cv::Mat ToFloat(const FeatureSet& f) {
   cv::Mat u8(static_cast<int>(f.size()), kDescriptorDim, CV_8U,
              const_cast<uint8_t*>(f.descriptors.data()));
@@ -31,7 +28,7 @@ struct FlannIndex::Impl {
 
 FlannIndex::FlannIndex(const FeatureSet& features, MatcherKind kind, const FlannOptions& o)
     : impl_(std::make_unique<Impl>()) {
-  const auto t = Clock::now();
+  const double t = ThreadCpuSeconds();
   impl_->n = features.size();
   impl_->checks = o.checks;
   if (features.size() < 2) return;  // nothing to index: every query fails the tests
@@ -54,7 +51,7 @@ FlannIndex::FlannIndex(const FeatureSet& features, MatcherKind kind, const Flann
       throw InternalError("FlannIndex: not a FLANN matcher");
   }
   impl_->index = std::make_unique<cv::flann::Index>(impl_->data, *params, cvflann::FLANN_DIST_L2);
-  build_s_ = Since(t);
+  build_s_ = (ThreadCpuSeconds() - t);
 }
 
 FlannIndex::~FlannIndex() = default;
@@ -87,7 +84,7 @@ PairResult MatchPairFlann(const MatchImage& a, const MatchImage& b, const FlannI
   r.matches.image2 = b.name;
   r.matches.method = MatcherName(kind);
   const DescriptorTests tests(o.descriptor);
-  auto t = Clock::now();
+  double t = ThreadCpuSeconds();
   std::vector<NearestTwo> nn;
   std::vector<uint32_t> best;
   b_index.Search2(a.features, &nn, &best);
@@ -104,16 +101,16 @@ PairResult MatchPairFlann(const MatchImage& a, const MatchImage& b, const FlannI
   std::vector<FeatureMatch> all;
   for (size_t k = 0; k < found.size(); ++k)
     if (k == 0 || found[k].m.index2 != found[k - 1].m.index2) all.push_back(found[k].m);
-  r.matching_s = Since(t);
+  r.matching_s = (ThreadCpuSeconds() - t);
   r.correspondences_all = all.size();
-  t = Clock::now();
+  t = ThreadCpuSeconds();
   std::vector<Eigen::Vector2d> x1, x2;
   for (const auto& m : all) {
     x1.push_back(a.points[m.index1].cast<double>());
     x2.push_back(b.points[m.index2].cast<double>());
   }
   const FundamentalResult f = EstimateFundamental(x1, x2, o.verification);
-  r.verification_s = Since(t);
+  r.verification_s = (ThreadCpuSeconds() - t);
   if (!f.ok) {
     r.failure = "verification: " + std::to_string(f.num_inliers) + " inliers of " +
                 std::to_string(all.size());

@@ -6,16 +6,12 @@
 #include <functional>
 
 #include "core/matching/bucketing.h"
+#include "core/matching/cpu_timer.h"
 #include "core/matching/matcher.h"
 #include "core/matching/refine.h"
 
 namespace aerotri::matching {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 Eigen::Vector2d P(const MatchImage& im, uint32_t i) {
   return im.points[i].cast<double>();
@@ -233,7 +229,7 @@ PairResult MatchPairHomography(const MatchImage& a, const MatchImage& b, double 
                                const MatchingOptions& o, uint64_t seed) {
   PairResult r = NewResult(a, b, MatcherName(MatcherKind::kHomography));
   const DescriptorTests tests(o.descriptor);
-  auto t = Clock::now();
+  double t = ThreadCpuSeconds();
   const Eigen::Matrix3d H0 =
       PlaneHomography(a.intrinsics, a.pose, b.intrinsics, b.pose, plane_height);
   const Predictions pred0 = PredictAll(a, b, [&](uint32_t i) -> std::optional<Eigen::Vector2d> {
@@ -242,13 +238,13 @@ PairResult MatchPairHomography(const MatchImage& a, const MatchImage& b, double 
   const auto primary = MatchInWindows(a, b, Queries(PrimaryDraw(a, pred0, o, seed), pred0),
                                       o.primary_radius_px, nullptr, 0, tests);
   r.primary_matches = primary.size();
-  r.matching_s += Since(t);
+  r.matching_s += (ThreadCpuSeconds() - t);
   if (primary.size() < static_cast<size_t>(o.min_primary_matches)) {
     r.failure = "primary set: " + std::to_string(primary.size()) + " matches";
     return r;
   }
   // Robust H (prediction) and F (epipolar band) from the primary matches.
-  t = Clock::now();
+  t = ThreadCpuSeconds();
   const FundamentalResult coarse = CoarseFundamental(a, b, primary, o);
   std::vector<Eigen::Vector2d> x1, x2;
   for (size_t k = 0; k < primary.size(); ++k) {
@@ -256,12 +252,12 @@ PairResult MatchPairHomography(const MatchImage& a, const MatchImage& b, double 
     x2.push_back(P(b, primary[k].index2));
   }
   const auto H = EstimateHomography(x1, x2, o.coarse_threshold_px);
-  r.verification_s += Since(t);
+  r.verification_s += (ThreadCpuSeconds() - t);
   if (!coarse.ok || !H) {
     r.failure = "no robust F/H from " + std::to_string(primary.size()) + " primary matches";
     return r;
   }
-  t = Clock::now();
+  t = ThreadCpuSeconds();
   const Predictions pred = PredictAll(a, b, [&](uint32_t i) -> std::optional<Eigen::Vector2d> {
     return ApplyHomography(*H, P(a, i));
   });
@@ -272,11 +268,11 @@ PairResult MatchPairHomography(const MatchImage& a, const MatchImage& b, double 
     if (!in_primary[i]) rest.push_back(i);
   const auto secondary = MatchInWindows(a, b, Queries(rest, pred), o.secondary_radius_px, &coarse.F,
                                         o.epipolar_band_px, tests);
-  r.matching_s += Since(t);
-  t = Clock::now();
+  r.matching_s += (ThreadCpuSeconds() - t);
+  t = ThreadCpuSeconds();
   std::vector<uint8_t> sec_ok;
   Verify(a, b, primary, secondary, o, &r, &sec_ok);
-  r.verification_s += Since(t);
+  r.verification_s += (ThreadCpuSeconds() - t);
   for (size_t s = 0; s < secondary.size(); ++s) {
     if (!sec_ok[s]) continue;
     const Eigen::Vector2d x = P(a, secondary[s].index1), y = P(b, secondary[s].index2);
@@ -286,40 +282,68 @@ PairResult MatchPairHomography(const MatchImage& a, const MatchImage& b, double 
   return r;
 }
 
+std::vector<std::optional<Eigen::Vector3d>> BackProjectAll(const MatchImage& a,
+                                                           const SceneModel& scene) {
+  std::vector<std::optional<Eigen::Vector3d>> X(a.features.size());
+  for (uint32_t i = 0; i < X.size(); ++i) X[i] = BackProject(a, a.pose, scene, i);
+  return X;
+}
+
+std::optional<Eigen::Vector3d> IntersectNear(const SceneModel& scene, const Eigen::Vector3d& C,
+                                             const Eigen::Vector3d& ray,
+                                             const Eigen::Vector3d& hint) {
+  // Fixed point z <- H(xy(ray at height z)): converges fast for steep (near-nadir) rays over
+  // moderate slopes; accepted when the point lies on the surface within 1 cm.
+  if (std::abs(ray.z()) > 0.2) {
+    double z = hint.z();
+    for (int k = 0; k < 6; ++k) {
+      const double s = (z - C.z()) / ray.z();
+      if (!(s > 0)) break;
+      const Eigen::Vector3d X = C + s * ray;
+      const auto h = scene.Height(X.x(), X.y());
+      if (!h) break;
+      if (std::abs(*h - X.z()) < 0.01) return X;
+      z = *h;
+    }
+  }
+  return scene.Intersect(C, ray);
+}
+
 PairResult MatchPairDem(const MatchImage& a, const MatchImage& b, const SceneModel& scene,
-                        const MatchingOptions& o, uint64_t seed) {
+                        const MatchingOptions& o, uint64_t seed,
+                        const std::vector<std::optional<Eigen::Vector3d>>* backprojected) {
   PairResult r = NewResult(a, b, MatcherName(MatcherKind::kDem));
   const DescriptorTests tests(o.descriptor);
-  auto t = Clock::now();
-  // Back-projection of image a's features with the measured pose (reused for the BA start).
-  std::vector<std::optional<Eigen::Vector3d>> X0(a.features.size());
-  const auto predict_with = [&a, &b, &scene](const Pose& pa, const Pose& pb,
-                                             std::vector<std::optional<Eigen::Vector3d>>* cache) {
-    return [&a, &b, &scene, pa, pb, cache](uint32_t i) -> std::optional<Eigen::Vector2d> {
-      const auto X = BackProject(a, pa, scene, i);
-      if (cache) (*cache)[i] = X;
-      if (!X) return std::nullopt;
-      return ProjectUndistorted(b.K, pb, *X);
-    };
-  };
-  const Predictions pred0 = PredictAll(a, b, predict_with(a.pose, b.pose, &X0));
+  double t = ThreadCpuSeconds();
+  // Back-projection of image a's features with the measured pose: shared by all pairs of a
+  // when the caller passes it (MatchPairs computes it once per image), else computed here.
+  std::vector<std::optional<Eigen::Vector3d>> own;
+  if (!backprojected) {
+    own = BackProjectAll(a, scene);
+    backprojected = &own;
+  }
+  const auto& X0 = *backprojected;
+  const Predictions pred0 = PredictAll(a, b, [&](uint32_t i) -> std::optional<Eigen::Vector2d> {
+    if (!X0[i]) return std::nullopt;
+    return ProjectUndistorted(b.K, b.pose, *X0[i]);
+  });
   const auto primary = MatchInWindows(a, b, Queries(PrimaryDraw(a, pred0, o, seed), pred0),
                                       o.primary_radius_px, nullptr, 0, tests);
   r.primary_matches = primary.size();
-  r.matching_s += Since(t);
+  r.matching_s += (ThreadCpuSeconds() - t);
   if (primary.size() < static_cast<size_t>(o.min_primary_matches)) {
     r.failure = "primary set: " + std::to_string(primary.size()) + " matches";
     return r;
   }
   // F separately (epipolar band), then the pose refinement over F's inliers.
-  t = Clock::now();
+  t = ThreadCpuSeconds();
   const FundamentalResult coarse = CoarseFundamental(a, b, primary, o);
-  r.verification_s += Since(t);
+  r.verification_s += (ThreadCpuSeconds() - t);
   if (!coarse.ok) {
     r.failure = "no robust F from " + std::to_string(primary.size()) + " primary matches";
     return r;
   }
-  t = Clock::now();
+  t = ThreadCpuSeconds();
   std::vector<Eigen::Vector2d> x1, x2;
   std::vector<Eigen::Vector3d> Xs;
   for (size_t k = 0; k < primary.size(); ++k) {
@@ -330,11 +354,19 @@ PairResult MatchPairDem(const MatchImage& a, const MatchImage& b, const SceneMod
   }
   const PairRefinementResult refined =
       RefinePairPoses(a.K, a.pose, b.K, b.pose, x1, x2, Xs, scene, o.refinement);
-  r.adjustment_s += Since(t);
+  r.adjustment_s += (ThreadCpuSeconds() - t);
   r.refined1 = refined.ok ? refined.pose1 : a.pose;
   r.refined2 = refined.ok ? refined.pose2 : b.pose;
-  t = Clock::now();
-  const Predictions pred = PredictAll(a, b, predict_with(r.refined1, r.refined2, nullptr));
+  t = ThreadCpuSeconds();
+  // Secondary predictions with the refined poses: re-intersect each ray near its measured-pose
+  // hit (height-field iteration, exact once converged; full ray cast as the fallback).
+  const Predictions pred = PredictAll(a, b, [&](uint32_t i) -> std::optional<Eigen::Vector2d> {
+    const Eigen::Vector3d ray = UndistortedPixelRay(a.K_inv, r.refined1, P(a, i));
+    const auto X = X0[i] ? IntersectNear(scene, r.refined1.C, ray, *X0[i])
+                         : scene.Intersect(r.refined1.C, ray);
+    if (!X) return std::nullopt;
+    return ProjectUndistorted(b.K, r.refined2, *X);
+  });
   std::vector<uint8_t> in_primary(a.features.size(), 0);
   for (const auto& m : primary) in_primary[m.index1] = 1;
   std::vector<uint32_t> rest;
@@ -342,11 +374,11 @@ PairResult MatchPairDem(const MatchImage& a, const MatchImage& b, const SceneMod
     if (!in_primary[i]) rest.push_back(i);
   const auto secondary = MatchInWindows(a, b, Queries(rest, pred), o.secondary_radius_px, &coarse.F,
                                         o.epipolar_band_px, tests);
-  r.matching_s += Since(t);
-  t = Clock::now();
+  r.matching_s += (ThreadCpuSeconds() - t);
+  t = ThreadCpuSeconds();
   std::vector<uint8_t> sec_ok;
   Verify(a, b, primary, secondary, o, &r, &sec_ok);
-  r.verification_s += Since(t);
+  r.verification_s += (ThreadCpuSeconds() - t);
   for (size_t s = 0; s < secondary.size(); ++s) {
     if (!sec_ok[s]) continue;
     const uint32_t i = secondary[s].index1;

@@ -121,8 +121,17 @@ struct PairResult {
 PairResult MatchPairHomography(const MatchImage& a, const MatchImage& b, double plane_height,
                                const MatchingOptions& options, uint64_t seed);
 // DEM matcher over any scene model (PlaneScene or a DEM adaptor).
+// backprojected: optional BackProjectAll(a, scene), shared between the pairs of image a.
 PairResult MatchPairDem(const MatchImage& a, const MatchImage& b, const SceneModel& scene,
-                        const MatchingOptions& options, uint64_t seed);
+                        const MatchingOptions& options, uint64_t seed,
+                        const std::vector<std::optional<Eigen::Vector3d>>* backprojected = nullptr);
+// Every feature of a intersected with the scene along its ray from the measured pose.
+std::vector<std::optional<Eigen::Vector3d>> BackProjectAll(const MatchImage& a,
+                                                           const SceneModel& scene);
+// The ray's scene intersection starting from a nearby surface point (a previous hit).
+std::optional<Eigen::Vector3d> IntersectNear(const SceneModel& scene, const Eigen::Vector3d& C,
+                                             const Eigen::Vector3d& ray,
+                                             const Eigen::Vector3d& hint);
 
 // Window matching, exposed for tests and the reconstructing matcher: each query feature of a
 // is matched to the nearest descriptor among b's features within `radius` of its prediction

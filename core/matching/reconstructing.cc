@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/matching/bucketing.h"
+#include "core/matching/cpu_timer.h"
 #include "core/matching/refine.h"
 #include "core/sfm/triangulation.h"
 #include "core/util/error.h"
@@ -98,7 +99,7 @@ ReconstructingRun MatchReconstructing(const std::vector<MatchImage>& images,
       done[j] = 1;
       continue;
     }
-    auto t = Clock::now();
+    double t = ThreadCpuSeconds();
     // 1. Predict visible points with the measured pose.
     std::vector<WindowQuery> visible;
     std::vector<Eigen::Vector2f> pred_pos(points.size(), Eigen::Vector2f::Zero());
@@ -122,9 +123,9 @@ ReconstructingRun MatchReconstructing(const std::vector<MatchImage>& images,
     for (uint32_t p : drawn) q.push_back({p, pred_pos[p].cast<double>()});
     const auto primary = MatchQueriesInWindows(point_desc, q, nullptr, im,
                                                o.reconstructing_primary_radius_px, 0, tests);
-    s.matching_s += Since(t);
+    s.matching_s += (ThreadCpuSeconds() - t);
     // 3. Single-camera adjustment.
-    t = Clock::now();
+    t = ThreadCpuSeconds();
     std::vector<Eigen::Vector2d> xs;
     std::vector<Eigen::Vector3d> Xs;
     for (const auto& m : primary) {
@@ -137,9 +138,9 @@ ReconstructingRun MatchReconstructing(const std::vector<MatchImage>& images,
       if (r.ok) refined = r.pose1;
     }
     out.refined[j] = refined;
-    s.adjustment_s += Since(t);
+    s.adjustment_s += (ThreadCpuSeconds() - t);
     // 4. Secondary set with the refined pose and the epipolar band to the first view.
-    t = Clock::now();
+    t = ThreadCpuSeconds();
     std::vector<uint8_t> in_primary(points.size(), 0);
     for (const auto& m : primary) in_primary[m.index1] = 1;
     std::map<int, Eigen::Matrix3d> F_to;  // F from image i to j with current poses
@@ -164,9 +165,9 @@ ReconstructingRun MatchReconstructing(const std::vector<MatchImage>& images,
     }
     const auto secondary = MatchQueriesInWindows(point_desc, sq, &lines, im, o.secondary_radius_px,
                                                  o.epipolar_band_px, tests);
-    s.matching_s += Since(t);
+    s.matching_s += (ThreadCpuSeconds() - t);
     // 5. Verification per source image.
-    t = Clock::now();
+    t = ThreadCpuSeconds();
     std::vector<FeatureMatch> all = primary;
     {
       std::vector<uint8_t> used(im.features.size(), 0);
@@ -204,7 +205,7 @@ ReconstructingRun MatchReconstructing(const std::vector<MatchImage>& images,
       pr.matches.verified = true;
       pr.correspondences_verified = pr.matches.matches.size();
     }
-    s.verification_s += Since(t);
+    s.verification_s += (ThreadCpuSeconds() - t);
     for (size_t k = primary.size(); k < all.size(); ++k) {
       if (!ok[k]) continue;
       const Eigen::Vector2d y = im.points[all[k].index2].cast<double>();
@@ -214,7 +215,7 @@ ReconstructingRun MatchReconstructing(const std::vector<MatchImage>& images,
         after.push_back((*x1 - y).norm());
     }
     // 6. Update the points; new points from the unmatched features.
-    t = Clock::now();
+    t = ThreadCpuSeconds();
     for (size_t k = 0; k < all.size(); ++k) {
       if (!ok[k]) continue;
       ScenePoint& pt = points[all[k].index1];
@@ -234,7 +235,7 @@ ReconstructingRun MatchReconstructing(const std::vector<MatchImage>& images,
       const auto tp = sfm::TriangulatePoint(views, to);
       if (tp.ok()) pt.X = tp.X;
     }
-    s.adjustment_s += Since(t);
+    s.adjustment_s += (ThreadCpuSeconds() - t);
     seed_points(j, matched);
     done[j] = 1;
     progress.Report(static_cast<double>(step + 1) / out.order.size(), "reconstructing: " + im.name);

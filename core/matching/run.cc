@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/matching/cpu_timer.h"
 #include "core/matching/flann.h"
 #include "core/matching/matcher.h"
 #include "core/matching/reconstructing.h"
@@ -116,6 +117,14 @@ MatchingRun MatchPairs(const std::vector<MatchImage>& images,
   std::vector<std::unique_ptr<FlannIndex>> indices(images.size());
   std::vector<std::once_flag> built(images.size());
   std::atomic<double> index_seconds{0};
+  // DEM matcher: measured-pose back-projections per first image, computed once.
+  std::vector<std::vector<std::optional<Eigen::Vector3d>>> backprojected(images.size());
+  std::vector<std::once_flag> projected(images.size());
+  auto add_seconds = [&index_seconds](double dt) {
+    double cur = index_seconds.load();
+    while (!index_seconds.compare_exchange_weak(cur, cur + dt)) {
+    }
+  };
 
   std::atomic<size_t> next{0}, done{0};
   std::mutex error_mutex;
@@ -139,7 +148,12 @@ MatchingRun MatchPairs(const std::vector<MatchImage>& images,
         } else if (kind == MatcherKind::kHomography) {
           run.pairs[p] = MatchPairHomography(images[i], images[j], plane_height, o, seed);
         } else {
-          run.pairs[p] = MatchPairDem(images[i], images[j], *scene, o, seed);
+          std::call_once(projected[i], [&, i = i] {
+            const double t = ThreadCpuSeconds();
+            backprojected[i] = BackProjectAll(images[i], *scene);
+            add_seconds(ThreadCpuSeconds() - t);
+          });
+          run.pairs[p] = MatchPairDem(images[i], images[j], *scene, o, seed, &backprojected[i]);
         }
         const size_t n = ++done;
         progress.Report(
@@ -163,7 +177,8 @@ MatchingRun MatchPairs(const std::vector<MatchImage>& images,
   if (error) std::rethrow_exception(error);
 
   MatchingStatistics& s = run.statistics;
-  s.matching_s = index_seconds.load();  // FLANN index builds are part of matching
+  // FLANN index builds and DEM back-projections (once per image) are part of matching.
+  s.matching_s = index_seconds.load();
   std::vector<double> before, after;
   std::vector<sfm::PairMatches> for_tracks;
   for (size_t p = 0; p < pairs.size(); ++p) {
