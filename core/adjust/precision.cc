@@ -173,7 +173,7 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
     out.sigma_gps_bias_m.push_back(SqrtDiag(get(b, b, 3, 3)));
 
   // Check points: X = f(observations, theta). Linearised at the triangulated X:
-  //   H = sum J_X^T J_X,  A = -H^-1 sum J_X^T J_theta,  Sigma_X = var H^-1 + A Sigma_theta A^T.
+  //   H = sum J_X^T J_X,  A = -H^-1 sum J_X^T J_theta,  Sigma_X = H^-1 + A Sigma_theta A^T.
   for (const CpInfo& info : cps) {
     const Point& pt = block.points[info.point];
     std::map<const double*, int> offset;
@@ -226,7 +226,10 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
     const Eigen::MatrixXd A = -Hinv * B;
     PointPrecision pp;
     pp.point = info.point;
-    pp.cov = var * Hinv + A * S * A.transpose();
+    // The CP's own image measurements are not in the adjustment, so the variance factor of the
+    // adjustment says nothing about them: their part uses the stated sigma_px (a priori); the
+    // propagated camera part carries the a-posteriori scaling (already in S).
+    pp.cov = Hinv + A * S * A.transpose();
     pp.sigma = SqrtDiag(pp.cov);
     pp.ellipsoid = ErrorEllipsoid(pp.cov);
     out.check_points.push_back(pp);
