@@ -68,6 +68,27 @@ CrsKind KindOf(PJ_CONTEXT* ctx, PJ* crs) {
   }
 }
 
+// Whether any operation PROJ may pick between the two CRS (the candidates of
+// proj_create_crs_to_crs: grids must be installed, any area) is a ballpark transformation.
+// When none is, no per-point check is needed.
+bool AnyBallparkCandidate(PJ_CONTEXT* ctx, PJ* src, PJ* dst) {
+  PJ_OPERATION_FACTORY_CONTEXT* factory = proj_create_operation_factory_context(ctx, nullptr);
+  if (!factory) return true;
+  proj_operation_factory_context_set_grid_availability_use(
+      ctx, factory, PROJ_GRID_AVAILABILITY_DISCARD_OPERATION_IF_MISSING_GRID);
+  proj_operation_factory_context_set_spatial_criterion(ctx, factory,
+                                                       PROJ_SPATIAL_CRITERION_PARTIAL_INTERSECTION);
+  PJ_OBJ_LIST* ops = proj_create_operations(ctx, src, dst, factory);
+  bool any = ops == nullptr || proj_list_get_count(ops) == 0;
+  for (int i = 0; ops && !any && i < proj_list_get_count(ops); ++i) {
+    PjPtr candidate(proj_list_get(ctx, ops, i));
+    any = !candidate || proj_coordoperation_has_ballpark_transformation(ctx, candidate.get());
+  }
+  if (ops) proj_list_destroy(ops);
+  proj_operation_factory_context_destroy(factory);
+  return any;
+}
+
 }  // namespace
 
 std::string ExpandCrsShorthand(const std::string& crs) {
@@ -109,6 +130,7 @@ struct CrsTransform::Impl {
   std::string from, to;
   CtxPtr ctx;
   PjPtr op;
+  bool may_use_ballpark = true;  // some candidate operation is only a ballpark transformation
 
   Eigen::Vector3d Run(const Eigen::Vector3d& p, PJ_DIRECTION dir) const {
     if (!p.allFinite()) throw InputError(Location{"", 0, "coordinate"}, "not a finite number");
@@ -125,7 +147,9 @@ struct CrsTransform::Impl {
           "cannot transform from " + from_crs + " to " + to_crs + ": " + LastError(ctx.get()));
     }
     // Reject ballpark operations (e.g. a geoid grid is missing): PROJ would otherwise return a
-    // result that silently ignores the vertical datum or the datum shift.
+    // result that silently ignores the vertical datum or the datum shift. Asking PROJ which
+    // operation it used clones it (~100 us), so this is skipped when no candidate is ballpark.
+    if (!may_use_ballpark) return {r.xyz.x, r.xyz.y, r.xyz.z};
     PjPtr used(proj_trans_get_last_used_operation(op.get()));
     PJ* check = used ? used.get() : op.get();
     if (proj_coordoperation_has_ballpark_transformation(ctx.get(), check)) {
@@ -150,6 +174,7 @@ CrsTransform::CrsTransform(const std::string& from, const std::string& to)
   if (!op)
     throw InputError(Location{"", 0, "CRS '" + impl_->from + "' -> '" + impl_->to + "'"},
                      "no coordinate transformation available: " + LastError(impl_->ctx.get()));
+  impl_->may_use_ballpark = AnyBallparkCandidate(impl_->ctx.get(), src.get(), dst.get());
   impl_->op.reset(proj_normalize_for_visualization(impl_->ctx.get(), op.get()));
   if (!impl_->op)
     throw InputError(Location{"", 0, "CRS '" + impl_->from + "' -> '" + impl_->to + "'"},

@@ -6,6 +6,16 @@
 #include "core/util/error.h"
 
 namespace aerotri {
+namespace {
+// "stage" + "msg" -> "stage: msg"; a prefix that already ends in ':' or ": " is used as is.
+std::string JoinPrefix(const std::string& prefix, const std::string& msg) {
+  if (msg.empty()) return prefix;
+  std::string p = prefix;
+  while (!p.empty() && p.back() == ' ') p.pop_back();
+  if (p.empty()) return msg;
+  return p.back() == ':' ? p + " " + msg : p + ": " + msg;
+}
+}  // namespace
 
 void Progress::Report(double fraction, const std::string& message) {
   fraction = std::clamp(fraction, 0.0, 1.0);
@@ -16,7 +26,7 @@ void Progress::Report(double fraction, const std::string& message) {
   std::string msg = message;
   while (node->parent_) {
     f = node->begin_ + f * (node->end_ - node->begin_);
-    if (!node->prefix_.empty()) msg = msg.empty() ? node->prefix_ : node->prefix_ + ": " + msg;
+    if (!node->prefix_.empty()) msg = JoinPrefix(node->prefix_, msg);
     node = node->parent_;
     node->fraction_.store(f);
   }

@@ -43,6 +43,15 @@ TEST(Progress, SubRangesMapIntoParent) {
   EXPECT_DOUBLE_EQ(root.fraction(), 0.75);
 }
 
+TEST(Progress, PrefixesJoinWithOneColon) {
+  std::string last;
+  CallbackProgress root([&](double, const std::string& m) { last = m; });
+  auto a = root.Sub(0.0, 1.0, "survey: ");
+  auto b = a->Sub(0.0, 1.0, "image s01");
+  b->Report(0.5, "rendering");
+  EXPECT_EQ(last, "survey: image s01: rendering");
+}
+
 TEST(Progress, CancelReachesChildrenAndThreads) {
   Progress root;
   auto sub = root.Sub(0.0, 0.5);
