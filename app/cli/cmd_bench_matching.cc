@@ -14,6 +14,7 @@
 #include "app/cli/commands.h"
 #include "core/features/sift.h"
 #include "core/matching/stage.h"
+#include "core/pipeline/matching_stage.h"
 #include "core/project/project.h"
 #include "core/selection/project_selection.h"
 #include "core/store/workspace.h"
@@ -87,19 +88,8 @@ int RunBenchMatching(const Argv& argv, Progress& progress) {
   const selection::ProjectSelection sel = selection::SelectViewsForProject(
       project, scene_name == "dem" ? selection::SceneKind::kDem : selection::SceneKind::kPlane,
       selection_options, *p_select);
-  // Selection cameras -> matching images (both index the project's images).
-  std::vector<int> match_of_project(project.images.size(), -1);
-  for (size_t k = 0; k < in.project_index.size(); ++k)
-    match_of_project[in.project_index[k]] = static_cast<int>(k);
-  std::vector<std::pair<int, int>> pairs;
-  for (const auto& vp : sel.result.pairs) {
-    const int a = match_of_project[sel.image_index[vp.i]];
-    const int b = match_of_project[sel.image_index[vp.j]];
-    if (a >= 0 && b >= 0) pairs.emplace_back(a, b);
-  }
-  if (pairs.empty())
-    throw InputError(Location{project.file.string(), 0, "images"},
-                     "view selection found no overlapping image pairs with features");
+  const std::vector<std::pair<int, int>> pairs =
+      pipeline::MatchingPairsFromSelection(project, in, sel);
   size_t total_features = 0;
   for (const auto& im : in.images) total_features += im.features.size();
   const double mean_features =

@@ -9,6 +9,24 @@
 
 namespace aerotri::pipeline {
 
+std::vector<std::pair<int, int>> MatchingPairsFromSelection(
+    const Project& project, const matching::MatchingInputs& in,
+    const selection::ProjectSelection& sel) {
+  std::vector<int> match_of_project(project.images.size(), -1);
+  for (size_t k = 0; k < in.project_index.size(); ++k)
+    match_of_project[in.project_index[k]] = int(k);
+  std::vector<std::pair<int, int>> pairs;
+  for (const auto& vp : sel.result.pairs) {
+    const int a = match_of_project[sel.image_index[vp.i]];
+    const int b = match_of_project[sel.image_index[vp.j]];
+    if (a >= 0 && b >= 0) pairs.emplace_back(a, b);
+  }
+  if (pairs.empty())
+    throw InputError(Location{project.file.string(), 0, "images"},
+                     "view selection found no overlapping image pairs with features");
+  return pairs;
+}
+
 MatchingStageSummary run_matching(const Project& project, Workspace& workspace,
                                   const MatchingStageOptions& options, Progress& progress) {
   const auto kind = matching::ParseMatcher(options.method);
@@ -36,18 +54,7 @@ MatchingStageSummary run_matching(const Project& project, Workspace& workspace,
   const selection::ProjectSelection sel = selection::SelectViewsForProject(
       project, options.dem_scene ? selection::SceneKind::kDem : selection::SceneKind::kPlane,
       selection_options, *p_select);
-  std::vector<int> match_of_project(project.images.size(), -1);
-  for (size_t k = 0; k < in.project_index.size(); ++k)
-    match_of_project[in.project_index[k]] = int(k);
-  std::vector<std::pair<int, int>> pairs;
-  for (const auto& vp : sel.result.pairs) {
-    const int a = match_of_project[sel.image_index[vp.i]];
-    const int b = match_of_project[sel.image_index[vp.j]];
-    if (a >= 0 && b >= 0) pairs.emplace_back(a, b);
-  }
-  if (pairs.empty())
-    throw InputError(Location{project.file.string(), 0, "images"},
-                     "view selection found no overlapping image pairs with features");
+  const std::vector<std::pair<int, int>> pairs = MatchingPairsFromSelection(project, in, sel);
   s.view_selection_s = since(t);
   s.pairs = pairs.size();
   s.min_overlap = selection_options.selection.min_overlap;

@@ -7,7 +7,9 @@
 #include <optional>
 #include <string>
 
+#include "core/matching/stage.h"
 #include "core/project/project.h"
+#include "core/selection/project_selection.h"
 #include "core/store/workspace.h"
 #include "core/util/progress.h"
 
@@ -28,6 +30,13 @@ struct MatchingStageSummary {
 };
 
 // Throws InputError for an unknown method or when no image pair overlaps.
+// The selected view pairs as indices into in.images (the images with features). Throws
+// InputError naming the project when no selected pair has features in both images. Shared by
+// run_matching and aerotri-cli bench-matching.
+std::vector<std::pair<int, int>> MatchingPairsFromSelection(const Project& project,
+                                                            const matching::MatchingInputs& in,
+                                                            const selection::ProjectSelection& sel);
+
 MatchingStageSummary run_matching(const Project& project, Workspace& workspace,
                                   const MatchingStageOptions& options, Progress& progress);
 
