@@ -59,6 +59,8 @@ MatchingStageSummary run_matching(const Project& project, Workspace& workspace,
   s.pairs = pairs.size();
   s.min_overlap = selection_options.selection.min_overlap;
   s.max_angle_deg = selection_options.selection.max_angle_deg;
+  s.selection = sel;
+  s.selection_options = selection_options.selection;
 
   t = clock::now();
   const matching::MatchingOptions mo = matching::MatchingOptionsFromProject(project);

@@ -27,6 +27,8 @@ struct MatchingStageSummary {
   double min_overlap = 0, max_angle_deg = 0;
   size_t correspondences_all = 0, correspondences_verified = 0;
   std::optional<double> prediction_before_median_px, prediction_after_median_px;
+  selection::ProjectSelection selection;          // the view selection matched on
+  selection::SelectionOptions selection_options;  // its thresholds
 };
 
 // Throws InputError for an unknown method or when no image pair overlaps.

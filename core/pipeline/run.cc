@@ -108,6 +108,8 @@ RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOpt
       r.max_angle_deg = m.max_angle_deg;
       r.prediction_before_median_px = m.prediction_before_median_px;
       r.prediction_after_median_px = m.prediction_after_median_px;
+      result.selection = m.selection;
+      result.selection_options = m.selection_options;
     } else {
       r.notes.push_back("Matches read from the workspace (method " + method + ").");
     }

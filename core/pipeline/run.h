@@ -11,12 +11,14 @@
 // run_matching = false the matches already in the workspace are used.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/pipeline/report.h"
 #include "core/pipeline/stages.h"
 #include "core/project/project.h"
+#include "core/selection/project_selection.h"
 #include "core/store/workspace.h"
 #include "core/util/progress.h"
 
@@ -42,6 +44,10 @@ struct RunOptions {
 struct RunResult {
   RunReport report;
   PipelineState state;
+  // The view selection the matching ran on (nullopt: matching not run, e.g. stored matches or
+  // test-only correspondences), with the thresholds it used.
+  std::optional<selection::ProjectSelection> selection;
+  selection::SelectionOptions selection_options;
 };
 
 // Reads the matches of one method and the keypoints they index from the workspace. Throws

@@ -34,7 +34,13 @@ double DemSceneSurface::SignedDistance(const Eigen::Vector3d& X, Eigen::Vector3d
 }
 
 std::vector<std::string> BlockOptions::Check() const {
-  return {};
+  std::vector<std::string> p;
+  if (gps_sigma_m && !(gps_sigma_m->minCoeff() > 0 && gps_sigma_m->allFinite()))
+    p.push_back("gps_sigma_m must be positive");
+  if (attitude_sigma_deg &&
+      !(attitude_sigma_deg->minCoeff() > 0 && attitude_sigma_deg->allFinite()))
+    p.push_back("attitude_sigma_deg must be positive");
+  return p;
 }
 
 std::vector<std::string> TriangulationStageOptions::Check() const {
@@ -103,7 +109,7 @@ void InitialiseBlock(const Project& project, const BlockOptions& options, Pipeli
     if (options.use_gps && antenna && im.gps) {
       adjust::GpsObservation g;
       g.antenna = *antenna;
-      g.sigma = im.gps->sigma.cwiseMax(1e-4);
+      g.sigma = options.gps_sigma_m.value_or(im.gps->sigma).cwiseMax(1e-4);
       g.flight = options.gps_bias_per_group ? std::max(group, 0) : 0;
       if (options.drift_per_group) {
         g.strip = std::max(group, 0);
@@ -118,7 +124,7 @@ void InitialiseBlock(const Project& project, const BlockOptions& options, Pipeli
             georef.R_enu_from_local_ned(*antenna) * R_ned_from_body(*im.attitude->rph);
       else  // omega/phi/kappa: the camera attitude, through the prior mounting
         ins.R_world_from_ins = pose->R_cam_from_world.transpose() * b.mounting.R_cam_from_ins();
-      ins.sigma_deg = im.attitude->sigma_deg.cwiseMax(1e-5);
+      ins.sigma_deg = options.attitude_sigma_deg.value_or(im.attitude->sigma_deg).cwiseMax(1e-5);
       cam.ins = ins;
     }
     b.cameras.push_back(cam);

@@ -50,8 +50,11 @@ struct PipelineState {
 };
 
 struct BlockOptions {
-  bool use_gps = true;              // GPS antenna observations
-  bool use_attitude = true;         // INS attitude observations
+  bool use_gps = true;       // GPS antenna observations
+  bool use_attitude = true;  // INS attitude observations
+  // Override every image's GPS sigma (metres, E N U) / attitude sigma (degrees, per angle);
+  // nullopt: each image's own sigma from the project.
+  std::optional<Eigen::Vector3d> gps_sigma_m, attitude_sigma_deg;
   bool gps_bias_per_group = false;  // one GPS bias per image group (flight) instead of per block
   bool drift_per_group = false;     // one GPS drift per image group (strip)
   bool estimate_focal = false;      // intrinsics to estimate (all others fixed)

@@ -37,6 +37,14 @@ CREATE TABLE IF NOT EXISTS tracks(
 CREATE INDEX IF NOT EXISTS tracks_by_id ON tracks(track_id);
 CREATE TABLE IF NOT EXISTS runs(
   id INTEGER PRIMARY KEY, stage TEXT NOT NULL, created TEXT NOT NULL, json TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS pipeline_runs(
+  id INTEGER PRIMARY KEY AUTOINCREMENT, created TEXT NOT NULL, label TEXT NOT NULL,
+  settings TEXT NOT NULL, report TEXT NOT NULL, info TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS pipeline_run_data(
+  run_id INTEGER NOT NULL REFERENCES pipeline_runs(id) ON DELETE CASCADE,
+  name TEXT NOT NULL, data BLOB NOT NULL, PRIMARY KEY(run_id, name));
+CREATE TABLE IF NOT EXISTS view_selections(
+  scene TEXT PRIMARY KEY, created TEXT NOT NULL, json TEXT NOT NULL);
 )SQL";
 
 // A prepared statement with typed binds; finalised on destruction.
@@ -425,6 +433,75 @@ std::vector<RunRecord> Workspace::Runs() const {
   std::vector<RunRecord> out;
   while (s.Step()) out.push_back({s.Int(0), s.Text(1), s.Text(2), s.Text(3)});
   return out;
+}
+
+int64_t Workspace::AddPipelineRun(const PipelineRunRecord& run) {
+  std::lock_guard lock(impl_->mutex);
+  Transaction tx(*this);
+  Stmt(impl_->db,
+       "INSERT INTO pipeline_runs(created, label, settings, report, info) VALUES(?,?,?,?,?)")
+      .Bind(1, UtcNow())
+      .Bind(2, run.label)
+      .Bind(3, run.settings_json)
+      .Bind(4, run.report_json)
+      .Bind(5, run.info_json)
+      .Run();
+  const int64_t id = sqlite3_last_insert_rowid(impl_->db);
+  Stmt s(impl_->db, "INSERT INTO pipeline_run_data(run_id, name, data) VALUES(?,?,?)");
+  for (const auto& [name, bytes] : run.data) {
+    s.Bind(1, id).Bind(2, name).BindBlob(3, bytes.data(), bytes.size()).Run();
+    s.Reset();
+  }
+  tx.Commit();
+  return id;
+}
+
+std::vector<PipelineRunRecord> Workspace::PipelineRuns() const {
+  std::lock_guard lock(impl_->mutex);
+  Stmt s(impl_->db,
+         "SELECT id, created, label, settings, report, info FROM pipeline_runs ORDER BY id");
+  std::vector<PipelineRunRecord> out;
+  while (s.Step())
+    out.push_back({s.Int(0), s.Text(1), s.Text(2), s.Text(3), s.Text(4), s.Text(5), {}});
+  return out;
+}
+
+std::optional<PipelineRunRecord> Workspace::ReadPipelineRun(int64_t id) const {
+  std::lock_guard lock(impl_->mutex);
+  Stmt s(impl_->db,
+         "SELECT id, created, label, settings, report, info FROM pipeline_runs WHERE id = ?");
+  s.Bind(1, id);
+  if (!s.Step()) return std::nullopt;
+  PipelineRunRecord r{s.Int(0), s.Text(1), s.Text(2), s.Text(3), s.Text(4), s.Text(5), {}};
+  Stmt d(impl_->db, "SELECT name, data FROM pipeline_run_data WHERE run_id = ? ORDER BY name");
+  d.Bind(1, id);
+  while (d.Step()) {
+    const auto bytes = d.Blob<char>(1);
+    r.data.emplace_back(d.Text(0), std::string(bytes.begin(), bytes.end()));
+  }
+  return r;
+}
+
+void Workspace::DeletePipelineRun(int64_t id) {
+  std::lock_guard lock(impl_->mutex);
+  Stmt(impl_->db, "DELETE FROM pipeline_runs WHERE id = ?").Bind(1, id).Run();
+}
+
+void Workspace::WriteViewSelection(const std::string& scene, const std::string& json) {
+  std::lock_guard lock(impl_->mutex);
+  Stmt(impl_->db, "INSERT OR REPLACE INTO view_selections(scene, created, json) VALUES(?,?,?)")
+      .Bind(1, scene)
+      .Bind(2, UtcNow())
+      .Bind(3, json)
+      .Run();
+}
+
+std::optional<ViewSelectionRecord> Workspace::ReadViewSelection(const std::string& scene) const {
+  std::lock_guard lock(impl_->mutex);
+  Stmt s(impl_->db, "SELECT scene, created, json FROM view_selections WHERE scene = ?");
+  s.Bind(1, scene);
+  if (!s.Step()) return std::nullopt;
+  return ViewSelectionRecord{s.Text(0), s.Text(1), s.Text(2)};
 }
 
 // The mutex is held only while the savepoint statements run, not for the transaction's life:

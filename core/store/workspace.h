@@ -19,6 +19,15 @@
 //                                                     = 0, pixels) or NULL
 //   tracks(track_id, image_id, keypoint_index)        written by core/sfm
 //   runs(id, stage, created, json)                    one row per finished stage
+//   pipeline_runs(id, created, label, settings, report, info)
+//                                                     one row per finished pipeline run
+//                                                     (core/pipeline/run_store.h); settings,
+//                                                     report, info: JSON text
+//   pipeline_run_data(run_id, name, data)             the run's bulky results as named blobs
+//                                                     (cameras, points, residuals, ...; layout
+//                                                     documented in core/pipeline/run_store.cc)
+//   view_selections(scene, created, json)             the latest view selection per scene
+//                                                     ("plane" | "dem"), JSON text
 // Keypoint conventions: pixel (0,0) is the centre of the top-left pixel (DESIGN.md §3); scale is
 // OpenCV's KeyPoint::size (diameter of the meaningful neighbourhood, pixels); orientation in
 // degrees, [0, 360), OpenCV's convention (counter-clockwise in a y-down image).
@@ -83,6 +92,25 @@ struct PairMatches {
   std::optional<std::array<double, 9>> fundamental;  // row major, x2^T F x1 = 0 (pixels)
 };
 
+// One finished pipeline run as the database holds it. The typed view (poses, points,
+// residuals, ...) is core/pipeline/run_store.h; the store only keeps the text and the blobs.
+struct PipelineRunRecord {
+  int64_t id = 0;             // assigned by AddPipelineRun
+  std::string created;        // UTC, ISO 8601; assigned by AddPipelineRun
+  std::string label;          // operator's name for the run (may be empty)
+  std::string settings_json;  // the run options
+  std::string report_json;    // report.json of the run
+  std::string info_json;      // a short summary for run lists
+  // Named blobs (bytes in std::string). Empty in PipelineRuns(), filled by ReadPipelineRun().
+  std::vector<std::pair<std::string, std::string>> data;
+};
+
+struct ViewSelectionRecord {
+  std::string scene;    // "plane" | "dem"
+  std::string created;  // UTC, ISO 8601
+  std::string json;     // core/pipeline/run_store.h: SelectionToStoredJson
+};
+
 struct RunRecord {
   int64_t id = 0;
   std::string stage;    // "features", "matching", ...
@@ -135,6 +163,17 @@ class Workspace {
   // Run log.
   int64_t AddRun(const std::string& stage, const std::string& json);
   std::vector<RunRecord> Runs() const;
+
+  // Pipeline runs. AddPipelineRun stores the record and its blobs atomically (own savepoint)
+  // and returns the new id (ids grow; never reused while the file lives: AUTOINCREMENT).
+  int64_t AddPipelineRun(const PipelineRunRecord& run);
+  std::vector<PipelineRunRecord> PipelineRuns() const;  // ascending id, without blobs
+  std::optional<PipelineRunRecord> ReadPipelineRun(int64_t id) const;  // with blobs
+  void DeletePipelineRun(int64_t id);                                  // no-op when absent
+
+  // View selections: WriteViewSelection replaces the entry of the scene.
+  void WriteViewSelection(const std::string& scene, const std::string& json);
+  std::optional<ViewSelectionRecord> ReadViewSelection(const std::string& scene) const;
 
   // RAII transaction (savepoint). Without Commit() the destructor rolls back.
   class Transaction {
