@@ -1,6 +1,7 @@
 // aerotri-cli demo [--out DIR] [--matcher M] [--scale S] [--seed N] [--correspondences-from-truth]
 // The synthetic demo survey (core/synth preset "demo") into DIR/survey, then the whole run
-// (core/pipeline/run.h) with its report.json, report.html and cameras.csv in DIR.
+// (core/pipeline/run.h) with its report.json, report.html and cameras.csv in DIR; the run is
+// stored in the survey's workspace (core/pipeline/run_store.h).
 
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +9,8 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "core/pipeline/run.h"
+#include "core/pipeline/run_store.h"
+#include "core/pipeline/settings.h"
 #include "core/project/project.h"
 #include "core/store/workspace.h"
 #include "core/synth/survey.h"
@@ -30,20 +33,20 @@ int RunDemo(const Argv& argv, Progress& progress) {
     if (*v < 0) throw InputError("aerotri-cli demo: --seed must be >= 0");
     so.seed = uint64_t(*v);
   }
-  pipeline::RunOptions o;
-  o.matcher = args.GetOr("matcher", "dem");
-  o.correspondences_from_truth = args.Has("correspondences-from-truth");
-  if (o.correspondences_from_truth) {
-    so.render_images = false;  // nothing to match
-    o.triangulation.tie_sigma_px = o.truth_correspondences.noise_px;
-  }
+  const bool from_truth = args.Has("correspondences-from-truth");
+  if (from_truth) so.render_images = false;  // nothing to match
   auto p_synth = progress.Sub(0.0, 0.3, "survey: ");
   synth::GenerateSurvey(so, out / "survey", *p_synth);
   const Project project = LoadProject(out / "survey" / "project.json");
+  pipeline::RunOptions o = pipeline::RunOptionsFromProject(project);
+  o.matcher = args.GetOr("matcher", "dem");
+  o.correspondences_from_truth = from_truth;
+  if (from_truth) o.triangulation.tie_sigma_px = o.truth_correspondences.noise_px;
   Workspace workspace(Workspace::PathForProject(project.file));
   auto p_run = progress.Sub(0.3, 1.0, "");
   const pipeline::RunResult r = pipeline::RunPipeline(project, workspace, o, *p_run);
   pipeline::WriteReport(r.report, r.state, out);
+  const int64_t run_id = pipeline::SaveRun(workspace, project, o, r, "demo");
 
   const auto& a = r.report.adjustment;
   const double gsd = r.report.gsd_m.value_or(0);
@@ -63,8 +66,11 @@ int RunDemo(const Argv& argv, Progress& progress) {
                 r.report.ground_truth->camera_rotation_rmse_deg);
   if (r.report.matching_from_truth)
     std::printf("NOTE: test-only correspondences synthesized from truth.json\n");
-  std::printf("wrote %s/report.json, report.html, cameras.csv (survey in %s/survey)\n",
-              out.string().c_str(), out.string().c_str());
+  std::printf(
+      "wrote %s/report.json, report.html, cameras.csv (survey in %s/survey); stored as run %lld "
+      "in %s\n",
+      out.string().c_str(), out.string().c_str(), static_cast<long long>(run_id),
+      workspace.path().string().c_str());
   return 0;
 }
 

@@ -1,13 +1,19 @@
-// aerotri-cli run PROJECT [--matcher M] [--scene plane|dem] [--out DIR] [...]
-// Chains the stages after matching (core/pipeline/run.h) and writes report.json, report.html and
-// cameras.csv into the output folder (default: <project dir>/run).
+// aerotri-cli run PROJECT [--matcher M] [--scene plane|dem] [--out DIR] [--settings FILE] [...]
+// Chains the stages (core/pipeline/run.h) with the project's settings (core/pipeline/settings.h:
+// project.json "settings" sections run, block, triangulation, adjustment), then a settings file
+// and the flags on top; writes report.json, report.html and cameras.csv into the output folder
+// (default: <project dir>/run) and stores the run in the project's workspace (run_store.h).
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "core/pipeline/run.h"
+#include "core/pipeline/run_store.h"
+#include "core/pipeline/settings.h"
 #include "core/project/project.h"
 #include "core/store/workspace.h"
 #include "core/util/error.h"
@@ -17,7 +23,8 @@ namespace {
 
 const char* kUsage =
     "run PROJECT [--matcher flann|homography|dem|reconstructing] [--scene plane|dem] [--out DIR]"
-    " [--stored-matches] [--scene-term] [--rounds N] [--tau-px PX] [--tau-m M] [--loss NAME] "
+    " [--settings FILE.json] [--label TEXT] [--stored-matches] [--scene-term] [--rounds N] "
+    "[--tau-px PX] [--tau-m M] [--loss NAME] "
     "[--no-precision]"
     " [--correspondences-from-truth [--truth-noise-px PX] [--truth-points-per-image N]"
     " [--truth-outliers F] [--seed N]]";
@@ -25,22 +32,29 @@ const char* kUsage =
 int RunRun(const Argv& argv, Progress& progress) {
   Args args("run", argv,
             {"matcher", "scene", "out", "rounds", "tau-px", "tau-m", "loss", "truth-noise-px",
-             "truth-points-per-image", "truth-outliers", "seed"},
+             "truth-points-per-image", "truth-outliers", "seed", "settings", "label"},
             {"correspondences-from-truth", "scene-term", "no-precision", "stored-matches"});
   args.RequirePositional(1, kUsage);
   const Project project = LoadProject(args.positional()[0]);
 
-  pipeline::RunOptions o;
-  o.matcher = args.GetOr("matcher", "flann");
-  o.run_matching = !args.Has("stored-matches");
-  const std::string scene = args.GetOr("scene", "plane");
-  if (scene == "plane")
-    o.scene = pipeline::SceneKind::kPlane;
-  else if (scene == "dem")
-    o.scene = pipeline::SceneKind::kDem;
-  else
-    throw InputError("aerotri-cli run: --scene must be plane or dem (got '" + scene + "')");
-  o.scene_term = args.Has("scene-term");
+  // Project defaults, then a settings file (same layout), then the flags.
+  pipeline::RunOptions o = pipeline::RunOptionsFromProject(project);
+  if (const auto file = args.Get("settings")) {
+    std::ifstream in(*file);
+    if (!in) throw InputError(Location{*file, 0, ""}, "cannot read the settings file");
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded()) throw InputError(Location{*file, 0, ""}, "is not valid JSON");
+    o = pipeline::RunOptionsFromJson(j, o, *file, "", false);
+  }
+  if (const auto v = args.Get("matcher")) o.matcher = *v;
+  if (args.Has("stored-matches")) o.run_matching = false;
+  if (const auto scene = args.Get("scene")) {
+    const auto kind = pipeline::SceneKindFromName(*scene);
+    if (!kind)
+      throw InputError("aerotri-cli run: --scene must be plane or dem (got '" + *scene + "')");
+    o.scene = *kind;
+  }
+  if (args.Has("scene-term")) o.scene_term = true;
   if (const auto v = args.GetInt("rounds")) o.adjustment.outliers.rounds = int(*v);
   if (const auto v = args.GetDouble("tau-px")) o.adjustment.outliers.max_reprojection_px = *v;
   if (const auto v = args.GetDouble("tau-m")) o.adjustment.outliers.max_scene_distance_m = *v;
@@ -53,21 +67,22 @@ int RunRun(const Argv& argv, Progress& progress) {
           *v + "')");
     o.adjustment.adjust.reprojection.loss.type = *t;
   }
-  o.adjustment.compute_precision = !args.Has("no-precision");
-  o.correspondences_from_truth = args.Has("correspondences-from-truth");
+  if (args.Has("no-precision")) o.adjustment.compute_precision = false;
+  if (args.Has("correspondences-from-truth")) o.correspondences_from_truth = true;
   if (const auto v = args.GetDouble("truth-noise-px")) o.truth_correspondences.noise_px = *v;
   if (const auto v = args.GetInt("truth-points-per-image"))
     o.truth_correspondences.points_per_image = int(*v);
   if (const auto v = args.GetDouble("truth-outliers"))
     o.truth_correspondences.outlier_fraction = *v;
   if (const auto v = args.GetInt("seed")) o.truth_correspondences.seed = uint64_t(*v);
-  if (o.correspondences_from_truth)  // the keypoint sigma is the simulated noise
+  if (args.Has("correspondences-from-truth"))  // the keypoint sigma is the simulated noise
     o.triangulation.tie_sigma_px = std::max(0.05, o.truth_correspondences.noise_px);
 
   const std::filesystem::path out = args.GetOr("out", (project.dir() / "run").string());
   Workspace workspace(Workspace::PathForProject(project.file));
   const pipeline::RunResult r = pipeline::RunPipeline(project, workspace, o, progress);
   pipeline::WriteReport(r.report, r.state, out);
+  const int64_t run_id = pipeline::SaveRun(workspace, project, o, r, args.GetOr("label", ""));
 
   const auto& a = r.report.adjustment;
   std::printf("run: %d images, %zu points, %d observations, %d outliers removed, sigma0 %.3f\n",
@@ -88,13 +103,17 @@ int RunRun(const Argv& argv, Progress& progress) {
         r.report.ground_truth->camera_rotation_rmse_deg, r.report.ground_truth->point_rmse_m);
   if (r.report.matching_from_truth)
     std::printf("NOTE: test-only correspondences synthesized from truth.json\n");
-  std::printf("wrote %s/report.json, report.html, cameras.csv\n", out.string().c_str());
+  std::printf("wrote %s/report.json, report.html, cameras.csv; stored as run %lld in %s\n",
+              out.string().c_str(), static_cast<long long>(run_id),
+              workspace.path().string().c_str());
   return 0;
 }
 
 const CommandRegistration kRegistration(
     {"run", kUsage,
-     "triangulate and adjust the block, write report.json, report.html and cameras.csv", &RunRun});
+     "triangulate and adjust the block, write report.json, report.html and cameras.csv, store "
+     "the run in the workspace",
+     &RunRun});
 }  // namespace
 
 }  // namespace aerotri::cli

@@ -21,7 +21,8 @@ enum class PoseAttitude {
   // name,x,y,z,omega,phi,kappa: photogrammetric omega/phi/kappa of the camera against the map
   // grid axes (core/camera/attitude.h), exactly like cameras.csv (report.h).
   kOmegaPhiKappa,
-  // name,x,y,z,roll,pitch,heading: the INS body attitude against local NED at the camera,
+  // name,x,y,z,roll,pitch,heading: the INS body attitude against local NED (at the GPS antenna,
+  // as the pose importer reads it),
   // from the adjusted camera rotation through the adjusted mounting
   // (R_world_from_ins = R_cam_from_world^T R_cam_from_ins, core/camera/mounting.h).
   kRollPitchHeading,
@@ -50,7 +51,7 @@ struct PlyOptions {
 
 // Vertex properties: double x y z, uchar red green blue (colour ramp over the chosen
 // attribute: track length from 2 to its maximum, error from 0 to its 99th percentile), int
-// track_length, float error_px (mean reprojection error, NaN when none), uchar kind (0 tie,
+// track_length, float error_px (mean reprojection error, -1 when none), uchar kind (0 tie,
 // 1 gcp, 2 cp). Comment lines name the frame, the CRS and the origin. Tie and control points
 // that are active (plus removed ones when asked for).
 std::string SparseCloudPly(const StoredRun& run, const PlyOptions& options = {});

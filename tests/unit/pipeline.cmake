@@ -1,1 +1,5 @@
 aerotri_add_gtest(test_pipeline SOURCES test_pipeline.cc LINK aerotri_pipeline LABELS unit)
+if(TARGET aerotri_synth)
+  aerotri_add_gtest(test_run_store SOURCES test_run_store.cc LINK aerotri_pipeline aerotri_synth LABELS unit)
+  aerotri_add_gtest(test_export SOURCES test_export.cc LINK aerotri_pipeline aerotri_synth LABELS unit)
+endif()

@@ -141,6 +141,62 @@ TEST(Store, TracksAndRuns) {
   EXPECT_EQ(ws.Runs()[0].json, "{\"x\":1}");
 }
 
+TEST(Store, PipelineRunsWithBlobsAndViewSelections) {
+  const auto db = TempDb("pipeline_runs");
+  Workspace ws(db);
+  EXPECT_TRUE(ws.PipelineRuns().empty());
+  EXPECT_FALSE(ws.ReadPipelineRun(1));
+  PipelineRunRecord r;
+  r.label = "first";
+  r.settings_json = "{\"run\":{}}";
+  r.report_json = "{\"images\":3}";
+  r.info_json = "{}";
+  // Binary data with zero bytes and an empty blob survive unchanged.
+  std::string bytes(1000, '\0');
+  for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i * 7);
+  r.data = {{"points", bytes}, {"empty", ""}};
+  const int64_t a = ws.AddPipelineRun(r);
+  r.label = "second";
+  const int64_t b = ws.AddPipelineRun(r);
+  EXPECT_GT(b, a);
+  const auto list = ws.PipelineRuns();
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_EQ(list[0].label, "first");
+  EXPECT_TRUE(list[0].data.empty());  // the list does not carry the blobs
+  EXPECT_FALSE(list[0].created.empty());
+  const auto back = ws.ReadPipelineRun(a);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->report_json, "{\"images\":3}");
+  ASSERT_EQ(back->data.size(), 2u);
+  EXPECT_EQ(back->data[0].first, "empty");  // by name
+  EXPECT_EQ(back->data[0].second, "");
+  EXPECT_EQ(back->data[1].second, bytes);
+  // Deleting a run deletes its blobs (and ids are not reused).
+  ws.DeletePipelineRun(a);
+  EXPECT_FALSE(ws.ReadPipelineRun(a));
+  ws.DeletePipelineRun(b);
+  EXPECT_GT(ws.AddPipelineRun(r), b);
+
+  EXPECT_FALSE(ws.ReadViewSelection("plane"));
+  ws.WriteViewSelection("plane", "{\"n\":1}");
+  ws.WriteViewSelection("dem", "{\"n\":2}");
+  ws.WriteViewSelection("plane", "{\"n\":3}");
+  ASSERT_TRUE(ws.ReadViewSelection("plane"));
+  EXPECT_EQ(ws.ReadViewSelection("plane")->json, "{\"n\":3}");
+  EXPECT_EQ(ws.ReadViewSelection("dem")->json, "{\"n\":2}");
+  // A rolled-back transaction leaves neither a run nor a selection behind.
+  {
+    Workspace::Transaction tx(ws);
+    ws.AddPipelineRun(r);
+    ws.WriteViewSelection("dem", "{\"n\":4}");
+  }
+  EXPECT_EQ(ws.PipelineRuns().size(), 1u);
+  EXPECT_EQ(ws.ReadViewSelection("dem")->json, "{\"n\":2}");
+  // Another connection reads the same.
+  Workspace other(db);
+  EXPECT_EQ(other.PipelineRuns().size(), 1u);
+}
+
 TEST(Store, CorruptFileIsInputError) {
   const auto db = TempDb("corrupt");
   std::filesystem::create_directories(db.parent_path());
