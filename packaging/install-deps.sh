@@ -11,6 +11,7 @@ PACKAGES=(
   nlohmann-json3-dev libsqlite3-dev libexiv2-dev libtiff-dev
   libgtest-dev libgmock-dev googletest
   xvfb xauth libgl1-mesa-dri
+  colmap  # tests only: e2e checks that COLMAP reads and re-projects the exported model
 )
 
 SUDO=""

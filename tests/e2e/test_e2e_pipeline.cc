@@ -7,13 +7,18 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
+#include "core/pipeline/export.h"
 #include "core/pipeline/run.h"
+#include "core/pipeline/run_store.h"
 #include "core/project/project.h"
 #include "core/store/workspace.h"
 #include "core/synth/survey.h"
@@ -150,5 +155,133 @@ TEST(DemoSurvey, CliRunWritesReportHtmlAndCameras) {
   const auto bad =
       test::RunCli("run " + (dir / "missing.json").string() + " --out " + out.string());
   EXPECT_EQ(bad.status, 1) << bad.out;
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// Runs a shell command, capturing stdout + stderr.
+test::CliOutput Shell(const std::string& cmd) {
+  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
+  test::CliOutput r;
+  if (!pipe) return r;
+  std::array<char, 4096> buf;
+  while (fgets(buf.data(), buf.size(), pipe)) r.out += buf.data();
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+double Number(const std::string& text, const std::string& label) {
+  std::smatch m;
+  const std::regex re(label + R"(\s*:\s*([0-9.eE+-]+))");
+  if (!std::regex_search(text, m, re)) {
+    ADD_FAILURE() << "no '" << label << "' in:\n" << text;
+    return NAN;
+  }
+  return std::stod(m[1]);
+}
+
+}  // namespace
+
+// `run` stores the run in the workspace, `export` writes it for other tools, and COLMAP 3.8
+// (packaging/install-deps.sh) reads the model and re-projects it with its own camera models to
+// the reprojection error the run reported.
+TEST(DemoSurvey, CliRunIsStoredAndExportsReadByColmap) {
+  const fs::path dir = TempDir("export");
+  ASSERT_EQ(test::RunCli("synth --preset demo --no-images --out " + dir.string()).status, 0);
+  const std::string project = (dir / "project.json").string();
+  const auto r =
+      test::RunCli("run " + project + " --correspondences-from-truth --label e2e --out " +
+                   (dir / "run").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("stored as run 1"), std::string::npos) << r.out;
+  const auto runs = test::RunCli("runs " + project);
+  ASSERT_EQ(runs.status, 0) << runs.out;
+  EXPECT_NE(runs.out.find("e2e"), std::string::npos) << runs.out;
+
+  Workspace ws(Workspace::PathForProject(project));
+  const pipeline::StoredRun run = pipeline::LoadRun(ws, 1);
+  const nlohmann::json report = ReadJson(dir / "run" / "report.json");
+  EXPECT_EQ(nlohmann::json::parse(run.report.dump()), report);  // as report.json
+  EXPECT_EQ(run.info.label, "e2e");
+
+  // COLMAP: read the text model, convert it, analyse it, evaluate its cost.
+  const fs::path colmap = dir / "colmap", bin = dir / "colmap_bin";
+  ASSERT_EQ(test::RunCli("export " + project + " --format colmap --out " + colmap.string()).status,
+            0);
+  fs::create_directories(bin);
+  if (Shell("command -v colmap").status != 0)
+    FAIL() << "colmap is not installed (packaging/install-deps.sh installs it)";
+  const auto conv = Shell("colmap model_converter --input_path " + colmap.string() +
+                          " --output_path " + bin.string() + " --output_type BIN");
+  ASSERT_EQ(conv.status, 0) << conv.out;
+  const auto analysis = Shell("colmap model_analyzer --path " + bin.string());
+  ASSERT_EQ(analysis.status, 0) << analysis.out;
+  size_t points = 0, observations = 0;
+  double sum_sq = 0;
+  for (const auto& p : run.points) points += p.active;
+  for (const auto& o : run.residuals)
+    if (o.inlier && run.points[o.point].active) {
+      ++observations;
+      sum_sq += o.residual.squaredNorm();
+    }
+  EXPECT_EQ(Number(analysis.out, "Points"), double(points));
+  EXPECT_EQ(Number(analysis.out, "Observations"), double(observations));
+  EXPECT_EQ(Number(analysis.out, "Registered images"), 21.0);
+  // bundle_adjuster with no iteration prints sqrt(cost / residuals) of the model as read, with
+  // cost = 1/2 sum of squared pixel residuals (Ceres convention, trivial loss).
+  const fs::path ba = dir / "colmap_ba";
+  fs::create_directories(ba);
+  const auto adj = Shell("colmap bundle_adjuster --input_path " + bin.string() + " --output_path " +
+                         ba.string() + " --BundleAdjustment.max_num_iterations 0");
+  ASSERT_EQ(adj.status, 0) << adj.out;
+  EXPECT_EQ(Number(adj.out, "Residuals"), 2.0 * double(observations));
+  const double ours = std::sqrt(0.5 * sum_sq / (2.0 * double(observations)));
+  EXPECT_NEAR(Number(adj.out, "Initial cost"), ours, 1e-5 * ours + 1e-6) << adj.out;
+
+  // Poses CSV in the roll/pitch/heading convention against the true INS attitudes.
+  const fs::path rpy = dir / "poses_rpy.csv";
+  ASSERT_EQ(
+      test::RunCli("export " + project + " --run 1 --format csv-rpy --out " + rpy.string()).status,
+      0);
+  const nlohmann::json truth = ReadJson(dir / "truth.json");
+  std::ifstream csv(rpy);
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "name,x,y,z,roll,pitch,heading");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::stringstream ls(line);
+    std::string name, field;
+    std::getline(ls, name, ',');
+    double v[6];
+    for (double& x : v) {
+      std::getline(ls, field, ',');
+      x = std::stod(field);
+    }
+    for (const auto& c : truth["cameras"])
+      if (c["name"] == name) {
+        EXPECT_NEAR(v[0], c["x"].get<double>(), 0.5) << name;
+        EXPECT_NEAR(v[2], c["z"].get<double>(), 0.5) << name;
+        EXPECT_NEAR(std::remainder(v[3] - c["roll"].get<double>(), 360), 0, 0.05) << name;
+        EXPECT_NEAR(std::remainder(v[4] - c["pitch"].get<double>(), 360), 0, 0.05) << name;
+        EXPECT_NEAR(std::remainder(v[5] - c["heading"].get<double>(), 360), 0, 0.05) << name;
+        ++rows;
+      }
+  }
+  EXPECT_EQ(rows, 21);
+  const fs::path ply = dir / "cloud.ply";
+  ASSERT_EQ(test::RunCli("export " + project + " --format ply --colour error --out " + ply.string())
+                .status,
+            0);
+  std::ifstream plyf(ply, std::ios::binary);
+  std::string head((std::istreambuf_iterator<char>(plyf)), {});
+  EXPECT_NE(head.find("element vertex " + std::to_string(points) + "\n"), std::string::npos);
+  // A run that does not exist: exit code 1 naming it.
+  const auto bad =
+      test::RunCli("export " + project + " --run 99 --format ply --out " + ply.string());
+  EXPECT_EQ(bad.status, 1) << bad.out;
+  EXPECT_NE(bad.out.find("run 99"), std::string::npos) << bad.out;
   fs::remove_all(dir);
 }
