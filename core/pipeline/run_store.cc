@@ -369,7 +369,70 @@ StoredRun MakeStoredRun(const Project& project, const RunOptions& options, const
   run.gcps = control(a.gcps, adjust::PointKind::kGcp);
   if (result.selection)
     run.selection = MakeStoredSelection(project, *result.selection, result.selection_options);
+
+  StoredAdjustment& sa = run.adjustment;
+  const adjust::AdjustSummary& fin = a.loop.final;
+  sa.termination = fin.termination;
+  sa.solver = fin.solver;
+  sa.usable = fin.usable;
+  sa.iterations = fin.iterations;
+  sa.sigma0 = fin.sigma0;
+  sa.initial_cost = fin.initial_cost;
+  sa.final_cost = fin.final_cost;
+  sa.time_s = a.time_s;
+  for (const adjust::OutlierRound& r : a.loop.rounds)
+    sa.rounds.push_back({r.round, r.removed_reprojection, r.removed_scene, r.rms_px,
+                         r.adjust.iterations, r.adjust.sigma0});
+  sa.precision_available = prec.available;
+  sa.precision_message = prec.message;
+  sa.sigma_lever_arm_m = prec.sigma_lever_arm_m;
+  sa.sigma_boresight_deg = prec.sigma_boresight_deg;
+  sa.sigma_gps_bias_m = prec.sigma_gps_bias_m;
   return run;
+}
+
+adjust::Block BlockFromStoredRun(const StoredRun& run) {
+  adjust::Block b;
+  for (const StoredSensor& s : run.sensors) {
+    adjust::Sensor as = adjust::Sensor::FromIntrinsics(s.id, s.intrinsics);
+    for (int k = 0; k < kIntrinsicsParams; ++k) as.fixed[k] = !s.estimated[k];
+    b.sensors.push_back(as);
+  }
+  for (const StoredCamera& c : run.cameras) {
+    adjust::Camera cam;
+    cam.name = c.name;
+    cam.sensor = c.sensor;
+    cam.SetPose(c.pose);
+    cam.time = c.time;
+    cam.group = c.group;
+    cam.measured = c.measured;
+    b.cameras.push_back(cam);
+  }
+  for (const StoredPoint& p : run.points) {
+    adjust::Point pt;
+    pt.X = p.X;
+    pt.kind = p.kind;
+    pt.id = p.id;
+    pt.active = p.active;
+    b.points.push_back(pt);
+  }
+  for (const auto* list : {&run.check_points, &run.gcps})
+    for (const StoredControlError& e : *list)
+      if (e.point >= 0 && size_t(e.point) < b.points.size()) b.points[e.point].known = e.known;
+  for (const StoredResidual& r : run.residuals) {
+    adjust::Observation o;
+    o.camera = r.camera;
+    o.point = r.point;
+    o.pixel = r.pixel;
+    o.sigma_px = r.sigma_px;
+    o.active = r.inlier;
+    b.observations.push_back(o);
+  }
+  b.mounting = run.mounting;
+  b.mounting_prior = run.mounting;
+  b.gps_bias = run.gps_bias_m;
+  b.gps_bias_prior = run.gps_bias_m;
+  return b;
 }
 
 // ---- workspace ----------------------------------------------------------------------------
@@ -427,6 +490,33 @@ int64_t SaveRun(Workspace& workspace, const StoredRun& run) {
   for (const auto& e : run.gcps) gcps.push_back(ControlJson(e));
   model["check_points"] = cps;
   model["gcps"] = gcps;
+  const StoredAdjustment& sa = run.adjustment;
+  ojson rounds = ojson::array();
+  for (const StoredOutlierRound& r : sa.rounds)
+    rounds.push_back({{"round", r.round},
+                      {"removed_reprojection", r.removed_reprojection},
+                      {"removed_scene", r.removed_scene},
+                      {"rms_px", r.rms_px},
+                      {"iterations", r.iterations},
+                      {"sigma0", r.sigma0}});
+  ojson sbias = ojson::array();
+  for (const auto& v : sa.sigma_gps_bias_m) sbias.push_back(Vec(v));
+  model["adjustment"] = {
+      {"termination", sa.termination},
+      {"solver", sa.solver},
+      {"usable", sa.usable},
+      {"iterations", sa.iterations},
+      {"sigma0", sa.sigma0},
+      {"initial_cost", sa.initial_cost},
+      {"final_cost", sa.final_cost},
+      {"time_s", sa.time_s},
+      {"rounds", rounds},
+      {"precision_available", sa.precision_available},
+      {"precision_message", sa.precision_message},
+      {"sigma_lever_arm_m", sa.sigma_lever_arm_m ? Vec(*sa.sigma_lever_arm_m) : ojson(nullptr)},
+      {"sigma_boresight_deg",
+       sa.sigma_boresight_deg ? Vec(*sa.sigma_boresight_deg) : ojson(nullptr)},
+      {"sigma_gps_bias_m", sbias}};
 
   ByteWriter points("ATP1", run.points.size(), kPointRecord);
   for (const StoredPoint& p : run.points) {
@@ -650,6 +740,34 @@ StoredRun LoadRun(const Workspace& workspace, int64_t id) {
       if (e.point >= int(run.points.size())) m.Fail(mi + "." + key);
       out.push_back(e);
     }
+  }
+  {
+    const std::string ai = mi + ".adjustment";
+    const json& aj = m.At(model, "adjustment", mi);
+    StoredAdjustment& sa = run.adjustment;
+    try {
+      sa.termination = aj.at("termination").get<std::string>();
+      sa.solver = aj.at("solver").get<std::string>();
+      sa.usable = aj.at("usable").get<bool>();
+      sa.iterations = aj.at("iterations").get<int>();
+      sa.precision_available = aj.at("precision_available").get<bool>();
+      sa.precision_message = aj.at("precision_message").get<std::string>();
+      for (const json& r : aj.at("rounds"))
+        sa.rounds.push_back({r.at("round").get<int>(), r.at("removed_reprojection").get<int>(),
+                             r.at("removed_scene").get<int>(), m.Num(r.at("rms_px"), ai),
+                             r.at("iterations").get<int>(), m.Num(r.at("sigma0"), ai)});
+    } catch (const json::exception&) {
+      m.Fail(ai);
+    }
+    sa.sigma0 = m.Num(m.At(aj, "sigma0", ai), ai + ".sigma0");
+    sa.initial_cost = m.Num(m.At(aj, "initial_cost", ai), ai + ".initial_cost");
+    sa.final_cost = m.Num(m.At(aj, "final_cost", ai), ai + ".final_cost");
+    sa.time_s = m.Num(m.At(aj, "time_s", ai), ai + ".time_s");
+    sa.sigma_lever_arm_m = m.OptVec3(aj, "sigma_lever_arm_m", ai);
+    sa.sigma_boresight_deg = m.OptVec3(aj, "sigma_boresight_deg", ai);
+    const json& sb = m.At(aj, "sigma_gps_bias_m", ai);
+    if (!sb.is_array()) m.Fail(ai + ".sigma_gps_bias_m");
+    for (const json& v : sb) sa.sigma_gps_bias_m.push_back(m.Vec3(v, ai + ".sigma_gps_bias_m"));
   }
   if (selection_text) {
     const json j = json::parse(*selection_text, nullptr, false);

@@ -137,6 +137,27 @@ struct StoredSelection {
   std::vector<StoredViewPair> pairs;          // selected pairs, sorted by (i, j)
 };
 
+// How the adjustment went (the report.json keys are in StoredRun::report; these are the details
+// the review shows besides them).
+struct StoredOutlierRound {
+  int round = 0;  // 1-based
+  int removed_reprojection = 0, removed_scene = 0;
+  double rms_px = 0;  // reprojection RMS after this round's adjustment
+  int iterations = 0;
+  double sigma0 = 0;
+};
+struct StoredAdjustment {
+  std::string termination, solver;  // Ceres' message and linear solver of the last adjustment
+  bool usable = false;
+  int iterations = 0;
+  double sigma0 = 0, initial_cost = 0, final_cost = 0, time_s = 0;
+  std::vector<StoredOutlierRound> rounds;
+  bool precision_available = false;
+  std::string precision_message;  // why not, or which datum was used
+  std::optional<Eigen::Vector3d> sigma_lever_arm_m, sigma_boresight_deg;
+  std::vector<Eigen::Vector3d> sigma_gps_bias_m;  // per estimated bias
+};
+
 struct StoredRun {
   RunInfo info;
   // RunOptionsToJson of the run plus the project's "features", "selection" and "matching"
@@ -153,6 +174,7 @@ struct StoredRun {
   std::vector<StoredResidual> residuals;    // every image observation (Block order)
   std::vector<StoredControlError> check_points, gcps;
   std::optional<StoredSelection> selection;  // the view selection the run matched on
+  StoredAdjustment adjustment;
 
   // The settings as RunOptions (RunOptionsFromJson; other sections ignored).
   RunOptions Options() const;
@@ -162,6 +184,12 @@ struct StoredRun {
 // run that was not stored go through this.
 StoredRun MakeStoredRun(const Project& project, const RunOptions& options, const RunResult& result,
                         const std::string& label = {});
+
+// The adjusted block of a stored run (sensors, cameras with their adjusted poses, points and
+// observations with their active flags; no priors), so that the evaluation functions
+// (evaluation.h: EvaluateReprojection, EvaluateControl, ...) work on a stored run and give the
+// numbers the run reported.
+adjust::Block BlockFromStoredRun(const StoredRun& run);
 
 // Stores the run (one savepoint) and the view selection it matched on (as the latest selection
 // of its scene, see SaveSelection); returns the new run id.

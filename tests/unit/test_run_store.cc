@@ -296,6 +296,29 @@ TEST(RunStore, RoundTripOnASyntheticBlock) {
     ASSERT_TRUE(e.sigma && e.covariance) << e.id;
     EXPECT_NEAR(std::sqrt((*e.covariance)(2, 2)), e.sigma->z(), 1e-9) << e.id;
   }
+  // The adjustment details.
+  ASSERT_EQ(run.adjustment.rounds.size(), a.loop.rounds.size());
+  EXPECT_EQ(run.adjustment.iterations, a.loop.final.iterations);
+  EXPECT_EQ(run.adjustment.sigma0, a.loop.final.sigma0);
+  EXPECT_EQ(run.adjustment.termination, a.loop.final.termination);
+  EXPECT_TRUE(run.adjustment.precision_available);
+  ASSERT_EQ(run.adjustment.sigma_gps_bias_m.size(), a.precision.sigma_gps_bias_m.size());
+
+  // The evaluation functions on the stored block reproduce the report's numbers.
+  const adjust::Block sb = BlockFromStoredRun(run);
+  const ReprojectionEvaluation re = EvaluateReprojection(sb);
+  EXPECT_EQ(re.count, a.reprojection.count);
+  EXPECT_NEAR(re.rms, a.reprojection.rms, 1e-12);
+  EXPECT_NEAR(re.x.mean, a.reprojection.x.mean, 1e-12);
+  EXPECT_NEAR(re.y.max_abs, a.reprojection.y.max_abs, 1e-12);
+  const ControlEvaluation ce = EvaluateControl(sb, adjust::PointKind::kCheck, nullptr);
+  EXPECT_EQ(ce.count, a.check_points.count);
+  EXPECT_NEAR(ce.rmse_horizontal, a.check_points.rmse_horizontal, 1e-12);
+  EXPECT_NEAR(ce.rmse_vertical, a.check_points.rmse_vertical, 1e-12);
+  const ControlEvaluation ge = EvaluateControl(sb, adjust::PointKind::kGcp, nullptr);
+  EXPECT_EQ(ge.count, a.gcps.count);
+  EXPECT_NEAR(ge.norm.rms, a.gcps.norm.rms, 1e-9);
+
   // The second run is the same content under its own id.
   EXPECT_EQ(LoadRun(ws, id2).info.label, "second");
   DeleteRun(ws, id);
