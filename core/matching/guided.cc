@@ -7,6 +7,7 @@
 
 #include "core/matching/bucketing.h"
 #include "core/matching/cpu_timer.h"
+#include "core/matching/height_correction.h"
 #include "core/matching/matcher.h"
 #include "core/matching/refine.h"
 
@@ -354,16 +355,42 @@ PairResult MatchPairDem(const MatchImage& a, const MatchImage& b, const SceneMod
   }
   const PairRefinementResult refined =
       RefinePairPoses(a.K, a.pose, b.K, b.pose, x1, x2, Xs, scene, o.refinement);
-  r.adjustment_s += (ThreadCpuSeconds() - t);
   r.refined1 = refined.ok ? refined.pose1 : a.pose;
   r.refined2 = refined.ok ? refined.pose2 : b.pose;
+  // Refined scene: the primary matches triangulated with the refined poses measure the height
+  // error of the DEM where they are; the median of the nearest ones corrects it locally.
+  HeightCorrection correction;
+  const PairRefinementOptions& ro = o.refinement;
+  if (refined.ok && ro.correction_neighbours > 0) {
+    std::vector<Eigen::Vector2d> at;
+    std::vector<double> dz;
+    const double min_angle = ro.correction_min_angle_deg * M_PI / 180.0;
+    for (size_t k = 0; k < x1.size(); ++k) {
+      const auto X = TriangulateMidpoint(
+          r.refined1.C, UndistortedPixelRay(a.K_inv, r.refined1, x1[k]), r.refined2.C,
+          UndistortedPixelRay(b.K_inv, r.refined2, x2[k]), min_angle);
+      if (!X) continue;
+      const auto h = scene.Height(X->x(), X->y());
+      if (!h) continue;
+      at.push_back(x1[k]);
+      dz.push_back(X->z() - *h);
+    }
+    const Eigen::AlignedBox2d region(
+        Eigen::Vector2d(-0.5, -0.5),
+        Eigen::Vector2d(a.intrinsics.width - 0.5, a.intrinsics.height - 0.5));
+    correction = HeightCorrection(region, at, dz, ro.correction_cols, ro.correction_rows,
+                                  ro.correction_neighbours);
+  }
+  r.adjustment_s += (ThreadCpuSeconds() - t);
   t = ThreadCpuSeconds();
-  // Secondary predictions with the refined poses: re-intersect each ray near its measured-pose
-  // hit (height-field iteration, exact once converged; full ray cast as the fallback).
+  // Secondary predictions with the refined poses on the refined scene: re-intersect each ray
+  // near its measured-pose hit (height-field iteration, exact once converged; full ray cast as
+  // the fallback).
   const Predictions pred = PredictAll(a, b, [&](uint32_t i) -> std::optional<Eigen::Vector2d> {
-    const Eigen::Vector3d ray = UndistortedPixelRay(a.K_inv, r.refined1, P(a, i));
-    const auto X = X0[i] ? IntersectNear(scene, r.refined1.C, ray, *X0[i])
-                         : scene.Intersect(r.refined1.C, ray);
+    const Eigen::Vector2d x = P(a, i);
+    const Eigen::Vector3d ray = UndistortedPixelRay(a.K_inv, r.refined1, x);
+    const auto X =
+        IntersectShifted(scene, r.refined1.C, ray, correction.At(x), X0[i] ? &*X0[i] : nullptr);
     if (!X) return std::nullopt;
     return ProjectUndistorted(b.K, r.refined2, *X);
   });

@@ -8,7 +8,9 @@
 //      by exact nearest neighbour inside primary_radius_px of the prediction;
 //   2. refinement: homography matcher — a robust homography and F from the primary matches;
 //      DEM matcher — a two-view bundle adjustment of both poses against the DEM over the
-//      primary matches (reprojection + pose prior + scene error, refine.h), F separately;
+//      primary matches (reprojection + pose prior + scene error, refine.h), F separately, and
+//      a refined scene: the DEM corrected locally by the height residuals of the primary
+//      matches triangulated with the refined poses (height_correction.h);
 //   3. secondary set: all remaining overlap features, predicted with the refined model, window
 //      secondary_radius_px AND a band of epipolar_band_px around the epipolar line of F;
 //   4. verification: RANSAC F over all matches, Sampson error < max_sampson_px2.
@@ -64,6 +66,12 @@ struct PairRefinementOptions {
   double rotation_sigma_deg = 1.0;     // prior std. dev. of each rotation axis, degrees
   double scene_sigma_m = 3.0;          // std. dev. of a point's height about the DEM, m
   int max_iterations = 50;             // Levenberg-Marquardt iterations
+  // Refined scene (height_correction.h): the DEM shifted locally by the median height residual
+  // of the nearest primary matches triangulated with the refined poses, on a grid of
+  // correction_cols x correction_rows cells over image 1. 0 neighbours = the plain DEM.
+  int correction_neighbours = 9;
+  int correction_cols = 16, correction_rows = 12;
+  double correction_min_angle_deg = 1.0;  // rays intersecting at a smaller angle are no sample
 };
 
 struct MatchingOptions {
@@ -97,6 +105,9 @@ struct MatchImage {
   std::vector<Eigen::Vector2f> points;  // undistorted keypoint positions, pixels
   KdTree2D tree;                        // over points
   Eigen::Matrix3d K = Eigen::Matrix3d::Identity(), K_inv = Eigen::Matrix3d::Identity();
+  // Camera group (Image::group: rig, sweep camera) as an index, -1 = none. Members of a group
+  // have mutually rigid measured poses; the reconstructing matcher adjusts them together.
+  int group = -1;
 
   static MatchImage Make(std::string name, const Intrinsics& intrinsics, const Pose& pose,
                          FeatureSet features);
@@ -112,7 +123,9 @@ struct PairResult {
   size_t primary_matches = 0;
   double matching_s = 0, adjustment_s = 0, verification_s = 0;  // this pair, seconds
   // |predicted - matched| (px) on verified secondary matches, with the measured poses (before)
-  // and with the refined model (after). Empty for the baseline.
+  // and with the refined model (after). Empty for the baseline. DEM matcher: before = measured
+  // poses on the DEM; after = refined poses on the refined scene (the prediction the secondary
+  // search used).
   std::vector<double> error_before_px, error_after_px;
   Pose refined1, refined2;  // DEM matcher: refined poses
 };

@@ -75,6 +75,12 @@ ReconstructingRun MatchReconstructing(const std::vector<MatchImage>& images,
   FeatureSet point_desc;  // descriptor per point: its latest observation's
   std::vector<double> before, after;
   std::map<std::pair<int, int>, PairResult> per_pair;
+  // Camera groups: members per group, and per image its matched (point, feature) observations
+  // (the group adjustment uses those of the members visited before).
+  std::map<int, std::vector<int>> group_members;
+  for (size_t i = 0; i < images.size(); ++i)
+    if (images[i].group >= 0) group_members[images[i].group].push_back(static_cast<int>(i));
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> matched_obs(images.size());
 
   auto seed_points = [&](int j, const std::vector<uint8_t>& matched) {
     const MatchImage& im = images[j];
@@ -100,13 +106,14 @@ ReconstructingRun MatchReconstructing(const std::vector<MatchImage>& images,
       continue;
     }
     double t = ThreadCpuSeconds();
-    // 1. Predict visible points with the measured pose.
-    std::vector<WindowQuery> visible;
+    // 1. Predict visible points with the current pose: the measured one, or the pose its camera
+    // group was moved to by the adjustment of a member visited before.
+    const Pose current = out.refined[j];
     std::vector<Eigen::Vector2f> pred_pos(points.size(), Eigen::Vector2f::Zero());
     std::vector<float> priority(points.size(), 0);
     std::vector<uint32_t> cand;
     for (uint32_t p = 0; p < points.size(); ++p) {
-      const auto x = ProjectUndistorted(im.K, im.pose, points[p].X);
+      const auto x = ProjectUndistorted(im.K, current, points[p].X);
       if (!x || !im.Contains(*x)) continue;
       pred_pos[p] = x->cast<float>();
       priority[p] = static_cast<float>(points[p].obs.size());
@@ -124,7 +131,9 @@ ReconstructingRun MatchReconstructing(const std::vector<MatchImage>& images,
     const auto primary = MatchQueriesInWindows(point_desc, q, nullptr, im,
                                                o.reconstructing_primary_radius_px, 0, tests);
     s.matching_s += (ThreadCpuSeconds() - t);
-    // 3. Single-camera adjustment.
+    // 3. Adjustment of the current camera, or of its whole camera group as one rigid body
+    // (this image's primary matches + the matched observations of the members visited
+    // before; the members' relative poses are the measured ones).
     t = ThreadCpuSeconds();
     std::vector<Eigen::Vector2d> xs;
     std::vector<Eigen::Vector3d> Xs;
@@ -132,10 +141,35 @@ ReconstructingRun MatchReconstructing(const std::vector<MatchImage>& images,
       xs.push_back(im.points[m.index2].cast<double>());
       Xs.push_back(points[m.index1].X);
     }
-    Pose refined = im.pose;
+    Pose refined = current;
     if (primary.size() >= static_cast<size_t>(o.min_primary_matches)) {
-      const auto r = RefineSinglePose(im.K, im.pose, xs, Xs, o.refinement);
-      if (r.ok) refined = r.pose1;
+      if (im.group < 0) {
+        const auto r = RefineSinglePose(im.K, im.pose, xs, Xs, o.refinement);
+        if (r.ok) refined = r.pose1;
+      } else {
+        const std::vector<int>& ids = group_members[im.group];
+        std::vector<GroupMember> members(ids.size());
+        for (size_t k = 0; k < ids.size(); ++k) {
+          const int g = ids[k];
+          members[k].K = images[g].K;
+          members[k].pose = images[g].pose;
+          if (g == j) {
+            members[k].x = xs;
+            members[k].X = Xs;
+          } else if (done[g]) {
+            for (const auto& [p, f] : matched_obs[g]) {
+              members[k].x.push_back(images[g].points[f].cast<double>());
+              members[k].X.push_back(points[p].X);
+            }
+          }
+        }
+        const auto r = RefineGroupPoses(members, o.refinement);
+        if (r.ok)
+          for (size_t k = 0; k < ids.size(); ++k) {
+            out.refined[ids[k]] = r.poses[k];
+            if (ids[k] == j) refined = r.poses[k];
+          }
+      }
     }
     out.refined[j] = refined;
     s.adjustment_s += (ThreadCpuSeconds() - t);
@@ -220,6 +254,7 @@ ReconstructingRun MatchReconstructing(const std::vector<MatchImage>& images,
       if (!ok[k]) continue;
       ScenePoint& pt = points[all[k].index1];
       pt.obs.emplace_back(j, all[k].index2);
+      matched_obs[j].emplace_back(all[k].index1, all[k].index2);
       matched[all[k].index2] = 1;
       std::copy(im.features.Descriptor(all[k].index2),
                 im.features.Descriptor(all[k].index2) + kDescriptorDim,

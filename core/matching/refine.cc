@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <memory>
 
@@ -99,7 +100,112 @@ class SceneCost final : public ceres::SizedCostFunction<1, 3> {
   double inv_sigma_;
 };
 
+// Reprojection through a rigid correction of a camera group. Block [aa(3), t(3)] moves the
+// world about the centre c: camera k gets C' = R_d (C - c) + c + t and R' = R R_d^T, so
+// x = K R R_d^T (X - C') = K R (R_d^T (X - c - t) - (C - c)).
+struct GroupReprojectionCost {
+  GroupReprojectionCost(const Eigen::Matrix3d& K, const Pose& pose, const Eigen::Vector3d& c,
+                        const Eigen::Vector2d& obs, const Eigen::Vector3d& X, double sigma)
+      : K_(K),
+        R_(pose.R_cam_from_world),
+        Cc_(pose.C - c),
+        c_(c),
+        X_(X),
+        obs_(obs),
+        inv_sigma_(1.0 / sigma) {}
+  template <typename T>
+  bool operator()(const T* d, T* r) const {
+    const T q[3] = {T(X_[0] - c_[0]) - d[3], T(X_[1] - c_[1]) - d[4], T(X_[2] - c_[2]) - d[5]};
+    const T minus[3] = {-d[0], -d[1], -d[2]};  // R_d^T
+    T p[3];
+    ceres::AngleAxisRotatePoint(minus, q, p);
+    T v[3];
+    for (int i = 0; i < 3; ++i) v[i] = p[i] - T(Cc_[i]);
+    T c[3];
+    for (int i = 0; i < 3; ++i) c[i] = T(R_(i, 0)) * v[0] + T(R_(i, 1)) * v[1] + T(R_(i, 2)) * v[2];
+    if (c[2] <= T(1e-6)) {
+      r[0] = r[1] = T(0);
+      return true;
+    }
+    const T u = (T(K_(0, 0)) * c[0] + T(K_(0, 1)) * c[1]) / c[2] + T(K_(0, 2));
+    const T w = T(K_(1, 1)) * c[1] / c[2] + T(K_(1, 2));
+    r[0] = (u - T(obs_.x())) * T(inv_sigma_);
+    r[1] = (w - T(obs_.y())) * T(inv_sigma_);
+    return true;
+  }
+  Eigen::Matrix3d K_, R_;
+  Eigen::Vector3d Cc_, c_, X_;
+  Eigen::Vector2d obs_;
+  double inv_sigma_;
+};
+
+// The pose prior on a group correction: the correction itself is the deviation from the
+// measured poses.
+struct CorrectionPriorCost {
+  CorrectionPriorCost(double sigma_pos, double sigma_rot_rad)
+      : inv_pos_(1.0 / sigma_pos), inv_rot_(1.0 / sigma_rot_rad) {}
+  template <typename T>
+  bool operator()(const T* d, T* r) const {
+    for (int i = 0; i < 3; ++i) {
+      r[i] = d[i] * T(inv_rot_);
+      r[3 + i] = d[3 + i] * T(inv_pos_);
+    }
+    return true;
+  }
+  double inv_pos_, inv_rot_;
+};
+
 }  // namespace
+
+GroupRefinementResult RefineGroupPoses(const std::vector<GroupMember>& members,
+                                       const PairRefinementOptions& o) {
+  GroupRefinementResult result;
+  for (const auto& m : members) result.poses.push_back(m.pose);
+  size_t n = 0;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& m : members) {
+    if (m.x.size() != m.X.size()) return result;
+    n += m.x.size();
+    c += m.pose.C;
+  }
+  if (n < 3 || members.empty()) return result;
+  c /= static_cast<double>(members.size());
+  double d[6] = {0, 0, 0, 0, 0, 0};
+  const auto huber = std::make_unique<ceres::HuberLoss>(o.huber_px);
+  ceres::Problem::Options po;
+  po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  problem.AddResidualBlock(
+      new ceres::AutoDiffCostFunction<CorrectionPriorCost, 6, 6>(
+          new CorrectionPriorCost(o.position_sigma_m, o.rotation_sigma_deg * M_PI / 180.0)),
+      nullptr, d);
+  for (const auto& m : members)
+    for (size_t k = 0; k < m.x.size(); ++k)
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<GroupReprojectionCost, 2, 6>(
+              new GroupReprojectionCost(m.K, m.pose, c, m.x[k], m.X[k], o.reprojection_sigma_px)),
+          huber.get(), d);
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = o.max_iterations;
+  so.num_threads = 1;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  result.ok = summary.IsSolutionUsable();
+  result.iterations = static_cast<int>(summary.iterations.size());
+  if (!result.ok) return result;
+  const Eigen::Vector3d aa(d[0], d[1], d[2]), t(d[3], d[4], d[5]);
+  const double angle = aa.norm();
+  const Eigen::Matrix3d Rd = angle > 0 ? Eigen::AngleAxisd(angle, aa / angle).toRotationMatrix()
+                                       : Eigen::Matrix3d::Identity();
+  for (size_t k = 0; k < members.size(); ++k) {
+    const Pose& p = members[k].pose;
+    result.poses[k].C = Rd * (p.C - c) + c + t;
+    result.poses[k].R_cam_from_world = p.R_cam_from_world * Rd.transpose();
+  }
+  return result;
+}
 
 PairRefinementResult RefinePairPoses(const Eigen::Matrix3d& K1, const Pose& pose1,
                                      const Eigen::Matrix3d& K2, const Pose& pose2,

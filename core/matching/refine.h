@@ -43,4 +43,23 @@ PairRefinementResult RefineSinglePose(const Eigen::Matrix3d& K, const Pose& meas
                                       const std::vector<Eigen::Vector3d>& X,
                                       const PairRefinementOptions& options);
 
+// A camera group (rig, sweep camera: Image::group) against fixed 3D points, as one rigid
+// body: the members' relative poses are known from the measured poses, so the group moves by one
+// correction (rotation about the members' mean centre + translation), estimated from the
+// observations of all members, with the pose prior on the correction. A member without
+// observations is still moved with its group. ok = false with < 3 observations in total.
+struct GroupMember {
+  Eigen::Matrix3d K = Eigen::Matrix3d::Identity();
+  Pose pose;                       // current pose (the group's poses must be mutually rigid)
+  std::vector<Eigen::Vector2d> x;  // undistorted pixels
+  std::vector<Eigen::Vector3d> X;  // fixed points
+};
+struct GroupRefinementResult {
+  bool ok = false;
+  std::vector<Pose> poses;  // per member (the input poses when not ok)
+  int iterations = 0;
+};
+GroupRefinementResult RefineGroupPoses(const std::vector<GroupMember>& members,
+                                       const PairRefinementOptions& options);
+
 }  // namespace aerotri::matching

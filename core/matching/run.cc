@@ -84,6 +84,12 @@ std::vector<std::string> MatchingOptions::Check() const {
   positive("refinement.position_sigma_m", refinement.position_sigma_m);
   positive("refinement.rotation_sigma_deg", refinement.rotation_sigma_deg);
   positive("refinement.scene_sigma_m", refinement.scene_sigma_m);
+  positive("refinement.correction_cols", refinement.correction_cols);
+  positive("refinement.correction_rows", refinement.correction_rows);
+  if (refinement.correction_neighbours < 0)
+    p.push_back("refinement.correction_neighbours must be >= 0");
+  if (!(refinement.correction_min_angle_deg >= 0 && refinement.correction_min_angle_deg < 90))
+    p.push_back("refinement.correction_min_angle_deg must be in [0, 90)");
   positive("flann.checks", flann.checks);
   positive("flann.kdtree_trees", flann.kdtree_trees);
   if (min_primary_matches < 8) p.push_back("min_primary_matches must be >= 8");

@@ -8,7 +8,9 @@
 //                "min_scale_px", "max_scale_px", "root_sift" (bool), "num_threads"}
 //   "matching": {"max_distance", "max_ratio", "primary_radius_px", "secondary_radius_px",
 //                "reconstructing_primary_radius_px", "epipolar_band_px", "primary_count",
-//                "max_sampson_px2", "num_threads", "seed", "min_overlap"}
+//                "max_sampson_px2", "num_threads", "seed", "min_overlap",
+//                DEM/reconstructing refinement: "position_sigma_m", "rotation_sigma_deg",
+//                "scene_sigma_m", "correction_neighbours" (0 = no refined scene)}
 // A setting of the wrong type throws InputError naming "settings.<stage>.<key>".
 
 #include <memory>
@@ -58,8 +60,10 @@ struct MatchingInputs {
 // features are skipped with a warning. The ground plane: project.ground_plane_height (project
 // CRS heights, converted to ENU z at the block centre), else the DEM's mean height, else an
 // InputError. The DEM (if any) is loaded over the cameras' footprints and triangulated.
+// MatchImage::group: the images of an Image::group whose exposure times all exist and span at
+// most camera_group_max_span_s (a rig or sweep camera; strips and flights span far more).
 MatchingInputs PrepareMatching(const Project& project, const Workspace& workspace,
-                               Progress& progress);
+                               Progress& progress, double camera_group_max_span_s = 2.0);
 
 // Fallback pair selection until core/selection provides O_ij: pairs (i < j) for which at least
 // min_overlap of a 16 x 12 grid over image i lands inside image j through the ground-plane

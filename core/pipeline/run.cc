@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <map>
+#include <optional>
 
 #include "core/matching/matcher.h"
 #include "core/pipeline/matching_stage.h"
@@ -93,6 +94,9 @@ RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOpt
   } else {
     std::string method = options.matcher;
     if (const auto kind = matching::ParseMatcher(method)) method = matching::MatcherName(*kind);
+    // Correspondences before verification: only the matching stage knows them (the workspace
+    // stores verified matches), so stored matches report their own count.
+    std::optional<size_t> matched_all;
     if (options.run_matching) {
       MatchingStageOptions mo;
       mo.method = options.matcher;
@@ -110,10 +114,12 @@ RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOpt
       r.prediction_after_median_px = m.prediction_after_median_px;
       result.selection = m.selection;
       result.selection_options = m.selection_options;
+      matched_all = m.correspondences_all;
     } else {
       r.notes.push_back("Matches read from the workspace (method " + method + ").");
     }
     corr = LoadCorrespondences(project, workspace, method);
+    if (matched_all) corr.all = *matched_all;
   }
   r.matching_method = corr.method;
   r.matching_from_truth = corr.from_truth;

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/matching/flann.h"
+#include "core/matching/height_correction.h"
 #include "core/matching/matcher.h"
 #include "core/matching/reconstructing.h"
 #include "core/matching/refine.h"
@@ -72,6 +73,60 @@ TEST_F(SyntheticPair, DemMatcherFindsTheTruthAndRefinesPoses) {
   const double err_refined =
       RotationAngleDeg(rel(r.refined1, r.refined2), rel(views_[0].truth, views_[1].truth));
   EXPECT_LT(err_refined, 0.5 * err_measured) << err_measured << " -> " << err_refined;
+}
+
+TEST_F(SyntheticPair, DemMatcherCorrectsAnErroneousDem) {
+  // The matcher's DEM is 3 m too high plus an undulating error of +-8 m over ~190 m (a user
+  // DEM's bias and correlated error): refining the poses alone leaves metres of height error,
+  // i.e. pixels of parallax; the scene refined by the triangulated primary matches removes it.
+  const testing::ErroneousDem dem(scene_, 3, 8, 30);
+  const PairResult r = MatchPairDem(a_, b_, dem, options_, 1);
+  ASSERT_TRUE(r.ok) << r.failure;
+  const Truth t = Score(views_[0], views_[1], r);
+  EXPECT_GT(t.correct, 0.85 * t.possible) << t.correct << " of " << t.possible;
+  EXPECT_LT(t.wrong, 0.01 * t.correct + 2);
+  const double before = Median(r.error_before_px), after = Median(r.error_after_px);
+  EXPECT_LE(after, 0.25 * before) << before << " -> " << after;
+  EXPECT_LT(after, 1.5);
+  // Without the scene correction the refined poses alone do much worse on this DEM.
+  MatchingOptions plain = options_;
+  plain.refinement.correction_neighbours = 0;
+  const PairResult p = MatchPairDem(a_, b_, dem, plain, 1);
+  ASSERT_TRUE(p.ok) << p.failure;
+  EXPECT_GT(Median(p.error_after_px), 1.5 * after)
+      << Median(p.error_after_px) << " (poses only) vs " << after;
+}
+
+TEST(HeightCorrection, RobustMedianAndBilinearInterpolation) {
+  // Samples of a height residual that is 2 m on the left half and 4 m on the right, with
+  // every fifth sample an "object" 15 m up: the node medians ignore the objects.
+  std::vector<Eigen::Vector2d> at;
+  std::vector<double> dz;
+  for (int y = 0; y <= 100; y += 10)
+    for (int x = 0; x <= 200; x += 10) {
+      at.emplace_back(x, y);
+      dz.push_back((x < 100 ? 2.0 : 4.0) + (at.size() % 5 == 0 ? 15.0 : 0.0));
+    }
+  const HeightCorrection c(Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(200, 100)),
+                           at, dz, 4, 2, 9);
+  EXPECT_NEAR(c.At({10, 50}), 2.0, 1e-9);
+  EXPECT_NEAR(c.At({190, 50}), 4.0, 1e-9);
+  EXPECT_NEAR(c.At({-50, 50}), 2.0, 1e-9);  // clamped to the grid
+  const double mid = c.At({125, 50});       // between a 4 m node and a mixed node
+  EXPECT_GT(mid, 2.0);
+  EXPECT_LE(mid, 4.0);
+  EXPECT_DOUBLE_EQ(HeightCorrection().At({1, 1}), 0.0);
+  // Triangulation of two rays meeting at a known point; parallel rays give none.
+  const Eigen::Vector3d X(10, 20, 5), C1(0, 0, 100), C2(50, 0, 100);
+  const auto m = TriangulateMidpoint(C1, X - C1, C2, X - C2, 0.01);
+  ASSERT_TRUE(m);
+  EXPECT_LT((*m - X).norm(), 1e-9);
+  EXPECT_FALSE(TriangulateMidpoint(C1, X - C1, C2, X - C1, 0.01));
+  // The shifted scene: a vertical ray meets z = 20 + 3.
+  const PlaneScene plane(20);
+  const auto hit = IntersectShifted(plane, C1, Eigen::Vector3d(0, 0, -1), 3.0, nullptr);
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->z(), 23.0, 1e-9);
 }
 
 TEST_F(SyntheticPair, HomographyMatcherOnWavyTerrain) {
@@ -198,6 +253,64 @@ TEST(ReconstructingMatcher, ThreeViewTracksAndRefinedPoses) {
               RotationAngleDeg(views[v].measured.R_cam_from_world, views[v].truth.R_cam_from_world))
         << "view " << v;
   }
+}
+
+}  // namespace
+}  // namespace aerotri::matching
+
+namespace aerotri::matching {
+namespace {
+
+TEST(ReconstructingMatcher, CameraGroupIsAdjustedAsOneRigidBody) {
+  // Views 1-3 form a camera group (a rig): their measured poses are the truth moved by ONE
+  // common rigid error (0.4 deg, 4 m), as from a shared GNSS/INS. View 0 seeds the points.
+  const testing::WavyScene scene(20, 15, 60);
+  testing::SynthOptions so;
+  so.views = 4;
+  so.spacing_m = 80;
+  so.seed = 31;
+  so.position_noise_m = 0.5;
+  so.rotation_noise_deg = 0.05;
+  auto views = testing::MakeSurvey(scene, so);
+  const Eigen::Matrix3d Re =
+      Eigen::AngleAxisd(0.4 * M_PI / 180, Eigen::Vector3d(1, 2, 0.5).normalized()).matrix();
+  const Eigen::Vector3d te(3, -2, 2), centre = views[2].truth.C;
+  for (int v = 1; v < 4; ++v) {
+    views[v].measured.C = Re * (views[v].truth.C - centre) + centre + te;
+    views[v].measured.R_cam_from_world = views[v].truth.R_cam_from_world * Re.transpose();
+  }
+  std::vector<MatchImage> images;
+  for (size_t v = 0; v < views.size(); ++v) {
+    images.push_back(testing::ToMatchImage(views[v], "v" + std::to_string(v)));
+    if (v > 0) images.back().group = 0;
+  }
+  const std::vector<std::pair<int, int>> pairs = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  const ReconstructingRun r =
+      MatchReconstructing(images, pairs, scene, MatchingOptions{}, Progress::Null());
+  ASSERT_EQ(r.order.front(), 0);
+  for (int v = 1; v < 4; ++v) {
+    const double measured =
+        RotationAngleDeg(views[v].measured.R_cam_from_world, views[v].truth.R_cam_from_world);
+    const double refined =
+        RotationAngleDeg(r.refined[v].R_cam_from_world, views[v].truth.R_cam_from_world);
+    EXPECT_LT(refined, 0.5 * measured) << "view " << v;
+    EXPECT_LT((r.refined[v].C - views[v].truth.C).norm(),
+              0.5 * (views[v].measured.C - views[v].truth.C).norm())
+        << "view " << v;
+  }
+  // The group moved rigidly: the members' relative poses are still the measured ones.
+  for (int v = 2; v < 4; ++v) {
+    const Eigen::Matrix3d rel_m =
+        views[v].measured.R_cam_from_world * views[1].measured.R_cam_from_world.transpose();
+    const Eigen::Matrix3d rel_r =
+        r.refined[v].R_cam_from_world * r.refined[1].R_cam_from_world.transpose();
+    EXPECT_LT(RotationAngleDeg(rel_m, rel_r), 1e-4);
+    const Eigen::Vector3d t_m =
+        views[1].measured.R_cam_from_world * (views[v].measured.C - views[1].measured.C);
+    const Eigen::Vector3d t_r = r.refined[1].R_cam_from_world * (r.refined[v].C - r.refined[1].C);
+    EXPECT_LT((t_m - t_r).norm(), 1e-6);
+  }
+  EXPECT_GT(r.tracks.size(), 1000u);
 }
 
 }  // namespace

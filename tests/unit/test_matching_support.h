@@ -51,6 +51,38 @@ class WavyScene final : public matching::SceneModel {
   double base_, amp_, wl_;
 };
 
+// A user DEM of a WavyScene terrain with a smooth height error that varies across a footprint
+// (bias + a long-wavelength undulation): pose refinement cannot absorb it.
+class ErroneousDem final : public matching::SceneModel {
+ public:
+  ErroneousDem(const WavyScene& truth, double bias, double amplitude, double wavelength)
+      : truth_(truth), bias_(bias), amp_(amplitude), wl_(wavelength) {}
+  double H(double x, double y) const {
+    return truth_.H(x, y) + bias_ + amp_ * std::sin(x / wl_ + 1.0) * std::cos(y / wl_);
+  }
+  std::optional<double> Height(double x, double y) const override { return H(x, y); }
+  std::optional<Eigen::Vector3d> Intersect(const Eigen::Vector3d& o,
+                                           const Eigen::Vector3d& d) const override {
+    if (o.z() - H(o.x(), o.y()) <= 0) return std::nullopt;
+    for (double s = 1; s < 1e5; s += 1) {
+      if ((o + s * d).z() - H((o + s * d).x(), (o + s * d).y()) > 0) continue;
+      double lo = s - 1, hi = s;
+      for (int k = 0; k < 60; ++k) {
+        const double m = 0.5 * (lo + hi);
+        const Eigen::Vector3d q = o + m * d;
+        (q.z() - H(q.x(), q.y()) > 0 ? lo : hi) = m;
+      }
+      return o + 0.5 * (lo + hi) * d;
+    }
+    return std::nullopt;
+  }
+  std::string Name() const override { return "erroneous-dem"; }
+
+ private:
+  const WavyScene& truth_;
+  double bias_, amp_, wl_;
+};
+
 struct SynthView {
   Intrinsics intrinsics;
   Pose truth, measured;
