@@ -24,6 +24,8 @@
 
 namespace aerotri::pipeline {
 
+// Every option as JSON (project "settings" sections, stored with each run): settings.h.
+// A finished run is stored in the workspace with SaveRun (run_store.h).
 struct RunOptions {
   std::string matcher = "flann-kdtree";  // matching method (matching::ParseMatcher names)
   bool run_matching = true;  // extract features + select views + match (else: stored matches)
