@@ -1,10 +1,12 @@
 #include "core/pipeline/run_store.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
 
+#include "core/geo/geodesy.h"
 #include "core/pipeline/report.h"
 #include "core/pipeline/settings.h"
 #include "core/util/error.h"
@@ -433,6 +435,70 @@ adjust::Block BlockFromStoredRun(const StoredRun& run) {
   b.gps_bias = run.gps_bias_m;
   b.gps_bias_prior = run.gps_bias_m;
   return b;
+}
+
+RunComparison CompareRuns(const StoredRun& a, const StoredRun& b) {
+  if (a.crs != b.crs)
+    throw InputError(
+        Location{"", 0, "runs " + std::to_string(a.info.id) + " and " + std::to_string(b.info.id)},
+        "cannot compare runs in different CRSs (" + a.crs + ", " + b.crs + ")");
+  // b's ENU -> ECEF -> a's ENU: an offset plus a rotation (both frames are Cartesian). The
+  // rotation's columns come from 10 km steps (the ECEF round trip is good to ~1e-6 m, so unit
+  // steps would leave 1e-6 errors in the matrix), re-orthonormalised.
+  const bool same_frame = a.origin.lat_deg == b.origin.lat_deg &&
+                          a.origin.lon_deg == b.origin.lon_deg && a.origin.h == b.origin.h;
+  Eigen::Vector3d b0 = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_a_from_b = Eigen::Matrix3d::Identity();
+  if (!same_frame) {
+    const geo::LocalFrame fa(a.origin), fb(b.origin);
+    b0 = fa.EcefToEnu(fb.EnuToEcef(Eigen::Vector3d::Zero()));
+    constexpr double kStep = 1e4;
+    for (int k = 0; k < 3; ++k)
+      R_a_from_b.col(k) =
+          (fa.EcefToEnu(fb.EnuToEcef(kStep * Eigen::Vector3d::Unit(k))) - b0) / kStep;
+    R_a_from_b = Eigen::Quaterniond(R_a_from_b).normalized().toRotationMatrix();
+  }
+  RunComparison out;
+  std::map<std::string, int> index_b;
+  for (size_t c = 0; c < b.cameras.size(); ++c)
+    if (b.cameras[c].adjusted) index_b[b.cameras[c].name] = int(c);
+  std::vector<double> dpos, drot;
+  for (size_t c = 0; c < a.cameras.size(); ++c) {
+    const StoredCamera& ca = a.cameras[c];
+    const auto it = index_b.find(ca.name);
+    if (!ca.adjusted || it == index_b.end()) continue;
+    const Pose& pb = b.cameras[it->second].pose;
+    const Eigen::Vector3d Cb = b0 + R_a_from_b * pb.C;
+    // x_cam = R_b (X_b - C_b) = R_b R_a_from_b^T (X_a - C_a): the rotation in a's frame.
+    const Eigen::Matrix3d Rb = pb.R_cam_from_world * R_a_from_b.transpose();
+    CameraDifference d;
+    d.name = ca.name;
+    d.camera_a = int(c);
+    d.camera_b = it->second;
+    d.dC = Cb - ca.pose.C;
+    // Angle through the quaternion (atan2): acos of the trace loses precision near zero.
+    d.rotation_deg =
+        Eigen::AngleAxisd(Eigen::Quaterniond(ca.pose.R_cam_from_world * Rb.transpose())).angle() *
+        180.0 / M_PI;
+    dpos.push_back(d.dC.norm());
+    drot.push_back(d.rotation_deg);
+    out.cameras.push_back(d);
+  }
+  out.position_m = ComputeStats(dpos);
+  out.rotation_deg = ComputeStats(drot);
+  auto control = [](const std::vector<StoredControlError>& la,
+                    const std::vector<StoredControlError>& lb) {
+    std::map<std::string, const StoredControlError*> by_id;
+    for (const auto& e : lb) by_id[e.id] = &e;
+    std::vector<ControlDifference> diffs;
+    for (const auto& e : la)
+      if (const auto it = by_id.find(e.id); it != by_id.end())
+        diffs.push_back({e.id, e.kind, e.error, it->second->error});
+    return diffs;
+  };
+  out.check_points = control(a.check_points, b.check_points);
+  out.gcps = control(a.gcps, b.gcps);
+  return out;
 }
 
 // ---- workspace ----------------------------------------------------------------------------

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <fstream>
 
+#include "core/camera/attitude.h"
+#include "core/geo/geodesy.h"
 #include "core/pipeline/report.h"
 #include "core/pipeline/run_store.h"
 #include "core/pipeline/settings.h"
@@ -317,13 +319,59 @@ TEST(RunStore, RoundTripOnASyntheticBlock) {
   EXPECT_NEAR(ce.rmse_vertical, a.check_points.rmse_vertical, 1e-12);
   const ControlEvaluation ge = EvaluateControl(sb, adjust::PointKind::kGcp, nullptr);
   EXPECT_EQ(ge.count, a.gcps.count);
-  EXPECT_NEAR(ge.norm.rms, a.gcps.norm.rms, 1e-9);
+  EXPECT_NEAR(ge.norm.rms, a.gcps.norm.rms, 1e-6);  // GCPs re-intersected iteratively
 
   // The second run is the same content under its own id.
   EXPECT_EQ(LoadRun(ws, id2).info.label, "second");
   DeleteRun(ws, id);
   ASSERT_EQ(ListRuns(ws).size(), 1u);
   EXPECT_THROW(LoadRun(ws, id), InputError);
+}
+
+TEST(RunStore, CompareRunsRecoversKnownPoseDifferencesAcrossFrames) {
+  const test::DemoRun& demo = test::SharedDemoRun();
+  const StoredRun a = MakeStoredRun(demo.project, demo.options, demo.result);
+  const RunComparison self = CompareRuns(a, a);
+  ASSERT_EQ(self.cameras.size(), a.cameras.size());
+  EXPECT_EQ(self.position_m.max, 0);
+  EXPECT_LT(self.rotation_deg.max, 1e-9);
+  ASSERT_EQ(self.check_points.size(), a.check_points.size());
+
+  // b: one camera shifted, one rotated by 0.01 degrees, one missing, and everything expressed
+  // in an ENU frame 2 km away (as after a change of the project's images).
+  StoredRun b = a;
+  b.origin.lat_deg += 0.01;
+  b.origin.lon_deg -= 0.015;
+  b.origin.h += 30;
+  const geo::LocalFrame fa(a.origin), fb(b.origin);
+  // R_b_from_a from ECEF, independently of the map grid the comparison goes through.
+  Eigen::Matrix3d R_b_from_a;
+  const Eigen::Vector3d zero = fb.EcefToEnu(fa.EnuToEcef(Eigen::Vector3d::Zero()));
+  for (int k = 0; k < 3; ++k)  // long steps: the ECEF round trip is good to ~1e-6 m
+    R_b_from_a.col(k) = (fb.EcefToEnu(fa.EnuToEcef(1e4 * Eigen::Vector3d::Unit(k))) - zero) / 1e4;
+  const Eigen::Vector3d shift(0.1, -0.2, 0.3);
+  const double angle = 0.01 * M_PI / 180;
+  for (size_t c = 0; c < b.cameras.size(); ++c) {
+    Pose p = a.cameras[c].pose;
+    if (c == 3) p.C += shift;
+    if (c == 5) p.R_cam_from_world = Rx(angle) * p.R_cam_from_world;
+    b.cameras[c].pose.C = fb.EcefToEnu(fa.EnuToEcef(p.C));
+    b.cameras[c].pose.R_cam_from_world = p.R_cam_from_world * R_b_from_a.transpose();
+  }
+  b.cameras[7].adjusted = false;
+  b.check_points.pop_back();
+  const RunComparison d = CompareRuns(a, b);
+  ASSERT_EQ(d.cameras.size(), a.cameras.size() - 1);
+  EXPECT_EQ(d.check_points.size(), a.check_points.size() - 1);
+  for (const CameraDifference& cd : d.cameras) {
+    EXPECT_NE(cd.name, a.cameras[7].name);
+    const Eigen::Vector3d expected = cd.camera_a == 3 ? shift : Eigen::Vector3d::Zero();
+    EXPECT_LT((cd.dC - expected).norm(), 1e-5) << cd.name;
+    EXPECT_NEAR(cd.rotation_deg, cd.camera_a == 5 ? 0.01 : 0.0, 1e-6) << cd.name;
+  }
+  EXPECT_NEAR(d.position_m.max, shift.norm(), 1e-5);
+  b.crs = "EPSG:4326";
+  EXPECT_THROW(CompareRuns(a, b), InputError);
 }
 
 TEST(RunStore, MissingRunIsAnInputErrorNamingIt) {
