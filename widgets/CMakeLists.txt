@@ -4,6 +4,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(aerotri_widgets STATIC
   image_pyramid.cc image_pyramid.h
   image_view.cc image_view.h
+  plot_view.cc plot_view.h
   scene_view.cc scene_view.h)
 target_include_directories(aerotri_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aerotri_widgets

@@ -2,18 +2,24 @@
 # which the GUI tests (tests/gui) link to drive the real main window.
 set(CMAKE_AUTOMOC ON)
 add_library(aerotri_gui_lib STATIC
+  adjustment_tab.cc adjustment_tab.h
   automation.cc automation.h
   autosave.cc autosave.h
   docks.cc docks.h
   document.cc document.h
+  export_actions.cc export_actions.h
   image_tab.cc image_tab.h
   import_actions.cc
   main_window.cc main_window.h
+  pair_tab.cc pair_tab.h
   points_tab.cc points_tab.h
-  scene_tab.cc scene_tab.h)
+  run_panel.cc run_panel.h
+  scene_tab.cc scene_tab.h
+  view_graph_tab.cc view_graph_tab.h)
 target_include_directories(aerotri_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aerotri_gui_lib
-  PUBLIC aerotri_widgets aerotri_project aerotri_sfm aerotri_dem Qt6::Widgets Qt6::Concurrent
+  PUBLIC aerotri_widgets aerotri_project aerotri_sfm aerotri_dem aerotri_pipeline Qt6::Widgets
+         Qt6::Concurrent
   PRIVATE aerotri_warnings)
 
 qt_add_executable(aerotri main.cc)

@@ -11,7 +11,9 @@
 #include "app/gui/document.h"
 #include "app/gui/image_tab.h"
 #include "app/gui/main_window.h"
+#include "app/gui/pair_tab.h"
 #include "app/gui/scene_tab.h"
+#include "app/gui/view_graph_tab.h"
 #include "widgets/image_view.h"
 
 namespace aerotri::gui {
@@ -31,6 +33,15 @@ bool Drawn(MainWindow* w) {
     return t->IsImageReady() && v->PendingTiles() == 0 && v->LastFrameComplete();
   }
   if (current == w->sceneTab()) return !w->sceneTab()->DemLoading();
+  if (current == w->pairTab()) {
+    PairTab* t = w->pairTab();
+    if (t->image1().empty()) return true;
+    for (widgets::ImageView* v : {static_cast<widgets::ImageView*>(t->view1()),
+                                  static_cast<widgets::ImageView*>(t->view2())})
+      if (v->PendingTiles() != 0 || !v->LastFrameComplete()) return false;
+    return t->IsReady();
+  }
+  if (current == w->viewGraphTab()) return !w->viewGraphTab()->IsComputing();
   return true;
 }
 
@@ -44,6 +55,10 @@ bool WaitUntilDrawn(MainWindow* w, int timeout_ms) {
   while (timer.elapsed() < timeout_ms) {
     QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
     if (w->tabs()->currentWidget() == w->imageTab()) w->imageTab()->view()->repaint();
+    if (w->tabs()->currentWidget() == w->pairTab()) {
+      w->pairTab()->view1()->repaint();
+      w->pairTab()->view2()->repaint();
+    }
     stable = Drawn(w) ? stable + 1 : 0;
     if (stable >= 3) return true;
     QThread::msleep(10);
@@ -59,7 +74,8 @@ void StartAutomation(MainWindow* w, const AutomationOptions& o) {
       return;
     }
     if (!w->ShowView(o.view.isEmpty() ? QStringLiteral("image") : o.view)) {
-      Fail(1, QStringLiteral("unknown view '%1' (image, scene, points, graph, adjustment)")
+      Fail(1, QStringLiteral("unknown view '%1' (image, scene, points, graph|adjacency, pair, "
+                             "adjustment)")
                   .arg(o.view));
       return;
     }

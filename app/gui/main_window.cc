@@ -13,28 +13,26 @@
 #include <QStatusBar>
 #include <QTabWidget>
 
+#include "app/gui/adjustment_tab.h"
 #include "app/gui/autosave.h"
 #include "app/gui/docks.h"
 #include "app/gui/document.h"
+#include "app/gui/export_actions.h"
 #include "app/gui/image_tab.h"
+#include "app/gui/pair_tab.h"
 #include "app/gui/points_tab.h"
+#include "app/gui/run_panel.h"
 #include "app/gui/scene_tab.h"
+#include "app/gui/view_graph_tab.h"
+#include "core/pipeline/run_store.h"
 #include "core/util/log.h"
+#include "widgets/image_view.h"
 
 namespace aerotri::gui {
 namespace {
 
 constexpr int kMaxRecent = 8;
 const char* kRecentKey = "recentProjects";
-
-// A central tab whose stage has not been run for this project (later issues fill them).
-QWidget* NotRunPlaceholder(const QString& text, QWidget* parent) {
-  auto* label = new QLabel(text, parent);
-  label->setAlignment(Qt::AlignCenter);
-  label->setWordWrap(true);
-  label->setStyleSheet(QStringLiteral("color: gray; font-size: 15px"));
-  return label;
-}
 
 }  // namespace
 
@@ -50,14 +48,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabs_->addTab(image_tab_, tr("Image"));
   tabs_->addTab(scene_tab_, tr("Scene 3D"));
   tabs_->addTab(points_tab_, tr("Control points"));
-  tabs_->addTab(NotRunPlaceholder(tr("View graph: not yet run.\nRun view selection to see which "
-                                     "images overlap."),
-                                  tabs_),
-                tr("View graph"));
-  tabs_->addTab(NotRunPlaceholder(tr("Adjustment: not yet run.\nRun the bundle adjustment to "
-                                     "see residuals and check point errors."),
-                                  tabs_),
-                tr("Adjustment"));
+  graph_tab_ = new ViewGraphTab(doc_, tabs_);
+  pair_tab_ = new PairTab(doc_, tabs_);
+  adjustment_tab_ = new AdjustmentTab(tabs_);
+  tabs_->addTab(graph_tab_, tr("View graph"));
+  tabs_->addTab(pair_tab_, tr("Pair"));
+  tabs_->addTab(adjustment_tab_, tr("Adjustment"));
   setCentralWidget(tabs_);
 
   auto dock = [this](const QString& title, const QString& object_name, QWidget* w,
@@ -79,6 +75,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   QDockWidget* problems_dock =
       dock(tr("Problems"), QStringLiteral("problems"), problems_, Qt::BottomDockWidgetArea);
   QDockWidget* log_dock = dock(tr("Log"), QStringLiteral("log"), log_, Qt::BottomDockWidgetArea);
+  run_panel_ = new RunPanel(doc_, this);
+  QDockWidget* run_dock =
+      dock(tr("Run"), QStringLiteral("run"), run_panel_, Qt::RightDockWidgetArea);
+  run_dock->setMinimumWidth(340);
   tabifyDockWidget(problems_dock, log_dock);
   problems_dock->raise();
   resizeDocks({project_dock, props_dock}, {300, 300}, Qt::Horizontal);
@@ -107,6 +107,31 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     tabs_->setCurrentWidget(image_tab_);
     image_tab_->OpenImage(name.toStdString());
   });
+  // Run review (issue #8).
+  connect(run_panel_, &RunPanel::runFinished, this, [this](bool ok, qint64 id) {
+    if (ok && id > 0) ReviewRun(id);
+  });
+  connect(run_panel_, &RunPanel::showRun, this, [this](qint64 id) {
+    if (ReviewRun(id)) ShowView(QStringLiteral("adjustment"));
+  });
+  connect(run_panel_, &RunPanel::compareRuns, this, [this](qint64 a, qint64 b) {
+    try {
+      Workspace ws(Workspace::PathForProject(doc_->project().file));
+      auto ra = std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, a));
+      auto rb = std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, b));
+      auto* dlg = new CompareRunsDialog(ra, rb, this);
+      dlg->setAttribute(Qt::WA_DeleteOnClose);
+      dlg->show();
+    } catch (const std::exception& e) {
+      LogError(e.what());
+    }
+  });
+  connect(run_panel_, &RunPanel::status, this, &MainWindow::ShowStatus);
+  connect(graph_tab_, &ViewGraphTab::pairClicked, this, [this](const QString& a, const QString& b) {
+    pair_tab_->ShowPair(a.toStdString(), b.toStdString());
+    tabs_->setCurrentWidget(pair_tab_);
+  });
+  connect(adjustment_tab_, &AdjustmentTab::openObservation, this, &MainWindow::OpenObservation);
   connect(doc_, &Document::fileChanged, this, &MainWindow::UpdateTitle);
   connect(autosaver_, &Autosaver::autosaved, this,
           [this](const QString& path) { ShowStatus(tr("Autosaved to %1").arg(path)); });
@@ -170,12 +195,14 @@ void MainWindow::CreateActions() {
   edit->addAction(tr("Check image &files"), problems_, &ProblemsList::CheckFiles);
 
   AddImportActions(this, menuBar()->addMenu(tr("&Import")));
+  AddExportActions(this, menuBar()->addMenu(tr("E&xport")));
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   const std::pair<QString, QString> views[] = {{tr("&Image"), QStringLiteral("image")},
                                                {tr("&Scene 3D"), QStringLiteral("scene")},
                                                {tr("&Control points"), QStringLiteral("points")},
                                                {tr("View &graph"), QStringLiteral("graph")},
+                                               {tr("&Pair inspector"), QStringLiteral("pair")},
                                                {tr("&Adjustment"), QStringLiteral("adjustment")}};
   int n = 1;
   for (const auto& [text, name] : views) {
@@ -222,6 +249,18 @@ bool MainWindow::OpenProject(const QString& path, bool ask) {
   }
   AddRecent(doc_->filePath());
   if (!doc_->project().images.empty()) image_tab_->OpenImage(doc_->project().images.front().name);
+  // Review the latest stored run of the workspace (none: the review tabs say so).
+  run_panel_->RefreshRuns();
+  SetCurrentRun(nullptr);
+  const auto db = Workspace::PathForProject(doc_->project().file);
+  if (std::filesystem::exists(db)) {
+    try {
+      Workspace ws(db);
+      if (const auto id = pipeline::LatestRunId(ws)) ReviewRun(*id);
+    } catch (const std::exception& e) {
+      LogWarning(std::string("runs of the workspace: ") + e.what());
+    }
+  }
   return true;
 }
 
@@ -239,13 +278,61 @@ bool MainWindow::SaveProjectAs(const QString& path) {
 }
 
 bool MainWindow::ShowView(const QString& name) {
-  const QStringList names = {QStringLiteral("image"), QStringLiteral("scene"),
+  const QStringList names = {QStringLiteral("image"),  QStringLiteral("scene"),
                              QStringLiteral("points"), QStringLiteral("graph"),
-                             QStringLiteral("adjustment")};
-  const int i = names.indexOf(name);
+                             QStringLiteral("pair"),   QStringLiteral("adjustment")};
+  const int i = names.indexOf(name == QStringLiteral("adjacency") ? QStringLiteral("graph") : name);
   if (i < 0) return false;
+  if (names[i] == QStringLiteral("pair") && pair_tab_->image1().empty()) {
+    // Nothing opened yet: the pair with the largest overlap of the selection on view.
+    const pipeline::StoredSelection* sel = graph_tab_->current();
+    const pipeline::StoredViewPair* best = nullptr;
+    if (sel)
+      for (const auto& p : sel->pairs)
+        if (!best || p.overlap > best->overlap) best = &p;
+    if (best)
+      pair_tab_->ShowPair(sel->image_names[size_t(best->i)], sel->image_names[size_t(best->j)]);
+  }
   tabs_->setCurrentIndex(i);
   return true;
+}
+
+void MainWindow::SetCurrentRun(std::shared_ptr<const pipeline::StoredRun> run) {
+  current_run_ = std::move(run);
+  graph_tab_->SetRun(current_run_);
+  pair_tab_->SetRun(current_run_);
+  adjustment_tab_->SetRun(current_run_);
+}
+
+bool MainWindow::ReviewRun(qint64 id) {
+  try {
+    Workspace ws(Workspace::PathForProject(doc_->project().file));
+    SetCurrentRun(std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, id)));
+    ShowStatus(tr("Reviewing run %1").arg(id));
+    return true;
+  } catch (const std::exception& e) {
+    LogError(e.what());
+    return false;
+  }
+}
+
+void MainWindow::OpenObservation(const QString& image, QPointF px, const QString& point) {
+  tabs_->setCurrentWidget(image_tab_);
+  if (!point.isEmpty()) image_tab_->SetCurrentPoint(point.toStdString());
+  const std::string name = image.toStdString();
+  auto centre = [this, px] { image_tab_->view()->SetView(px, 4.0); };
+  if (image_tab_->currentImage() == name && image_tab_->IsImageReady()) {
+    centre();
+    return;
+  }
+  // Centre once the image is on screen (its pyramid may still be loading).
+  auto* once = new QObject(this);
+  connect(image_tab_, &ImageTab::imageShown, once, [once, name, centre](const QString& shown) {
+    if (shown.toStdString() != name) return;
+    centre();
+    once->deleteLater();
+  });
+  image_tab_->OpenImage(name);
 }
 
 void MainWindow::Navigate(const ItemRef& ref) {

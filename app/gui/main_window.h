@@ -7,7 +7,9 @@
 // each tab/dock reads it, import actions live in import_actions.cc, autosave in autosave.h.
 
 #include <QMainWindow>
+#include <QPointF>
 #include <QString>
+#include <memory>
 #include <string>
 
 class QTabWidget;
@@ -16,14 +18,21 @@ class QLabel;
 class QCloseEvent;
 
 namespace aerotri {
+namespace pipeline {
+struct StoredRun;
+}
 namespace gui {
 
+class AdjustmentTab;
 class Autosaver;
 class Document;
 class ImageTab;
 class SceneTab;
+class PairTab;
 class PointsTab;
 class ProjectTree;
+class RunPanel;
+class ViewGraphTab;
 class ProblemsList;
 class LogView;
 class PropertiesView;
@@ -43,12 +52,25 @@ class MainWindow : public QMainWindow {
   LogView* logView() const { return log_; }
   QTabWidget* tabs() const { return tabs_; }
   Autosaver* autosaver() const { return autosaver_; }
+  // Review of runs (issue #8): run panel (dock), view graph, pair inspector, adjustment.
+  RunPanel* runPanel() const { return run_panel_; }
+  ViewGraphTab* viewGraphTab() const { return graph_tab_; }
+  PairTab* pairTab() const { return pair_tab_; }
+  AdjustmentTab* adjustmentTab() const { return adjustment_tab_; }
+  // The run under review (null: none). Opening a project selects its latest stored run.
+  std::shared_ptr<const pipeline::StoredRun> currentRun() const { return current_run_; }
+  void SetCurrentRun(std::shared_ptr<const pipeline::StoredRun> run);
+  // Loads a stored run of the project's workspace and reviews it; false (logged) on failure.
+  bool ReviewRun(qint64 id);
+  // Opens the image view at an observation (adjustment review double-click).
+  void OpenObservation(const QString& image, QPointF px, const QString& point);
 
   // Opens a project file (offering recovery of a newer autosave when `ask` is true). Returns
   // false and shows/logs the error otherwise.
   bool OpenProject(const QString& path, bool ask = true);
   bool SaveProjectAs(const QString& path);
-  // Switches to a central tab by name: "image", "scene", "points", "graph", "adjustment".
+  // Switches to a central tab by name: "image", "scene", "points", "graph" (= "adjacency"),
+  // "pair", "adjustment". "pair" with no pair open shows the run's strongest pair.
   bool ShowView(const QString& name);
   // Goes to a project item (problems dock double-click, project tree activation).
   void Navigate(const ItemRef& ref);
@@ -73,6 +95,11 @@ class MainWindow : public QMainWindow {
   ImageTab* image_tab_;
   SceneTab* scene_tab_;
   PointsTab* points_tab_;
+  RunPanel* run_panel_ = nullptr;
+  ViewGraphTab* graph_tab_ = nullptr;
+  PairTab* pair_tab_ = nullptr;
+  AdjustmentTab* adjustment_tab_ = nullptr;
+  std::shared_ptr<const pipeline::StoredRun> current_run_;
   ProjectTree* tree_;
   ProblemsList* problems_;
   LogView* log_;

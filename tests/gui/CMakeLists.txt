@@ -22,6 +22,24 @@ add_test(NAME test_gui_workstation
 set_tests_properties(test_gui_workstation PROPERTIES LABELS gui TIMEOUT 900
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
 
+# Run review (issue #8): run panel, view graph, pair inspector, adjustment review, exports, and
+# `aerotri --view adjacency|pair|adjustment --screenshot` on a small synthetic survey.
+add_executable(test_gui_review test_gui_review.cc)
+set_target_properties(test_gui_review PROPERTIES AUTOMOC ON)
+target_link_libraries(test_gui_review PRIVATE aerotri_gui_lib Qt6::Test aerotri_warnings)
+target_include_directories(test_gui_review PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_gui_review PRIVATE
+  AEROTRI_GUI_TEST_OUTPUT="${AEROTRI_GUI_TEST_OUTPUT}"
+  AEROTRI_REVIEW_SCALE="0.05"
+  AEROTRI_CLI="$<TARGET_FILE:aerotri-cli>"
+  AEROTRI_GUI="$<TARGET_FILE:aerotri>")
+add_dependencies(test_gui_review aerotri aerotri-cli)
+add_test(NAME test_gui_review
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:test_gui_review>
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(test_gui_review PROPERTIES LABELS gui TIMEOUT 900
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
+
 # `aerotri --screenshot` end to end: the automation renders each view of the test block.
 add_executable(make_gui_test_block make_test_block.cc test_project.cc test_project.h)
 target_link_libraries(make_gui_test_block PRIVATE aerotri_project GDAL::GDAL aerotri_warnings)

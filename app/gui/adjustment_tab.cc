@@ -1,0 +1,760 @@
+#include "app/gui/adjustment_tab.h"
+
+#include <QAbstractTableModel>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QGridLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QTableView>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "core/adjust/block.h"
+#include "core/pipeline/evaluation.h"
+#include "widgets/plot_view.h"
+
+namespace aerotri::gui {
+namespace {
+
+using json = nlohmann::ordered_json;
+using pipeline::StoredRun;
+
+QString Q(const std::string& s) {
+  return QString::fromStdString(s);
+}
+
+const json* At(const json& j, const std::string& pointer) {
+  const json::json_pointer p(pointer);
+  if (!j.contains(p)) return nullptr;
+  return &j.at(p);
+}
+
+// A read-only numeric cell holding the report value and where it came from.
+QTableWidgetItem* NumberItem(const json& report, const std::string& pointer, int decimals) {
+  auto* it = new QTableWidgetItem;
+  it->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+  it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  const json* v = At(report, pointer);
+  if (v && v->is_number()) {
+    const double x = v->get<double>();
+    it->setText(QString::number(x, 'f', decimals));
+    it->setData(Qt::UserRole, x);
+  } else {
+    it->setText(QStringLiteral("–"));
+  }
+  it->setData(Qt::UserRole + 1, Q(pointer));
+  return it;
+}
+
+void PrepareTable(QTableWidget* t, const QStringList& rows, const QStringList& cols) {
+  t->clear();
+  t->setRowCount(int(rows.size()));
+  t->setColumnCount(int(cols.size()));
+  t->setVerticalHeaderLabels(rows);
+  t->setHorizontalHeaderLabels(cols);
+  t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  t->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  t->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+}
+
+void FitTableHeight(QTableWidget* t) {
+  int h = t->horizontalHeader()->sizeHint().height() + 2 * t->frameWidth() + 2;
+  for (int r = 0; r < t->rowCount(); ++r) h += t->verticalHeader()->sectionSize(r);
+  t->setFixedHeight(h);
+}
+
+QString KindName(adjust::PointKind k) {
+  switch (k) {
+    case adjust::PointKind::kTie:
+      return AdjustmentTab::tr("tie");
+    case adjust::PointKind::kGcp:
+      return AdjustmentTab::tr("GCP");
+    case adjust::PointKind::kCheck:
+      return AdjustmentTab::tr("CP");
+  }
+  return {};
+}
+
+// The stored run as a Block, so that the evaluation functions of the report apply unchanged.
+adjust::Block BlockOf(const StoredRun& run) {
+  adjust::Block b;
+  for (const auto& s : run.sensors)
+    b.sensors.push_back(adjust::Sensor::FromIntrinsics(s.id, s.intrinsics));
+  for (const auto& c : run.cameras) {
+    adjust::Camera cam;
+    cam.name = c.name;
+    cam.sensor = c.sensor;
+    cam.SetPose(c.pose);
+    b.cameras.push_back(cam);
+  }
+  for (const auto& p : run.points) {
+    adjust::Point pt;
+    pt.X = p.X;
+    pt.kind = p.kind;
+    pt.id = p.id;
+    pt.active = p.active;
+    b.points.push_back(pt);
+  }
+  for (const auto& r : run.residuals) {
+    adjust::Observation o;
+    o.camera = r.camera;
+    o.point = r.point;
+    o.pixel = r.pixel;
+    o.sigma_px = r.sigma_px;
+    o.active = r.inlier && r.camera >= 0 && r.camera < int(run.cameras.size()) &&
+               run.cameras[size_t(r.camera)].adjusted;
+    if (r.camera >= 0 && r.point >= 0) b.observations.push_back(o);
+  }
+  return b;
+}
+
+// labels: y axis, bars, Gauss (%1 = sigma), Laplace (%1 = b), note (%1, %2 = log-likelihoods).
+widgets::Plot HistogramPlot(const std::vector<double>& values, const QString& title,
+                            const QString& axis, const QStringList& labels) {
+  widgets::Plot plot;
+  plot.title = title;
+  plot.x_label = axis;
+  plot.y_label = labels[0];
+  if (values.size() < 2) return plot;
+  const pipeline::Histogram h = pipeline::MakeHistogram(values, 40);
+  widgets::PlotSeries bars;
+  bars.kind = widgets::PlotSeries::Kind::kBars;
+  bars.color = QColor(120, 150, 200);
+  bars.bar_width = h.bin_width;
+  bars.name = labels[1];
+  for (size_t i = 0; i < h.counts.size(); ++i) {
+    bars.x.push_back(h.lo + (double(i) + 0.5) * h.bin_width);
+    bars.y.push_back(double(h.counts[i]));
+  }
+  widgets::PlotSeries gauss, laplace;
+  gauss.kind = laplace.kind = widgets::PlotSeries::Kind::kLine;
+  gauss.color = QColor(200, 30, 30);
+  laplace.color = QColor(20, 140, 40);
+  gauss.name = labels[2].arg(h.gauss_sigma, 0, 'f', 3);
+  laplace.name = labels[3].arg(h.laplace_b, 0, 'f', 3);
+  const int steps = 200;
+  for (int k = 0; k <= steps; ++k) {
+    const double x = h.lo + (h.hi - h.lo) * k / steps;
+    gauss.x.push_back(x);
+    laplace.x.push_back(x);
+    gauss.y.push_back(h.GaussCount(x - h.bin_width / 2, x + h.bin_width / 2));
+    laplace.y.push_back(h.LaplaceCount(x - h.bin_width / 2, x + h.bin_width / 2));
+  }
+  plot.note = labels[4].arg(h.gauss_loglik, 0, 'f', 3).arg(h.laplace_loglik, 0, 'f', 3);
+  plot.series = {bars, gauss, laplace};
+  return plot;
+}
+
+// Every k-th element so that at most `max` remain (plots of 10^5 points stay interactive).
+template <class F>
+void Subsampled(size_t n, size_t max, F f) {
+  const size_t step = std::max<size_t>(1, (n + max - 1) / std::max<size_t>(1, max));
+  for (size_t i = 0; i < n; i += step) f(i);
+}
+
+}  // namespace
+
+// ---- observation list model ----------------------------------------------------------------
+
+class ObservationModel : public QAbstractTableModel {
+ public:
+  explicit ObservationModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+  void SetRun(const StoredRun* run) {
+    beginResetModel();
+    run_ = run;
+    rows_.clear();
+    if (run) {
+      rows_.resize(run->residuals.size());
+      std::iota(rows_.begin(), rows_.end(), 0);
+      auto key = [run](int i) {
+        const double n = run->residuals[size_t(i)].norm();
+        return std::isfinite(n) ? n : std::numeric_limits<double>::infinity();
+      };
+      std::stable_sort(rows_.begin(), rows_.end(), [&](int a, int b) { return key(a) > key(b); });
+    }
+    endResetModel();
+  }
+  const pipeline::StoredResidual* At(int row) const {
+    return run_ && row >= 0 && row < int(rows_.size())
+               ? &run_->residuals[size_t(rows_[size_t(row)])]
+               : nullptr;
+  }
+  int rowCount(const QModelIndex& parent = {}) const override {
+    return parent.isValid() ? 0 : int(rows_.size());
+  }
+  int columnCount(const QModelIndex& = {}) const override { return 7; }
+  QVariant headerData(int section, Qt::Orientation o, int role) const override {
+    if (role != Qt::DisplayRole || o != Qt::Horizontal) return {};
+    switch (section) {
+      case 0:
+        return AdjustmentTab::tr("Point");
+      case 1:
+        return AdjustmentTab::tr("Image");
+      case 2:
+        return AdjustmentTab::tr("Kind");
+      case 3:
+        return AdjustmentTab::tr("|r| [px]");
+      case 4:
+        return AdjustmentTab::tr("dx [px]");
+      case 5:
+        return AdjustmentTab::tr("dy [px]");
+      case 6:
+        return AdjustmentTab::tr("Status");
+    }
+    return {};
+  }
+  QVariant data(const QModelIndex& index, int role) const override {
+    const pipeline::StoredResidual* r = At(index.row());
+    if (!r) return {};
+    if (role == Qt::TextAlignmentRole && index.column() >= 3 && index.column() <= 5)
+      return int(Qt::AlignRight | Qt::AlignVCenter);
+    if (role == Qt::ForegroundRole && !r->inlier) return QColor(150, 150, 150);
+    if (role != Qt::DisplayRole) return {};
+    const auto& p = run_->points[size_t(r->point)];
+    switch (index.column()) {
+      case 0:
+        return p.id.empty() ? QStringLiteral("#%1").arg(r->point) : Q(p.id);
+      case 1:
+        return r->camera >= 0 ? Q(run_->cameras[size_t(r->camera)].name) : QString();
+      case 2:
+        return KindName(r->kind);
+      case 3:
+        return QString::number(r->norm(), 'f', 3);
+      case 4:
+        return QString::number(r->residual.x(), 'f', 3);
+      case 5:
+        return QString::number(r->residual.y(), 'f', 3);
+      case 6:
+        return r->inlier ? AdjustmentTab::tr("inlier") : AdjustmentTab::tr("removed");
+    }
+    return {};
+  }
+
+ private:
+  const StoredRun* run_ = nullptr;
+  std::vector<int> rows_;
+};
+
+// ---- tables --------------------------------------------------------------------------------
+
+void FillControlTable(QTableWidget* t, const json& report, const std::string& object) {
+  PrepareTable(t,
+               {AdjustmentTab::tr("X"), AdjustmentTab::tr("Y"), AdjustmentTab::tr("Z"),
+                AdjustmentTab::tr("norm")},
+               {AdjustmentTab::tr("mean"), AdjustmentTab::tr("median"), AdjustmentTab::tr("std"),
+                AdjustmentTab::tr("max"), AdjustmentTab::tr("RMS")});
+  const char* rows[] = {"x", "y", "z", "norm"};
+  const char* cols[] = {"mean", "median", "std", "max", "rms"};
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 5; ++c) {
+      const bool exists = r == 3 ? c != 2 : c != 4;  // report.json: norm has no std, xyz no rms
+      if (!exists) {
+        auto* it = new QTableWidgetItem;
+        it->setFlags(Qt::NoItemFlags);
+        t->setItem(r, c, it);
+        continue;
+      }
+      t->setItem(r, c, NumberItem(report, object + "/" + rows[r] + "/" + cols[c], 4));
+    }
+  FitTableHeight(t);
+}
+
+void FillReprojectionTable(QTableWidget* t, const json& report) {
+  PrepareTable(t, {AdjustmentTab::tr("x"), AdjustmentTab::tr("y")},
+               {AdjustmentTab::tr("mean"), AdjustmentTab::tr("std"), AdjustmentTab::tr("max"),
+                AdjustmentTab::tr("RMS")});
+  const char* rows[] = {"x", "y"};
+  const char* cols[] = {"mean", "std", "max"};
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 3; ++c)
+      t->setItem(
+          r, c,
+          NumberItem(report, std::string("/adjustment/reprojection_px/") + rows[r] + "/" + cols[c],
+                     4));
+  t->setSpan(0, 3, 2, 1);
+  t->setItem(0, 3, NumberItem(report, "/adjustment/reprojection_px/rms", 4));
+  FitTableHeight(t);
+}
+
+// ---- AdjustmentTab -------------------------------------------------------------------------
+
+AdjustmentTab::AdjustmentTab(QWidget* parent) : QWidget(parent) {
+  auto* v = new QVBoxLayout(this);
+  header_ = new QLabel(this);
+  header_->setWordWrap(true);
+  v->addWidget(header_);
+  auto* vsplit = new QSplitter(Qt::Vertical, this);
+  v->addWidget(vsplit, 1);
+  auto* top = new QSplitter(Qt::Horizontal, vsplit);
+  // Tables.
+  auto* tables = new QWidget(top);
+  auto* tv = new QVBoxLayout(tables);
+  tv->setContentsMargins(0, 0, 0, 0);
+  auto add_table = [&](const QString& title) {
+    auto* l = new QLabel(QStringLiteral("<b>%1</b>").arg(title), tables);
+    tv->addWidget(l);
+    auto* t = new QTableWidget(tables);
+    t->setObjectName(title);
+    tv->addWidget(t);
+    return t;
+  };
+  reprojection_ = add_table(tr("Reprojection [px]"));
+  check_points_ = add_table(tr("Check points [m]"));
+  gcps_ = add_table(tr("GCPs [m]"));
+  tv->addStretch(1);
+  tables->setMinimumWidth(380);
+  top->addWidget(tables);
+  // Plots 3 x 2.
+  auto* grid_host = new QWidget(top);
+  auto* grid = new QGridLayout(grid_host);
+  grid->setContentsMargins(0, 0, 0, 0);
+  grid->setSpacing(4);
+  for (int k = 0; k < 6; ++k) {
+    auto* pv = new widgets::PlotView(grid_host);
+    grid->addWidget(pv, k / 3, k % 3);
+    plots_.push_back(pv);
+  }
+  top->addWidget(grid_host);
+  top->setStretchFactor(0, 0);
+  top->setStretchFactor(1, 1);
+  // Residual lists.
+  auto* lists = new QTabWidget(vsplit);
+  images_ = new QTableWidget(lists);
+  images_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  images_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  images_->verticalHeader()->hide();
+  lists->addTab(images_, tr("Per image (worst first)"));
+  observations_ = new QTableView(lists);
+  model_ = new ObservationModel(this);
+  observations_->setModel(model_);
+  observations_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  observations_->verticalHeader()->hide();
+  observations_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  lists->addTab(observations_, tr("Per observation (worst first)"));
+  vsplit->addWidget(top);
+  vsplit->addWidget(lists);
+  vsplit->setStretchFactor(0, 3);
+  vsplit->setStretchFactor(1, 1);
+
+  connect(observations_, &QTableView::doubleClicked, this, [this](const QModelIndex& index) {
+    const pipeline::StoredResidual* r = model_->At(index.row());
+    if (!r || !run_ || r->camera < 0) return;
+    const auto& p = run_->points[size_t(r->point)];
+    emit openObservation(Q(run_->cameras[size_t(r->camera)].name),
+                         QPointF(r->pixel.x(), r->pixel.y()), Q(p.id));
+  });
+  connect(images_, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {
+    // The worst observation of that image.
+    if (!run_) return;
+    const QString name = images_->item(row, 0)->text();
+    for (int i = 0; i < model_->rowCount(); ++i) {
+      const pipeline::StoredResidual* r = model_->At(i);
+      if (r->camera >= 0 && Q(run_->cameras[size_t(r->camera)].name) == name) {
+        emit openObservation(name, QPointF(r->pixel.x(), r->pixel.y()),
+                             Q(run_->points[size_t(r->point)].id));
+        return;
+      }
+    }
+  });
+  Refresh();
+}
+
+AdjustmentTab::~AdjustmentTab() = default;
+
+void AdjustmentTab::SetRun(std::shared_ptr<const pipeline::StoredRun> run) {
+  run_ = std::move(run);
+  Refresh();
+}
+
+QStringList AdjustmentTab::SavePlots(const QString& dir) const {
+  QDir().mkpath(dir);
+  const char* names[] = {"histogram_x", "histogram_y", "scatter", "tiles", "radial", "cp_errors"};
+  QStringList out;
+  for (size_t k = 0; k < plots_.size(); ++k)
+    for (const char* ext : {".png", ".svg"}) {
+      const QString path = dir + QLatin1Char('/') + QLatin1String(names[k]) + QLatin1String(ext);
+      if (plots_[k]->Save(path)) out << path;
+    }
+  return out;
+}
+
+void AdjustmentTab::Refresh() {
+  const json empty = json::object();
+  const json& report = run_ ? run_->report : empty;
+  FillReprojectionTable(reprojection_, report);
+  FillControlTable(check_points_, report, "/adjustment/check_points");
+  FillControlTable(gcps_, report, "/adjustment/gcps");
+  model_->SetRun(run_.get());
+  images_->clear();
+  if (!run_) {
+    header_->setText(
+        tr("Adjustment: not yet run. Run the pipeline (Run panel) or open a project "
+           "whose workspace holds a run."));
+    for (auto* p : plots_) p->SetPlot({});
+    return;
+  }
+  const auto& info = run_->info;
+  header_->setText(tr("<b>Run %1</b> (%2) — %3 images, %4 tie points, %5 observations, %6 "
+                      "outliers removed, σ0 = %7; matcher %8, scene %9")
+                       .arg(info.id)
+                       .arg(Q(info.created))
+                       .arg(info.images)
+                       .arg(info.points)
+                       .arg(info.observations)
+                       .arg(info.outliers_removed)
+                       .arg(info.sigma0, 0, 'f', 3)
+                       .arg(Q(info.matcher), Q(info.scene)));
+
+  const adjust::Block block = BlockOf(*run_);
+  const pipeline::ReprojectionEvaluation ev = pipeline::EvaluateReprojection(block);
+  const QStringList labels = {tr("observations"), tr("residuals"), tr("Gauss σ=%1"),
+                              tr("Laplace b=%1"), tr("log-likelihood: Gauss %1, Laplace %2")};
+  plots_[0]->SetPlot(HistogramPlot(ev.dx, tr("Reprojection residual x"), tr("dx [px]"), labels));
+  plots_[1]->SetPlot(HistogramPlot(ev.dy, tr("Reprojection residual y"), tr("dy [px]"), labels));
+  {
+    widgets::Plot plot;
+    plot.title = tr("Residual scatter");
+    plot.x_label = tr("dx [px]");
+    plot.y_label = tr("dy [px]");
+    plot.equal_aspect = true;
+    plot.include_origin = true;
+    widgets::PlotSeries s;
+    s.kind = widgets::PlotSeries::Kind::kPoints;
+    s.marker_px = 1.3;
+    s.color = QColor(30, 80, 180, 120);
+    // Clip the view at the 99.5th percentile so one outlier does not squash the cloud.
+    std::vector<double> mags;
+    for (size_t i = 0; i < ev.dx.size(); ++i)
+      mags.push_back(std::max(std::abs(ev.dx[i]), std::abs(ev.dy[i])));
+    double lim = 0;
+    if (!mags.empty()) {
+      const size_t k = std::min(mags.size() - 1, size_t(0.995 * double(mags.size())));
+      std::nth_element(mags.begin(), mags.begin() + long(k), mags.end());
+      lim = mags[k];
+    }
+    Subsampled(ev.dx.size(), 20000, [&](size_t i) {
+      if (std::abs(ev.dx[i]) <= lim && std::abs(ev.dy[i]) <= lim) {
+        s.x.push_back(ev.dx[i]);
+        s.y.push_back(-ev.dy[i]);  // image y points down: plot it so that up is up
+      }
+    });
+    plot.note = tr("%1 observations; image y axis drawn upwards").arg(ev.dx.size());
+    plot.series = {s};
+    plots_[2]->SetPlot(plot);
+  }
+  {
+    // Mean residual vector per tile, in pixels of the first sensor (tiles are fractions).
+    widgets::Plot plot;
+    plot.title = tr("Mean residual per image tile");
+    plot.x_label = tr("x [px]");
+    plot.y_label = tr("y [px] (down)");
+    plot.equal_aspect = true;
+    const double W = run_->sensors.empty() ? 1 : run_->sensors[0].intrinsics.width;
+    const double H = run_->sensors.empty() ? 1 : run_->sensors[0].intrinsics.height;
+    double max_mean = 0;
+    for (const auto& t : ev.tiles)
+      if (t.count > 0) max_mean = std::max(max_mean, t.mean.norm());
+    const double tile_w = W / std::max(1, ev.tiles_x);
+    const double scale = max_mean > 0 ? 0.8 * tile_w / max_mean : 1;
+    widgets::PlotSeries frame;
+    frame.kind = widgets::PlotSeries::Kind::kLine;
+    frame.color = QColor(150, 150, 150);
+    frame.line_px = 1;
+    frame.x = {0, W, W, 0, 0};
+    frame.y = {0, 0, -H, -H, 0};
+    widgets::PlotSeries arrows;
+    arrows.kind = widgets::PlotSeries::Kind::kArrows;
+    arrows.color = QColor(190, 40, 40);
+    arrows.arrow_scale = scale;
+    for (const auto& t : ev.tiles) {
+      if (t.count == 0) continue;
+      arrows.x.push_back((t.col + 0.5) * W / ev.tiles_x);
+      arrows.y.push_back(-(t.row + 0.5) * H / ev.tiles_y);
+      arrows.u.push_back(t.mean.x());
+      arrows.v.push_back(-t.mean.y());
+    }
+    plot.note = tr("%1 x %2 tiles; largest mean %3 px, arrows x%4")
+                    .arg(ev.tiles_x)
+                    .arg(ev.tiles_y)
+                    .arg(max_mean, 0, 'f', 3)
+                    .arg(scale, 0, 'f', 0);
+    plot.series = {frame, arrows};
+    plots_[3]->SetPlot(plot);
+  }
+  {
+    widgets::Plot plot;
+    plot.title = tr("Radial residual dr against r");
+    plot.x_label = tr("r: distance from the principal point [px]");
+    plot.y_label = tr("dr [px]");
+    plot.include_origin = true;
+    widgets::PlotSeries mean, rms;
+    mean.kind = widgets::PlotSeries::Kind::kLine;
+    mean.color = QColor(200, 30, 30);
+    mean.name = tr("mean dr");
+    rms.kind = widgets::PlotSeries::Kind::kLine;
+    rms.color = QColor(120, 120, 120);
+    rms.name = tr("RMS dr");
+    widgets::PlotSeries dots;
+    dots.kind = widgets::PlotSeries::Kind::kPoints;
+    dots.color = mean.color;
+    dots.marker_px = 3;
+    for (const auto& b : ev.radial) {
+      if (b.count == 0) continue;
+      const double r = 0.5 * (b.r_lo + b.r_hi);
+      mean.x.push_back(r);
+      mean.y.push_back(b.mean_dr);
+      rms.x.push_back(r);
+      rms.y.push_back(b.rms_dr);
+      dots.x.push_back(r);
+      dots.y.push_back(b.mean_dr);
+    }
+    plot.series = {rms, mean, dots};
+    plots_[4]->SetPlot(plot);
+  }
+  {
+    widgets::Plot plot;
+    plot.title = tr("Check point errors (plan view)");
+    plot.x_label = tr("East [m]");
+    plot.y_label = tr("North [m]");
+    plot.equal_aspect = true;
+    double max_err = 0, min_x = 1e300, max_x = -1e300;
+    for (const auto* list : {&run_->check_points, &run_->gcps})
+      for (const auto& e : *list) {
+        max_err = std::max(max_err, e.error.head<2>().norm());
+        min_x = std::min(min_x, e.known.x());
+        max_x = std::max(max_x, e.known.x());
+      }
+    const double span = std::max(1.0, max_x - min_x);
+    const double scale = max_err > 0 ? 0.12 * span / max_err : 1;
+    auto series = [&](const std::vector<pipeline::StoredControlError>& list, QColor colour,
+                      const QString& name) {
+      widgets::PlotSeries a;
+      a.kind = widgets::PlotSeries::Kind::kArrows;
+      a.color = colour;
+      a.arrow_scale = scale;
+      a.line_px = 2;
+      widgets::PlotSeries p;
+      p.kind = widgets::PlotSeries::Kind::kPoints;
+      p.color = colour;
+      p.marker_px = 3;
+      p.name = name;
+      for (const auto& e : list) {
+        a.x.push_back(e.known.x());
+        a.y.push_back(e.known.y());
+        a.u.push_back(e.error.x());
+        a.v.push_back(e.error.y());
+        p.x.push_back(e.known.x());
+        p.y.push_back(e.known.y());
+        p.labels.push_back(tr("%1 dz %2").arg(Q(e.id)).arg(e.error.z(), 0, 'f', 3));
+      }
+      return std::pair{a, p};
+    };
+    auto [ca, cp] = series(run_->check_points, QColor(200, 30, 30), tr("CP"));
+    auto [ga, gp] = series(run_->gcps, QColor(30, 120, 30), tr("GCP (re-intersected)"));
+    // Camera centres for orientation.
+    widgets::PlotSeries cams;
+    cams.kind = widgets::PlotSeries::Kind::kPoints;
+    cams.color = QColor(160, 160, 160);
+    cams.marker_px = 1.8;
+    cams.name = tr("camera");
+    for (const auto& c : run_->cameras)
+      if (c.adjusted) {
+        cams.x.push_back(c.pose.C.x());
+        cams.y.push_back(c.pose.C.y());
+      }
+    plot.note = tr("horizontal error vectors x%1 (largest %2 m)")
+                    .arg(scale, 0, 'f', 0)
+                    .arg(max_err, 0, 'f', 3);
+    plot.series = {cams, ga, gp, ca, cp};
+    plots_[5]->SetPlot(plot);
+  }
+
+  // Per-image list, worst RMS first.
+  struct ImageStats {
+    int n = 0, outliers = 0;
+    double sum2 = 0, max = 0;
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  };
+  std::vector<ImageStats> st(run_->cameras.size());
+  for (const auto& r : run_->residuals) {
+    if (r.camera < 0 || size_t(r.camera) >= st.size()) continue;
+    ImageStats& s = st[size_t(r.camera)];
+    if (!r.inlier) {
+      s.outliers++;
+      continue;
+    }
+    if (!std::isfinite(r.norm())) continue;
+    s.n++;
+    s.sum2 += r.residual.squaredNorm();
+    s.sum += r.residual;
+    s.max = std::max(s.max, r.norm());
+  }
+  std::vector<int> order(st.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto rms = [&](int i) {
+    return st[size_t(i)].n ? std::sqrt(st[size_t(i)].sum2 / st[size_t(i)].n) : 0.0;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rms(a) > rms(b); });
+  images_->setColumnCount(7);
+  images_->setHorizontalHeaderLabels({tr("Image"), tr("Observations"), tr("RMS [px]"),
+                                      tr("Max [px]"), tr("Mean dx [px]"), tr("Mean dy [px]"),
+                                      tr("Removed")});
+  images_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  images_->setRowCount(int(order.size()));
+  for (int row = 0; row < int(order.size()); ++row) {
+    const int i = order[size_t(row)];
+    const ImageStats& s = st[size_t(i)];
+    auto num = [](double v, int d) {
+      auto* it = new QTableWidgetItem(QString::number(v, 'f', d));
+      it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      return it;
+    };
+    images_->setItem(row, 0, new QTableWidgetItem(Q(run_->cameras[size_t(i)].name)));
+    images_->setItem(row, 1, num(s.n, 0));
+    images_->setItem(row, 2, num(rms(i), 3));
+    images_->setItem(row, 3, num(s.max, 3));
+    images_->setItem(row, 4, num(s.n ? s.sum.x() / s.n : 0, 3));
+    images_->setItem(row, 5, num(s.n ? s.sum.y() / s.n : 0, 3));
+    images_->setItem(row, 6, num(s.outliers, 0));
+  }
+}
+
+// ---- CompareRunsDialog ---------------------------------------------------------------------
+
+CompareRunsDialog::CompareRunsDialog(std::shared_ptr<const StoredRun> a,
+                                     std::shared_ptr<const StoredRun> b, QWidget* parent)
+    : QDialog(parent) {
+  setWindowTitle(tr("Compare run %1 and run %2").arg(a->info.id).arg(b->info.id));
+  auto* v = new QVBoxLayout(this);
+  auto* top = new QHBoxLayout;
+  v->addLayout(top);
+  // Check points and reprojection: A, B and B - A side by side.
+  control_ = new QTableWidget(this);
+  reprojection_ = new QTableWidget(this);
+  poses_ = new QTableWidget(this);
+  struct Row {
+    QString name;
+    std::string pointer;
+  };
+  std::vector<Row> cp_rows;
+  const char* comps[] = {"x", "y", "z"};
+  const QString comp_names[] = {tr("X"), tr("Y"), tr("Z")};
+  for (int c = 0; c < 3; ++c)
+    for (const char* s : {"mean", "median", "std", "max"})
+      cp_rows.push_back({comp_names[c] + QLatin1Char(' ') + QLatin1String(s),
+                         std::string("/adjustment/check_points/") + comps[c] + "/" + s});
+  for (const char* s : {"mean", "median", "max", "rms"})
+    cp_rows.push_back({tr("norm") + QLatin1Char(' ') + QLatin1String(s),
+                       std::string("/adjustment/check_points/norm/") + s});
+  cp_rows.push_back({tr("count"), "/adjustment/check_points/count"});
+  const std::vector<Row> rp_rows = {{tr("x mean"), "/adjustment/reprojection_px/x/mean"},
+                                    {tr("x std"), "/adjustment/reprojection_px/x/std"},
+                                    {tr("x max"), "/adjustment/reprojection_px/x/max"},
+                                    {tr("y mean"), "/adjustment/reprojection_px/y/mean"},
+                                    {tr("y std"), "/adjustment/reprojection_px/y/std"},
+                                    {tr("y max"), "/adjustment/reprojection_px/y/max"},
+                                    {tr("RMS"), "/adjustment/reprojection_px/rms"},
+                                    {tr("points"), "/adjustment/points"},
+                                    {tr("observations"), "/adjustment/observations"},
+                                    {tr("outliers removed"), "/adjustment/outliers_removed"}};
+  auto fill = [&](QTableWidget* t, const std::vector<Row>& rows) {
+    QStringList names;
+    for (const Row& r : rows) names << r.name;
+    PrepareTable(t, names,
+                 {tr("run %1").arg(a->info.id), tr("run %1").arg(b->info.id), tr("difference")});
+    for (int r = 0; r < int(rows.size()); ++r) {
+      t->setItem(r, 0, NumberItem(a->report, rows[size_t(r)].pointer, 4));
+      t->setItem(r, 1, NumberItem(b->report, rows[size_t(r)].pointer, 4));
+      const json* x = At(a->report, rows[size_t(r)].pointer);
+      const json* y = At(b->report, rows[size_t(r)].pointer);
+      auto* d = new QTableWidgetItem;
+      d->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      if (x && y && x->is_number() && y->is_number()) {
+        const double diff = y->get<double>() - x->get<double>();
+        d->setText(QString::number(diff, 'f', 4));
+        d->setData(Qt::UserRole, diff);
+      }
+      t->setItem(r, 2, d);
+    }
+  };
+  fill(control_, cp_rows);
+  fill(reprojection_, rp_rows);
+  auto box = [&](const QString& title, QWidget* w) {
+    auto* host = new QWidget(this);
+    auto* hv = new QVBoxLayout(host);
+    hv->setContentsMargins(0, 0, 0, 0);
+    hv->addWidget(new QLabel(QStringLiteral("<b>%1</b>").arg(title), host));
+    hv->addWidget(w);
+    return host;
+  };
+  top->addWidget(box(tr("Check points [m]"), control_));
+  top->addWidget(box(tr("Reprojection [px]"), reprojection_));
+
+  // Pose differences per image (matched by name), largest first.
+  struct Diff {
+    QString name;
+    Eigen::Vector3d dC;
+    double drot;
+  };
+  std::map<std::string, const pipeline::StoredCamera*> in_b;
+  for (const auto& c : b->cameras)
+    if (c.adjusted) in_b[c.name] = &c;
+  std::vector<Diff> diffs;
+  for (const auto& c : a->cameras) {
+    auto it = in_b.find(c.name);
+    if (!c.adjusted || it == in_b.end()) continue;
+    diffs.push_back({Q(c.name), it->second->pose.C - c.pose.C,
+                     RotationAngleDeg(c.pose.R_cam_from_world, it->second->pose.R_cam_from_world)});
+  }
+  std::stable_sort(diffs.begin(), diffs.end(),
+                   [](const Diff& x, const Diff& y) { return x.dC.norm() > y.dC.norm(); });
+  double sum2 = 0, max = 0, rot2 = 0;
+  for (const Diff& d : diffs) {
+    sum2 += d.dC.squaredNorm();
+    max = std::max(max, d.dC.norm());
+    rot2 += d.drot * d.drot;
+  }
+  poses_->setColumnCount(6);
+  poses_->setHorizontalHeaderLabels(
+      {tr("Image"), tr("dE [m]"), tr("dN [m]"), tr("dU [m]"), tr("|dC| [m]"), tr("dRotation [°]")});
+  poses_->setRowCount(int(diffs.size()));
+  poses_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  poses_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  poses_->verticalHeader()->hide();
+  for (int r = 0; r < int(diffs.size()); ++r) {
+    const Diff& d = diffs[size_t(r)];
+    poses_->setItem(r, 0, new QTableWidgetItem(d.name));
+    const double vals[] = {d.dC.x(), d.dC.y(), d.dC.z(), d.dC.norm(), d.drot};
+    for (int c = 0; c < 5; ++c) {
+      auto* it = new QTableWidgetItem(QString::number(vals[c], 'f', c == 4 ? 5 : 4));
+      it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      it->setData(Qt::UserRole, vals[c]);
+      poses_->setItem(r, c + 1, it);
+    }
+  }
+  const double n = std::max<size_t>(1, diffs.size());
+  v->addWidget(new QLabel(tr("<b>Pose differences</b> (run %1 − run %2), %3 common images: "
+                             "RMS |dC| %4 m, max %5 m, RMS rotation %6°")
+                              .arg(b->info.id)
+                              .arg(a->info.id)
+                              .arg(diffs.size())
+                              .arg(std::sqrt(sum2 / n), 0, 'f', 4)
+                              .arg(max, 0, 'f', 4)
+                              .arg(std::sqrt(rot2 / n), 0, 'f', 5),
+                          this));
+  v->addWidget(poses_, 1);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
+  connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  v->addWidget(buttons);
+  resize(1000, 760);
+}
+
+}  // namespace aerotri::gui

@@ -1,0 +1,98 @@
+#pragma once
+// AdjustmentTab: review of one stored run's bundle adjustment (issue #8 §4).
+//
+//  - Summary tables in the shape of report.json: reprojection x/y (mean, std, max) and RMS;
+//    check points and GCPs as mean, median, std, max in X/Y/Z and mean, median, max, RMS of the
+//    norm. Every cell shows the report value itself (Qt::UserRole: the number, UserRole + 1:
+//    its JSON pointer in report.json), so the tables equal report.json by construction and the
+//    tests can check that.
+//  - Plots (widgets::PlotView, right-click saves PNG/SVG): histograms of the x and y residuals
+//    with the maximum-likelihood Gauss and Laplace fits, a dx/dy scatter plot, the mean residual
+//    vector per image tile, dr against r, and a plan view of the CP (and GCP) error vectors.
+//    They are computed with core/pipeline/evaluation.h from the stored residuals (the same
+//    functions the report uses).
+//  - Per-image and per-observation residual lists, worst first. Double-clicking an observation
+//    emits openObservation (the main window opens the image view there).
+//
+// CompareRunsDialog: two runs side by side (CP table, reprojection statistics, pose
+// differences per image).
+//
+// GUI-thread only.
+
+#include <QDialog>
+#include <QWidget>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/pipeline/run_store.h"
+
+class QLabel;
+class QTableView;
+class QTableWidget;
+
+namespace aerotri {
+namespace widgets {
+class PlotView;
+}
+namespace gui {
+
+class AdjustmentTab : public QWidget {
+  Q_OBJECT
+ public:
+  explicit AdjustmentTab(QWidget* parent = nullptr);
+  ~AdjustmentTab() override;
+
+  void SetRun(std::shared_ptr<const pipeline::StoredRun> run);
+  const std::shared_ptr<const pipeline::StoredRun>& run() const { return run_; }
+
+  // The summary tables (reprojection, check points, GCPs).
+  std::vector<QTableWidget*> tables() const { return {reprojection_, check_points_, gcps_}; }
+  QTableWidget* imageList() const { return images_; }
+  QTableView* observationList() const { return observations_; }
+  // The plots, in display order: histogram x, histogram y, scatter, tiles, radial, CP errors.
+  const std::vector<widgets::PlotView*>& plots() const { return plots_; }
+  // Saves every plot as <dir>/<name>.png and .svg; returns the files written.
+  QStringList SavePlots(const QString& dir) const;
+
+ signals:
+  // image name, pixel position and the control point id ("" for tie points).
+  void openObservation(const QString& image, QPointF px, const QString& point);
+
+ private:
+  void Refresh();
+
+  std::shared_ptr<const pipeline::StoredRun> run_;
+  QLabel* header_;
+  QTableWidget* reprojection_;
+  QTableWidget* check_points_;
+  QTableWidget* gcps_;
+  QTableWidget* images_;
+  QTableView* observations_;
+  class ObservationModel* model_;
+  std::vector<widgets::PlotView*> plots_;
+};
+
+class CompareRunsDialog : public QDialog {
+  Q_OBJECT
+ public:
+  CompareRunsDialog(std::shared_ptr<const pipeline::StoredRun> a,
+                    std::shared_ptr<const pipeline::StoredRun> b, QWidget* parent = nullptr);
+  QTableWidget* controlTable() const { return control_; }
+  QTableWidget* reprojectionTable() const { return reprojection_; }
+  QTableWidget* poseTable() const { return poses_; }
+
+ private:
+  QTableWidget* control_;
+  QTableWidget* reprojection_;
+  QTableWidget* poses_;
+};
+
+// Fills a table in the shape of a report.json statistics object (`object` = pointer to it,
+// e.g. "/adjustment/check_points"). Exposed for the compare dialog and tests.
+void FillControlTable(QTableWidget* table, const nlohmann::ordered_json& report,
+                      const std::string& object);
+void FillReprojectionTable(QTableWidget* table, const nlohmann::ordered_json& report);
+
+}  // namespace gui
+}  // namespace aerotri

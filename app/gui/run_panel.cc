@@ -1,0 +1,700 @@
+#include "app/gui/run_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSpinBox>
+#include <QTimer>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+#include <QtConcurrent>
+#include <cmath>
+
+#include "app/gui/document.h"
+#include "core/pipeline/matching_stage.h"
+#include "core/pipeline/run.h"
+#include "core/pipeline/run_store.h"
+#include "core/pipeline/settings.h"
+#include "core/store/workspace.h"
+#include "core/util/error.h"
+#include "core/util/log.h"
+#include "core/util/progress.h"
+
+namespace aerotri::gui {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+QString Q(const std::string& s) {
+  return QString::fromStdString(s);
+}
+
+// The stage ranges of the root progress, as RunPipeline (core/pipeline/run.cc) and run_matching
+// (matching_stage.cc) split it: matching 0..0.6 of which features 0..0.4, prepare + view
+// selection 0.4..0.5, matching 0.5..1; triangulation 0.6..0.65, scene 0.65..0.7, adjustment
+// 0.7..0.98, the report up to 1. A matching-only run (no adjustment) maps run_matching's own
+// [0, 1] onto [0, 0.6] the same way (see the worker), so the bars mean the same in both.
+struct StageRange {
+  const char* name;
+  double begin, end;
+};
+constexpr StageRange kStageRanges[] = {
+    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Features"), 0.0, 0.24},
+    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "View selection"), 0.24, 0.30},
+    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Matching"), 0.30, 0.60},
+    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Triangulation"), 0.60, 0.65},
+    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Scene"), 0.65, 0.70},
+    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Adjustment"), 0.70, 1.0},
+};
+
+// A Progress whose latest report the GUI polls.
+class PolledProgress : public Progress {
+ public:
+  PolledProgress(std::shared_ptr<void> owner, std::mutex* mutex, double* fraction,
+                 std::string* message)
+      : owner_(std::move(owner)), mutex_(mutex), fraction_(fraction), message_(message) {}
+
+ protected:
+  void OnReport(double root_fraction, const std::string& message) override {
+    std::lock_guard<std::mutex> lock(*mutex_);
+    *fraction_ = root_fraction;
+    *message_ = message;
+  }
+
+ private:
+  std::shared_ptr<void> owner_;  // keeps the shared state alive
+  std::mutex* mutex_;
+  double* fraction_;
+  std::string* message_;
+};
+
+// Maps [0, 1] of a child onto [begin, end] of the parent (the matching-only run).
+std::unique_ptr<Progress> SubOf(Progress& p, double begin, double end) {
+  return p.Sub(begin, end, "");
+}
+
+QString FormatEta(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return QString();
+  const int s = int(std::lround(seconds));
+  if (s >= 3600)
+    return QStringLiteral("%1:%2:%3")
+        .arg(s / 3600)
+        .arg(s / 60 % 60, 2, 10, QLatin1Char('0'))
+        .arg(s % 60, 2, 10, QLatin1Char('0'));
+  return QStringLiteral("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QLatin1Char('0'));
+}
+
+const char* const kTermKeys[] = {"reprojection",  "gps",   "ins", "mounting_priors",
+                                 "camera_groups", "scene", "gcp"};
+const char* const kLossKeys[] = {"squared", "huber",           "pseudo-huber",
+                                 "cauchy",  "blake-zisserman", "corrupted-gaussian"};
+
+}  // namespace
+
+RunPanel::RunPanel(Document* doc, QWidget* parent)
+    : QWidget(parent), doc_(doc), shared_(std::make_shared<Shared>()) {
+  BuildForm();
+  poll_ = new QTimer(this);
+  poll_->setInterval(100);
+  connect(poll_, &QTimer::timeout, this, &RunPanel::PollProgress);
+  connect(doc_, &Document::changed, this, &RunPanel::OnProjectChanged);
+  connect(doc_, &Document::fileChanged, this, &RunPanel::OnProjectChanged);
+  OnProjectChanged();
+}
+
+RunPanel::~RunPanel() {
+  // A running worker must not outlive the panel's progress: cancel and wait.
+  if (watcher_ && watcher_->isRunning()) {
+    progress_->RequestCancel();
+    watcher_->waitForFinished();
+  }
+}
+
+void RunPanel::BuildForm() {
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  auto* body = new QWidget(scroll);
+  auto* v = new QVBoxLayout(body);
+  scroll->setWidget(body);
+  outer->addWidget(scroll);
+
+  // Helpers that create a control bound to a JSON pointer.
+  auto bind_check = [this](QCheckBox* box, const std::string& ptr) {
+    bindings_.push_back({ptr,
+                         [box, ptr](const json& j) {
+                           const json::json_pointer p(ptr);
+                           box->setChecked(j.contains(p) && j.at(p).is_boolean() &&
+                                           j.at(p).get<bool>());
+                         },
+                         [box, ptr](json& j) { j[json::json_pointer(ptr)] = box->isChecked(); }});
+    connect(box, &QCheckBox::toggled, this, [this] { StoreForm(); });
+    return box;
+  };
+  // A number; `vector3`: the key holds [a, a, a] (one spin box sets all three). `nullable`:
+  // the special value (minimum) means null ("each image's own sigma").
+  auto bind_double = [this](QDoubleSpinBox* spin, const std::string& ptr, bool vector3 = false,
+                            bool nullable = false) {
+    bindings_.push_back({ptr,
+                         [spin, ptr, vector3](const json& j) {
+                           const json::json_pointer p(ptr);
+                           double value = spin->minimum();
+                           if (j.contains(p)) {
+                             const json& x = j.at(p);
+                             if (vector3 && x.is_array() && !x.empty() && x[0].is_number())
+                               value = x[0].get<double>();
+                             else if (x.is_number())
+                               value = x.get<double>();
+                           }
+                           spin->setValue(value);
+                         },
+                         [spin, ptr, vector3, nullable](json& j) {
+                           const double value = spin->value();
+                           if (nullable && value <= spin->minimum())
+                             j[json::json_pointer(ptr)] = nullptr;
+                           else if (vector3)
+                             j[json::json_pointer(ptr)] = json::array({value, value, value});
+                           else
+                             j[json::json_pointer(ptr)] = value;
+                         }});
+    connect(spin, &QDoubleSpinBox::valueChanged, this, [this] { StoreForm(); });
+    return spin;
+  };
+  auto bind_int = [this](QSpinBox* spin, const std::string& ptr) {
+    bindings_.push_back({ptr,
+                         [spin, ptr](const json& j) {
+                           const json::json_pointer p(ptr);
+                           if (j.contains(p) && j.at(p).is_number())
+                             spin->setValue(j.at(p).get<int>());
+                         },
+                         [spin, ptr](json& j) { j[json::json_pointer(ptr)] = spin->value(); }});
+    connect(spin, &QSpinBox::valueChanged, this, [this] { StoreForm(); });
+    return spin;
+  };
+  // A combo whose item data are the JSON strings.
+  auto bind_combo = [this](QComboBox* combo, const std::string& ptr) {
+    bindings_.push_back({ptr,
+                         [combo, ptr](const json& j) {
+                           const json::json_pointer p(ptr);
+                           if (!j.contains(p) || !j.at(p).is_string()) return;
+                           const int i = combo->findData(Q(j.at(p).get<std::string>()));
+                           if (i >= 0) combo->setCurrentIndex(i);
+                         },
+                         [combo, ptr](json& j) {
+                           j[json::json_pointer(ptr)] =
+                               combo->currentData().toString().toStdString();
+                         }});
+    connect(combo, &QComboBox::currentIndexChanged, this, [this] { StoreForm(); });
+    return combo;
+  };
+  auto spin = [](double lo, double hi, double step, int decimals, const QString& suffix = {},
+                 const QString& special = {}) {
+    auto* s = new QDoubleSpinBox;
+    s->setRange(lo, hi);
+    s->setSingleStep(step);
+    s->setDecimals(decimals);
+    if (!suffix.isEmpty()) s->setSuffix(QStringLiteral(" ") + suffix);
+    if (!special.isEmpty()) s->setSpecialValueText(special);
+    s->setKeyboardTracking(false);
+    return s;
+  };
+
+  // ---- stages, scene, matcher
+  auto* what = new QGroupBox(tr("What to run"), body);
+  auto* wf = new QFormLayout(what);
+  stage_matching_ =
+      bind_check(new QCheckBox(tr("Features, view selection and matching")), "/run/run_matching");
+  stage_matching_->setToolTip(
+      tr("Off: triangulate and adjust the matches already stored in the workspace."));
+  stage_adjustment_ = new QCheckBox(tr("Triangulation and adjustment"));
+  stage_adjustment_->setChecked(true);
+  stage_adjustment_->setToolTip(tr("Off: only match (nothing is stored as a run)."));
+  wf->addRow(stage_matching_);
+  wf->addRow(stage_adjustment_);
+  scene_ = new QComboBox;
+  scene_->addItem(tr("Ground plane"), QStringLiteral("plane"));
+  scene_->addItem(tr("DEM"), QStringLiteral("dem"));
+  bind_combo(scene_, "/run/scene");
+  wf->addRow(tr("Scene"), scene_);
+  matcher_ = new QComboBox;
+  matcher_->addItem(tr("FLANN k-d tree (baseline)"), QStringLiteral("flann-kdtree"));
+  matcher_->addItem(tr("FLANN k-means"), QStringLiteral("flann-kmeans"));
+  matcher_->addItem(tr("FLANN auto-tuned"), QStringLiteral("flann-auto"));
+  matcher_->addItem(tr("Guided: homography"), QStringLiteral("homography"));
+  matcher_->addItem(tr("Guided: DEM"), QStringLiteral("dem"));
+  matcher_->addItem(tr("Reconstructing"), QStringLiteral("reconstructing"));
+  bind_combo(matcher_, "/run/matcher");
+  wf->addRow(tr("Matcher"), matcher_);
+  v->addWidget(what);
+
+  // ---- cost terms: on/off, sigma or weight, robust loss + scale
+  auto* terms = new QGroupBox(tr("Cost terms"), body);
+  auto* tg = new QGridLayout(terms);
+  tg->addWidget(new QLabel(tr("Term")), 0, 0);
+  tg->addWidget(new QLabel(tr("Sigma")), 0, 1);
+  tg->addWidget(new QLabel(tr("Robust loss")), 0, 2);
+  tg->addWidget(new QLabel(tr("Scale")), 0, 3);
+  const QString term_names[] = {
+      tr("Reprojection"),  tr("GPS"),   tr("INS attitude"), tr("Mounting priors"),
+      tr("Camera groups"), tr("Scene"), tr("GCP")};
+  const QString loss_names[] = {tr("squared"), tr("Huber"),           tr("pseudo-Huber"),
+                                tr("Cauchy"),  tr("Blake-Zisserman"), tr("corrupted Gaussian")};
+  for (int t = 0; t < 7; ++t) {
+    const std::string base = std::string("/adjustment/terms/") + kTermKeys[t];
+    auto* on = bind_check(new QCheckBox(term_names[t]), base + "/enabled");
+    tg->addWidget(on, t + 1, 0);
+    // The sigma that weights the term (where it is one number).
+    QDoubleSpinBox* sigma = nullptr;
+    switch (t) {
+      case 0:
+        sigma = bind_double(spin(0.01, 100, 0.1, 2, tr("px")), "/triangulation/tie_sigma_px");
+        break;
+      case 1:
+        sigma = bind_double(spin(0, 100, 0.01, 3, tr("m"), tr("per image")), "/block/gps_sigma_m",
+                            true, true);
+        break;
+      case 2:
+        sigma = bind_double(spin(0, 10, 0.001, 4, tr("°"), tr("per image")),
+                            "/block/attitude_sigma_deg", true, true);
+        break;
+      case 4:
+        sigma = bind_double(spin(0.0001, 10, 0.001, 4, tr("m")), "/adjustment/group_sigma_m");
+        break;
+      case 5:
+        sigma = bind_double(spin(0.01, 1000, 0.5, 2, tr("m")), "/adjustment/scene_sigma_m");
+        break;
+      default:
+        break;
+    }
+    if (sigma) {
+      tg->addWidget(sigma, t + 1, 1);
+    } else {
+      auto* l = new QLabel(t == 3 ? tr("see free parameters") : tr("point sigmas"));
+      l->setStyleSheet(QStringLiteral("color: gray"));
+      tg->addWidget(l, t + 1, 1);
+    }
+    auto* loss = new QComboBox;
+    for (int k = 0; k < 6; ++k) loss->addItem(loss_names[k], QString::fromLatin1(kLossKeys[k]));
+    bind_combo(loss, base + "/loss/type");
+    tg->addWidget(loss, t + 1, 2);
+    auto* scale = bind_double(spin(0.01, 100, 0.5, 2), base + "/loss/scale");
+    scale->setToolTip(tr("Loss scale in sigmas of the whitened residual"));
+    tg->addWidget(scale, t + 1, 3);
+  }
+  v->addWidget(terms);
+
+  // ---- free parameters
+  auto* free = new QGroupBox(tr("Free parameters"), body);
+  auto* fg = new QGridLayout(free);
+  int row = 0;
+  auto* bias = new QComboBox;
+  bias->addItem(tr("fixed"), QStringLiteral("none"));
+  bias->addItem(tr("one per block"), QStringLiteral("block"));
+  bias->addItem(tr("one per flight"), QStringLiteral("per-flight"));
+  bind_combo(bias, "/adjustment/gps_bias");
+  fg->addWidget(new QLabel(tr("GPS bias")), row, 0);
+  fg->addWidget(bias, row, 1);
+  fg->addWidget(bind_double(spin(0.001, 1000, 1, 3, tr("m")), "/adjustment/gps_bias_sigma_m", true),
+                row++, 2);
+  fg->addWidget(bind_check(new QCheckBox(tr("GPS drift")), "/adjustment/estimate_gps_drift"), row,
+                0, 1, 2);
+  fg->addWidget(
+      bind_double(spin(0.00001, 10, 0.001, 5, tr("m/s")), "/adjustment/gps_drift_sigma_m_s", true),
+      row++, 2);
+  fg->addWidget(
+      bind_check(new QCheckBox(tr("Bias and drift per image group")), "/block/gps_bias_per_group"),
+      row++, 0, 1, 3);
+  fg->addWidget(bind_check(new QCheckBox(tr("Lever arm")), "/adjustment/estimate_lever_arm"), row,
+                0, 1, 2);
+  fg->addWidget(
+      bind_double(spin(0.0001, 10, 0.01, 4, tr("m")), "/adjustment/lever_arm_sigma_m", true), row++,
+      2);
+  fg->addWidget(bind_check(new QCheckBox(tr("Boresight")), "/adjustment/estimate_boresight"), row,
+                0, 1, 2);
+  fg->addWidget(
+      bind_double(spin(0.0001, 10, 0.05, 4, tr("°")), "/adjustment/boresight_sigma_deg", true),
+      row++, 2);
+  fg->addWidget(bind_check(new QCheckBox(tr("Focal length")), "/block/estimate_focal"), row, 0);
+  fg->addWidget(bind_check(new QCheckBox(tr("Principal point")), "/block/estimate_principal_point"),
+                row, 1);
+  fg->addWidget(bind_check(new QCheckBox(tr("Distortion")), "/block/estimate_distortion"), row++,
+                2);
+  auto* autosys =
+      bind_check(new QCheckBox(tr("Add GPS bias and boresight when >= 3 GCPs carry them")),
+                 "/run/auto_systematics");
+  fg->addWidget(autosys, row++, 0, 1, 3);
+  v->addWidget(free);
+
+  // ---- outliers
+  auto* outl = new QGroupBox(tr("Outlier removal"), body);
+  auto* of = new QFormLayout(outl);
+  auto* rounds = new QSpinBox;
+  rounds->setRange(0, 20);
+  of->addRow(tr("Rounds"), bind_int(rounds, "/adjustment/outliers/rounds"));
+  of->addRow(tr("Max reprojection error"), bind_double(spin(0.1, 1000, 0.5, 2, tr("px")),
+                                                       "/adjustment/outliers/max_reprojection_px"));
+  of->addRow(tr("Max scene distance"), bind_double(spin(0, 10000, 1, 2, tr("m"), tr("off")),
+                                                   "/adjustment/outliers/max_scene_distance_m"));
+  auto* minobs = new QSpinBox;
+  minobs->setRange(2, 100);
+  of->addRow(tr("Min observations per point"),
+             bind_int(minobs, "/adjustment/outliers/min_observations"));
+  v->addWidget(outl);
+
+  error_label_ = new QLabel(body);
+  error_label_->setWordWrap(true);
+  error_label_->setStyleSheet(QStringLiteral("color: #b00"));
+  error_label_->hide();
+  v->addWidget(error_label_);
+
+  // ---- run / cancel + per-stage progress
+  auto* buttons = new QHBoxLayout;
+  run_button_ = new QPushButton(tr("&Run"), body);
+  cancel_button_ = new QPushButton(tr("Cancel"), body);
+  buttons->addWidget(run_button_);
+  buttons->addWidget(cancel_button_);
+  v->addLayout(buttons);
+  connect(run_button_, &QPushButton::clicked, this, [this] { StartRun(); });
+  connect(cancel_button_, &QPushButton::clicked, this, &RunPanel::CancelRun);
+  auto* pg = new QGridLayout;
+  int r = 0;
+  for (const StageRange& s : kStageRanges) {
+    RunStage st;
+    st.name = tr(s.name);
+    st.begin = s.begin;
+    st.end = s.end;
+    st.bar = new QProgressBar(body);
+    st.bar->setRange(0, 1000);
+    st.bar->setValue(0);
+    st.bar->setFormat(QStringLiteral("%p%"));
+    st.eta = new QLabel(body);
+    st.eta->setMinimumWidth(60);
+    pg->addWidget(new QLabel(st.name, body), r, 0);
+    pg->addWidget(st.bar, r, 1);
+    pg->addWidget(st.eta, r++, 2);
+    stages_.push_back(st);
+  }
+  v->addLayout(pg);
+  message_ = new QLabel(body);
+  message_->setWordWrap(true);
+  message_->setStyleSheet(QStringLiteral("color: gray"));
+  v->addWidget(message_);
+
+  // ---- stored runs
+  auto* runs_box = new QGroupBox(tr("Runs"), body);
+  auto* rv = new QVBoxLayout(runs_box);
+  runs_ = new QTreeWidget(runs_box);
+  runs_->setHeaderLabels(
+      {tr("Run"), tr("Created"), tr("Matcher"), tr("Scene"), tr("Reproj. RMS"), tr("CP RMSE H/V")});
+  runs_->setRootIsDecorated(false);
+  runs_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  runs_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  runs_->setMinimumHeight(140);
+  rv->addWidget(runs_);
+  auto* rb = new QHBoxLayout;
+  auto* show = new QPushButton(tr("Review"), runs_box);
+  auto* compare = new QPushButton(tr("Compare two"), runs_box);
+  auto* reuse = new QPushButton(tr("Use its settings"), runs_box);
+  rb->addWidget(show);
+  rb->addWidget(compare);
+  rb->addWidget(reuse);
+  rv->addLayout(rb);
+  v->addWidget(runs_box);
+  v->addStretch(1);
+  auto selected_ids = [this] {
+    std::vector<int64_t> ids;
+    for (QTreeWidgetItem* it : runs_->selectedItems())
+      ids.push_back(it->data(0, Qt::UserRole).toLongLong());
+    std::sort(ids.begin(), ids.end());
+    return ids;
+  };
+  connect(show, &QPushButton::clicked, this, [this, selected_ids] {
+    const auto ids = selected_ids();
+    if (!ids.empty()) emit showRun(ids.back());
+  });
+  connect(runs_, &QTreeWidget::itemDoubleClicked, this,
+          [this](QTreeWidgetItem* it) { emit showRun(it->data(0, Qt::UserRole).toLongLong()); });
+  connect(compare, &QPushButton::clicked, this, [this, selected_ids] {
+    const auto ids = selected_ids();
+    if (ids.size() == 2)
+      emit compareRuns(ids[0], ids[1]);
+    else
+      emit status(tr("Select exactly two runs to compare."));
+  });
+  connect(reuse, &QPushButton::clicked, this, [this, selected_ids] {
+    const auto ids = selected_ids();
+    if (ids.empty()) return;
+    try {
+      Workspace ws(Workspace::PathForProject(doc_->project().file));
+      SetSettings(pipeline::LoadRun(ws, ids.back()).settings);
+    } catch (const std::exception& e) {
+      LogError(e.what());
+    }
+  });
+  UpdateButtons();
+}
+
+void RunPanel::LoadForm() {
+  loading_form_ = true;
+  for (const Binding& b : bindings_) b.load(settings_);
+  loading_form_ = false;
+}
+
+void RunPanel::StoreForm() {
+  if (loading_form_) return;
+  for (const Binding& b : bindings_) b.store(settings_);
+  // Validate now, so a bad combination shows before Run.
+  try {
+    (void)pipeline::RunOptionsFromJson(settings_);
+    error_label_->hide();
+  } catch (const std::exception& e) {
+    error_label_->setText(Q(e.what()));
+    error_label_->show();
+  }
+  UpdateButtons();
+}
+
+void RunPanel::SetSettings(const nlohmann::ordered_json& settings) {
+  // A stored run also holds the project's features/selection/matching sections: skip them.
+  settings_ = pipeline::RunOptionsToJson(pipeline::RunOptionsFromJson(settings, {}, {}, {}, true));
+  LoadForm();
+  StoreForm();
+}
+
+void RunPanel::OnProjectChanged() {
+  // Re-initialise from the project's defaults only when another project was opened; edits of
+  // the same project keep the operator's form.
+  const std::string file = doc_->project().file.string();
+  if (file == settings_for_ && !settings_.empty()) return;
+  settings_for_ = file;
+  try {
+    settings_ = pipeline::RunOptionsToJson(pipeline::RunOptionsFromProject(doc_->project()));
+  } catch (const std::exception& e) {
+    LogWarning(std::string("run settings of the project: ") + e.what() + " (using defaults)");
+    settings_ = pipeline::RunOptionsToJson(pipeline::RunOptions{});
+  }
+  LoadForm();
+  StoreForm();
+  RefreshRuns();
+}
+
+bool RunPanel::IsRunning() const {
+  return watcher_ && watcher_->isRunning();
+}
+
+void RunPanel::UpdateButtons() {
+  const bool running = IsRunning();
+  run_button_->setEnabled(!running && error_label_->isHidden());
+  cancel_button_->setEnabled(running);
+}
+
+bool RunPanel::StartRun() {
+  if (IsRunning()) return false;
+  const Project project = doc_->project();
+  if (doc_->filePath().isEmpty() || project.file.empty()) {
+    const QString msg = tr("Save the project first: runs are stored in its workspace.");
+    message_->setText(msg);
+    emit status(msg);
+    return false;
+  }
+  if (project.images.empty()) {
+    message_->setText(tr("The project has no images."));
+    return false;
+  }
+  pipeline::RunOptions options;
+  try {
+    options = pipeline::RunOptionsFromJson(settings_);
+  } catch (const std::exception& e) {
+    message_->setText(Q(e.what()));
+    return false;
+  }
+  const bool adjust = stage_adjustment_->isChecked();
+  const json settings = settings_;
+  {
+    std::lock_guard<std::mutex> lock(shared_->mutex);
+    shared_->fraction = 0;
+    shared_->message.clear();
+  }
+  progress_ = std::make_shared<PolledProgress>(shared_, &shared_->mutex, &shared_->fraction,
+                                               &shared_->message);
+  for (RunStage& s : stages_) {
+    s.bar->setValue(0);
+    s.eta->clear();
+    s.started_set = false;
+    s.bar->setEnabled(true);
+  }
+  if (!options.run_matching)
+    for (int i = 0; i < 3; ++i) {
+      stages_[i].bar->setEnabled(false);
+      stages_[i].eta->setText(tr("stored"));
+    }
+  if (!adjust)
+    for (size_t i = 3; i < stages_.size(); ++i) {
+      stages_[i].bar->setEnabled(false);
+      stages_[i].eta->setText(tr("off"));
+    }
+  const std::filesystem::path db = Workspace::PathForProject(project.file);
+  std::shared_ptr<Progress> progress = progress_;
+  watcher_ = std::make_unique<QFutureWatcher<RunOutcome>>();
+  connect(watcher_.get(), &QFutureWatcherBase::finished, this, &RunPanel::OnFinished);
+  watcher_->setFuture(QtConcurrent::run([project, options, settings, adjust, db, progress] {
+    RunOutcome o;
+    try {
+      Workspace ws(db);
+      if (!adjust) {
+        pipeline::MatchingStageOptions mo;
+        mo.method = options.matcher;
+        mo.dem_scene = options.scene == pipeline::SceneKind::kDem;
+        auto sub = SubOf(*progress, 0.0, 0.6);
+        const auto m = pipeline::run_matching(project, ws, mo, *sub);
+        o.summary = m.method + ": " + std::to_string(m.pairs) + " pairs, " +
+                    std::to_string(m.correspondences_verified) + " verified correspondences";
+      } else {
+        const pipeline::RunResult result = pipeline::RunPipeline(project, ws, options, *progress);
+        o.run_id = pipeline::SaveRun(ws, project, options, result);
+        const auto& a = result.report.adjustment;
+        o.summary = "run " + std::to_string(o.run_id) + ": " + std::to_string(a.points) +
+                    " points, reprojection RMS " + std::to_string(a.reprojection.rms) + " px";
+      }
+      o.ok = true;
+    } catch (const Cancelled&) {
+      o.cancelled = true;
+    } catch (const std::exception& e) {
+      o.error = e.what();
+    }
+    (void)settings;
+    return o;
+  }));
+  message_->setText(tr("Running..."));
+  poll_->start();
+  UpdateButtons();
+  return true;
+}
+
+void RunPanel::CancelRun() {
+  if (!IsRunning()) return;
+  progress_->RequestCancel();
+  message_->setText(tr("Cancelling..."));
+  cancel_button_->setEnabled(false);
+}
+
+double RunPanel::CurrentFraction() const {
+  if (!IsRunning()) return 0;
+  std::lock_guard<std::mutex> lock(shared_->mutex);
+  return shared_->fraction;
+}
+
+QString RunPanel::CurrentStage() const {
+  if (!IsRunning()) return QString();
+  const double f = CurrentFraction();
+  for (const RunStage& s : stages_)
+    if (f < s.end) return s.name;
+  return stages_.back().name;
+}
+
+void RunPanel::PollProgress() {
+  double f;
+  std::string msg;
+  {
+    std::lock_guard<std::mutex> lock(shared_->mutex);
+    f = shared_->fraction;
+    msg = shared_->message;
+  }
+  const auto now = std::chrono::steady_clock::now();
+  for (RunStage& s : stages_) {
+    if (!s.bar->isEnabled()) continue;
+    const double local = std::clamp((f - s.begin) / (s.end - s.begin), 0.0, 1.0);
+    if (f > s.begin && !s.started_set) {
+      s.started = now;
+      s.started_set = true;
+    }
+    s.bar->setValue(int(std::lround(local * 1000)));
+    if (local >= 1.0) {
+      s.eta->setText(tr("done"));
+    } else if (s.started_set && local > 0.01) {
+      const double elapsed = std::chrono::duration<double>(now - s.started).count();
+      s.eta->setText(tr("ETA %1").arg(FormatEta(elapsed / local * (1 - local))));
+    }
+  }
+  if (!msg.empty()) message_->setText(Q(msg));
+}
+
+void RunPanel::OnFinished() {
+  poll_->stop();
+  PollProgress();
+  last_ = watcher_->result();
+  if (last_.ok) {
+    for (RunStage& s : stages_)
+      if (s.bar->isEnabled()) {
+        s.bar->setValue(1000);
+        s.eta->setText(tr("done"));
+      }
+    message_->setText(Q(last_.summary));
+    LogInfo(last_.summary);
+  } else if (last_.cancelled) {
+    message_->setText(tr("Cancelled. The workspace is as it was before the cancelled stage."));
+    for (RunStage& s : stages_)
+      if (s.bar->isEnabled() && s.bar->value() < 1000) s.eta->setText(tr("cancelled"));
+    LogWarning("run cancelled");
+  } else {
+    message_->setText(tr("Run failed: %1").arg(Q(last_.error)));
+    LogError("run failed: " + last_.error);
+  }
+  UpdateButtons();
+  RefreshRuns();
+  emit status(message_->text());
+  emit runFinished(last_.ok, last_.run_id);
+}
+
+void RunPanel::RefreshRuns() {
+  runs_->clear();
+  const Project& project = doc_->project();
+  if (project.file.empty()) return;
+  const std::filesystem::path db = Workspace::PathForProject(project.file);
+  if (!std::filesystem::exists(db)) return;
+  try {
+    Workspace ws(db);
+    for (const pipeline::RunInfo& r : pipeline::ListRuns(ws)) {
+      auto* it = new QTreeWidgetItem(runs_);
+      it->setData(0, Qt::UserRole, qint64(r.id));
+      it->setText(0, r.label.empty() ? QString::number(r.id)
+                                     : QStringLiteral("%1 %2").arg(r.id).arg(Q(r.label)));
+      it->setText(1, Q(r.created));
+      it->setText(2, Q(r.matcher));
+      it->setText(3, Q(r.scene));
+      it->setText(4, QStringLiteral("%1 px").arg(r.reprojection_rms_px, 0, 'f', 3));
+      if (r.check_points > 0)
+        it->setText(5, QStringLiteral("%1 / %2 m")
+                           .arg(r.cp_rmse_horizontal_m, 0, 'f', 3)
+                           .arg(r.cp_rmse_vertical_m, 0, 'f', 3));
+      it->setToolTip(0, tr("%1 images, %2 points, %3 observations, %4 outliers removed")
+                            .arg(r.images)
+                            .arg(r.points)
+                            .arg(r.observations)
+                            .arg(r.outliers_removed));
+    }
+  } catch (const std::exception& e) {
+    LogWarning(std::string("runs: ") + e.what());
+  }
+}
+
+std::vector<int64_t> RunPanel::RunIds() const {
+  std::vector<int64_t> ids;
+  for (int i = 0; i < runs_->topLevelItemCount(); ++i)
+    ids.push_back(runs_->topLevelItem(i)->data(0, Qt::UserRole).toLongLong());
+  return ids;
+}
+
+}  // namespace aerotri::gui

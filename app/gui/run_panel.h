@@ -1,0 +1,153 @@
+#pragma once
+// RunPanel: choose what to run (stages, scene, matcher, the adjustment configuration), run it
+// on a worker thread with a progress bar + ETA per stage and Cancel, and list the stored runs
+// (show one in the review tabs, compare two side by side).
+//
+// The form is bound to the run settings JSON of core/pipeline/settings.h: it starts from the
+// project's defaults (RunOptionsFromProject -> RunOptionsToJson), every control edits one key
+// of that JSON, and a run parses it back with RunOptionsFromJson, so what the panel runs is
+// exactly what the stored run documents (and what `aerotri-cli run` would read from a project's
+// "settings").
+//
+// Threading: the pipeline runs in QtConcurrent on a copy of the project with its own Workspace
+// connection. Progress is a core Progress whose latest fraction/message the GUI polls at 10 Hz
+// (no signal per report: matching reports thousands of times). Cancel sets the Progress cancel
+// flag; the stages roll their workspace transactions back, so a cancelled run leaves the
+// workspace as it was before the cancelled stage began, and no run is stored.
+//
+// GUI-thread only (except the worker lambda).
+
+#include <QFutureWatcher>
+#include <QPointer>
+#include <QWidget>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTimer;
+class QTreeWidget;
+
+namespace aerotri {
+class Progress;
+namespace gui {
+
+class Document;
+
+// One stage bar of the panel: the root-fraction range the stage occupies in RunPipeline.
+struct RunStage {
+  QString name;
+  double begin = 0, end = 1;
+  QProgressBar* bar = nullptr;
+  QLabel* eta = nullptr;
+  std::chrono::steady_clock::time_point started;
+  bool started_set = false;
+};
+
+// What the worker hands back (GUI thread reads it after the future finished).
+struct RunOutcome {
+  bool ok = false;
+  bool cancelled = false;
+  std::string error;
+  int64_t run_id = 0;   // stored run (0: not stored, e.g. matching only)
+  std::string summary;  // one line for the log / status bar
+};
+
+class RunPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit RunPanel(Document* doc, QWidget* parent = nullptr);
+  ~RunPanel() override;
+
+  // The settings JSON the form currently describes.
+  nlohmann::ordered_json Settings() const { return settings_; }
+  // Replaces the settings (e.g. "use the settings of this stored run") and updates the form.
+  void SetSettings(const nlohmann::ordered_json& settings);
+
+  // Starts a run with the current settings. false (with a logged reason) if one is running or
+  // the project cannot run (unsaved, no images).
+  bool StartRun();
+  void CancelRun();
+  bool IsRunning() const;
+  // Root fraction of the running pipeline (0 when idle) and the stage it is in ("" idle).
+  double CurrentFraction() const;
+  QString CurrentStage() const;
+  // The outcome of the last finished run.
+  const RunOutcome& lastOutcome() const { return last_; }
+
+  // Stored runs of the workspace, re-read (ascending id).
+  void RefreshRuns();
+  std::vector<int64_t> RunIds() const;
+  QTreeWidget* runList() const { return runs_; }
+  QPushButton* runButton() const { return run_button_; }
+  QPushButton* cancelButton() const { return cancel_button_; }
+
+ signals:
+  // A run finished (ok, cancelled or failed); runId > 0 when it was stored.
+  void runFinished(bool ok, qint64 runId);
+  // The operator asked to review a stored run.
+  void showRun(qint64 runId);
+  // The operator asked to compare two stored runs.
+  void compareRuns(qint64 a, qint64 b);
+  void status(const QString& message);
+
+ private:
+  void BuildForm();
+  void LoadForm();   // settings_ -> widgets
+  void StoreForm();  // widgets -> settings_
+  void OnProjectChanged();
+  void PollProgress();
+  void OnFinished();
+  void UpdateButtons();
+
+  Document* doc_;
+  nlohmann::ordered_json settings_;
+  std::string settings_for_;  // project file the settings were initialised for
+  bool loading_form_ = false;
+
+  // Bindings between widgets and JSON pointers ("/adjustment/terms/gps/enabled").
+  struct Binding {
+    std::string pointer;
+    std::function<void(const nlohmann::ordered_json&)> load;
+    std::function<void(nlohmann::ordered_json&)> store;
+  };
+  std::vector<Binding> bindings_;
+
+  QCheckBox* stage_matching_ = nullptr;
+  QCheckBox* stage_adjustment_ = nullptr;
+  QCheckBox* write_report_ = nullptr;
+  QComboBox* scene_ = nullptr;
+  QComboBox* matcher_ = nullptr;
+  QLabel* error_label_ = nullptr;
+  QPushButton* run_button_ = nullptr;
+  QPushButton* cancel_button_ = nullptr;
+  std::vector<RunStage> stages_;
+  QLabel* message_ = nullptr;
+  QTreeWidget* runs_ = nullptr;
+  QTimer* poll_ = nullptr;
+
+  // Shared with the worker.
+  struct Shared {
+    std::mutex mutex;
+    double fraction = 0;
+    std::string message;
+  };
+  std::shared_ptr<Shared> shared_;
+  std::shared_ptr<Progress> progress_;
+  std::unique_ptr<QFutureWatcher<RunOutcome>> watcher_;
+  RunOutcome last_;
+};
+
+}  // namespace gui
+}  // namespace aerotri

@@ -1,0 +1,430 @@
+// GUI tests of the run review (issue #8; QtTest, label gui, under xvfb-run).
+//
+// A small synthetic survey (aerotri-cli synth --preset demo, scaled down) is run from the GUI's
+// run panel: cancelled mid-matching (the workspace must be unchanged by the cancelled stage and
+// hold no run), then run to completion. The review views are checked against independent
+// sources: the tables against report.json written by `aerotri-cli run`, the pair inspector
+// against the matches in the workspace and the epipolar geometry, the exports against the
+// stored run. Screenshots of every review view go to the test output folder.
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QDir>
+#include <QFile>
+#include <QProcess>
+#include <QPushButton>
+#include <QSurfaceFormat>
+#include <QTabWidget>
+#include <QTableView>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTreeWidget>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "app/gui/adjustment_tab.h"
+#include "app/gui/automation.h"
+#include "app/gui/document.h"
+#include "app/gui/export_actions.h"
+#include "app/gui/image_tab.h"
+#include "app/gui/main_window.h"
+#include "app/gui/pair_tab.h"
+#include "app/gui/run_panel.h"
+#include "app/gui/view_graph_tab.h"
+#include "core/pipeline/run_store.h"
+#include "core/store/workspace.h"
+#include "widgets/image_view.h"
+#include "widgets/plot_view.h"
+
+using namespace aerotri;
+
+namespace {
+
+QString OutputDir() {
+  const QString dir = QStringLiteral(AEROTRI_GUI_TEST_OUTPUT "/review");
+  QDir().mkpath(dir);
+  return dir;
+}
+
+bool WaitFor(const std::function<bool()>& done, int timeout_ms) {
+  QElapsedTimer t;
+  t.start();
+  while (!done()) {
+    if (t.elapsed() > timeout_ms) return false;
+    QTest::qWait(5);
+  }
+  return true;
+}
+
+// Distance of a point to a polyline.
+double DistanceToPolyline(QPointF p, const std::vector<QPointF>& line) {
+  double best = 1e300;
+  for (size_t k = 0; k + 1 < line.size(); ++k) {
+    const QPointF a = line[k], b = line[k + 1], d = b - a;
+    const double len2 = d.x() * d.x() + d.y() * d.y();
+    double t = len2 > 0 ? ((p - a).x() * d.x() + (p - a).y() * d.y()) / len2 : 0;
+    t = std::clamp(t, 0.0, 1.0);
+    const QPointF q = a + t * d - p;
+    best = std::min(best, std::hypot(q.x(), q.y()));
+  }
+  return best;
+}
+
+}  // namespace
+
+class GuiReviewTest : public QObject {
+  Q_OBJECT
+ private:
+  QTemporaryDir tmp_;
+  QString project_;
+  std::unique_ptr<gui::MainWindow> window_;
+  const std::string matcher_ = "homography";
+
+  gui::RunPanel* panel() { return window_->runPanel(); }
+  Workspace OpenWorkspace() { return Workspace(Workspace::PathForProject(project_.toStdString())); }
+  bool Shot(const QString& name) {
+    if (!gui::WaitUntilDrawn(window_.get(), 60000)) return false;
+    return window_->grab().save(OutputDir() + QLatin1Char('/') + name);
+  }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(tmp_.isValid());
+    const QString out = tmp_.path() + QStringLiteral("/survey");
+    QProcess synth;
+    synth.start(QStringLiteral(AEROTRI_CLI),
+                {QStringLiteral("synth"), QStringLiteral("--preset"), QStringLiteral("demo"),
+                 QStringLiteral("--out"), out, QStringLiteral("--scale"),
+                 QStringLiteral(AEROTRI_REVIEW_SCALE)});
+    QVERIFY(synth.waitForFinished(300000));
+    QVERIFY2(synth.exitCode() == 0, synth.readAllStandardError().constData());
+    project_ = out + QStringLiteral("/project.json");
+    window_ = std::make_unique<gui::MainWindow>();
+    window_->SetInteractive(false);
+    window_->resize(1600, 1000);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(window_->OpenProject(project_, false));
+    QVERIFY(!window_->currentRun());  // a fresh survey has no run
+  }
+
+  // Run from the GUI, cancel mid-matching: no run is stored and the matching stage left no
+  // matches behind; then the same run completes and is stored and reviewed.
+  void runCancelThenComplete() {
+    auto settings = panel()->Settings();
+    settings["run"]["matcher"] = matcher_;
+    panel()->SetSettings(settings);
+    QVERIFY(panel()->runButton()->isEnabled());
+    QTest::mouseClick(panel()->runButton(), Qt::LeftButton);
+    QVERIFY(panel()->IsRunning());
+    // Matching is [0.30, 0.60) of the run's progress (run_panel.cc).
+    QVERIFY(WaitFor([&] { return !panel()->IsRunning() || panel()->CurrentFraction() > 0.305; },
+                    120000));
+    QVERIFY2(panel()->IsRunning(), "the run finished before matching could be cancelled");
+    QCOMPARE(panel()->CurrentStage(), gui::RunPanel::tr("Matching"));
+    QTest::mouseClick(panel()->cancelButton(), Qt::LeftButton);
+    QVERIFY(WaitFor([&] { return !panel()->IsRunning(); }, 60000));
+    QTest::qWait(50);
+    QVERIFY(panel()->lastOutcome().cancelled);
+    {
+      Workspace ws = OpenWorkspace();
+      QCOMPARE(pipeline::ListRuns(ws).size(), size_t(0));
+      QCOMPARE(ws.ReadAllMatches(matcher_).size(), size_t(0));
+      // The features stage had finished before the cancel: its results are kept, complete.
+      const auto names = ws.ImageNames();
+      QCOMPARE(names.size(), window_->document()->project().images.size());
+      for (const auto& n : names) QVERIFY(ws.FeatureCount(n) > 0);
+    }
+    QCOMPARE(panel()->RunIds().size(), size_t(0));
+
+    QTest::mouseClick(panel()->runButton(), Qt::LeftButton);
+    QVERIFY(WaitFor([&] { return !panel()->IsRunning(); }, 300000));
+    QTest::qWait(50);
+    QVERIFY2(panel()->lastOutcome().ok, panel()->lastOutcome().error.c_str());
+    const int64_t id = panel()->lastOutcome().run_id;
+    QVERIFY(id > 0);
+    QCOMPARE(panel()->RunIds(), std::vector<int64_t>{id});
+    QVERIFY(window_->currentRun());
+    QCOMPARE(window_->currentRun()->info.id, id);
+    Workspace ws = OpenWorkspace();
+    QVERIFY(!ws.ReadAllMatches(matcher_).empty());
+    QCOMPARE(window_->currentRun()->info.matcher, matcher_);
+  }
+
+  // The summary tables show exactly the numbers of report.json. The reference is the file
+  // written by `aerotri-cli run` (a separate process) for the run it stored in the workspace.
+  void reviewTablesEqualReportJson() {
+    const QString out = tmp_.path() + QStringLiteral("/cli_run");
+    QProcess run;
+    run.start(QStringLiteral(AEROTRI_CLI),
+              {QStringLiteral("run"), project_, QStringLiteral("--matcher"),
+               QString::fromStdString(matcher_), QStringLiteral("--out"), out});
+    QVERIFY(run.waitForFinished(300000));
+    QVERIFY2(run.exitCode() == 0, run.readAllStandardError().constData());
+    std::ifstream in((out + QStringLiteral("/report.json")).toStdString());
+    QVERIFY(in.good());
+    const nlohmann::json report = nlohmann::json::parse(in);
+    // The CLI stored its run: reopening the project reviews it (the latest).
+    QVERIFY(window_->OpenProject(project_, false));
+    QVERIFY(window_->currentRun());
+    QCOMPARE(panel()->RunIds().size(), size_t(2));
+    QCOMPARE(window_->currentRun()->info.id, panel()->RunIds().back());
+    window_->ShowView(QStringLiteral("adjustment"));
+    int checked = 0, numbers = 0;
+    for (QTableWidget* t : window_->adjustmentTab()->tables())
+      for (int r = 0; r < t->rowCount(); ++r)
+        for (int c = 0; c < t->columnCount(); ++c) {
+          const QTableWidgetItem* it = t->item(r, c);
+          if (!it || it->data(Qt::UserRole + 1).isNull()) continue;
+          const nlohmann::json::json_pointer ptr(
+              it->data(Qt::UserRole + 1).toString().toStdString());
+          ++checked;
+          if (!report.contains(ptr) || !report.at(ptr).is_number()) {
+            QVERIFY2(it->data(Qt::UserRole).isNull(),
+                     qPrintable(it->data(Qt::UserRole + 1).toString()));
+            continue;
+          }
+          const double want = report.at(ptr).get<double>();
+          QVERIFY2(it->data(Qt::UserRole).isValid(),
+                   qPrintable(it->data(Qt::UserRole + 1).toString()));
+          QCOMPARE(it->data(Qt::UserRole).toDouble(), want);
+          QCOMPARE(it->text(), QString::number(want, 'f', 4));
+          ++numbers;
+        }
+    // reprojection 2x3 + rms, CP and GCP 4x4 each.
+    QCOMPARE(checked, 7 + 16 + 16);
+    QVERIFY(numbers >= 7 + 16);  // the demo has check points; GCP stats exist too
+    // The residual lists are worst first.
+    QTableView* obs = window_->adjustmentTab()->observationList();
+    QVERIFY(obs->model()->rowCount() > 100);
+    double prev = 1e300;
+    for (int r = 0; r < 50; ++r) {
+      const double v = obs->model()->index(r, 3).data().toDouble();
+      QVERIFY(v <= prev + 1e-9);
+      prev = v;
+    }
+    QVERIFY(Shot(QStringLiteral("adjustment.png")));
+    QVERIFY(window_->adjustmentTab()->SavePlots(OutputDir() + QStringLiteral("/plots")).size() ==
+            12);
+  }
+
+  // Double-clicking an observation opens the image view centred on it.
+  void observationDoubleClickOpensImage() {
+    window_->ShowView(QStringLiteral("adjustment"));
+    QTableView* obs = window_->adjustmentTab()->observationList();
+    // The list is the second page of the lists' tab widget.
+    for (QWidget* w = obs->parentWidget(); w; w = w->parentWidget())
+      if (auto* tabs = qobject_cast<QTabWidget*>(w)) {
+        tabs->setCurrentWidget(obs);
+        break;
+      }
+    QTest::qWait(20);
+    const QModelIndex index = obs->model()->index(0, 1);
+    const QString image = index.data().toString();
+    obs->scrollTo(index);
+    const QRect rect = obs->visualRect(index);
+    QVERIFY2(
+        obs->viewport()->rect().contains(rect.center()),
+        qPrintable(QStringLiteral("cell at %1,%2").arg(rect.center().x()).arg(rect.center().y())));
+    // A double click is press, release, press (+ double-click event), release.
+    QTest::mouseClick(obs->viewport(), Qt::LeftButton, Qt::NoModifier, rect.center());
+    QTest::mouseDClick(obs->viewport(), Qt::LeftButton, Qt::NoModifier, rect.center());
+    QCOMPARE(window_->tabs()->currentWidget(), static_cast<QWidget*>(window_->imageTab()));
+    QVERIFY(WaitFor(
+        [&] {
+          return window_->imageTab()->IsImageReady() &&
+                 window_->imageTab()->currentImage() == image.toStdString();
+        },
+        60000));
+    QTest::qWait(50);
+    // The worst observation's pixel is at the view centre.
+    const auto& run = *window_->currentRun();
+    const pipeline::StoredResidual* worst = nullptr;
+    for (const auto& r : run.residuals)
+      if (std::isfinite(r.norm()) && (!worst || r.norm() > worst->norm())) worst = &r;
+    QVERIFY(worst);
+    QCOMPARE(QString::fromStdString(run.cameras[size_t(worst->camera)].name), image);
+    const QPointF c = window_->imageTab()->view()->CentrePx();
+    QVERIFY2(std::hypot(c.x() - worst->pixel.x(), c.y() - worst->pixel.y()) < 1.0,
+             qPrintable(QStringLiteral("%1,%2").arg(c.x()).arg(c.y())));
+  }
+
+  // Clicking a matrix cell opens that pair in the pair inspector, with the workspace's matches.
+  void matrixClickOpensPair() {
+    window_->ShowView(QStringLiteral("graph"));
+    gui::ViewGraphTab* graph = window_->viewGraphTab();
+    QVERIFY(graph->current());
+    const auto& sel = *graph->current();
+    QVERIFY(sel.pairs.size() > 10);
+    QVERIFY(Shot(QStringLiteral("view_graph.png")));
+    // A pair in the middle of the list; click the lower triangle cell (j, i).
+    const pipeline::StoredViewPair pair = sel.pairs[sel.pairs.size() / 2];
+    gui::AdjacencyMatrixView* m = graph->matrix();
+    QCOMPARE(m->size(), int(sel.image_names.size()));
+    const QPointF at = m->CellCentre(pair.j, pair.i);
+    QCOMPARE(m->CellAt(at), std::make_pair(pair.j, pair.i));
+    QTest::mouseClick(m, Qt::LeftButton, Qt::NoModifier, at.toPoint());
+    QCOMPARE(window_->tabs()->currentWidget(), static_cast<QWidget*>(window_->pairTab()));
+    gui::PairTab* pt = window_->pairTab();
+    QCOMPARE(pt->image1(), sel.image_names[size_t(pair.i)]);
+    QCOMPARE(pt->image2(), sel.image_names[size_t(pair.j)]);
+    QVERIFY(WaitFor([&] { return pt->IsReady(); }, 60000));
+    Workspace ws = OpenWorkspace();
+    auto stored = ws.ReadMatches(pt->image1(), pt->image2(), matcher_);
+    if (!stored) stored = ws.ReadMatches(pt->image2(), pt->image1(), matcher_);
+    QVERIFY(stored);
+    QCOMPARE(pt->VerifiedCount(), stored->matches.size());
+    QVERIFY(pt->VerifiedCount() > 20);
+  }
+
+  // Toggling to the DEM: its selection is computed on demand, stored in the workspace, and the
+  // matrix then marks the pairs only one of the scenes selected.
+  void viewGraphTogglesPlaneAndDem() {
+    window_->ShowView(QStringLiteral("graph"));
+    gui::ViewGraphTab* graph = window_->viewGraphTab();
+    QVERIFY(graph->SetScene("plane"));
+    const size_t plane_pairs = graph->current()->pairs.size();
+    if (!graph->SetScene("dem")) {
+      QVERIFY(graph->computeButton()->isEnabled());
+      QTest::mouseClick(graph->computeButton(), Qt::LeftButton);
+      QVERIFY(WaitFor([&] { return !graph->IsComputing(); }, 120000));
+      QTest::qWait(50);
+    }
+    QVERIFY(graph->current());
+    QCOMPARE(graph->current()->scene, std::string("dem"));
+    Workspace ws = OpenWorkspace();
+    const auto stored = pipeline::LoadSelection(ws, pipeline::SceneKind::kDem);
+    QVERIFY(stored);
+    QCOMPARE(stored->pairs.size(), graph->current()->pairs.size());
+    QVERIFY(Shot(QStringLiteral("view_graph_dem.png")));
+    QVERIFY(graph->SetScene("plane"));
+    QCOMPARE(graph->current()->pairs.size(), plane_pairs);
+  }
+
+  // The partner of a hovered matched feature lies on its epipolar line (verified matches pass
+  // a Sampson test of 0.25 px^2); rejected candidates appear on demand.
+  void pairInspectorEpipolarAndRejected() {
+    gui::PairTab* pt = window_->pairTab();
+    QVERIFY(pt->IsReady());
+    const auto& o1 = pt->view1()->overlay();
+    QVERIFY(o1.matched.size() == pt->VerifiedCount());
+    int on_line = 0;
+    for (size_t k = 0; k < o1.matched.size(); k += std::max<size_t>(1, o1.matched.size() / 20)) {
+      pt->HoverAt(0, o1.matched[k]);
+      const auto& o2 = pt->view2()->overlay();
+      QVERIFY(o2.partner);
+      QVERIFY(o2.epipolar.size() >= 2);
+      QVERIFY(o2.window_centre);
+      const double d = DistanceToPolyline(*o2.partner, o2.epipolar);
+      QVERIFY2(d < 3.0,
+               qPrintable(QStringLiteral("match %1: %2 px off its epipolar line").arg(k).arg(d)));
+      ++on_line;
+    }
+    QVERIFY(on_line >= 10);
+    QVERIFY(pt->MedianPredictionError().has_value());
+    pt->rejectedToggle()->setChecked(true);
+    QVERIFY(WaitFor([&] { return pt->IsReady(); }, 60000));
+    QVERIFY(pt->RejectedCount() > 0);
+    QCOMPARE(pt->view1()->overlay().rejected.size(), pt->RejectedCount());
+    pt->HoverAt(0, pt->view1()->overlay().matched.front());
+    QVERIFY(Shot(QStringLiteral("pair.png")));
+  }
+
+  void exportsWriteEveryFormat() {
+    const auto run = window_->currentRun();
+    QVERIFY(run);
+    const QString dir = OutputDir() + QStringLiteral("/export");
+    QDir().mkpath(dir);
+    using gui::ExportKind;
+    const std::pair<ExportKind, QString> kinds[] = {
+        {ExportKind::kReportHtml, dir + QStringLiteral("/report.html")},
+        {ExportKind::kReportPdf, dir + QStringLiteral("/report.pdf")},
+        {ExportKind::kReportJson, dir + QStringLiteral("/report.json")},
+        {ExportKind::kPosesOpk, dir + QStringLiteral("/poses_opk.csv")},
+        {ExportKind::kPosesRpy, dir + QStringLiteral("/poses_rpy.csv")},
+        {ExportKind::kPly, dir + QStringLiteral("/sparse.ply")},
+        {ExportKind::kColmap, dir + QStringLiteral("/colmap")}};
+    for (const auto& [kind, path] : kinds) {
+      const QString error = gui::ExportRun(*run, kind, path, window_->adjustmentTab());
+      QVERIFY2(error.isEmpty(), qPrintable(error));
+    }
+    auto read = [](const QString& p) {
+      QFile f(p);
+      return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    };
+    QVERIFY(read(dir + QStringLiteral("/report.pdf")).startsWith("%PDF"));
+    const QByteArray html = read(dir + QStringLiteral("/report.html"));
+    QCOMPARE(html.count("<svg"), 6);
+    QVERIFY(nlohmann::json::parse(read(dir + QStringLiteral("/report.json")).toStdString()) ==
+            nlohmann::json(run->report));
+    size_t adjusted = 0;
+    for (const auto& c : run->cameras) adjusted += c.adjusted;
+    for (const char* f : {"/poses_opk.csv", "/poses_rpy.csv"}) {
+      const QList<QByteArray> lines = read(dir + QLatin1String(f)).trimmed().split('\n');
+      QCOMPARE(size_t(lines.size()), adjusted + 1);
+    }
+    QVERIFY(
+        read(dir + QStringLiteral("/poses_rpy.csv")).startsWith("name,x,y,z,roll,pitch,heading"));
+    QVERIFY(read(dir + QStringLiteral("/sparse.ply")).startsWith("ply"));
+    for (const char* f : {"/colmap/cameras.txt", "/colmap/images.txt", "/colmap/points3D.txt"})
+      QVERIFY(read(dir + QLatin1String(f)).size() > 100);
+  }
+
+  // Two runs side by side: the CP table's difference column is B - A.
+  void compareTwoRuns() {
+    const auto ids = panel()->RunIds();
+    QCOMPARE(ids.size(), size_t(2));
+    Workspace ws = OpenWorkspace();
+    auto a = std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, ids[0]));
+    auto b = std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, ids[1]));
+    gui::CompareRunsDialog dlg(a, b);
+    QTableWidget* t = dlg.controlTable();
+    for (int r = 0; r < t->rowCount(); ++r) {
+      const QVariant x = t->item(r, 0)->data(Qt::UserRole), y = t->item(r, 1)->data(Qt::UserRole);
+      if (!x.isValid() || !y.isValid()) continue;
+      QCOMPARE(t->item(r, 2)->data(Qt::UserRole).toDouble(), y.toDouble() - x.toDouble());
+    }
+    size_t common = 0;
+    for (const auto& c : a->cameras) common += c.adjusted;
+    QCOMPARE(size_t(dlg.poseTable()->rowCount()), common);
+    dlg.resize(1000, 760);
+    dlg.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dlg));
+    QVERIFY(dlg.grab().save(OutputDir() + QStringLiteral("/compare.png")));
+  }
+
+  // `aerotri --project P --view adjacency|pair|adjustment --screenshot F.png` on the finished
+  // run (the acceptance command of issue #8).
+  void screenshotCommandRendersReviewViews() {
+    for (const char* view : {"adjacency", "pair", "adjustment"}) {
+      const QString png = OutputDir() + QStringLiteral("/cli_%1.png").arg(QLatin1String(view));
+      QFile::remove(png);
+      QProcess p;
+      p.start(QStringLiteral(AEROTRI_GUI),
+              {QStringLiteral("--project"), project_, QStringLiteral("--view"), QLatin1String(view),
+               QStringLiteral("--screenshot"), png, QStringLiteral("--size"),
+               QStringLiteral("1600x1000")});
+      QVERIFY(p.waitForFinished(180000));
+      QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+      QVERIFY(QFileInfo(png).size() > 20000);
+    }
+  }
+
+  void cleanupTestCase() { window_.reset(); }
+};
+
+int main(int argc, char** argv) {
+  QSurfaceFormat format;
+  format.setVersion(3, 2);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  QSurfaceFormat::setDefaultFormat(format);
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("AerotriTest"));
+  QApplication::setApplicationName(QStringLiteral("AerotriGuiReviewTest"));
+  GuiReviewTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_gui_review.moc"
