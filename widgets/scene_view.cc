@@ -19,10 +19,13 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -62,10 +65,16 @@ struct SceneView::Impl {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   std::map<Layer, bool> visible{{Layer::kDem, true},        {Layer::kCameras, true},
                                 {Layer::kFootprints, true}, {Layer::kControlPoints, true},
-                                {Layer::kLabels, true},     {Layer::kSparse, true}};
+                                {Layer::kLabels, true},     {Layer::kSparse, true},
+                                {Layer::kEllipsoids, true}};
   std::map<Layer, std::vector<vtkSmartPointer<vtkProp>>> layers;
   std::map<vtkProp*, int> camera_of_actor;
   QString highlighted;
+  SparseColouring colouring = SparseColouring::kHeight;
+  QString colouring_title;
+  int sparse_count = 0, ellipsoid_count = 0;
+  std::pair<double, double> sparse_range{0.0, 0.0};
+  bool moved_by_user = false;
 
   // Mouse interaction state.
   QPointF press, last;
@@ -262,40 +271,203 @@ struct SceneView::Impl {
       label->PickableOff();
       Add(Layer::kLabels, vtkSmartPointer<vtkProp>(label.Get()));
     }
-    // Sparse cloud.
-    if (!scene.sparse_points.empty()) {
-      vtkNew<vtkPoints> pts;
-      vtkNew<vtkCellArray> verts;
-      for (const auto& X : scene.sparse_points) {
-        if (!X.allFinite()) continue;
-        const vtkIdType id = pts->InsertNextPoint(Local(X).data());
-        verts->InsertNextCell(1, &id);
+    BuildSparse();
+    BuildEllipsoids();
+  }
+
+  // The value a sparse point is coloured by; NaN when unknown.
+  double SparseValue(const SceneSparsePoint& p) const {
+    switch (colouring) {
+      case SparseColouring::kHeight:
+        return p.X.z();
+      case SparseColouring::kReprojectionError:
+        return p.reprojection_px;
+      case SparseColouring::kTrackLength:
+        return p.track_length > 0 ? p.track_length : std::numeric_limits<double>::quiet_NaN();
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
+  void BuildSparse() {
+    sparse_count = 0;
+    if (scene.sparse.empty()) return;
+    vtkNew<vtkPoints> pts;
+    vtkNew<vtkCellArray> verts;
+    vtkNew<vtkFloatArray> values;
+    std::vector<double> finite;
+    for (const auto& p : scene.sparse) {
+      if (!p.X.allFinite()) continue;
+      const vtkIdType id = pts->InsertNextPoint(Local(p.X).data());
+      verts->InsertNextCell(1, &id);
+      const double v = SparseValue(p);
+      values->InsertNextValue(static_cast<float>(v));
+      if (std::isfinite(v)) finite.push_back(v);
+    }
+    sparse_count = static_cast<int>(pts->GetNumberOfPoints());
+    // Colour range: 2nd..98th percentile (a few wild points must not wash out the rest);
+    // reprojection errors from 0, track lengths from 2.
+    double lo = 0, hi = 1;
+    if (!finite.empty()) {
+      std::sort(finite.begin(), finite.end());
+      lo = finite[static_cast<size_t>(0.02 * (finite.size() - 1))];
+      hi = finite[static_cast<size_t>(0.98 * (finite.size() - 1))];
+    }
+    if (colouring == SparseColouring::kReprojectionError) lo = 0;
+    if (colouring == SparseColouring::kTrackLength) {
+      lo = 2;
+      hi = std::max(hi, 3.0);
+    }
+    if (!(hi > lo)) hi = lo + 1;
+    sparse_range = {lo, hi};
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(pts);
+    poly->SetVerts(verts);
+    poly->GetPointData()->SetScalars(values);
+    vtkNew<vtkColorTransferFunction> ctf;
+    if (colouring == SparseColouring::kHeight) {
+      ctf->AddRGBPoint(lo, 0.2, 0.3, 0.9);
+      ctf->AddRGBPoint(0.5 * (lo + hi), 0.3, 0.9, 0.5);
+      ctf->AddRGBPoint(hi, 0.95, 0.35, 0.2);
+    } else if (colouring == SparseColouring::kReprojectionError) {
+      // Good points green, bad ones red: errors matter, small ones do not.
+      ctf->AddRGBPoint(lo, 0.2, 0.85, 0.3);
+      ctf->AddRGBPoint(0.5 * (lo + hi), 0.95, 0.85, 0.2);
+      ctf->AddRGBPoint(hi, 0.95, 0.15, 0.15);
+    } else {
+      // Short tracks (weak points) red, long ones blue.
+      ctf->AddRGBPoint(lo, 0.95, 0.2, 0.2);
+      ctf->AddRGBPoint(0.5 * (lo + hi), 0.95, 0.9, 0.3);
+      ctf->AddRGBPoint(hi, 0.25, 0.45, 0.95);
+    }
+    ctf->SetNanColor(0.6, 0.6, 0.6);
+    ctf->ClampingOn();
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(poly);
+    mapper->SetLookupTable(ctf);
+    mapper->SetScalarRange(lo, hi);
+    mapper->ScalarVisibilityOn();
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetPointSize(2.5);
+    actor->PickableOff();
+    Add(Layer::kSparse, actor);
+    vtkNew<vtkScalarBarActor> bar;
+    bar->SetLookupTable(ctf);
+    bar->SetTitle(colouring_title.toUtf8().constData());
+    bar->SetNumberOfLabels(5);
+    bar->SetMaximumWidthInPixels(90);
+    bar->SetMaximumHeightInPixels(300);
+    bar->SetPosition(0.9, 0.05);
+    bar->GetTitleTextProperty()->SetFontSize(13);
+    bar->GetLabelTextProperty()->SetFontSize(12);
+    bar->SetLabelFormat(colouring == SparseColouring::kTrackLength ? "%.0f" : "%.2f");
+    bar->PickableOff();
+    Add(Layer::kSparse, vtkSmartPointer<vtkProp>(bar.Get()));
+  }
+
+  void BuildEllipsoids() {
+    ellipsoid_count = 0;
+    if (scene.ellipsoids.empty()) return;
+    // A unit sphere (latitude/longitude net) mapped through each covariance's square root.
+    constexpr int kLat = 8, kLon = 16;
+    std::vector<Eigen::Vector3d> unit;
+    for (int i = 0; i <= kLat; ++i) {
+      const double th = M_PI * i / kLat;
+      for (int j = 0; j < kLon; ++j) {
+        const double ph = 2 * M_PI * j / kLon;
+        unit.emplace_back(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
       }
+    }
+    for (bool camera : {false, true}) {
+      vtkNew<vtkPoints> pts;
+      vtkNew<vtkCellArray> tris;
+      for (const auto& e : scene.ellipsoids) {
+        if (e.camera != camera || !e.centre.allFinite() || !e.covariance.allFinite()) continue;
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(
+            0.5 * (e.covariance + e.covariance.transpose()));
+        if (eig.info() != Eigen::Success) continue;
+        const Eigen::Matrix3d A = eig.eigenvectors() *
+                                  eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() *
+                                  scene.ellipsoid_scale;
+        const vtkIdType base = pts->GetNumberOfPoints();
+        for (const auto& u : unit) pts->InsertNextPoint(Local(e.centre + A * u).data());
+        for (int i = 0; i < kLat; ++i)
+          for (int j = 0; j < kLon; ++j) {
+            const vtkIdType a = base + i * kLon + j, b = base + i * kLon + (j + 1) % kLon;
+            const vtkIdType c = a + kLon, d = b + kLon;
+            const vtkIdType t1[3] = {a, c, d}, t2[3] = {a, d, b};
+            tris->InsertNextCell(3, t1);
+            tris->InsertNextCell(3, t2);
+          }
+        ++ellipsoid_count;
+      }
+      if (pts->GetNumberOfPoints() == 0) continue;
       vtkNew<vtkPolyData> poly;
       poly->SetPoints(pts);
-      poly->SetVerts(verts);
-      auto actor = MakeActor(poly, 0.85, 0.85, 0.85);
-      actor->GetProperty()->SetPointSize(2.0);
+      poly->SetPolys(tris);
+      auto actor = camera ? MakeActor(poly, 0.4, 0.7, 1.0) : MakeActor(poly, 1.0, 0.55, 0.1);
+      actor->GetProperty()->SetOpacity(0.7);
       actor->PickableOff();
-      Add(Layer::kSparse, actor);
+      Add(Layer::kEllipsoids, actor);
+    }
+    if (!scene.ellipsoid_caption.isEmpty() && ellipsoid_count > 0) {
+      vtkNew<vtkTextActor> caption;
+      caption->SetInput(scene.ellipsoid_caption.toUtf8().constData());
+      caption->GetTextProperty()->SetFontSize(14);
+      caption->GetTextProperty()->SetColor(1.0, 0.8, 0.5);
+      caption->SetDisplayPosition(10, 10);
+      caption->PickableOff();
+      Add(Layer::kEllipsoids, vtkSmartPointer<vtkProp>(caption.Get()));
     }
   }
 
-  void Reset() {
-    vtkCamera* cam = renderer->GetActiveCamera();
-    double b[6];
-    renderer->ComputeVisiblePropBounds(b);
-    if (b[0] > b[1]) {
-      b[0] = b[2] = b[4] = -10;
-      b[1] = b[3] = b[5] = 10;
+  // XYZ box (local coordinates) of what a reset frames: cameras, footprints, DEM, control
+  // points. The sparse cloud is left out (a few far outliers would shrink the block).
+  Eigen::AlignedBox3d FrameBox() const {
+    Eigen::AlignedBox3d box;
+    auto add = [&](const Eigen::Vector3d& X) {
+      if (X.allFinite()) box.extend((X - origin).eval());
+    };
+    for (const auto& c : scene.cameras) {
+      add(c.C);
+      for (const auto& v : c.footprint) add(v);
     }
-    const double cx = 0.5 * (b[0] + b[1]), cy = 0.5 * (b[2] + b[3]), cz = 0.5 * (b[4] + b[5]);
-    const double tilt = 30.0 * M_PI / 180.0;  // from the vertical, looking north
-    cam->SetFocalPoint(cx, cy, cz);
-    cam->SetPosition(cx, cy - std::sin(tilt), cz + std::cos(tilt));
-    cam->SetViewUp(0, 1, 0);
+    for (const auto& v : scene.dem.vertices) add(v);
+    for (const auto& p : scene.points) add(p.X);
+    if (box.isEmpty())
+      for (const auto& p : scene.sparse) add(p.X);
+    if (box.isEmpty())
+      box = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-10), Eigen::Vector3d::Constant(10));
+    return box;
+  }
+
+  // Looks from the south at a 30 degree tilt from the vertical and backs off just far enough
+  // that every corner of FrameBox() is inside the view frustum (both angles of the viewport's
+  // aspect ratio), plus a 5% margin.
+  void Reset(int width_px, int height_px) {
+    moved_by_user = false;
+    vtkCamera* cam = renderer->GetActiveCamera();
+    const Eigen::AlignedBox3d box = FrameBox();
+    const Eigen::Vector3d c = box.center();
+    const double tilt = 30.0 * M_PI / 180.0;
+    const Eigen::Vector3d dir(0, std::sin(tilt), -std::cos(tilt));  // camera -> focal point
+    const Eigen::Vector3d up = Eigen::Vector3d(0, std::cos(tilt), std::sin(tilt));
+    const Eigen::Vector3d right = dir.cross(up);
+    const double tan_v = std::tan(0.5 * cam->GetViewAngle() * M_PI / 180.0);
+    const double tan_h = tan_v * std::max(1, width_px) / std::max(1, height_px);
+    double dist = 1.0;
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3d q = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)) - c;
+      const double along = q.dot(dir);
+      dist = std::max(dist, std::abs(q.dot(right)) / tan_h - along);
+      dist = std::max(dist, std::abs(q.dot(up)) / tan_v - along);
+    }
+    dist *= 1.05;
+    const Eigen::Vector3d pos = c - dist * dir;
+    cam->SetFocalPoint(c.x(), c.y(), c.z());
+    cam->SetPosition(pos.x(), pos.y(), pos.z());
+    cam->SetViewUp(up.x(), up.y(), up.z());
     cam->OrthogonalizeViewUp();
-    renderer->ResetCamera(b);
     renderer->ResetCameraClippingRange();
   }
 };
@@ -371,6 +543,51 @@ void SceneView::SetHighlightedCamera(const QString& name) {
   update();
 }
 
+void SceneView::SetSparseColouring(SparseColouring colouring, const QString& title) {
+  if (colouring == impl_->colouring && title == impl_->colouring_title) return;
+  impl_->colouring = colouring;
+  impl_->colouring_title = title;
+  impl_->Build();
+  update();
+}
+
+bool SceneView::ViewMovedByUser() const {
+  return impl_->moved_by_user;
+}
+
+int SceneView::SparsePointCount() const {
+  return impl_->sparse_count;
+}
+
+int SceneView::EllipsoidCount() const {
+  return impl_->ellipsoid_count;
+}
+
+std::pair<double, double> SceneView::SparseColourRange() const {
+  return impl_->sparse_range;
+}
+
+const SceneData& SceneView::scene() const {
+  return impl_->scene;
+}
+
+std::optional<QPointF> SceneView::ProjectToWidget(const Eigen::Vector3d& enu) const {
+  vtkRenderer* r = impl_->renderer;
+  const Eigen::Vector3f local = impl_->Local(enu);
+  // In front of the viewer: positive distance along the view direction.
+  double pos[3], fp[3];
+  r->GetActiveCamera()->GetPosition(pos);
+  r->GetActiveCamera()->GetFocalPoint(fp);
+  const Eigen::Vector3d P(pos[0], pos[1], pos[2]), F(fp[0], fp[1], fp[2]);
+  if ((local.cast<double>() - P).dot(F - P) <= 0) return std::nullopt;
+  r->SetWorldPoint(local.x(), local.y(), local.z(), 1.0);
+  r->WorldToDisplay();
+  double d[3];
+  r->GetDisplayPoint(d);
+  const double dpr = devicePixelRatioF();
+  return QPointF(d[0] / dpr, height() - d[1] / dpr);
+}
+
 int SceneView::CameraActorCount() const {
   int n = 0;
   vtkPropCollection* props = impl_->renderer->GetViewProps();
@@ -412,7 +629,7 @@ void SceneView::paintGL() {
   const int w = std::max(1, int(width() * dpr)), h = std::max(1, int(height() * dpr));
   d->window->SetSize(w, h);
   if (d->pending_reset) {
-    d->Reset();
+    d->Reset(w, h);
     d->pending_reset = false;
   }
   d->in_paint = true;
@@ -446,6 +663,7 @@ void SceneView::mouseMoveEvent(QMouseEvent* e) {
   const QPointF total = e->position() - d->press;
   if (std::hypot(total.x(), total.y()) > kClickSlop) d->moved = true;
   if (!d->moved) return;
+  d->moved_by_user = true;
   vtkCamera* cam = d->renderer->GetActiveCamera();
   if (d->button == Qt::LeftButton) {
     cam->Azimuth(-delta.x() * 0.4);
@@ -487,6 +705,7 @@ void SceneView::mouseReleaseEvent(QMouseEvent* e) {
 void SceneView::wheelEvent(QWheelEvent* e) {
   const double steps = e->angleDelta().y() / 120.0;
   if (steps != 0) {
+    impl_->moved_by_user = true;
     impl_->renderer->GetActiveCamera()->Dolly(std::pow(1.15, steps));
     update();
   }

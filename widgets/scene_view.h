@@ -2,8 +2,9 @@
 // SceneView: the 3D scene of a block (VTK inside a Qt 6 QOpenGLWidget).
 //
 // Shows the DEM surface coloured by height, camera pyramids, image footprints, GCPs (red) and
-// check points (green) with labels, and the sparse cloud. Layers can be toggled; clicking a
-// camera pyramid emits cameraPicked() with the image name.
+// check points (green) with labels, the sparse cloud (coloured by height, reprojection error or
+// track length, with a colour bar) and a-posteriori error ellipsoids. Layers can be toggled;
+// clicking a camera pyramid emits cameraPicked() with the image name.
 //
 // Frames: every coordinate in SceneData is in the project ENU computation frame (metres,
 // DESIGN.md §3). The view subtracts SceneData::origin (default: the mean camera centre) before
@@ -16,10 +17,13 @@
 
 #include <Eigen/Core>
 #include <QOpenGLWidget>
+#include <QPointF>
 #include <QString>
 #include <array>
 #include <limits>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace aerotri {
@@ -41,6 +45,21 @@ struct ScenePoint {
   bool gcp = true;                              // false: check point
 };
 
+// A point of the sparse cloud with what it can be coloured by.
+struct SceneSparsePoint {
+  Eigen::Vector3d X = Eigen::Vector3d::Zero();                        // ENU
+  double reprojection_px = std::numeric_limits<double>::quiet_NaN();  // mean, pixels
+  int track_length = 0;                                               // observing images
+};
+
+// An error ellipsoid: centre and 3x3 covariance (ENU, m^2), drawn at SceneData::ellipsoid_scale
+// times its 1-sigma size.
+struct SceneEllipsoid {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  bool camera = false;  // camera centre (blue) or control point (orange)
+};
+
 // A triangulated surface (DEM TIN or regular grid), ENU.
 struct SceneMesh {
   std::vector<Eigen::Vector3d> vertices;
@@ -51,7 +70,10 @@ struct SceneData {
   std::vector<SceneCamera> cameras;
   std::vector<ScenePoint> points;
   SceneMesh dem;
-  std::vector<Eigen::Vector3d> sparse_points;  // ENU
+  std::vector<SceneSparsePoint> sparse;
+  std::vector<SceneEllipsoid> ellipsoids;
+  double ellipsoid_scale = 1.0;  // exaggeration of the 1-sigma ellipsoids
+  QString ellipsoid_caption;     // shown in the view's corner while ellipsoids are visible
   // Pyramid depth, metres along the viewing direction; <= 0: 15% of the mean camera height
   // above the lowest scene point.
   double pyramid_depth = 0.0;
@@ -62,7 +84,8 @@ struct SceneData {
 class SceneView : public QOpenGLWidget {
   Q_OBJECT
  public:
-  enum class Layer { kDem, kCameras, kFootprints, kControlPoints, kLabels, kSparse };
+  enum class Layer { kDem, kCameras, kFootprints, kControlPoints, kLabels, kSparse, kEllipsoids };
+  enum class SparseColouring { kHeight, kReprojectionError, kTrackLength };
 
   explicit SceneView(QWidget* parent = nullptr);
   ~SceneView() override;
@@ -72,13 +95,27 @@ class SceneView : public QOpenGLWidget {
   void SetScene(const SceneData& scene, bool reset_view = false);
   void SetLayerVisible(Layer layer, bool visible);
   bool LayerVisible(Layer layer) const;
-  // Looks at the whole block from above at a 30 degree tilt.
+  // Colours the sparse cloud; `title` labels the colour bar (translated by the caller).
+  void SetSparseColouring(SparseColouring colouring, const QString& title);
+  // Looks at the whole block (cameras, footprints, DEM, control points) from the south at a
+  // 30 degree tilt from the vertical, as close as the view's aspect ratio allows.
   void ResetView();
+  // The user rotated, panned or zoomed since the last reset.
+  bool ViewMovedByUser() const;
   // Highlights one camera (the image shown in the image tab); empty clears.
   void SetHighlightedCamera(const QString& name);
 
-  // Instrumentation: number of camera pyramid actors in the renderer (one per camera).
+  // Instrumentation: number of camera pyramid actors in the renderer (one per camera), points
+  // of the sparse cloud actor, ellipsoids drawn, and the rendered colour range of the cloud.
   int CameraActorCount() const;
+  // The scene last given to SetScene().
+  const SceneData& scene() const;
+  // Where an ENU point appears in the widget after the last paint (widget pixels, y down);
+  // nullopt when it is behind the viewer.
+  std::optional<QPointF> ProjectToWidget(const Eigen::Vector3d& enu) const;
+  int SparsePointCount() const;
+  int EllipsoidCount() const;
+  std::pair<double, double> SparseColourRange() const;
 
  signals:
   void cameraPicked(const QString& name);

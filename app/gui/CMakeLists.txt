@@ -5,6 +5,7 @@ add_library(aerotri_gui_lib STATIC
   adjustment_tab.cc adjustment_tab.h
   automation.cc automation.h
   autosave.cc autosave.h
+  dialogs.cc dialogs.h
   docks.cc docks.h
   document.cc document.h
   export_actions.cc export_actions.h
@@ -13,6 +14,7 @@ add_library(aerotri_gui_lib STATIC
   main_window.cc main_window.h
   pair_tab.cc pair_tab.h
   points_tab.cc points_tab.h
+  problem_text.cc problem_text.h
   run_panel.cc run_panel.h
   scene_tab.cc scene_tab.h
   view_graph_tab.cc view_graph_tab.h)

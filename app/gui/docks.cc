@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include "app/gui/document.h"
+#include "app/gui/problem_text.h"
 #include "core/dem/raster.h"
 
 namespace aerotri::gui {
@@ -180,7 +181,8 @@ static std::vector<Problem> DemCoverageProblems(const Document& doc, const Proje
       pr.severity = Problem::Severity::kWarning;
       pr.kind = "image";
       pr.id = owner[i];
-      pr.message = "footprint reaches outside the DEM (the plane is used there)";
+      pr.message = ProblemsList::tr("footprint reaches outside the DEM (the plane is used there)")
+                       .toStdString();
       out.push_back(pr);
     }
   } catch (const std::exception& e) {
@@ -226,9 +228,11 @@ void ProblemsList::Refresh() {
     auto* it = new QTreeWidgetItem(this);
     it->setText(0, p.IsError() ? tr("error") : tr("warning"));
     it->setForeground(0, p.IsError() ? QColor(200, 30, 30) : QColor(190, 120, 0));
-    it->setText(1, p.id.empty() ? Q(p.kind) : Q(p.kind) + QStringLiteral(" ") + Q(p.id));
-    it->setText(2, Q(p.message));
-    it->setToolTip(2, Q(p.message));
+    const QString kind = ProblemKind(p.kind);
+    const QString message = ProblemMessage(p);
+    it->setText(1, p.id.empty() ? kind : kind + QStringLiteral(" ") + Q(p.id));
+    it->setText(2, message);
+    it->setToolTip(2, message);
     it->setData(0, kRefRole, static_cast<int>(i));
     (p.IsError() ? errors : warnings)++;
   }

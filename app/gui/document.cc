@@ -6,6 +6,7 @@
 #include <QUndoCommand>
 #include <algorithm>
 
+#include "core/pipeline/run_store.h"
 #include "core/sfm/triangulation.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
@@ -92,9 +93,14 @@ void Document::Reset(Project project, const QString& path) {
   project_ = std::move(project);
   file_path_ = path;
   pose_override_.clear();
+  const bool had_run = run_ != nullptr;
+  run_.reset();
+  run_pose_.clear();
+  run_sensor_.clear();
   geometry_valid_ = false;
   positions_.clear();
   undo_.setClean();
+  if (had_run) emit runChanged();
   emit changed();
   emit fileChanged();
 }
@@ -170,6 +176,7 @@ void Document::EnsureGeometry() const {
   georef_.reset();
   georef_error_.clear();
   poses_.clear();
+  measured_poses_.clear();
   positions_.clear();
   try {
     // Georeference is not movable: construct in place (guaranteed copy elision).
@@ -180,11 +187,16 @@ void Document::EnsureGeometry() const {
   }
   for (const Image& img : project_.images) {
     try {
-      if (auto pose = MeasuredPose(project_, img, *georef_)) poses_[img.name] = *pose;
+      if (auto pose = MeasuredPose(project_, img, *georef_)) {
+        poses_[img.name] = *pose;
+        measured_poses_[img.name] = *pose;
+      }
     } catch (const std::exception& e) {
       LogWarning("image '" + img.name + "': no pose: " + e.what());
     }
   }
+  for (const auto& [name, pose] : run_pose_)
+    if (project_.FindImage(name)) poses_[name] = pose;
   for (const auto& [name, pose] : pose_override_) poses_[name] = pose;
 }
 
@@ -205,7 +217,24 @@ std::optional<Pose> Document::ImagePose(const std::string& image) const {
   return it->second;
 }
 
+std::optional<Pose> Document::MeasuredImagePose(const std::string& image) const {
+  EnsureGeometry();
+  auto it = measured_poses_.find(image);
+  if (it == measured_poses_.end()) return std::nullopt;
+  return it->second;
+}
+
 const Intrinsics* Document::ImageIntrinsics(const std::string& image) const {
+  if (auto it = run_sensor_.find(image); it != run_sensor_.end()) {
+    // Only while the image still has the sensor size the run adjusted (the project may have
+    // changed since).
+    const Intrinsics* k = ImageIntrinsicsMeasured(image);
+    if (k && k->width == it->second.width && k->height == it->second.height) return &it->second;
+  }
+  return ImageIntrinsicsMeasured(image);
+}
+
+const Intrinsics* Document::ImageIntrinsicsMeasured(const std::string& image) const {
   const Image* img = project_.FindImage(image);
   if (!img) return nullptr;
   const Sensor* s = project_.FindSensor(img->sensor);
@@ -306,6 +335,39 @@ void Document::SetPoseOverride(const std::string& image, std::optional<Pose> pos
   else
     pose_override_.erase(image);
   NotifyChanged(true);
+}
+
+void Document::SetRun(std::shared_ptr<const pipeline::StoredRun> run) {
+  run_ = std::move(run);
+  run_pose_.clear();
+  run_sensor_.clear();
+  if (run_) {
+    geometry_valid_ = false;
+    const geo::Georeference* g = georef();
+    const auto same = [](const geo::Geodetic& a, const geo::Geodetic& b) {
+      return std::abs(a.lat_deg - b.lat_deg) < 1e-9 && std::abs(a.lon_deg - b.lon_deg) < 1e-9 &&
+             std::abs(a.h - b.h) < 1e-4;
+    };
+    if (!g || run_->crs != project_.crs || !same(run_->origin, g->frame().origin())) {
+      // Poses in another frame would put every suggestion off by the frame difference.
+      LogWarning("run " + std::to_string(run_->info.id) +
+                 ": made in another CRS or ENU origin than the project now has; its adjusted "
+                 "poses are not used");
+    } else {
+      for (const pipeline::StoredCamera& c : run_->cameras) {
+        if (!c.adjusted || !project_.FindImage(c.name)) continue;
+        run_pose_[c.name] = c.pose;
+        if (c.sensor >= 0 && c.sensor < static_cast<int>(run_->sensors.size()))
+          run_sensor_[c.name] = run_->sensors[static_cast<size_t>(c.sensor)].intrinsics;
+      }
+    }
+  }
+  NotifyChanged(true);
+  emit runChanged();
+}
+
+int Document::AdjustedImageCount() const {
+  return static_cast<int>(run_pose_.size());
 }
 
 void Document::NotifyChanged(bool geometry) {

@@ -11,8 +11,11 @@
 //    from its observations (core/sfm) once it has >= 2, else its surveyed coordinates;
 //    with exactly one observation, the ray of that observation cut at the surveyed height;
 //  - suggestions: the projection of that position into every image (ProjectPoint).
-// Poses are the measured ones until an adjustment exists (a later issue wires adjusted poses
-// in through SetPoseOverride()).
+// Poses are the measured ones until an adjustment exists. SetRun() installs a stored pipeline
+// run (core/pipeline/run_store.h): for every image the run adjusted, its adjusted pose and its
+// sensor's adjusted intrinsics replace the measured ones, so suggestions, re-triangulation and
+// the scene follow the adjustment. A run made in another ENU frame or CRS than the project's
+// current one is not applied (logged). MeasuredPose() keeps the GPS/INS pose available.
 //
 // GUI-thread only.
 
@@ -31,6 +34,10 @@
 #include "core/project/project.h"
 
 namespace aerotri {
+namespace pipeline {
+struct StoredRun;
+}  // namespace pipeline
+
 namespace gui {
 
 // Where a suggestion for a point falls in one image.
@@ -87,7 +94,9 @@ class Document : public QObject {
   const geo::Georeference* georef() const;
   QString georefError() const;  // why georef() is null
   std::optional<Pose> ImagePose(const std::string& image) const;
-  const Intrinsics* ImageIntrinsics(const std::string& image) const;
+  // The pose from GPS/INS (no adjustment, no override).
+  std::optional<Pose> MeasuredImagePose(const std::string& image) const;
+  const Intrinsics* ImageIntrinsics(const std::string& image) const;  // adjusted when in the run
   PointPosition PointPositionOf(const std::string& point_id) const;
   // Suggestions for a point in every image with a pose, inside ones first by distance from the
   // image centre, then the rest.
@@ -95,8 +104,15 @@ class Document : public QObject {
   // The surveyed point in ENU, nullopt if not finite or no georeference.
   std::optional<Eigen::Vector3d> SurveyedEnu(const ControlPoint& p) const;
 
-  // Replaces a measured pose (adjusted poses, later issue); nullopt removes the override.
+  // Replaces a measured pose; nullopt removes the override.
   void SetPoseOverride(const std::string& image, std::optional<Pose> pose);
+
+  // The adjustment in use (see the header comment); null: measured poses. Opening or creating a
+  // project clears it.
+  void SetRun(std::shared_ptr<const pipeline::StoredRun> run);
+  const std::shared_ptr<const pipeline::StoredRun>& run() const { return run_; }
+  // Number of images whose pose comes from the run.
+  int AdjustedImageCount() const;
 
   // ---- edits (each pushes one undoable command)
   void SetObservation(const std::string& point_id, const std::string& image, Eigen::Vector2d px);
@@ -115,15 +131,20 @@ class Document : public QObject {
  signals:
   void changed();
   void fileChanged();  // path or modified state changed (window title)
+  void runChanged();   // SetRun()
 
  private:
   void Reset(Project project, const QString& path);
+  const Intrinsics* ImageIntrinsicsMeasured(const std::string& image) const;
   void EnsureGeometry() const;
 
   Project project_;
   QString file_path_;
   QUndoStack undo_;
   std::map<std::string, Pose> pose_override_;
+  std::shared_ptr<const pipeline::StoredRun> run_;
+  std::map<std::string, Pose> run_pose_;          // per image, from run_
+  std::map<std::string, Intrinsics> run_sensor_;  // per image, from run_
   std::filesystem::path temp_workspace_;
 
   // Lazily computed caches.
@@ -131,6 +152,7 @@ class Document : public QObject {
   mutable std::unique_ptr<geo::Georeference> georef_;
   mutable QString georef_error_;
   mutable std::map<std::string, Pose> poses_;
+  mutable std::map<std::string, Pose> measured_poses_;
   mutable std::map<std::string, PointPosition> positions_;
 };
 

@@ -2,15 +2,17 @@
 // action reads with the core importers (core/project/importers.h), edits a copy of the project
 // and replaces the document's project through one undoable command. Bad input shows the
 // importer's message, which names file, line and item; the project is left unchanged.
+// Every question goes through MainWindow::dialogs() (app/gui/dialogs.h), so GUI tests can
+// answer them.
 
-#include <QFileDialog>
+#include <QAction>
 #include <QFileInfo>
-#include <QInputDialog>
 #include <QMenu>
-#include <QMessageBox>
 
+#include "app/gui/dialogs.h"
 #include "app/gui/document.h"
 #include "app/gui/main_window.h"
+#include "core/dem/raster.h"
 #include "core/project/importers.h"
 #include "core/project/new_project.h"
 #include "core/util/log.h"
@@ -30,60 +32,60 @@ bool Try(MainWindow* w, const QString& what, F&& f) {
     return true;
   } catch (const std::exception& e) {
     LogError(S(what) + ": " + e.what());
-    QMessageBox::warning(w, what, QString::fromStdString(e.what()));
+    w->dialogs()->Warning(w, what, QString::fromStdString(e.what()));
     return false;
   }
 }
 
 std::optional<std::string> AskCrs(MainWindow* w, const QString& title, const QString& initial) {
-  bool ok = false;
-  const QString crs = QInputDialog::getText(
+  const std::optional<QString> crs = w->dialogs()->Text(
       w, title, MainWindow::tr("CRS of the file (EPSG code, PROJ string, or wgs84 / egm96 / utm):"),
-      QLineEdit::Normal, initial, &ok);
-  if (!ok || crs.trimmed().isEmpty()) return std::nullopt;
-  return S(crs.trimmed());
+      initial);
+  if (!crs || crs->trimmed().isEmpty()) return std::nullopt;
+  return S(crs->trimmed());
 }
 
 void ImportImagesAndPoses(MainWindow* w) {
   Document* doc = w->document();
-  const QString dir =
-      QFileDialog::getExistingDirectory(w, MainWindow::tr("Folder with the images"));
+  const QString dir = w->dialogs()->OpenDirectory(w, MainWindow::tr("Folder with the images"));
   if (dir.isEmpty()) return;
   NewProjectOptions opt;
   opt.images_dir = S(dir);
   opt.project_file = doc->filePath().isEmpty()
                          ? std::filesystem::path(S(dir)).parent_path() / "project.json"
                          : std::filesystem::path(S(doc->filePath()));
-  const QString csv = QFileDialog::getOpenFileName(
-      w, MainWindow::tr("Image list with poses (cancel: GPS from EXIF)"), dir,
-      MainWindow::tr("CSV files (*.csv *.txt);;All files (*)"));
+  const QString csv =
+      w->dialogs()->OpenFile(w, MainWindow::tr("Image list with poses (cancel: GPS from EXIF)"),
+                             dir, MainWindow::tr("CSV files (*.csv *.txt);;All files (*)"));
   if (!csv.isEmpty()) {
     auto crs = AskCrs(w, MainWindow::tr("Poses CRS"), QStringLiteral("wgs84"));
     if (!crs) return;
     opt.poses_csv = S(csv);
     opt.poses_crs = *crs;
-    bool ok = false;
     const QStringList conventions = {QStringLiteral("auto"), QStringLiteral("rpy"),
                                      QStringLiteral("opk")};
-    const QString att = QInputDialog::getItem(
+    const std::optional<QString> att = w->dialogs()->Item(
         w, MainWindow::tr("Attitude"),
         MainWindow::tr(
             "Attitude columns: auto, rpy (INS roll/pitch/heading), opk (omega/phi/kappa)"),
-        conventions, 0, false, &ok);
-    if (!ok) return;
+        conventions, 0);
+    if (!att) return;
     if (!Try(w, MainWindow::tr("Import images"),
-             [&] { opt.attitude = ParseAttitudeConvention(S(att)); }))
+             [&] { opt.attitude = ParseAttitudeConvention(S(*att)); }))
       return;
   }
-  bool ok = false;
-  const double f_px = QInputDialog::getDouble(
-      w, MainWindow::tr("Sensor"), MainWindow::tr("Focal length in pixels (0: from EXIF):"), 0, 0,
-      1e6, 2, &ok);
-  if (!ok) return;
-  if (f_px > 0) opt.f_px = f_px;
+  const std::optional<double> f_px =
+      w->dialogs()->Number(w, MainWindow::tr("Sensor"),
+                           MainWindow::tr("Focal length in pixels (0: from EXIF):"), 0, 0, 1e6, 2);
+  if (!f_px) return;
+  if (*f_px > 0) opt.f_px = *f_px;
   if (!doc->project().crs.empty() && !doc->project().images.empty()) opt.crs = doc->project().crs;
   Try(w, MainWindow::tr("Import images"), [&] {
     Project imported = CreateProject(opt, Progress::Null());
+    // An untitled project has no folder the relative image paths could be resolved against:
+    // keep them absolute (SaveProject makes them relative to wherever the project is saved).
+    if (doc->filePath().isEmpty())
+      for (Image& img : imported.images) img.path = imported.Resolve(img.path).string();
     Project merged = doc->project();
     if (merged.images.empty()) {
       // Nothing to merge with: take the imported block, keep existing control points and DEM.
@@ -111,8 +113,8 @@ void ImportImagesAndPoses(MainWindow* w) {
 void ImportPoses(MainWindow* w) {
   Document* doc = w->document();
   const QString csv =
-      QFileDialog::getOpenFileName(w, MainWindow::tr("Image list with poses"), QString(),
-                                   MainWindow::tr("CSV files (*.csv *.txt);;All files (*)"));
+      w->dialogs()->OpenFile(w, MainWindow::tr("Image list with poses"), QString(),
+                             MainWindow::tr("CSV files (*.csv *.txt);;All files (*)"));
   if (csv.isEmpty()) return;
   auto crs = AskCrs(w, MainWindow::tr("Poses CRS"), QString::fromStdString(doc->project().crs));
   if (!crs) return;
@@ -140,7 +142,7 @@ void ImportExif(MainWindow* w) {
 
 void ImportControl(MainWindow* w, bool odm) {
   Document* doc = w->document();
-  const QString file = QFileDialog::getOpenFileName(
+  const QString file = w->dialogs()->OpenFile(
       w, odm ? MainWindow::tr("OpenDroneMap gcp_list.txt") : MainWindow::tr("Control points CSV"),
       QString(),
       odm ? MainWindow::tr("GCP lists (*.txt);;All files (*)")
@@ -165,37 +167,47 @@ void ImportControl(MainWindow* w, bool odm) {
 
 void ImportDem(MainWindow* w) {
   Document* doc = w->document();
-  const QString file = QFileDialog::getOpenFileName(
+  const QString file = w->dialogs()->OpenFile(
       w, MainWindow::tr("DEM raster"), QString(),
       MainWindow::tr("Rasters (*.tif *.tiff *.hgt *.dem *.dt1 *.dt2 *.asc *.img);;All files (*)"));
   if (file.isEmpty()) return;
-  bool ok = false;
   const QStringList items = {MainWindow::tr("EGM96 (orthometric, e.g. SRTM, Copernicus)"),
                              MainWindow::tr("ellipsoidal (WGS84)")};
-  const QString v =
-      QInputDialog::getItem(w, MainWindow::tr("DEM heights"),
-                            MainWindow::tr("Heights in this DEM are:"), items, 0, false, &ok);
-  if (!ok) return;
-  Project p = doc->project();
-  DemRef dem;
-  dem.path = QFileInfo(file).absoluteFilePath().toStdString();
-  dem.vertical = v == items[1] ? DemRef::Vertical::kEllipsoidal : DemRef::Vertical::kEgm96;
-  p.dem = dem;
-  doc->ReplaceProject(p, MainWindow::tr("Set DEM"));
+  const std::optional<QString> v = w->dialogs()->Item(
+      w, MainWindow::tr("DEM heights"), MainWindow::tr("Heights in this DEM are:"), items, 0);
+  if (!v) return;
+  // A file GDAL cannot read as a georeferenced DEM is refused here, with GDAL's reason, rather
+  // than stored and reported later.
+  Try(w, MainWindow::tr("Set DEM"), [&] {
+    dem::ReadDemInfo(S(file));
+    Project p = doc->project();
+    DemRef dem;
+    dem.path = QFileInfo(file).absoluteFilePath().toStdString();
+    dem.vertical = *v == items[1] ? DemRef::Vertical::kEllipsoidal : DemRef::Vertical::kEgm96;
+    p.dem = dem;
+    doc->ReplaceProject(p, MainWindow::tr("Set DEM"));
+    LogInfo("DEM set to " + dem.path);
+  });
 }
 
 }  // namespace
 
 void AddImportActions(MainWindow* w, QMenu* menu) {
-  menu->addAction(MainWindow::tr("&Images and poses CSV..."), w, [w] { ImportImagesAndPoses(w); });
-  menu->addAction(MainWindow::tr("&Poses CSV for existing images..."), w, [w] { ImportPoses(w); });
-  menu->addAction(MainWindow::tr("GPS from &EXIF"), w, [w] { ImportExif(w); });
+  // Object names: for tests and automation (QObject::findChild<QAction*>("importDem")).
+  auto add = [&](const QString& text, const char* name, auto f) {
+    QAction* a = menu->addAction(text, w, f);
+    a->setObjectName(QString::fromLatin1(name));
+  };
+  add(MainWindow::tr("&Images and poses CSV..."), "importImages", [w] { ImportImagesAndPoses(w); });
+  add(MainWindow::tr("&Poses CSV for existing images..."), "importPoses", [w] { ImportPoses(w); });
+  add(MainWindow::tr("GPS from &EXIF"), "importExif", [w] { ImportExif(w); });
   menu->addSeparator();
-  menu->addAction(MainWindow::tr("&Control points CSV..."), w, [w] { ImportControl(w, false); });
-  menu->addAction(MainWindow::tr("OpenDroneMap &gcp_list.txt..."), w,
-                  [w] { ImportControl(w, true); });
+  add(MainWindow::tr("&Control points CSV..."), "importControlCsv",
+      [w] { ImportControl(w, false); });
+  add(MainWindow::tr("OpenDroneMap &gcp_list.txt..."), "importGcpList",
+      [w] { ImportControl(w, true); });
   menu->addSeparator();
-  menu->addAction(MainWindow::tr("&DEM..."), w, [w] { ImportDem(w); });
+  add(MainWindow::tr("&DEM..."), "importDem", [w] { ImportDem(w); });
 }
 
 }  // namespace aerotri::gui

@@ -15,6 +15,7 @@
 
 #include "app/gui/adjustment_tab.h"
 #include "app/gui/autosave.h"
+#include "app/gui/dialogs.h"
 #include "app/gui/docks.h"
 #include "app/gui/document.h"
 #include "app/gui/export_actions.h"
@@ -40,6 +41,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   qRegisterMetaType<ItemRef>();
   doc_ = new Document(this);
   autosaver_ = new Autosaver(doc_, 30000, this);
+  dialogs_ = std::make_unique<Dialogs>();
 
   tabs_ = new QTabWidget(this);
   image_tab_ = new ImageTab(doc_, tabs_);
@@ -144,6 +146,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 MainWindow::~MainWindow() = default;
+
+void MainWindow::SetDialogs(std::unique_ptr<Dialogs> dialogs) {
+  dialogs_ = dialogs ? std::move(dialogs) : std::make_unique<Dialogs>();
+}
 
 void MainWindow::CreateActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -302,6 +308,8 @@ void MainWindow::SetCurrentRun(std::shared_ptr<const pipeline::StoredRun> run) {
   graph_tab_->SetRun(current_run_);
   pair_tab_->SetRun(current_run_);
   adjustment_tab_->SetRun(current_run_);
+  // Suggestions and Scene 3D follow the adjusted poses of the run under review.
+  doc_->SetRun(current_run_);
 }
 
 bool MainWindow::ReviewRun(qint64 id) {

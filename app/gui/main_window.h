@@ -25,6 +25,7 @@ namespace gui {
 
 class AdjustmentTab;
 class Autosaver;
+class Dialogs;
 class Document;
 class ImageTab;
 class SceneTab;
@@ -64,6 +65,9 @@ class MainWindow : public QMainWindow {
   bool ReviewRun(qint64 id);
   // Opens the image view at an observation (adjustment review double-click).
   void OpenObservation(const QString& image, QPointF px, const QString& point);
+  // The questions and warnings of the import actions (tests install a scripted one).
+  Dialogs* dialogs() const { return dialogs_.get(); }
+  void SetDialogs(std::unique_ptr<Dialogs> dialogs);
 
   // Opens a project file (offering recovery of a newer autosave when `ask` is true). Returns
   // false and shows/logs the error otherwise.
@@ -91,6 +95,7 @@ class MainWindow : public QMainWindow {
 
   Document* doc_;
   Autosaver* autosaver_;
+  std::unique_ptr<Dialogs> dialogs_;
   QTabWidget* tabs_;
   ImageTab* image_tab_;
   SceneTab* scene_tab_;

@@ -2,10 +2,22 @@
 // SceneTab: the Scene 3D tab. Builds widgets::SceneData from the document (poses, footprints,
 // control points, DEM) and hosts the SceneView with layer toggles and a view reset.
 //
-// Footprints: the image corners' rays cut with the DEM when the project has one (a few fixed-
-// point iterations on the bilinear DEM height), else with the ground plane (the project's
-// ground_plane_height, else the mean surveyed control point height). The DEM is loaded once per
-// project on a worker thread (core/dem LoadDem) and shown subsampled to at most ~200 x 200 nodes.
+// Footprints: the image outline (corners plus points along the edges) back-projected onto the
+// DEM TIN with core/dem (dem::BackProjectToDem, the same back-projection view selection uses)
+// when the project has a DEM; rays that miss the DEM, and every ray without a DEM, are cut with
+// the ground plane (dem::BackProjectToPlane at the project's ground_plane_height, else the mean
+// surveyed control point height). The DEM is loaded once per project on a worker thread (core/dem
+// LoadDem over the block's region of interest, then DemSurface::FromGrid) and shown coloured by
+// height, subsampled to at most ~200 x 200 nodes.
+//
+// The view is reset (framing cameras, footprints and the DEM) when a project is opened and again
+// when its DEM arrives, unless the user has moved the view in between.
+//
+// With an adjustment (Document::run()): cameras at their adjusted poses (a toggle shows the
+// measured ones), the run's sparse cloud (active tie points) coloured by height, mean
+// reprojection error or track length (a combo; colour bar in the view), and 1-sigma error
+// ellipsoids of the camera centres and the control points from the run's covariances, magnified
+// by a factor the view states (auto: the median ellipsoid becomes ~1.5% of the block size).
 
 #include <QFutureWatcher>
 #include <QWidget>
@@ -14,9 +26,13 @@
 
 #include "widgets/scene_view.h"
 
+class QCheckBox;
+class QComboBox;
+
 namespace aerotri {
 namespace dem {
 class DemGrid;
+class DemSurface;
 }  // namespace dem
 
 namespace gui {
@@ -25,6 +41,7 @@ class Document;
 
 struct DemResult {
   std::shared_ptr<const dem::DemGrid> grid;
+  std::shared_ptr<const dem::DemSurface> surface;
   std::string key;    // what was loaded (path + frame), to drop stale results
   std::string error;  // empty on success
 };
@@ -40,7 +57,15 @@ class SceneTab : public QWidget {
   int SceneCameraCount() const { return camera_count_; }
   // True while the DEM is still loading.
   bool DemLoading() const { return dem_watcher_ != nullptr; }
+  // The DEM shown (null: none, still loading or not loadable).
+  const dem::DemGrid* dem() const { return dem_.get(); }
+  const dem::DemSurface* demSurface() const { return surface_.get(); }
   void SetHighlightedImage(const std::string& name);
+  // Ellipsoid magnification of the last rebuild (0: no ellipsoids).
+  double EllipsoidScale() const { return ellipsoid_scale_; }
+  QComboBox* colouringBox() const { return colouring_; }
+  QComboBox* ellipsoidScaleBox() const { return scale_box_; }
+  QCheckBox* adjustedPosesBox() const { return adjusted_box_; }
 
  signals:
   void imagePicked(const QString& name);
@@ -50,13 +75,21 @@ class SceneTab : public QWidget {
 
  private:
   void StartDemLoad();
+  void ApplyColouring();
 
   Document* doc_;
   widgets::SceneView* view_;
   int camera_count_ = 0;
+  double ellipsoid_scale_ = 0;
+  QComboBox* colouring_ = nullptr;
+  QComboBox* scale_box_ = nullptr;
+  QCheckBox* adjusted_box_ = nullptr;
   bool first_ = true;
+  bool dem_arrived_ = false;
   std::shared_ptr<const dem::DemGrid> dem_;
+  std::shared_ptr<const dem::DemSurface> surface_;
   std::string dem_key_;
+  std::string shown_file_;  // project file of the last rebuild (a new project resets the view)
   std::unique_ptr<QFutureWatcher<DemResult>> dem_watcher_;
 };
 

@@ -21,6 +21,23 @@ std::string Problem::ToString() const {
   return s + ": " + message;
 }
 
+std::string FormatProblemText(std::string_view text, const std::vector<std::string>& args) {
+  std::string out;
+  out.reserve(text.size() + 32);
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '%' && i + 1 < text.size() && text[i + 1] >= '1' && text[i + 1] <= '9') {
+      const size_t a = static_cast<size_t>(text[i + 1] - '1');
+      if (a < args.size()) {
+        out += args[a];
+        ++i;
+        continue;
+      }
+    }
+    out += text[i];
+  }
+  return out;
+}
+
 bool HasErrors(const std::vector<Problem>& problems) {
   for (const auto& p : problems)
     if (p.IsError()) return true;
@@ -35,6 +52,52 @@ std::vector<std::string> ValidationOptions::Check() const {
 
 namespace {
 
+// The message templates (Problem::text). The GUI translates them (app/gui/problem_text.cc holds
+// the same strings in a QT_TRANSLATE_NOOP catalogue; a GUI test checks that it lists all of
+// these). Changing a text here changes `aerotri-cli check` output and needs a new translation.
+namespace text {
+constexpr const char* kOption = "validation option: %1";
+constexpr const char* kNoCrs = "no CRS ('crs' is empty)";
+constexpr const char* kUnknownCrs = "unknown CRS: %1";
+constexpr const char* kCrsNoWgs84 = "CRS cannot be transformed to WGS84: %1";
+constexpr const char* kNoSensors = "no sensors";
+constexpr const char* kNoImages = "no images";
+constexpr const char* kEmptyId = "empty id";
+constexpr const char* kDuplicateSensor = "duplicate sensor id";
+constexpr const char* kVerbatim = "%1";  // messages of other modules (Intrinsics::Check)
+constexpr const char* kEmptyName = "empty name";
+constexpr const char* kDuplicateImage = "duplicate image name (%1 images)";
+constexpr const char* kNoSensor = "no sensor given";
+constexpr const char* kUnknownSensor = "unknown sensor '%1'";
+constexpr const char* kFileNotFound = "file not found: %1";
+constexpr const char* kSizeMismatch = "is %1x%2 px but sensor '%3' is %4x%5";
+constexpr const char* kUnreadable = "unreadable: %1";
+constexpr const char* kNoGps = "no GPS position";
+constexpr const char* kGpsNaN = "GPS %1 is %2";
+constexpr const char* kGpsHeight = "GPS height %1 m is outside the plausible range [%2, %3]";
+constexpr const char* kGpsLonLat = "GPS longitude/latitude (%1, %2) out of range";
+constexpr const char* kGpsTransform = "GPS position cannot be transformed from %1: %2";
+constexpr const char* kGpsSigma = "GPS sigma[%1] must be a positive number (got %2)";
+constexpr const char* kAttitudeSigma = "attitude sigma[%1] must be a positive number (got %2)";
+constexpr const char* kPointSigma = "coordinate sigma[%1] must be a positive number (got %2)";
+constexpr const char* kNoAngles = "attitude has no angles";
+constexpr const char* kAngleNaN = "attitude %1 is %2";
+constexpr const char* kAngleRange = "attitude %1 = %2 deg is outside [-%3, %3]";
+constexpr const char* kDuplicatePoint = "duplicate point id";
+constexpr const char* kCoordinatesNaN = "coordinates (%1, %2, %3) are not all numbers";
+constexpr const char* kCpOneObservation =
+    "check point has 1 observation; it needs at least 2 to be intersected and checked";
+constexpr const char* kCpObservations =
+    "check point has %1 observations; it needs at least 2 to be intersected and checked";
+constexpr const char* kGcpUnused = "GCP has no observations and is unused";
+constexpr const char* kUnknownImage = "names unknown image '%1'";
+constexpr const char* kObservedTwice = "the point is observed twice in this image";
+constexpr const char* kPixelNaN = "pixel coordinates (%1, %2) are not numbers";
+constexpr const char* kSigmaPx = "sigma_px must be positive (got %1)";
+constexpr const char* kPixelOutside = "pixel (%1, %2) is outside the %3x%4 image";
+constexpr const char* kCoverageFailed = "coverage check failed: %1";
+}  // namespace text
+
 std::string Num(double v) {
   if (std::isnan(v)) return "null/NaN";
   std::ostringstream os;
@@ -46,24 +109,31 @@ std::string Num(double v) {
 class Collector {
  public:
   explicit Collector(std::vector<Problem>& out) : out_(out) {}
-  void Error(const std::string& kind, const std::string& id, const std::string& message) {
-    out_.push_back({Problem::Severity::kError, kind, id, message});
+  void Error(const std::string& kind, const std::string& id, const char* text,
+             std::vector<std::string> args = {}) {
+    Add(Problem::Severity::kError, kind, id, text, std::move(args));
   }
-  void Warning(const std::string& kind, const std::string& id, const std::string& message) {
-    out_.push_back({Problem::Severity::kWarning, kind, id, message});
+  void Warning(const std::string& kind, const std::string& id, const char* text,
+               std::vector<std::string> args = {}) {
+    Add(Problem::Severity::kWarning, kind, id, text, std::move(args));
   }
 
  private:
+  void Add(Problem::Severity severity, const std::string& kind, const std::string& id,
+           const char* text, std::vector<std::string> args) {
+    Problem p{severity, kind, id, FormatProblemText(text, args)};
+    p.text = text;
+    p.args = std::move(args);
+    out_.push_back(std::move(p));
+  }
   std::vector<Problem>& out_;
 };
 
-void CheckSigma(Collector& c, const std::string& kind, const std::string& id, const char* what,
-                const Eigen::Vector3d& sigma) {
+void CheckSigma(Collector& c, const std::string& kind, const std::string& id,
+                const char* sigma_text, const Eigen::Vector3d& sigma) {
   for (int i = 0; i < 3; ++i)
     if (!(sigma[i] > 0) || !std::isfinite(sigma[i])) {
-      c.Error(kind, id,
-              std::string(what) + " sigma[" + std::to_string(i) +
-                  "] must be a positive number (got " + Num(sigma[i]) + ")");
+      c.Error(kind, id, sigma_text, {std::to_string(i), Num(sigma[i])});
       return;
     }
 }
@@ -71,7 +141,7 @@ void CheckSigma(Collector& c, const std::string& kind, const std::string& id, co
 void CheckAttitude(Collector& c, const Image& im) {
   const AttitudeFix& a = *im.attitude;
   if (!a.rph && !a.opk) {
-    c.Error("image", im.name, "attitude has no angles");
+    c.Error("image", im.name, text::kNoAngles);
     return;
   }
   static const char* kRph[] = {"roll", "pitch", "heading"};
@@ -82,33 +152,45 @@ void CheckAttitude(Collector& c, const Image& im) {
   for (int i = 0; i < 3; ++i) {
     const char* name = a.rph ? kRph[i] : kOpk[i];
     if (!std::isfinite(angles[i])) {
-      c.Error("image", im.name, std::string("attitude ") + name + " is " + Num(angles[i]));
+      c.Error("image", im.name, text::kAngleNaN, {name, Num(angles[i])});
     } else if (std::abs(angles[i]) > kLimit[i]) {
-      c.Error("image", im.name,
-              std::string("attitude ") + name + " = " + Num(angles[i]) + " deg is outside [-" +
-                  Num(kLimit[i]) + ", " + Num(kLimit[i]) + "]");
+      c.Error("image", im.name, text::kAngleRange, {name, Num(angles[i]), Num(kLimit[i])});
     }
   }
-  CheckSigma(c, "image", im.name, "attitude", a.sigma_deg);
+  CheckSigma(c, "image", im.name, text::kAttitudeSigma, a.sigma_deg);
 }
 
 }  // namespace
 
+const std::vector<std::string_view>& ProblemTexts() {
+  using namespace text;
+  static const std::vector<std::string_view> all = {
+      kOption,         kNoCrs,        kUnknownCrs,      kCrsNoWgs84,     kNoSensors,
+      kNoImages,       kEmptyId,      kDuplicateSensor, kVerbatim,       kEmptyName,
+      kDuplicateImage, kNoSensor,     kUnknownSensor,   kFileNotFound,   kSizeMismatch,
+      kUnreadable,     kNoGps,        kGpsNaN,          kGpsHeight,      kGpsLonLat,
+      kGpsTransform,   kGpsSigma,     kAttitudeSigma,   kPointSigma,     kNoAngles,
+      kAngleNaN,       kAngleRange,   kDuplicatePoint,  kCoordinatesNaN, kCpOneObservation,
+      kCpObservations, kGcpUnused,    kUnknownImage,    kObservedTwice,  kPixelNaN,
+      kSigmaPx,        kPixelOutside, kCoverageFailed};
+  return all;
+}
+
 std::vector<Problem> ValidateProject(const Project& project, const ValidationOptions& options) {
   std::vector<Problem> out;
   Collector c(out);
-  for (const auto& o : options.Check()) c.Error("project", "", "validation option: " + o);
+  for (const auto& o : options.Check()) c.Error("project", "", text::kOption, {o});
   Progress& progress = options.progress ? *options.progress : Progress::Null();
 
   // ---- project
   std::optional<geo::CrsInfo> crs_info;
   if (project.crs.empty()) {
-    c.Error("project", "", "no CRS ('crs' is empty)");
+    c.Error("project", "", text::kNoCrs);
   } else {
     try {
       crs_info = geo::DescribeCrs(project.crs);
     } catch (const InputError& e) {
-      c.Error("project", "", std::string("unknown CRS: ") + e.what());
+      c.Error("project", "", text::kUnknownCrs, {e.what()});
     }
   }
   // To test that every position can be transformed to WGS84 (and so into the ENU frame).
@@ -117,18 +199,18 @@ std::vector<Problem> ValidateProject(const Project& project, const ValidationOpt
     try {
       to_wgs84.emplace(project.crs, geo::kWgs84);
     } catch (const InputError& e) {
-      c.Error("project", "", std::string("CRS cannot be transformed to WGS84: ") + e.what());
+      c.Error("project", "", text::kCrsNoWgs84, {e.what()});
     }
   }
-  if (project.sensors.empty()) c.Error("project", "", "no sensors");
-  if (project.images.empty()) c.Error("project", "", "no images");
+  if (project.sensors.empty()) c.Error("project", "", text::kNoSensors);
+  if (project.images.empty()) c.Error("project", "", text::kNoImages);
 
   // ---- sensors
   std::set<std::string> sensor_ids;
   for (const Sensor& s : project.sensors) {
-    if (s.id.empty()) c.Error("sensor", s.id, "empty id");
-    if (!sensor_ids.insert(s.id).second) c.Error("sensor", s.id, "duplicate sensor id");
-    for (const auto& p : s.intrinsics.Check()) c.Error("sensor", s.id, p);
+    if (s.id.empty()) c.Error("sensor", s.id, text::kEmptyId);
+    if (!sensor_ids.insert(s.id).second) c.Error("sensor", s.id, text::kDuplicateSensor);
+    for (const auto& p : s.intrinsics.Check()) c.Error("sensor", s.id, text::kVerbatim, {p});
   }
 
   // ---- images
@@ -139,69 +221,66 @@ std::vector<Problem> ValidateProject(const Project& project, const ValidationOpt
     const Image& im = project.images[i];
     progress.ThrowIfCancelled();
     progress.Report(0.9 * static_cast<double>(i) / project.images.size(), "checking images");
-    if (im.name.empty()) c.Error("image", im.name, "empty name");
+    if (im.name.empty()) c.Error("image", im.name, text::kEmptyName);
     if (image_count[im.name] > 1 && reported_duplicates.insert(im.name).second)
-      c.Error("image", im.name,
-              "duplicate image name (" + std::to_string(image_count[im.name]) + " images)");
+      c.Error("image", im.name, text::kDuplicateImage, {std::to_string(image_count[im.name])});
     const Sensor* sensor = project.FindSensor(im.sensor);
-    if (!sensor)
-      c.Error("image", im.name,
-              im.sensor.empty() ? "no sensor given" : "unknown sensor '" + im.sensor + "'");
+    if (!sensor) {
+      if (im.sensor.empty())
+        c.Error("image", im.name, text::kNoSensor);
+      else
+        c.Error("image", im.name, text::kUnknownSensor, {im.sensor});
+    }
 
     if (options.check_image_files) {
       const fs::path file = project.Resolve(im.path);
       std::error_code ec;
       if (!fs::exists(file, ec)) {
-        c.Error("image", im.name, "file not found: " + im.path);
+        c.Error("image", im.name, text::kFileNotFound, {im.path});
       } else {
         try {
           const ImageSize size = ReadImageSize(file);
           if (sensor &&
               (size.width != sensor->intrinsics.width || size.height != sensor->intrinsics.height))
-            c.Error("image", im.name,
-                    "is " + std::to_string(size.width) + "x" + std::to_string(size.height) +
-                        " px but sensor '" + sensor->id + "' is " +
-                        std::to_string(sensor->intrinsics.width) + "x" +
-                        std::to_string(sensor->intrinsics.height));
+            c.Error("image", im.name, text::kSizeMismatch,
+                    {std::to_string(size.width), std::to_string(size.height), sensor->id,
+                     std::to_string(sensor->intrinsics.width),
+                     std::to_string(sensor->intrinsics.height)});
         } catch (const InputError& e) {
-          c.Error("image", im.name, "unreadable: " + std::string(e.what()));
+          c.Error("image", im.name, text::kUnreadable, {e.what()});
         }
       }
     }
 
     if (!im.gps) {
-      c.Warning("image", im.name, "no GPS position");
+      c.Warning("image", im.name, text::kNoGps);
     } else {
       const GpsFix& g = *im.gps;
       static const char* kAxis[] = {"x", "y", "z"};
       bool finite = true;
       for (int a = 0; a < 3; ++a)
         if (!std::isfinite(g.xyz[a])) {
-          c.Error("image", im.name, std::string("GPS ") + kAxis[a] + " is " + Num(g.xyz[a]));
+          c.Error("image", im.name, text::kGpsNaN, {kAxis[a], Num(g.xyz[a])});
           finite = false;
         }
       if (finite) {
         if (g.xyz.z() < options.min_height_m || g.xyz.z() > options.max_height_m)
-          c.Error("image", im.name,
-                  "GPS height " + Num(g.xyz.z()) + " m is outside the plausible range [" +
-                      Num(options.min_height_m) + ", " + Num(options.max_height_m) + "]");
+          c.Error("image", im.name, text::kGpsHeight,
+                  {Num(g.xyz.z()), Num(options.min_height_m), Num(options.max_height_m)});
         if (crs_info && crs_info->kind == geo::CrsKind::kGeographic &&
             (std::abs(g.xyz.y()) > 90 || std::abs(g.xyz.x()) > 360)) {
-          c.Error("image", im.name,
-                  "GPS longitude/latitude (" + Num(g.xyz.x()) + ", " + Num(g.xyz.y()) +
-                      ") out of range");
+          c.Error("image", im.name, text::kGpsLonLat, {Num(g.xyz.x()), Num(g.xyz.y())});
         } else if (to_wgs84) {
           try {
             const Eigen::Vector3d ll = to_wgs84->Apply(g.xyz);
             if (!ll.allFinite() || std::abs(ll.y()) > 90)
               throw InputError("outside the CRS's domain");
           } catch (const InputError& e) {
-            c.Error("image", im.name,
-                    "GPS position cannot be transformed from " + project.crs + ": " + e.what());
+            c.Error("image", im.name, text::kGpsTransform, {project.crs, e.what()});
           }
         }
       }
-      CheckSigma(c, "image", im.name, "GPS", g.sigma);
+      CheckSigma(c, "image", im.name, text::kGpsSigma, g.sigma);
     }
     if (im.attitude) CheckAttitude(c, im);
   }
@@ -211,44 +290,37 @@ std::vector<Problem> ValidateProject(const Project& project, const ValidationOpt
   for (const ControlPoint& cp : project.control_points) ++point_count[cp.id];
   reported_duplicates.clear();
   for (const ControlPoint& cp : project.control_points) {
-    const char* kind = cp.type == PointType::kGcp ? "GCP" : "check point";
-    if (cp.id.empty()) c.Error("control point", cp.id, "empty id");
+    if (cp.id.empty()) c.Error("control point", cp.id, text::kEmptyId);
     if (point_count[cp.id] > 1 && reported_duplicates.insert(cp.id).second)
-      c.Error("control point", cp.id, "duplicate point id");
+      c.Error("control point", cp.id, text::kDuplicatePoint);
     if (!cp.xyz.allFinite())
-      c.Error("control point", cp.id,
-              "coordinates (" + Num(cp.xyz.x()) + ", " + Num(cp.xyz.y()) + ", " + Num(cp.xyz.z()) +
-                  ") are not all numbers");
-    CheckSigma(c, "control point", cp.id, "coordinate", cp.sigma);
+      c.Error("control point", cp.id, text::kCoordinatesNaN,
+              {Num(cp.xyz.x()), Num(cp.xyz.y()), Num(cp.xyz.z())});
+    CheckSigma(c, "control point", cp.id, text::kPointSigma, cp.sigma);
     const size_t n = cp.observations.size();
-    if (cp.type == PointType::kCp && n < 2)
-      c.Error("control point", cp.id,
-              std::string(kind) + " has " + std::to_string(n) + " observation" +
-                  (n == 1 ? "" : "s") + "; it needs at least 2 to be intersected and checked");
-    if (cp.type == PointType::kGcp && n == 0)
-      c.Warning("control point", cp.id, "GCP has no observations and is unused");
+    if (cp.type == PointType::kCp && n == 1)
+      c.Error("control point", cp.id, text::kCpOneObservation);
+    else if (cp.type == PointType::kCp && n < 2)
+      c.Error("control point", cp.id, text::kCpObservations, {std::to_string(n)});
+    if (cp.type == PointType::kGcp && n == 0) c.Warning("control point", cp.id, text::kGcpUnused);
     std::set<std::string> images_seen;
     for (const Observation& o : cp.observations) {
       const std::string oid = cp.id + "@" + o.image;
       const Image* im = project.FindImage(o.image);
       if (!im) {
-        c.Error("observation", oid, "names unknown image '" + o.image + "'");
+        c.Error("observation", oid, text::kUnknownImage, {o.image});
         continue;
       }
-      if (!images_seen.insert(o.image).second)
-        c.Error("observation", oid, "the point is observed twice in this image");
+      if (!images_seen.insert(o.image).second) c.Error("observation", oid, text::kObservedTwice);
       if (!o.px.allFinite()) {
-        c.Error("observation", oid,
-                "pixel coordinates (" + Num(o.px.x()) + ", " + Num(o.px.y()) + ") are not numbers");
+        c.Error("observation", oid, text::kPixelNaN, {Num(o.px.x()), Num(o.px.y())});
         continue;
       }
-      if (!(o.sigma_px > 0))
-        c.Error("observation", oid, "sigma_px must be positive (got " + Num(o.sigma_px) + ")");
+      if (!(o.sigma_px > 0)) c.Error("observation", oid, text::kSigmaPx, {Num(o.sigma_px)});
       if (const Sensor* s = project.FindSensor(im->sensor); s && !s->intrinsics.Contains(o.px))
-        c.Error("observation", oid,
-                "pixel (" + Num(o.px.x()) + ", " + Num(o.px.y()) + ") is outside the " +
-                    std::to_string(s->intrinsics.width) + "x" +
-                    std::to_string(s->intrinsics.height) + " image");
+        c.Error("observation", oid, text::kPixelOutside,
+                {Num(o.px.x()), Num(o.px.y()), std::to_string(s->intrinsics.width),
+                 std::to_string(s->intrinsics.height)});
     }
   }
 
@@ -259,13 +331,13 @@ std::vector<Problem> ValidateProject(const Project& project, const ValidationOpt
       const fs::path file = project.Resolve(project.dem->path);
       std::error_code ec;
       if (!fs::exists(file, ec)) {
-        c.Error("dem", project.dem->path, "file not found: " + project.dem->path);
+        c.Error("dem", project.dem->path, text::kFileNotFound, {project.dem->path});
         dem_ok = false;
       } else {
         try {
           ReadImageSize(file);
         } catch (const InputError& e) {
-          c.Error("dem", project.dem->path, "unreadable: " + std::string(e.what()));
+          c.Error("dem", project.dem->path, text::kUnreadable, {e.what()});
           dem_ok = false;
         }
       }
@@ -274,7 +346,7 @@ std::vector<Problem> ValidateProject(const Project& project, const ValidationOpt
       try {
         for (auto& p : options.dem_coverage(project)) out.push_back(std::move(p));
       } catch (const InputError& e) {
-        c.Error("dem", project.dem->path, std::string("coverage check failed: ") + e.what());
+        c.Error("dem", project.dem->path, text::kCoverageFailed, {e.what()});
       }
     }
   }

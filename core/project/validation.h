@@ -17,6 +17,7 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/project/project.h"
@@ -33,6 +34,12 @@ struct Problem {
   // project-level problems.
   std::string id;
   std::string message;
+  // The message as a template with %1..%9 placeholders and its arguments (numbers, names,
+  // nested error texts), so the GUI can translate it: message == FormatProblemText(text, args).
+  // Every template ValidateProject uses is listed by ProblemTexts(). Empty for problems made
+  // elsewhere with a plain message.
+  std::string text = {};
+  std::vector<std::string> args = {};
 
   bool IsError() const { return severity == Severity::kError; }
   // One readable line: "error: image 'IMG_3.tif': file not found: images/IMG_3.tif".
@@ -68,5 +75,10 @@ struct ValidationOptions {
 std::vector<Problem> ValidateProject(const Project& project, const ValidationOptions& options = {});
 
 bool HasErrors(const std::vector<Problem>& problems);
+
+// Replaces %1..%9 in `text` by args[0..8] (a placeholder without an argument stays as it is).
+std::string FormatProblemText(std::string_view text, const std::vector<std::string>& args);
+// Every message template of ValidateProject (for translation catalogues and their tests).
+const std::vector<std::string_view>& ProblemTexts();
 
 }  // namespace aerotri

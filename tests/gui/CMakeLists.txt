@@ -9,12 +9,13 @@ endif()
 set(AEROTRI_GUI_TEST_OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/output)
 add_executable(test_gui_workstation test_gui_workstation.cc test_project.cc test_project.h)
 set_target_properties(test_gui_workstation PROPERTIES AUTOMOC ON)
-target_link_libraries(test_gui_workstation PRIVATE aerotri_gui_lib Qt6::Test GDAL::GDAL aerotri_warnings)
+target_link_libraries(test_gui_workstation PRIVATE aerotri_gui_lib Qt6::Test GDAL::GDAL aerotri::exiv2 aerotri_warnings)
 target_include_directories(test_gui_workstation PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_gui_workstation PRIVATE
   AEROTRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   AEROTRI_GUI_TEST_OUTPUT="${AEROTRI_GUI_TEST_OUTPUT}"
   AEROTRI_LUPDATE="$<TARGET_FILE:Qt6::lupdate>"
+  AEROTRI_LRELEASE="$<TARGET_FILE:Qt6::lrelease>"
   AEROTRI_CLI="$<TARGET_FILE:aerotri-cli>")
 add_test(NAME test_gui_workstation
   COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:test_gui_workstation>

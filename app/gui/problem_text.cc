@@ -1,0 +1,102 @@
+#include "app/gui/problem_text.h"
+
+#include <QCoreApplication>
+
+namespace aerotri::gui {
+namespace {
+
+// The templates of core/project/validation.cc, verbatim (the translation key). A GUI test
+// checks that this list covers ProblemTexts().
+const char* const kTexts[] = {
+    QT_TRANSLATE_NOOP("Problem", "validation option: %1"),
+    QT_TRANSLATE_NOOP("Problem", "no CRS ('crs' is empty)"),
+    QT_TRANSLATE_NOOP("Problem", "unknown CRS: %1"),
+    QT_TRANSLATE_NOOP("Problem", "CRS cannot be transformed to WGS84: %1"),
+    QT_TRANSLATE_NOOP("Problem", "no sensors"),
+    QT_TRANSLATE_NOOP("Problem", "no images"),
+    QT_TRANSLATE_NOOP("Problem", "empty id"),
+    QT_TRANSLATE_NOOP("Problem", "duplicate sensor id"),
+    QT_TRANSLATE_NOOP("Problem", "%1"),
+    QT_TRANSLATE_NOOP("Problem", "empty name"),
+    QT_TRANSLATE_NOOP("Problem", "duplicate image name (%1 images)"),
+    QT_TRANSLATE_NOOP("Problem", "no sensor given"),
+    QT_TRANSLATE_NOOP("Problem", "unknown sensor '%1'"),
+    QT_TRANSLATE_NOOP("Problem", "file not found: %1"),
+    QT_TRANSLATE_NOOP("Problem", "is %1x%2 px but sensor '%3' is %4x%5"),
+    QT_TRANSLATE_NOOP("Problem", "unreadable: %1"),
+    QT_TRANSLATE_NOOP("Problem", "no GPS position"),
+    QT_TRANSLATE_NOOP("Problem", "GPS %1 is %2"),
+    QT_TRANSLATE_NOOP("Problem", "GPS height %1 m is outside the plausible range [%2, %3]"),
+    QT_TRANSLATE_NOOP("Problem", "GPS longitude/latitude (%1, %2) out of range"),
+    QT_TRANSLATE_NOOP("Problem", "GPS position cannot be transformed from %1: %2"),
+    QT_TRANSLATE_NOOP("Problem", "GPS sigma[%1] must be a positive number (got %2)"),
+    QT_TRANSLATE_NOOP("Problem", "attitude sigma[%1] must be a positive number (got %2)"),
+    QT_TRANSLATE_NOOP("Problem", "coordinate sigma[%1] must be a positive number (got %2)"),
+    QT_TRANSLATE_NOOP("Problem", "attitude has no angles"),
+    QT_TRANSLATE_NOOP("Problem", "attitude %1 is %2"),
+    QT_TRANSLATE_NOOP("Problem", "attitude %1 = %2 deg is outside [-%3, %3]"),
+    QT_TRANSLATE_NOOP("Problem", "duplicate point id"),
+    QT_TRANSLATE_NOOP("Problem", "coordinates (%1, %2, %3) are not all numbers"),
+    QT_TRANSLATE_NOOP(
+        "Problem",
+        "check point has 1 observation; it needs at least 2 to be intersected and checked"),
+    QT_TRANSLATE_NOOP(
+        "Problem",
+        "check point has %1 observations; it needs at least 2 to be intersected and checked"),
+    QT_TRANSLATE_NOOP("Problem", "GCP has no observations and is unused"),
+    QT_TRANSLATE_NOOP("Problem", "names unknown image '%1'"),
+    QT_TRANSLATE_NOOP("Problem", "the point is observed twice in this image"),
+    QT_TRANSLATE_NOOP("Problem", "pixel coordinates (%1, %2) are not numbers"),
+    QT_TRANSLATE_NOOP("Problem", "sigma_px must be positive (got %1)"),
+    QT_TRANSLATE_NOOP("Problem", "pixel (%1, %2) is outside the %3x%4 image"),
+    QT_TRANSLATE_NOOP("Problem", "coverage check failed: %1"),
+};
+
+const char* const kKinds[] = {
+    QT_TRANSLATE_NOOP("Problem", "project"),     QT_TRANSLATE_NOOP("Problem", "sensor"),
+    QT_TRANSLATE_NOOP("Problem", "image"),       QT_TRANSLATE_NOOP("Problem", "control point"),
+    QT_TRANSLATE_NOOP("Problem", "observation"), QT_TRANSLATE_NOOP("Problem", "dem"),
+};
+
+// %1..%9 -> args, scanning the template once (an argument containing "%2" stays as it is,
+// unlike chained QString::arg calls).
+QString Fill(const QString& templ, const std::vector<std::string>& args) {
+  QString out;
+  out.reserve(templ.size() + 32);
+  for (qsizetype i = 0; i < templ.size(); ++i) {
+    const QChar c = templ[i];
+    if (c == QLatin1Char('%') && i + 1 < templ.size() && templ[i + 1] >= QLatin1Char('1') &&
+        templ[i + 1] <= QLatin1Char('9')) {
+      const size_t a = static_cast<size_t>(templ[i + 1].unicode() - '1');
+      if (a < args.size()) {
+        out += QString::fromStdString(args[a]);
+        ++i;
+        continue;
+      }
+    }
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+QString ProblemMessage(const Problem& problem) {
+  if (problem.text.empty()) return QString::fromStdString(problem.message);
+  const QString translated = QCoreApplication::translate("Problem", problem.text.c_str());
+  return Fill(translated, problem.args);
+}
+
+QString ProblemKind(const std::string& kind) {
+  for (const char* k : kKinds)
+    if (kind == k) return QCoreApplication::translate("Problem", k);
+  return QString::fromStdString(kind);
+}
+
+std::vector<QString> ProblemCatalogue() {
+  std::vector<QString> out;
+  for (const char* t : kTexts) out.push_back(QString::fromUtf8(t));
+  return out;
+}
+
+}  // namespace aerotri::gui
