@@ -47,8 +47,10 @@ struct SiftOptions {
   double edge_threshold = 10.0;
   int n_octave_layers = 3;  // scales per octave (Lowe: 3)
   double sigma = 1.6;       // Gaussian sigma of octave 0, pixels
-  // Maximum keypoints per image, strongest response first; 0 = unlimited.
-  int max_features = 20000;
+  // Maximum keypoints per image, strongest response first; 0 = unlimited. 30,000 leaves room
+  // above the ~20,000 that guided matching is benchmarked at (issue 6): at 20,000 the per-tile
+  // caps of the texture-rich tiles cut images just below it.
+  int max_features = 30000;
   // Each tile keeps at most tile_cap_factor x its area share of max_features (>= 1).
   double tile_cap_factor = 1.5;
   // Keep keypoints with min_scale_px <= KeyPoint::size <= max_scale_px (pixels; 0 = no bound).

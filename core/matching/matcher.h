@@ -69,8 +69,11 @@ struct PairRefinementOptions {
   // Refined scene (height_correction.h): the DEM shifted locally by the median height residual
   // of the nearest primary matches triangulated with the refined poses, on a grid of
   // correction_cols x correction_rows cells over image 1. 0 neighbours = the plain DEM.
-  int correction_neighbours = 9;
-  int correction_cols = 16, correction_rows = 12;
+  // Median of 3 on a 32 x 24 grid: on the demo survey (urban, 90 m DEM) the DEM's error varies
+  // over tens of metres, so the correction must stay local; 3 still rejects a single sample on
+  // a roof (demo, 1,500 primaries: after/before 0.20; 9 on 16 x 12: 0.55).
+  int correction_neighbours = 3;
+  int correction_cols = 32, correction_rows = 24;
   double correction_min_angle_deg = 1.0;  // rays intersecting at a smaller angle are no sample
 };
 
@@ -81,8 +84,10 @@ struct MatchingOptions {
   double secondary_radius_px = 100.0;               // search radius of the secondary set, pixels
   double reconstructing_primary_radius_px = 750.0;  // reconstructing matcher's primary radius
   double epipolar_band_px = 15.0;  // half width of the secondary epipolar band, pixels
-  int primary_count = 500;         // features drawn for the primary set per pair
-  int bucket_cols = 10;            // bucketing grid over image 1 for the primary draw
+  // Features drawn for the primary set per pair. Real images match only ~25 % of the draws
+  // (ratio test in a 200 px window); the DEM matcher's refined scene needs the density.
+  int primary_count = 1500;
+  int bucket_cols = 10;  // bucketing grid over image 1 for the primary draw
   int bucket_rows = 10;
   int min_primary_matches = 12;  // fewer -> the pair fails (no refinement possible)
   // RANSAC threshold (px) of the coarse H / F from the primary set; loose, because the

@@ -74,6 +74,8 @@ MatchingOptions MatchingOptionsFromProject(const Project& p) {
   Read(p, s, "matching", "rotation_sigma_deg", &o.refinement.rotation_sigma_deg);
   Read(p, s, "matching", "scene_sigma_m", &o.refinement.scene_sigma_m);
   Read(p, s, "matching", "correction_neighbours", &o.refinement.correction_neighbours);
+  Read(p, s, "matching", "correction_cols", &o.refinement.correction_cols);
+  Read(p, s, "matching", "correction_rows", &o.refinement.correction_rows);
   const auto problems = o.Check();
   if (!problems.empty())
     throw InputError(Location{p.file.string(), 0, "settings.matching"}, problems.front());

@@ -44,6 +44,9 @@ class SyntheticPair : public ::testing::Test {
     views_ = testing::MakeSurvey(scene_, testing::SynthOptions{});
     a_ = testing::ToMatchImage(views_[0], "a");
     b_ = testing::ToMatchImage(views_[1], "b");
+    // ~2,300 features per image: draw a quarter as the primary set so that the secondary set
+    // (where the prediction errors are measured) stays the larger part.
+    options_.primary_count = 500;
   }
   testing::WavyScene scene_{20, 15, 60};
   std::vector<testing::SynthView> views_;
