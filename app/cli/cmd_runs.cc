@@ -2,6 +2,7 @@
 // Lists the runs stored in the project's workspace (core/pipeline/run_store.h), one per line:
 // id, time, matcher, scene, points, reprojection RMS, CP RMSE horizontal / vertical, label.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -28,13 +29,16 @@ int RunRuns(const Argv& argv, Progress&) {
   }
   Workspace workspace(db);
   const auto runs = pipeline::ListRuns(workspace);
-  std::printf(
-      "id  created               matcher         scene  points  rms_px  cp_h_m   cp_v_m   label\n");
+  // Column width of the matcher from the longest name (test-only sources have long ones).
+  int w = 7;
+  for (const pipeline::RunInfo& r : runs) w = std::max(w, int(r.matcher.size()));
+  std::printf("%-4s %-20s  %-*s  %-5s  %7s  %7s  %8s  %8s  %s\n", "id", "created", w, "matcher",
+              "scene", "points", "rms_px", "cp_h_m", "cp_v_m", "label");
   for (const pipeline::RunInfo& r : runs)
-    std::printf("%-3lld %-21s %-15s %-6s %-7d %-7.3f %-8.4f %-8.4f %s\n",
-                static_cast<long long>(r.id), r.created.c_str(), r.matcher.c_str(), r.scene.c_str(),
-                r.points, r.reprojection_rms_px, r.cp_rmse_horizontal_m, r.cp_rmse_vertical_m,
-                r.label.c_str());
+    std::printf("%-4lld %-20s  %-*s  %-5s  %7d  %7.3f  %8.4f  %8.4f  %s\n",
+                static_cast<long long>(r.id), r.created.c_str(), w, r.matcher.c_str(),
+                r.scene.c_str(), r.points, r.reprojection_rms_px, r.cp_rmse_horizontal_m,
+                r.cp_rmse_vertical_m, r.label.c_str());
   if (runs.empty()) std::printf("no runs\n");
   return 0;
 }

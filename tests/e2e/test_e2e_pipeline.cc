@@ -191,9 +191,14 @@ TEST(DemoSurvey, CliRunIsStoredAndExportsReadByColmap) {
   const fs::path dir = TempDir("export");
   ASSERT_EQ(test::RunCli("synth --preset demo --no-images --out " + dir.string()).status, 0);
   const std::string project = (dir / "project.json").string();
+  // A settings file over the project's settings: its values end up in the stored run.
+  const fs::path settings = dir / "settings.json";
+  std::ofstream(settings)
+      << R"({"adjustment": {"outliers": {"rounds": 2, "max_reprojection_px": 2.5},
+                                 "terms": {"gps": {"loss": {"type": "huber", "scale": 4}}}}})";
   const auto r =
-      test::RunCli("run " + project + " --correspondences-from-truth --label e2e --out " +
-                   (dir / "run").string());
+      test::RunCli("run " + project + " --settings " + settings.string() +
+                   " --correspondences-from-truth --label e2e --out " + (dir / "run").string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("stored as run 1"), std::string::npos) << r.out;
   const auto runs = test::RunCli("runs " + project);
@@ -205,6 +210,21 @@ TEST(DemoSurvey, CliRunIsStoredAndExportsReadByColmap) {
   const nlohmann::json report = ReadJson(dir / "run" / "report.json");
   EXPECT_EQ(nlohmann::json::parse(run.report.dump()), report);  // as report.json
   EXPECT_EQ(run.info.label, "e2e");
+  const pipeline::RunOptions stored = run.Options();
+  EXPECT_EQ(stored.adjustment.outliers.rounds, 2);
+  EXPECT_EQ(stored.adjustment.outliers.max_reprojection_px, 2.5);
+  EXPECT_EQ(stored.adjustment.adjust.gps.loss.type, adjust::LossType::kHuber);
+  EXPECT_TRUE(stored.correspondences_from_truth);
+  // A bad key in a settings file: exit code 1 naming the file and the key, nothing stored.
+  std::ofstream(dir / "bad.json") << R"({"adjustment": {"outliers": {"round": 2}}})";
+  const auto bad_settings =
+      test::RunCli("run " + project + " --settings " + (dir / "bad.json").string() +
+                   " --correspondences-from-truth --out " + (dir / "run2").string());
+  EXPECT_EQ(bad_settings.status, 1) << bad_settings.out;
+  EXPECT_NE(bad_settings.out.find("bad.json"), std::string::npos) << bad_settings.out;
+  EXPECT_NE(bad_settings.out.find("adjustment.outliers.round"), std::string::npos)
+      << bad_settings.out;
+  EXPECT_EQ(pipeline::ListRuns(ws).size(), 1u);
 
   // COLMAP: read the text model, convert it, analyse it, evaluate its cost.
   const fs::path colmap = dir / "colmap", bin = dir / "colmap_bin";
