@@ -20,6 +20,17 @@ namespace {
 // Sources whose blocks hold more pixels than this are copied to a tiled cache file: reading a
 // 256 x 256 tile from them would decode (and cache) a huge block.
 constexpr long long kMaxSourceBlockPixels = 1024LL * 1024LL;
+// Bumped when the cache layout changes, so old cache entries are rebuilt once.
+constexpr const char* kCacheVersion = "2";
+
+// Striped sources (blocks of whole rows) are copied too, even with few rows per strip: a
+// 256 x 256 tile at full resolution would read 256 rows of the full width (56x the pixels for a
+// 14430 px wide image) through every reader thread's own handle, which made the first 1:1 view
+// of a striped TIFF slow. Only sources that are already tiled are read in place.
+bool NeedsTiledCopy(int width, int block_x, int block_y) {
+  if (static_cast<long long>(block_x) * block_y > kMaxSourceBlockPixels) return true;
+  return block_x >= width && width > kTileSize;
+}
 
 // GDAL's block cache defaults to 5% of RAM, enough to hold a whole 14430 x 9420 RGB image
 // while the pyramid is built. The view keeps its own bounded tile cache, so GDAL gets a small one
@@ -54,7 +65,7 @@ std::string CacheKey(const fs::path& source) {
   const auto size = fs::file_size(source, ec);
   const auto mtime = fs::last_write_time(source, ec).time_since_epoch().count();
   const std::string text = abs.string() + "|" + std::to_string(size) + "|" +
-                           std::to_string(static_cast<long long>(mtime));
+                           std::to_string(static_cast<long long>(mtime)) + "|v" + kCacheVersion;
   // FNV-1a, 64 bit: deterministic across runs and compilers (std::hash is not guaranteed to be).
   unsigned long long h = 1469598103934665603ULL;
   for (unsigned char c : text) {
@@ -113,7 +124,7 @@ fs::path ImagePyramid::CachePath(const fs::path& source, const fs::path& cache_d
   DatasetPtr src = OpenDataset(source);
   int bx = 0, by = 0;
   if (src && src->GetRasterCount() > 0) src->GetRasterBand(1)->GetBlockSize(&bx, &by);
-  const bool copy = static_cast<long long>(bx) * by > kMaxSourceBlockPixels;
+  const bool copy = src && NeedsTiledCopy(src->GetRasterXSize(), bx, by);
   return cache_dir / (stem + (copy ? ".tif" : ".vrt"));
 }
 
@@ -163,6 +174,10 @@ std::shared_ptr<ImagePyramid> ImagePyramid::Open(const fs::path& source, const f
         options = CSLSetNameValue(options, "BLOCKYSIZE", "256");
         options = CSLSetNameValue(options, "BIGTIFF", "IF_SAFER");
         options = CSLSetNameValue(options, "INTERLEAVE", "PIXEL");
+        // As the overviews: fast deflate keeps the copy smaller than the source at little cost
+        // per tile (lossless: the operator measures in these pixels).
+        options = CSLSetNameValue(options, "COMPRESS", "DEFLATE");
+        options = CSLSetNameValue(options, "ZLEVEL", "1");
       }
       DatasetPtr out(driver->CreateCopy(tmp.c_str(), src.get(), FALSE, options,
                                         copy ? GdalProgress : nullptr, copy_progress.get()));

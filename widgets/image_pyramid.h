@@ -3,11 +3,13 @@
 //
 // An image is never read whole at full resolution. On first use the pyramid is built once and
 // cached in a folder (the project's workspace/pyramids/):
-//  - sources with small blocks (tiled TIFF, or strips of a few rows) are referenced through a
-//    GDAL VRT in the cache folder, and the reduced levels are GDAL overviews in the VRT's
-//    external .ovr file (the source file is never written to);
-//  - sources with huge blocks (one compressed strip for the whole image, PNG, JPEG) are first
-//    copied, in row bands, to a tiled GeoTIFF in the cache folder, which then gets overviews.
+//  - tiled sources (tiled TIFF with tiles of at most 1 Mpixel) are referenced through a GDAL VRT
+//    in the cache folder, and the reduced levels are GDAL overviews in the VRT's external .ovr
+//    file (the source file is never written to);
+//  - all other sources (striped TIFF, also with strips of a few rows; one compressed strip for
+//    the whole image; PNG, JPEG) are first copied, in row bands, to a tiled, deflate-compressed
+//    GeoTIFF in the cache folder (level 0 tiled, so a 1:1 tile reads only its own pixels), which
+//    then gets overviews.
 // Later opens find the cached files (keyed by the source path, size and modification time) and
 // start in milliseconds.
 //
