@@ -357,7 +357,8 @@ struct SceneView::Impl {
     bar->SetNumberOfLabels(5);
     bar->SetMaximumWidthInPixels(90);
     bar->SetMaximumHeightInPixels(300);
-    bar->SetPosition(0.9, 0.05);
+    bar->SetPosition(0.86, 0.05);    // room for the title to its right
+    bar->UnconstrainedFontSizeOn();  // the sizes below, not scaled with the bar
     bar->GetTitleTextProperty()->SetFontSize(13);
     bar->GetLabelTextProperty()->SetFontSize(12);
     bar->SetLabelFormat(colouring == SparseColouring::kTrackLength ? "%.0f" : "%.2f");
