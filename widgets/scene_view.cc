@@ -348,7 +348,8 @@ struct SceneView::Impl {
     mapper->ScalarVisibilityOn();
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
-    actor->GetProperty()->SetPointSize(2.5);
+    actor->GetProperty()->SetPointSize(4.0);
+    actor->GetProperty()->RenderPointsAsSpheresOn();  // stand out from the DEM they lie on
     actor->PickableOff();
     Add(Layer::kSparse, actor);
     vtkNew<vtkScalarBarActor> bar;

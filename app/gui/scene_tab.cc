@@ -346,7 +346,7 @@ void SceneTab::Rebuild() {
     if (!scene.ellipsoids.empty()) {
       double scale = scale_box_->currentData().toDouble();
       if (!(scale > 0)) {
-        // Auto: the median largest 1-sigma semi-axis becomes ~1.5% of the block diagonal.
+        // Auto: the median largest 1-sigma semi-axis becomes ~4% of the block diagonal.
         std::vector<double> axes;
         Eigen::AlignedBox3d box;
         for (const auto& e : scene.ellipsoids) {
@@ -360,7 +360,7 @@ void SceneTab::Rebuild() {
         std::nth_element(axes.begin(), axes.begin() + axes.size() / 2, axes.end());
         const double median = axes[axes.size() / 2];
         const double diag = box.isEmpty() ? 100.0 : std::max(1.0, box.diagonal().norm());
-        scale = median > 0 ? std::max(1.0, RoundDown125(0.015 * diag / median)) : 1.0;
+        scale = median > 0 ? std::max(1.0, RoundDown125(0.04 * diag / median)) : 1.0;
       }
       scene.ellipsoid_scale = scale;
       ellipsoid_scale_ = scale;

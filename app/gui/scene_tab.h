@@ -17,7 +17,8 @@
 // measured ones), the run's sparse cloud (active tie points) coloured by height, mean
 // reprojection error or track length (a combo; colour bar in the view), and 1-sigma error
 // ellipsoids of the camera centres and the control points from the run's covariances, magnified
-// by a factor the view states (auto: the median ellipsoid becomes ~1.5% of the block size).
+// by a factor the view states (auto: the median ellipsoid becomes ~4% of the block size, so it is
+// visible next to the camera pyramids).
 
 #include <QFutureWatcher>
 #include <QWidget>

@@ -476,9 +476,9 @@ class GuiWorkstationTest : public QObject {
       return Eigen::Vector3d(Eigen::Vector3d::Constant(qQNaN()));
     };
     QVERIFY((camera_c(block_.images[2]) - adjusted.C).norm() < 1e-9);
-    // Auto scale: median 1-sigma major axis (0.08 m) to ~1.5% of the block diagonal, 1-2-5.
-    QVERIFY2(tab->EllipsoidScale() >= 10 && tab->EllipsoidScale() <= 100,
-             qPrintable(QString::number(tab->EllipsoidScale())));
+    // Auto scale: median 1-sigma major axis (0.08 m) to ~4% of the block diagonal (~340 m), rounded
+    // down to 1-2-5: 100.
+    QVERIFY2(tab->EllipsoidScale() == 100.0, qPrintable(QString::number(tab->EllipsoidScale())));
     tab->ellipsoidScaleBox()->setCurrentIndex(tab->ellipsoidScaleBox()->findData(1000.0));
     QCOMPARE(tab->EllipsoidScale(), 1000.0);
     QVERIFY(view->scene().ellipsoid_caption.contains(QStringLiteral("1000")));
