@@ -19,8 +19,8 @@ TEST(MatchingE2E, BenchMatchingOnDemoSurvey) {
   const auto synth = test::RunCli("synth --preset demo --scale 0.08 --out " + dir.string());
   ASSERT_EQ(synth.status, 0) << synth.out;
   const auto json_file = dir / "bench.json";
-  const auto bench = test::RunCli("bench-matching " + (dir / "project.json").string() +
-                                  " --out " + json_file.string());
+  const auto bench = test::RunCli("bench-matching " + (dir / "project.json").string() + " --out " +
+                                  json_file.string());
   ASSERT_EQ(bench.status, 0) << bench.out;
   std::ifstream f(json_file);
   const nlohmann::json j = nlohmann::json::parse(f);
@@ -47,6 +47,27 @@ TEST(MatchingE2E, BenchMatchingOnDemoSurvey) {
   std::ifstream g(json_file);
   const nlohmann::json k = nlohmann::json::parse(g);
   EXPECT_EQ(k["feature_extraction"]["extracted"].get<int>(), 0);
+  // The full run with the DEM matcher: report.json counts the correspondences before
+  // verification as "all" (RANSAC rejects some on a real survey), the verified ones as
+  // "verified", and the same verified count as bench-matching on the same features.
+  const auto run = test::RunCli("run " + (dir / "project.json").string() +
+                                " --matcher dem --scene dem --out " + (dir / "run").string());
+  ASSERT_EQ(run.status, 0) << run.out;
+  std::ifstream r(dir / "run" / "report.json");
+  const nlohmann::json report = nlohmann::json::parse(r);
+  const auto& matching = report["matching"];
+  EXPECT_EQ(matching["method"], "dem");
+  EXPECT_GT(matching["correspondences_all"].get<double>(),
+            matching["correspondences_verified"].get<double>())
+      << matching.dump();
+  EXPECT_EQ(matching["correspondences_all"].get<double>(),
+            k["methods"][0]["correspondences_all"].get<double>())
+      << matching.dump();
+  EXPECT_EQ(matching["correspondences_verified"].get<double>(),
+            k["methods"][0]["correspondences_verified"].get<double>())
+      << matching.dump();
+  EXPECT_LT(matching["prediction_error_px"]["after_median"].get<double>(),
+            matching["prediction_error_px"]["before_median"].get<double>());
   std::filesystem::remove_all(dir);
 }
 
