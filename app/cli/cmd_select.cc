@@ -1,6 +1,7 @@
 // aerotri-cli select PROJECT [--scene plane|dem] [--out FILE]
 // Pose-based view selection. Writes the pairs as JSON to FILE (if given) and to
-// <project dir>/workspace/selection.json, and prints the number of selected pairs.
+// <project dir>/workspace/selection.json, stores it in the workspace database as the latest
+// selection of its scene (what the GUI's view graph shows), and prints the number of pairs.
 
 #include <cstdio>
 #include <filesystem>
@@ -8,8 +9,10 @@
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "core/pipeline/run_store.h"
 #include "core/project/project.h"
 #include "core/selection/project_selection.h"
+#include "core/store/workspace.h"
 #include "core/util/error.h"
 
 namespace aerotri::cli {
@@ -47,6 +50,11 @@ int RunSelect(const Argv& argv, Progress& progress) {
       selection::SelectViewsForProject(project, scene, options, progress);
   const nlohmann::ordered_json j = selection::SelectionToJson(s, options.selection);
   WriteJson(project.dir() / "workspace" / "selection.json", j);
+  {
+    Workspace workspace(Workspace::PathForProject(project.file));
+    pipeline::SaveSelection(workspace,
+                            pipeline::MakeStoredSelection(project, s, options.selection));
+  }
   if (const auto out = args.Get("out")) WriteJson(*out, j);
   std::printf("%zu pairs\n", s.result.pairs.size());
   return 0;

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/geo/crs.h"
+#include "core/pipeline/run_store.h"
+#include "core/store/workspace.h"
 #include "tests/support/run_cli.h"
 
 namespace fs = std::filesystem;
@@ -88,6 +90,24 @@ TEST(CliSelect, WritesPairsForPlaneAndDem) {
   EXPECT_EQ(jd["scene"], "dem");
   EXPECT_GT(jd["dem_faces"].get<int>(), 1000);
   for (const auto& p : jd["pairs"]) EXPECT_GT(p["overlap"].get<double>(), 0.3);
+
+  // Both results are in the workspace database, per scene, with the same pairs as the JSON
+  // (the GUI's view graph reads them from there).
+  {
+    aerotri::Workspace ws(aerotri::Workspace::PathForProject(project));
+    const auto plane = aerotri::pipeline::LoadSelection(ws, aerotri::pipeline::SceneKind::kPlane);
+    const auto dem = aerotri::pipeline::LoadSelection(ws, aerotri::pipeline::SceneKind::kDem);
+    ASSERT_TRUE(plane && dem);
+    EXPECT_EQ(plane->scene, "plane");
+    EXPECT_EQ(dem->scene, "dem");
+    ASSERT_EQ(plane->pairs.size(), j["pairs"].size());
+    ASSERT_EQ(dem->pairs.size(), jd["pairs"].size());
+    for (size_t k = 0; k < plane->pairs.size(); ++k) {
+      EXPECT_EQ(plane->pairs[k].i, j["pairs"][k]["i"].get<int>());
+      EXPECT_EQ(plane->pairs[k].j, j["pairs"][k]["j"].get<int>());
+      EXPECT_NEAR(plane->pairs[k].overlap, j["pairs"][k]["overlap"].get<double>(), 1e-9);
+    }
+  }
 
   // Bad input: exit 1 with a message naming the problem.
   const auto bad = RunCli("select " + project.string() + " --scene mesh");
