@@ -40,6 +40,11 @@ int RunDemo(const Argv& argv, Progress& progress) {
   const Project project = LoadProject(out / "survey" / "project.json");
   pipeline::RunOptions o = pipeline::RunOptionsFromProject(project);
   o.matcher = args.GetOr("matcher", "dem");
+  // The demo survey has a DEM: select views over it (as the DEM matcher predicts over it) unless
+  // the project's settings chose the scene explicitly.
+  const bool scene_set = project.settings.contains("run") && project.settings["run"].is_object() &&
+                         project.settings["run"].contains("scene");
+  if (project.dem && !scene_set) o.scene = pipeline::SceneKind::kDem;
   o.correspondences_from_truth = from_truth;
   if (from_truth) o.triangulation.tie_sigma_px = o.truth_correspondences.noise_px;
   Workspace workspace(Workspace::PathForProject(project.file));
