@@ -1,6 +1,9 @@
 // aerotri-cli check PROJECT
 // Prints the project's problems one per line ("error: image 'IMG_3.tif': file not found: ..."),
 // then a summary on stderr. Exit 1 if any error, 0 otherwise (warnings alone are fine).
+// Besides ValidateProject it checks what core/project cannot see: the DEM's coverage of the
+// footprints and the stage settings of `run` (core/pipeline/settings.h), so that a typo in
+// project.json's "settings" is reported here and not only when a run starts.
 
 #include <cstdio>
 #include <map>
@@ -9,6 +12,7 @@
 #include "app/cli/commands.h"
 #include "core/dem/raster.h"
 #include "core/dem/view.h"
+#include "core/pipeline/settings.h"
 #include "core/project/project.h"
 #include "core/project/validation.h"
 #include "core/util/error.h"
@@ -87,7 +91,12 @@ int RunCheck(const Argv& argv, Progress& progress) {
   ValidationOptions options;
   options.progress = &progress;
   options.dem_coverage = DemCoverageProblems;
-  const std::vector<Problem> problems = ValidateProject(project, options);
+  std::vector<Problem> problems = ValidateProject(project, options);
+  try {
+    (void)pipeline::RunOptionsFromProject(project);
+  } catch (const InputError& e) {
+    problems.push_back({Problem::Severity::kError, "project", "settings", e.what()});
+  }
   int errors = 0, warnings = 0;
   for (const Problem& p : problems) {
     std::printf("%s\n", p.ToString().c_str());

@@ -229,6 +229,30 @@ TEST(CliCheck, CleanProjectExitsZeroAndUnparseableFileExitsOne) {
   EXPECT_NE(r.out.find("broken.json:2: not valid JSON"), std::string::npos) << r.out;
 }
 
+// A typo in the stage settings is found by `check`, naming the key, before any run starts; a
+// valid setting passes.
+TEST(CliCheck, StageSettingsAreValidated) {
+  TempDir tmp;
+  WriteSurvey(tmp.path());
+  const fs::path project = tmp.path() / "project.json";
+  ASSERT_EQ(RunCli("new " + Q(project) + " --images " + Q(tmp.path() / "images") + " --poses " +
+                   Q(tmp.path() / "poses.csv") + " --poses-crs EPSG:4326 --sensor f_px=60")
+                .status,
+            0);
+  auto p = aerotri::LoadProject(project);
+  p.settings["adjustment"] = {{"outliers", {{"rounds", 2}}}};
+  aerotri::SaveProject(p, project);
+  auto r = RunCli("check " + Q(project));
+  EXPECT_EQ(r.status, 0) << r.out;
+
+  p.settings["adjustment"] = {{"outliers", {{"roundz", 2}}}};
+  aerotri::SaveProject(p, project);
+  r = RunCli("check " + Q(project));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("settings.adjustment.outliers.roundz: unknown key"), std::string::npos)
+      << r.out;
+}
+
 TEST(CliCheck, DemCoverageOfFootprints) {
   // A 1 km x 1 km DEM around IMG_1 (UTM 33N); IMG_2 flies 5 km away. Nadir images 300 m above
   // the ground, f = 50 px: footprints ~ 384 m x 288 m.
