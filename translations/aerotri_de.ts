@@ -392,10 +392,6 @@ Klicken, um das Paar zu untersuchen</translation>
         <translation>Nord [m]</translation>
     </message>
     <message>
-        <source>%1 dz %2</source>
-        <translation>%1 dz %2</translation>
-    </message>
-    <message>
         <source>GCP (re-intersected)</source>
         <translation>Passpunkt (neu geschnitten)</translation>
     </message>

@@ -166,6 +166,7 @@ double PlotCanvas::TextWidth(const QString& text, double size_px) const {
 void DrawPlot(PlotCanvas& c, const Plot& plot, const QRectF& area) {
   const double fs = 12;
   c.Rect(area, QColor(Qt::white), QColor());
+  if (plot.series.empty() && plot.title.isEmpty()) return;  // nothing to show yet
   double top = area.top() + 6;
   // Titles shrink (down to 7 px) to fit the width rather than being cut.
   auto fitted = [&](const QString& text, double size) {

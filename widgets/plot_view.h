@@ -86,7 +86,7 @@ class PlotView : public QWidget {
   bool Save(const QString& path) const;
 
   QSize sizeHint() const override { return {480, 340}; }
-  QSize minimumSizeHint() const override { return {240, 180}; }
+  QSize minimumSizeHint() const override { return {160, 130}; }
 
  protected:
   void paintEvent(class QPaintEvent* e) override;

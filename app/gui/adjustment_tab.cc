@@ -310,7 +310,7 @@ AdjustmentTab::AdjustmentTab(QWidget* parent) : QWidget(parent) {
   check_points_ = add_table(tr("Check points [m]"));
   gcps_ = add_table(tr("GCPs [m]"));
   tv->addStretch(1);
-  tables->setMinimumWidth(380);
+  tables->setMinimumWidth(320);
   top->addWidget(tables);
   // Plots 3 x 2.
   auto* grid_host = new QWidget(top);
@@ -553,7 +553,7 @@ void AdjustmentTab::Refresh() {
         a.v.push_back(e.error.y());
         p.x.push_back(e.known.x());
         p.y.push_back(e.known.y());
-        p.labels.push_back(tr("%1 dz %2").arg(Q(e.id)).arg(e.error.z(), 0, 'f', 3));
+        p.labels.push_back(Q(e.id));  // dz: in the report tables; plan view stays readable
       }
       return std::pair{a, p};
     };

@@ -113,6 +113,14 @@ void StartAutomation(MainWindow* w, const AutomationOptions& o) {
       QThread::msleep(5);
     }
     if (!point.empty()) tab->JumpToSuggestion();
+    if (w->tabs()->currentWidget() == w->pairTab()) {
+      // Show the geometry of one match (its epipolar line and prediction window) as well.
+      if (!WaitUntilDrawn(w, std::max(1000, o.timeout_ms - int(timer.elapsed())))) {
+        Fail(2, QStringLiteral("timed out waiting for the pair to load"));
+        return;
+      }
+      w->pairTab()->HoverCentralMatch();
+    }
     if (!WaitUntilDrawn(w, std::max(1000, o.timeout_ms - int(timer.elapsed())))) {
       Fail(2, QStringLiteral("timed out waiting for the view to be drawn"));
       return;

@@ -13,7 +13,8 @@ class MainWindow;
 
 struct AutomationOptions {
   QString project;     // project file
-  QString view;        // "image" | "scene" | "points" (also "graph", "adjustment")
+  QString view;        // "image" | "scene" | "points" | "graph" (= "adjacency") | "pair" |
+                       // "adjustment" (the review views show the project's latest stored run)
   QString screenshot;  // PNG to write
   QString image;       // image to show (image view); default: best image for the point, or first
   QString point;       // control point to select; the view centres on its suggestion

@@ -78,9 +78,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       dock(tr("Problems"), QStringLiteral("problems"), problems_, Qt::BottomDockWidgetArea);
   QDockWidget* log_dock = dock(tr("Log"), QStringLiteral("log"), log_, Qt::BottomDockWidgetArea);
   run_panel_ = new RunPanel(doc_, this);
-  QDockWidget* run_dock =
-      dock(tr("Run"), QStringLiteral("run"), run_panel_, Qt::RightDockWidgetArea);
-  run_dock->setMinimumWidth(340);
+  dock(tr("Run"), QStringLiteral("run"), run_panel_, Qt::RightDockWidgetArea);
   tabifyDockWidget(problems_dock, log_dock);
   problems_dock->raise();
   resizeDocks({project_dock, props_dock}, {300, 300}, Qt::Horizontal);

@@ -489,6 +489,26 @@ void PairTab::HoverAt(int side, QPointF px) {
   OnHover(side, px);
 }
 
+bool PairTab::HoverCentralMatch() {
+  if (!data_ || !data_->matches || data_->matches->matches.empty() || !k_[0]) return false;
+  const QPointF centre(k_[0]->width / 2.0, k_[0]->height / 2.0);
+  const auto& kps = data_->features1.keypoints;
+  double best = 1e300;
+  QPointF at;
+  for (const FeatureMatch& m : data_->matches->matches) {
+    if (m.index1 >= kps.size()) continue;
+    const QPointF p(kps[m.index1].x, kps[m.index1].y);
+    const double d = QPointF::dotProduct(p - centre, p - centre);
+    if (d < best) {
+      best = d;
+      at = p;
+    }
+  }
+  if (best == 1e300) return false;
+  OnHover(0, at);
+  return hover_feature_ >= 0;
+}
+
 void PairTab::OnHover(int side, QPointF px) {
   if (!data_) return;
   int best = -1;

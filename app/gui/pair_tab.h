@@ -98,6 +98,9 @@ class PairTab : public QWidget {
   // Hovers a feature programmatically (tests, automation): keypoint of image 1 (side 0) or
   // image 2 (side 1) nearest to px.
   void HoverAt(int side, QPointF px);
+  // Hovers the verified match nearest the centre of image 1 (automation screenshots show its
+  // epipolar line and prediction window). false when there are no matches.
+  bool HoverCentralMatch();
   // The median prediction error of the verified matches (pixels), when computable.
   std::optional<double> MedianPredictionError() const { return median_error_; }
 

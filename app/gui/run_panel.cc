@@ -13,6 +13,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QTimer>
 #include <QTreeWidget>
@@ -125,6 +126,8 @@ void RunPanel::BuildForm() {
   outer->setContentsMargins(0, 0, 0, 0);
   auto* scroll = new QScrollArea(this);
   scroll->setWidgetResizable(true);
+  // The form wraps to the dock's width (no sideways scrolling).
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   scroll->setFrameShape(QFrame::NoFrame);
   auto* body = new QWidget(scroll);
   auto* v = new QVBoxLayout(body);
@@ -229,6 +232,8 @@ void RunPanel::BuildForm() {
   bind_combo(scene_, "/run/scene");
   wf->addRow(tr("Scene"), scene_);
   matcher_ = new QComboBox;
+  matcher_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  matcher_->setMinimumContentsLength(12);
   matcher_->addItem(tr("FLANN k-d tree (baseline)"), QStringLiteral("flann-kdtree"));
   matcher_->addItem(tr("FLANN k-means"), QStringLiteral("flann-kmeans"));
   matcher_->addItem(tr("FLANN auto-tuned"), QStringLiteral("flann-auto"));
@@ -286,6 +291,8 @@ void RunPanel::BuildForm() {
       tg->addWidget(l, t + 1, 1);
     }
     auto* loss = new QComboBox;
+    loss->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    loss->setMinimumContentsLength(7);
     for (int k = 0; k < 6; ++k) loss->addItem(loss_names[k], QString::fromLatin1(kLossKeys[k]));
     bind_combo(loss, base + "/loss/type");
     tg->addWidget(loss, t + 1, 2);
@@ -300,6 +307,8 @@ void RunPanel::BuildForm() {
   auto* fg = new QGridLayout(free);
   int row = 0;
   auto* bias = new QComboBox;
+  bias->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  bias->setMinimumContentsLength(8);
   bias->addItem(tr("fixed"), QStringLiteral("none"));
   bias->addItem(tr("one per block"), QStringLiteral("block"));
   bias->addItem(tr("one per flight"), QStringLiteral("per-flight"));
@@ -413,6 +422,9 @@ void RunPanel::BuildForm() {
   rv->addLayout(rb);
   v->addWidget(runs_box);
   v->addStretch(1);
+  // The dock never gets narrower than the form (which has no sideways scrolling).
+  setMinimumWidth(body->minimumSizeHint().width() +
+                  scroll->verticalScrollBar()->sizeHint().width() + 2 * scroll->frameWidth() + 2);
   auto selected_ids = [this] {
     std::vector<int64_t> ids;
     for (QTreeWidgetItem* it : runs_->selectedItems())

@@ -327,7 +327,10 @@ class GuiReviewTest : public QObject {
     QVERIFY(WaitFor([&] { return pt->IsReady(); }, 60000));
     QVERIFY(pt->RejectedCount() > 0);
     QCOMPARE(pt->view1()->overlay().rejected.size(), pt->RejectedCount());
-    pt->HoverAt(0, pt->view1()->overlay().matched.front());
+    window_->ShowView(QStringLiteral("pair"));
+    QCOMPARE(window_->tabs()->currentWidget(), static_cast<QWidget*>(pt));
+    QVERIFY(pt->HoverCentralMatch());
+    QVERIFY(pt->view2()->overlay().partner);
     QVERIFY(Shot(QStringLiteral("pair.png")));
   }
 
