@@ -9,7 +9,7 @@
 
 #include "app/gui/document.h"
 #include "app/gui/problem_text.h"
-#include "core/dem/raster.h"
+#include "core/pipeline/checks.h"
 
 namespace aerotri::gui {
 namespace {
@@ -132,67 +132,12 @@ ProblemsList::ProblemsList(Document* doc, QWidget* parent) : QTreeWidget(parent)
   Refresh();
 }
 
-// DEM coverage for ValidateProject (core/project cannot depend on core/dem): the image corners
-// cut with the ground plane (ground_plane_height, else the mean surveyed control point height,
-// else the ENU origin height) must lie on the DEM.
+// DEM coverage (core/pipeline/checks.h, as `aerotri-cli check`) with the document's current
+// poses and intrinsics (adjusted ones once a run is applied).
 static std::vector<Problem> DemCoverageProblems(const Document& doc, const Project& p) {
-  std::vector<Problem> out;
-  const geo::Georeference* g = doc.georef();
-  if (!p.dem || !g) return out;
-  double ground = 0;
-  int n = 0;
-  for (const ControlPoint& cp : p.control_points)
-    if (auto X = doc.SurveyedEnu(cp)) {
-      ground += X->z();
-      ++n;
-    }
-  if (p.ground_plane_height) {
-    Eigen::Vector3d m = g->EnuToMap(Eigen::Vector3d::Zero());
-    m.z() = *p.ground_plane_height;
-    ground = g->MapToEnu(m).z();
-  } else if (n) {
-    ground /= n;
-  }
-  std::vector<Eigen::Vector3d> corners;
-  std::vector<std::string> owner;
-  for (const Image& img : p.images) {
-    auto pose = doc.ImagePose(img.name);
-    const Intrinsics* k = doc.ImageIntrinsics(img.name);
-    if (!pose || !k) continue;
-    for (const Eigen::Vector2d& uv :
-         {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(k->width - 0.5, -0.5),
-          Eigen::Vector2d(k->width - 0.5, k->height - 0.5),
-          Eigen::Vector2d(-0.5, k->height - 0.5)}) {
-      const Eigen::Vector3d d = PixelRay(*k, *pose, uv);
-      if (d.z() > -1e-6) continue;
-      corners.push_back(pose->C + ((ground - pose->C.z()) / d.z()) * d);
-      owner.push_back(img.name);
-    }
-  }
-  if (corners.empty()) return out;
-  try {
-    const dem::DemCoverage cov =
-        dem::CheckDemCoverage(p.Resolve(p.dem->path).string(), g->frame(), corners);
-    std::string last;
-    for (size_t i : cov.outside) {
-      if (owner[i] == last) continue;
-      last = owner[i];
-      Problem pr;
-      pr.severity = Problem::Severity::kWarning;
-      pr.kind = "image";
-      pr.id = owner[i];
-      pr.message = ProblemsList::tr("footprint reaches outside the DEM (the plane is used there)")
-                       .toStdString();
-      out.push_back(pr);
-    }
-  } catch (const std::exception& e) {
-    Problem pr;
-    pr.kind = "dem";
-    pr.id = p.dem->path;
-    pr.message = e.what();
-    out.push_back(pr);
-  }
-  return out;
+  return pipeline::DemCoverageProblems(p, [&doc](const Image& img) {
+    return pipeline::CoverageCamera{doc.ImagePose(img.name), doc.ImageIntrinsics(img.name)};
+  });
 }
 
 void ProblemsList::CheckFiles() {

@@ -50,6 +50,13 @@ const char* const kTexts[] = {
     QT_TRANSLATE_NOOP("Problem", "sigma_px must be positive (got %1)"),
     QT_TRANSLATE_NOOP("Problem", "pixel (%1, %2) is outside the %3x%4 image"),
     QT_TRANSLATE_NOOP("Problem", "coverage check failed: %1"),
+    // core/pipeline/checks.cc (DEM coverage), also covered by the GUI test.
+    QT_TRANSLATE_NOOP("Problem",
+                      "footprint not covered by the DEM %1 (%2 of its corner/centre points "
+                      "outside)"),
+    QT_TRANSLATE_NOOP("Problem",
+                      "footprint touches voids of the DEM %1 (%2 points; they will be filled)"),
+    QT_TRANSLATE_NOOP("Problem", "DEM coverage cannot be checked: %1"),
 };
 
 const char* const kKinds[] = {

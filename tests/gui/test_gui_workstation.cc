@@ -41,6 +41,7 @@
 #include "core/camera/attitude.h"
 #include "core/dem/view.h"
 #include "core/geo/georeference.h"
+#include "core/pipeline/checks.h"
 #include "core/pipeline/run_store.h"
 #include "tests/gui/test_project.h"
 #include "widgets/image_pyramid.h"
@@ -512,7 +513,9 @@ class GuiWorkstationTest : public QObject {
   // template core uses.
   void problemsTranslated() {
     const std::vector<QString> catalogue = gui::ProblemCatalogue();
-    for (std::string_view t : ProblemTexts()) {
+    std::vector<std::string_view> texts = ProblemTexts();
+    for (std::string_view t : pipeline::CheckTexts()) texts.push_back(t);
+    for (std::string_view t : texts) {
       const QString text = QString::fromUtf8(t.data(), static_cast<qsizetype>(t.size()));
       QVERIFY2(std::find(catalogue.begin(), catalogue.end(), text) != catalogue.end(),
                qPrintable(QStringLiteral("not in app/gui/problem_text.cc: ") + text));

@@ -1,0 +1,37 @@
+#pragma once
+// Project checks that need more than core/project can see (it sits below core/dem): the DEM's
+// coverage of the block. Shared by `aerotri-cli check` and the GUI's problems dock through
+// ValidationOptions::dem_coverage, so both report the same problems with the same words.
+
+#include <functional>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "core/camera/intrinsics.h"
+#include "core/camera/pose.h"
+#include "core/project/project.h"
+#include "core/project/validation.h"
+
+namespace aerotri::pipeline {
+
+// The pose and intrinsics of an image to check with (the GUI passes adjusted ones once a run is
+// applied); nullopt / nullptr skips the image.
+struct CoverageCamera {
+  std::optional<Pose> pose;
+  const Intrinsics* intrinsics = nullptr;
+};
+using CoverageCameraFn = std::function<CoverageCamera(const Image&)>;
+
+// The footprint of every posed image (its four corners and its centre, cut with the ground
+// plane: ground_plane_height, else the mean surveyed control point height, else the ENU origin
+// height) must lie on the project DEM: an error per image with points outside, a warning per
+// image touching voids (they are filled). No DEM: no problems. An unreadable DEM is one error
+// of kind "dem". `camera` defaults to the measured GPS/INS pose and the sensor's intrinsics.
+std::vector<Problem> DemCoverageProblems(const Project& project,
+                                         const CoverageCameraFn& camera = {});
+
+// The message templates DemCoverageProblems uses (Problem::text), for the GUI's translations.
+const std::vector<std::string_view>& CheckTexts();
+
+}  // namespace aerotri::pipeline
