@@ -31,7 +31,7 @@ target_link_libraries(test_gui_review PRIVATE aerotri_gui_lib Qt6::Test aerotri_
 target_include_directories(test_gui_review PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_gui_review PRIVATE
   AEROTRI_GUI_TEST_OUTPUT="${AEROTRI_GUI_TEST_OUTPUT}"
-  AEROTRI_REVIEW_SCALE="0.05"
+  AEROTRI_REVIEW_SCALE="0.035"
   AEROTRI_CLI="$<TARGET_FILE:aerotri-cli>"
   AEROTRI_GUI="$<TARGET_FILE:aerotri>")
 add_dependencies(test_gui_review aerotri aerotri-cli)

@@ -21,6 +21,7 @@
 #include <QTest>
 #include <QTreeWidget>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "app/gui/adjustment_tab.h"
@@ -79,7 +80,8 @@ class GuiReviewTest : public QObject {
   QTemporaryDir tmp_;
   QString project_;
   std::unique_ptr<gui::MainWindow> window_;
-  const std::string matcher_ = "homography";
+  const std::string matcher_ = "homography";        // the GUI run
+  const std::string cli_matcher_ = "flann-kdtree";  // the `aerotri-cli run` (latest) run
 
   gui::RunPanel* panel() { return window_->runPanel(); }
   Workspace OpenWorkspace() { return Workspace(Workspace::PathForProject(project_.toStdString())); }
@@ -157,9 +159,10 @@ class GuiReviewTest : public QObject {
   void reviewTablesEqualReportJson() {
     const QString out = tmp_.path() + QStringLiteral("/cli_run");
     QProcess run;
+    // Another matcher than the GUI run, so that the two runs differ (compareTwoRuns).
     run.start(QStringLiteral(AEROTRI_CLI),
               {QStringLiteral("run"), project_, QStringLiteral("--matcher"),
-               QString::fromStdString(matcher_), QStringLiteral("--out"), out});
+               QString::fromStdString(cli_matcher_), QStringLiteral("--out"), out});
     QVERIFY(run.waitForFinished(300000));
     QVERIFY2(run.exitCode() == 0, run.readAllStandardError().constData());
     std::ifstream in((out + QStringLiteral("/report.json")).toStdString());
@@ -270,9 +273,12 @@ class GuiReviewTest : public QObject {
     QCOMPARE(pt->image1(), sel.image_names[size_t(pair.i)]);
     QCOMPARE(pt->image2(), sel.image_names[size_t(pair.j)]);
     QVERIFY(WaitFor([&] { return pt->IsReady(); }, 60000));
+    // The inspector shows the matches of the run under review (the CLI's, the latest).
+    const std::string method = window_->currentRun()->info.matcher;
+    QCOMPARE(method, cli_matcher_);
     Workspace ws = OpenWorkspace();
-    auto stored = ws.ReadMatches(pt->image1(), pt->image2(), matcher_);
-    if (!stored) stored = ws.ReadMatches(pt->image2(), pt->image1(), matcher_);
+    auto stored = ws.ReadMatches(pt->image1(), pt->image2(), method);
+    if (!stored) stored = ws.ReadMatches(pt->image2(), pt->image1(), method);
     QVERIFY(stored);
     QCOMPARE(pt->VerifiedCount(), stored->matches.size());
     QVERIFY(pt->VerifiedCount() > 20);
@@ -391,6 +397,19 @@ class GuiReviewTest : public QObject {
     size_t common = 0;
     for (const auto& c : a->cameras) common += c.adjusted;
     QCOMPARE(size_t(dlg.poseTable()->rowCount()), common);
+    // Rows are |dC| = |C_b - C_a| per image, largest first; the two matchers' runs differ.
+    std::map<QString, double> dc;
+    for (size_t k = 0; k < a->cameras.size(); ++k)
+      dc[QString::fromStdString(a->cameras[k].name)] =
+          (b->cameras[k].pose.C - a->cameras[k].pose.C).norm();
+    double prev = 1e300;
+    for (int r = 0; r < dlg.poseTable()->rowCount(); ++r) {
+      const double v = dlg.poseTable()->item(r, 4)->data(Qt::UserRole).toDouble();
+      QVERIFY(std::abs(v - dc.at(dlg.poseTable()->item(r, 0)->text())) < 1e-12);
+      QVERIFY(v <= prev);
+      prev = v;
+    }
+    QVERIFY(dlg.poseTable()->item(0, 4)->data(Qt::UserRole).toDouble() > 0);
     dlg.resize(1000, 760);
     dlg.show();
     QVERIFY(QTest::qWaitForWindowExposed(&dlg));
