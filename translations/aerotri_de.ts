@@ -580,6 +580,10 @@ Klicken, um das Paar zu untersuchen</translation>
         <source>log-likelihood: Gauss %1, Laplace %2</source>
         <translation>Log-Likelihood: Gauß %1, Laplace %2</translation>
     </message>
+    <message>
+        <source>Plots</source>
+        <translation>Diagramme</translation>
+    </message>
 </context>
 <context>
     <name>aerotri::gui::CompareRunsDialog</name>

@@ -4,6 +4,7 @@
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QSplitter>
@@ -60,6 +61,7 @@ void PrepareTable(QTableWidget* t, const QStringList& rows, const QStringList& c
   t->setVerticalHeaderLabels(rows);
   t->setHorizontalHeaderLabels(cols);
   t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  t->setWordWrap(false);
   t->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   t->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
 }
@@ -262,7 +264,7 @@ void FillControlTable(QTableWidget* t, const json& report, const std::string& ob
         t->setItem(r, c, it);
         continue;
       }
-      t->setItem(r, c, NumberItem(report, object + "/" + rows[r] + "/" + cols[c], 4));
+      t->setItem(r, c, NumberItem(report, object + "/" + rows[r] + "/" + cols[c], 3));  // mm
     }
   FitTableHeight(t);
 }
@@ -291,29 +293,36 @@ AdjustmentTab::AdjustmentTab(QWidget* parent) : QWidget(parent) {
   header_ = new QLabel(this);
   header_->setWordWrap(true);
   v->addWidget(header_);
-  auto* vsplit = new QSplitter(Qt::Vertical, this);
-  v->addWidget(vsplit, 1);
-  auto* top = new QSplitter(Qt::Horizontal, vsplit);
-  // Tables.
-  auto* tables = new QWidget(top);
-  auto* tv = new QVBoxLayout(tables);
-  tv->setContentsMargins(0, 0, 0, 0);
-  auto add_table = [&](const QString& title) {
-    auto* l = new QLabel(QStringLiteral("<b>%1</b>").arg(title), tables);
-    tv->addWidget(l);
-    auto* t = new QTableWidget(tables);
+  // The three summary tables side by side, then the plots and the residual lists as pages
+  // (the plots need the width; the lists are for digging into one image or point).
+  auto* tables = new QHBoxLayout;
+  tables->setSpacing(8);
+  auto add_table = [&](const QString& title, int stretch) {
+    auto* col = new QVBoxLayout;
+    col->addWidget(new QLabel(QStringLiteral("<b>%1</b>").arg(title), this));
+    auto* t = new QTableWidget(this);
     t->setObjectName(title);
-    tv->addWidget(t);
+    t->setMinimumWidth(200);
+    // A slightly smaller font: three 5-column tables share the tab's width.
+    QFont f = t->font();
+    f.setPointSizeF(f.pointSizeF() * 0.88);
+    t->setFont(f);
+    t->horizontalHeader()->setFont(f);
+    t->verticalHeader()->setFont(f);
+    t->setStyleSheet(QStringLiteral("QTableWidget::item { padding: 0px 2px; }"));
+    col->addWidget(t);
+    col->addStretch(1);
+    tables->addLayout(col, stretch);
     return t;
   };
-  reprojection_ = add_table(tr("Reprojection [px]"));
-  check_points_ = add_table(tr("Check points [m]"));
-  gcps_ = add_table(tr("GCPs [m]"));
-  tv->addStretch(1);
-  tables->setMinimumWidth(320);
-  top->addWidget(tables);
+  reprojection_ = add_table(tr("Reprojection [px]"), 1);
+  check_points_ = add_table(tr("Check points [m]"), 1);
+  gcps_ = add_table(tr("GCPs [m]"), 1);
+  v->addLayout(tables);
+  auto* pages = new QTabWidget(this);
+  v->addWidget(pages, 1);
   // Plots 3 x 2.
-  auto* grid_host = new QWidget(top);
+  auto* grid_host = new QWidget(pages);
   auto* grid = new QGridLayout(grid_host);
   grid->setContentsMargins(0, 0, 0, 0);
   grid->setSpacing(4);
@@ -322,27 +331,20 @@ AdjustmentTab::AdjustmentTab(QWidget* parent) : QWidget(parent) {
     grid->addWidget(pv, k / 3, k % 3);
     plots_.push_back(pv);
   }
-  top->addWidget(grid_host);
-  top->setStretchFactor(0, 0);
-  top->setStretchFactor(1, 1);
+  pages->addTab(grid_host, tr("Plots"));
   // Residual lists.
-  auto* lists = new QTabWidget(vsplit);
-  images_ = new QTableWidget(lists);
+  images_ = new QTableWidget(pages);
   images_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   images_->setSelectionBehavior(QAbstractItemView::SelectRows);
   images_->verticalHeader()->hide();
-  lists->addTab(images_, tr("Per image (worst first)"));
-  observations_ = new QTableView(lists);
+  pages->addTab(images_, tr("Per image (worst first)"));
+  observations_ = new QTableView(pages);
   model_ = new ObservationModel(this);
   observations_->setModel(model_);
   observations_->setSelectionBehavior(QAbstractItemView::SelectRows);
   observations_->verticalHeader()->hide();
   observations_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  lists->addTab(observations_, tr("Per observation (worst first)"));
-  vsplit->addWidget(top);
-  vsplit->addWidget(lists);
-  vsplit->setStretchFactor(0, 3);
-  vsplit->setStretchFactor(1, 1);
+  pages->addTab(observations_, tr("Per observation (worst first)"));
 
   connect(observations_, &QTableView::doubleClicked, this, [this](const QModelIndex& index) {
     const pipeline::StoredResidual* r = model_->At(index.row());

@@ -192,7 +192,9 @@ class GuiReviewTest : public QObject {
           QVERIFY2(it->data(Qt::UserRole).isValid(),
                    qPrintable(it->data(Qt::UserRole + 1).toString()));
           QCOMPARE(it->data(Qt::UserRole).toDouble(), want);
-          QCOMPARE(it->text(), QString::number(want, 'f', 4));
+          // Shown rounded: 4 decimals for pixels, 3 (mm) for metres.
+          QVERIFY2(std::abs(it->text().toDouble() - want) <= 5e-4 + 1e-12,
+                   qPrintable(it->text() + QStringLiteral(" vs %1").arg(want)));
           ++numbers;
         }
     // reprojection 2x3 + rms, CP and GCP 4x4 each.
