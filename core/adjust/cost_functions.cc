@@ -148,6 +148,23 @@ struct RelativePoseFunctor {
   double inv_sigma_m_, inv_sigma_rad_;
 };
 
+struct RotationPriorFunctor {
+  RotationPriorFunctor(const Eigen::Matrix3d& R_measured, const Eigen::Vector3d& sigma_deg)
+      : R_meas_T_(R_measured.transpose()), inv_sigma_((sigma_deg * kDegToRad).cwiseInverse()) {}
+
+  template <typename T>
+  bool operator()(const T* aa, T* residual) const {
+    const Mat3<T> dR = RotationFromAngleAxis(aa) * R_meas_T_.cast<T>();
+    T d[3];
+    AngleAxisFromRotation(dR, d);
+    for (int i = 0; i < 3; ++i) residual[i] = d[i] * inv_sigma_[i];
+    return true;
+  }
+
+  Eigen::Matrix3d R_meas_T_;
+  Eigen::Vector3d inv_sigma_;
+};
+
 class DeviationPrior : public ceres::SizedCostFunction<3, 3> {
  public:
   DeviationPrior(const Eigen::Vector3d& prior, const Eigen::Vector3d& sigma)
@@ -211,6 +228,12 @@ ceres::CostFunction* CreateRelativePoseCost(const Eigen::Matrix3d& R_ij_measured
                                             double sigma_deg) {
   return new ceres::AutoDiffCostFunction<RelativePoseFunctor, 6, 3, 3, 3, 3>(
       new RelativePoseFunctor(R_ij_measured, t_ij_measured, sigma_m, sigma_deg));
+}
+
+ceres::CostFunction* CreateRotationPrior(const Eigen::Matrix3d& R_cam_from_world_measured,
+                                         const Eigen::Vector3d& sigma_deg) {
+  return new ceres::AutoDiffCostFunction<RotationPriorFunctor, 3, 3>(
+      new RotationPriorFunctor(R_cam_from_world_measured, sigma_deg));
 }
 
 ceres::CostFunction* CreateDeviationPrior(const Eigen::Vector3d& prior,

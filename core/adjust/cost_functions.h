@@ -35,6 +35,12 @@ ceres::CostFunction* CreateRelativePoseCost(const Eigen::Matrix3d& R_ij_measured
                                             const Eigen::Vector3d& t_ij_measured, double sigma_m,
                                             double sigma_deg);
 
+// Rotation prior: block [angle_axis(3)] of R_cam_from_world, residual 3: the rotation vector of
+// R R_measured^T (camera frame) divided by sigma in radians. For a pose prior without a mounting
+// model (the matchers' local adjustments); with an INS use CreateInsCost.
+ceres::CostFunction* CreateRotationPrior(const Eigen::Matrix3d& R_cam_from_world_measured,
+                                         const Eigen::Vector3d& sigma_deg);
+
 // (x - prior) / sigma on a 3-vector block; analytic.
 ceres::CostFunction* CreateDeviationPrior(const Eigen::Vector3d& prior,
                                           const Eigen::Vector3d& sigma);

@@ -4,105 +4,91 @@
 #include <ceres/rotation.h>
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
+
+#include "core/adjust/cost_functions.h"
+#include "core/adjust/scene.h"
+#include "core/camera/intrinsics.h"
 
 namespace aerotri::matching {
 namespace {
 
-// Pose block: [angle-axis(3) of R_cam_from_world, C(3)].
-struct ReprojectionCost {
-  ReprojectionCost(const Eigen::Matrix3d& K, const Eigen::Vector2d& obs, double sigma)
-      : K_(K), obs_(obs), inv_sigma_(1.0 / sigma) {}
-  template <typename T>
-  bool operator()(const T* pose, const T* X, T* r) const {
-    const T d[3] = {X[0] - pose[3], X[1] - pose[4], X[2] - pose[5]};
-    T c[3];
-    ceres::AngleAxisRotatePoint(pose, d, c);
-    if (c[2] <= T(1e-6)) {  // behind the camera: no information (STYLE E.21)
-      r[0] = r[1] = T(0);
-      return true;
-    }
-    const T u = (T(K_(0, 0)) * c[0] + T(K_(0, 1)) * c[1]) / c[2] + T(K_(0, 2));
-    const T v = T(K_(1, 1)) * c[1] / c[2] + T(K_(1, 2));
-    r[0] = (u - T(obs_.x())) * T(inv_sigma_);
-    r[1] = (v - T(obs_.y())) * T(inv_sigma_);
-    return true;
+// One camera in core/adjust's parameter layout: the intrinsics block [f, cx, cy, k1, k2, k3,
+// p1, p2] holds the pinhole K with zero distortion (the matchers observe undistorted pixels,
+// so distorting again would be wrong) and is held constant; the pose is C(3) and the
+// angle-axis(3) of R_cam_from_world. adjust's model has one focal length, as
+// CalibrationMatrix (K(0,0) = K(1,1)); the skew K(0,1) is a constant of the cost.
+struct CameraBlocks {
+  CameraBlocks(const Eigen::Matrix3d& K, const Pose& pose)
+      : skew(K(0, 1)), C(pose.C), aa(pose.AngleAxis()) {
+    intrinsics.fill(0.0);
+    intrinsics[kF] = K(0, 0);
+    intrinsics[kCx] = K(0, 2);
+    intrinsics[kCy] = K(1, 2);
   }
-  static ceres::CostFunction* Create(const Eigen::Matrix3d& K, const Eigen::Vector2d& obs,
-                                     double sigma) {
-    return new ceres::AutoDiffCostFunction<ReprojectionCost, 2, 6, 3>(
-        new ReprojectionCost(K, obs, sigma));
-  }
-  Eigen::Matrix3d K_;
-  Eigen::Vector2d obs_;
-  double inv_sigma_;
+  Pose ToPose() const { return Pose::FromAngleAxis(C, aa); }
+
+  std::array<double, kIntrinsicsParams> intrinsics;
+  double skew;
+  Eigen::Vector3d C, aa;
 };
 
-struct PosePriorCost {
-  PosePriorCost(const Pose& measured, double sigma_pos, double sigma_rot_rad)
-      : C0_(measured.C), inv_pos_(1.0 / sigma_pos), inv_rot_(1.0 / sigma_rot_rad) {
-    const Eigen::Matrix3d Rt = measured.R_cam_from_world.transpose();
-    ceres::RotationMatrixToAngleAxis(ceres::ColumnMajorAdapter3x3(Rt.data()), aa0_inv_);
-  }
-  template <typename T>
-  bool operator()(const T* pose, T* r) const {
-    // Rotation residual: angle-axis of R * R0^T via quaternion composition.
-    T q[4], q0[4], qd[4];
-    ceres::AngleAxisToQuaternion(pose, q);
-    const T a0[3] = {T(aa0_inv_[0]), T(aa0_inv_[1]), T(aa0_inv_[2])};
-    ceres::AngleAxisToQuaternion(a0, q0);
-    ceres::QuaternionProduct(q, q0, qd);
-    T aa[3];
-    ceres::QuaternionToAngleAxis(qd, aa);
-    for (int i = 0; i < 3; ++i) {
-      r[i] = aa[i] * T(inv_rot_);
-      r[3 + i] = (pose[3 + i] - T(C0_[i])) * T(inv_pos_);
-    }
-    return true;
-  }
-  static ceres::CostFunction* Create(const Pose& measured, double sigma_pos, double sigma_rot) {
-    return new ceres::AutoDiffCostFunction<PosePriorCost, 6, 6>(
-        new PosePriorCost(measured, sigma_pos, sigma_rot));
-  }
-  Eigen::Vector3d C0_;
-  double aa0_inv_[3];
-  double inv_pos_, inv_rot_;
-};
+void AddReprojection(ceres::Problem& problem, CameraBlocks& cam, const Eigen::Vector2d& x,
+                     double* X, double sigma_px, ceres::LossFunction* loss) {
+  problem.AddResidualBlock(adjust::CreateReprojectionCost(x, sigma_px, cam.skew), loss,
+                           cam.intrinsics.data(), cam.C.data(), cam.aa.data(), X);
+  problem.SetParameterBlockConstant(cam.intrinsics.data());
+}
 
-// (z - h(x, y)) / sigma with h from the scene model; the height gradient by central
-// differences (the scene is a black box: plane, TIN, raster).
-class SceneCost final : public ceres::SizedCostFunction<1, 3> {
+// The pose prior: the measured centre and rotation, isotropic sigmas.
+void AddPosePrior(ceres::Problem& problem, CameraBlocks& cam, const Pose& measured,
+                  const PairRefinementOptions& o) {
+  problem.AddResidualBlock(
+      adjust::CreateDeviationPrior(measured.C, Eigen::Vector3d::Constant(o.position_sigma_m)),
+      nullptr, cam.C.data());
+  problem.AddResidualBlock(
+      adjust::CreateRotationPrior(measured.R_cam_from_world,
+                                  Eigen::Vector3d::Constant(o.rotation_sigma_deg)),
+      nullptr, cam.aa.data());
+}
+
+// The matcher's scene model as adjust's scene surface. The model only tells heights, so the
+// distance is the one to the tangent plane of z = h(x, y) at (x, y):
+//   d = (z - h) / sqrt(1 + |grad h|^2),  gradient (-h_x, -h_y, 1) / sqrt(1 + |grad h|^2),
+// exact to first order near the surface and with the unit gradient SceneSurface promises (the
+// second-order term of d's derivative, from the curvature of h, is dropped). grad h by central
+// differences: the model is a black box (plane, TIN, raster). Outside the model the distance is
+// NaN, so adjust's scene cost rejects the step; points get the term only if they start on it.
+class SceneModelSurface final : public adjust::SceneSurface {
  public:
-  SceneCost(const SceneModel& scene, double sigma) : scene_(scene), inv_sigma_(1.0 / sigma) {}
-  bool Evaluate(double const* const* params, double* r, double** J) const override {
-    const double* X = params[0];
-    const auto h = scene_.Height(X[0], X[1]);
-    if (!h) {  // off the DEM: no constraint
-      r[0] = 0;
-      if (J && J[0]) J[0][0] = J[0][1] = J[0][2] = 0;
-      return true;
-    }
-    r[0] = (X[2] - *h) * inv_sigma_;
-    if (J && J[0]) {
-      constexpr double kStep = 0.5;  // metres
-      const auto hx0 = scene_.Height(X[0] - kStep, X[1]), hx1 = scene_.Height(X[0] + kStep, X[1]);
-      const auto hy0 = scene_.Height(X[0], X[1] - kStep), hy1 = scene_.Height(X[0], X[1] + kStep);
-      J[0][0] = hx0 && hx1 ? -(*hx1 - *hx0) / (2 * kStep) * inv_sigma_ : 0;
-      J[0][1] = hy0 && hy1 ? -(*hy1 - *hy0) / (2 * kStep) * inv_sigma_ : 0;
-      J[0][2] = inv_sigma_;
-    }
-    return true;
+  explicit SceneModelSurface(const SceneModel& scene) : scene_(scene) {}
+  double SignedDistance(const Eigen::Vector3d& X, Eigen::Vector3d* gradient) const override {
+    const auto h = scene_.Height(X.x(), X.y());
+    if (!h) return std::numeric_limits<double>::quiet_NaN();
+    constexpr double kStep = 0.5;  // metres
+    const auto hx0 = scene_.Height(X.x() - kStep, X.y()), hx1 = scene_.Height(X.x() + kStep, X.y());
+    const auto hy0 = scene_.Height(X.x(), X.y() - kStep), hy1 = scene_.Height(X.x(), X.y() + kStep);
+    const double gx = hx0 && hx1 ? (*hx1 - *hx0) / (2 * kStep) : 0.0;
+    const double gy = hy0 && hy1 ? (*hy1 - *hy0) / (2 * kStep) : 0.0;
+    const Eigen::Vector3d n(-gx, -gy, 1.0);
+    const double norm = n.norm();
+    if (gradient) *gradient = n / norm;
+    return (X.z() - *h) / norm;
   }
 
  private:
   const SceneModel& scene_;
-  double inv_sigma_;
 };
 
-// Reprojection through a rigid correction of a camera group. Block [aa(3), t(3)] moves the
-// world about the centre c: camera k gets C' = R_d (C - c) + c + t and R' = R R_d^T, so
-// x = K R R_d^T (X - C') = K R (R_d^T (X - c - t) - (C - c)).
+// Reprojection through a rigid correction of a camera group. Blocks d_rot(3) (angle-axis of
+// R_d) and t(3) move the world about the centre c: camera k gets C' = R_d (C - c) + c + t and
+// R' = R R_d^T, so x = K R R_d^T (X - C') = K R (R_d^T (X - c - t) - (C - c)).
+// Kept local because core/adjust has no rigid-group term: its camera-group cost
+// (CreateRelativePoseCost) ties the members' separate pose blocks softly, while here the whole
+// group moves by one rigid correction, which also moves members without observations.
 struct GroupReprojectionCost {
   GroupReprojectionCost(const Eigen::Matrix3d& K, const Pose& pose, const Eigen::Vector3d& c,
                         const Eigen::Vector2d& obs, const Eigen::Vector3d& X, double sigma)
@@ -114,9 +100,9 @@ struct GroupReprojectionCost {
         obs_(obs),
         inv_sigma_(1.0 / sigma) {}
   template <typename T>
-  bool operator()(const T* d, T* r) const {
-    const T q[3] = {T(X_[0] - c_[0]) - d[3], T(X_[1] - c_[1]) - d[4], T(X_[2] - c_[2]) - d[5]};
-    const T minus[3] = {-d[0], -d[1], -d[2]};  // R_d^T
+  bool operator()(const T* d_rot, const T* t, T* r) const {
+    const T q[3] = {T(X_[0] - c_[0]) - t[0], T(X_[1] - c_[1]) - t[1], T(X_[2] - c_[2]) - t[2]};
+    const T minus[3] = {-d_rot[0], -d_rot[1], -d_rot[2]};  // R_d^T
     T p[3];
     ceres::AngleAxisRotatePoint(minus, q, p);
     T v[3];
@@ -139,24 +125,10 @@ struct GroupReprojectionCost {
   double inv_sigma_;
 };
 
-// The pose prior on a group correction: the correction itself is the deviation from the
-// measured poses.
-struct CorrectionPriorCost {
-  CorrectionPriorCost(double sigma_pos, double sigma_rot_rad)
-      : inv_pos_(1.0 / sigma_pos), inv_rot_(1.0 / sigma_rot_rad) {}
-  template <typename T>
-  bool operator()(const T* d, T* r) const {
-    for (int i = 0; i < 3; ++i) {
-      r[i] = d[i] * T(inv_rot_);
-      r[3 + i] = d[3 + i] * T(inv_pos_);
-    }
-    return true;
-  }
-  double inv_pos_, inv_rot_;
-};
-
 }  // namespace
 
+// The correction's prior is adjust's deviation prior on each of its two blocks (zero
+// correction = the measured poses).
 GroupRefinementResult RefineGroupPoses(const std::vector<GroupMember>& members,
                                        const PairRefinementOptions& o) {
   GroupRefinementResult result;
@@ -170,21 +142,25 @@ GroupRefinementResult RefineGroupPoses(const std::vector<GroupMember>& members,
   }
   if (n < 3 || members.empty()) return result;
   c /= static_cast<double>(members.size());
-  double d[6] = {0, 0, 0, 0, 0, 0};
+  Eigen::Vector3d d_rot = Eigen::Vector3d::Zero(), t = Eigen::Vector3d::Zero();
   const auto huber = std::make_unique<ceres::HuberLoss>(o.huber_px);
   ceres::Problem::Options po;
   po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(po);
   problem.AddResidualBlock(
-      new ceres::AutoDiffCostFunction<CorrectionPriorCost, 6, 6>(
-          new CorrectionPriorCost(o.position_sigma_m, o.rotation_sigma_deg * M_PI / 180.0)),
-      nullptr, d);
+      adjust::CreateDeviationPrior(Eigen::Vector3d::Zero(),
+                                   Eigen::Vector3d::Constant(o.rotation_sigma_deg * M_PI / 180.0)),
+      nullptr, d_rot.data());
+  problem.AddResidualBlock(
+      adjust::CreateDeviationPrior(Eigen::Vector3d::Zero(),
+                                   Eigen::Vector3d::Constant(o.position_sigma_m)),
+      nullptr, t.data());
   for (const auto& m : members)
     for (size_t k = 0; k < m.x.size(); ++k)
       problem.AddResidualBlock(
-          new ceres::AutoDiffCostFunction<GroupReprojectionCost, 2, 6>(
+          new ceres::AutoDiffCostFunction<GroupReprojectionCost, 2, 3, 3>(
               new GroupReprojectionCost(m.K, m.pose, c, m.x[k], m.X[k], o.reprojection_sigma_px)),
-          huber.get(), d);
+          huber.get(), d_rot.data(), t.data());
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = o.max_iterations;
@@ -195,9 +171,8 @@ GroupRefinementResult RefineGroupPoses(const std::vector<GroupMember>& members,
   result.ok = summary.IsSolutionUsable();
   result.iterations = static_cast<int>(summary.iterations.size());
   if (!result.ok) return result;
-  const Eigen::Vector3d aa(d[0], d[1], d[2]), t(d[3], d[4], d[5]);
-  const double angle = aa.norm();
-  const Eigen::Matrix3d Rd = angle > 0 ? Eigen::AngleAxisd(angle, aa / angle).toRotationMatrix()
+  const double angle = d_rot.norm();
+  const Eigen::Matrix3d Rd = angle > 0 ? Eigen::AngleAxisd(angle, d_rot / angle).toRotationMatrix()
                                        : Eigen::Matrix3d::Identity();
   for (size_t k = 0; k < members.size(); ++k) {
     const Pose& p = members[k].pose;
@@ -217,31 +192,23 @@ PairRefinementResult RefinePairPoses(const Eigen::Matrix3d& K1, const Pose& pose
   result.pose1 = pose1;
   result.pose2 = pose2;
   if (x1.size() < 3 || x1.size() != x2.size() || x1.size() != X0.size()) return result;
-  double p1[6], p2[6];
-  const Eigen::Vector3d a1 = pose1.AngleAxis(), a2 = pose2.AngleAxis();
-  for (int i = 0; i < 3; ++i) {
-    p1[i] = a1[i];
-    p2[i] = a2[i];
-    p1[3 + i] = pose1.C[i];
-    p2[3 + i] = pose2.C[i];
-  }
+  CameraBlocks cam1(K1, pose1), cam2(K2, pose2);
   std::vector<Eigen::Vector3d> X = X0;
+  const SceneModelSurface surface(scene);
   // One shared loss for all reprojection residuals (STYLE E.25), owned here.
   const auto huber = std::make_unique<ceres::HuberLoss>(o.huber_px);
   ceres::Problem::Options po;
   po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(po);
-  const double rot_sigma = o.rotation_sigma_deg * M_PI / 180.0;
-  problem.AddResidualBlock(PosePriorCost::Create(pose1, o.position_sigma_m, rot_sigma), nullptr,
-                           p1);
-  problem.AddResidualBlock(PosePriorCost::Create(pose2, o.position_sigma_m, rot_sigma), nullptr,
-                           p2);
+  AddPosePrior(problem, cam1, pose1, o);
+  AddPosePrior(problem, cam2, pose2, o);
   for (size_t k = 0; k < X.size(); ++k) {
-    problem.AddResidualBlock(ReprojectionCost::Create(K1, x1[k], o.reprojection_sigma_px),
-                             huber.get(), p1, X[k].data());
-    problem.AddResidualBlock(ReprojectionCost::Create(K2, x2[k], o.reprojection_sigma_px),
-                             huber.get(), p2, X[k].data());
-    problem.AddResidualBlock(new SceneCost(scene, o.scene_sigma_m), nullptr, X[k].data());
+    AddReprojection(problem, cam1, x1[k], X[k].data(), o.reprojection_sigma_px, huber.get());
+    AddReprojection(problem, cam2, x2[k], X[k].data(), o.reprojection_sigma_px, huber.get());
+    // A point starting off the scene model has no scene constraint (its distance is undefined).
+    if (std::isfinite(surface.SignedDistance(X[k], nullptr)))
+      problem.AddResidualBlock(adjust::CreateSceneCost(&surface, o.scene_sigma_m), nullptr,
+                               X[k].data());
   }
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_SCHUR;
@@ -255,10 +222,8 @@ PairRefinementResult RefinePairPoses(const Eigen::Matrix3d& K1, const Pose& pose
   result.initial_cost = summary.initial_cost;
   result.final_cost = summary.final_cost;
   if (result.ok) {
-    result.pose1 = Pose::FromAngleAxis(Eigen::Vector3d(p1[3], p1[4], p1[5]),
-                                       Eigen::Vector3d(p1[0], p1[1], p1[2]));
-    result.pose2 = Pose::FromAngleAxis(Eigen::Vector3d(p2[3], p2[4], p2[5]),
-                                       Eigen::Vector3d(p2[0], p2[1], p2[2]));
+    result.pose1 = cam1.ToPose();
+    result.pose2 = cam2.ToPose();
   }
   return result;
 }
@@ -270,23 +235,15 @@ PairRefinementResult RefineSinglePose(const Eigen::Matrix3d& K, const Pose& meas
   PairRefinementResult result;
   result.pose1 = measured;
   if (x.size() < 3 || x.size() != X.size()) return result;
-  double p[6];
-  const Eigen::Vector3d a = measured.AngleAxis();
-  for (int i = 0; i < 3; ++i) {
-    p[i] = a[i];
-    p[3 + i] = measured.C[i];
-  }
+  CameraBlocks cam(K, measured);
   std::vector<Eigen::Vector3d> pts = X;  // constant blocks, but Ceres needs mutable storage
   const auto huber = std::make_unique<ceres::HuberLoss>(o.huber_px);
   ceres::Problem::Options po;
   po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(po);
-  problem.AddResidualBlock(
-      PosePriorCost::Create(measured, o.position_sigma_m, o.rotation_sigma_deg * M_PI / 180.0),
-      nullptr, p);
+  AddPosePrior(problem, cam, measured, o);
   for (size_t k = 0; k < pts.size(); ++k) {
-    problem.AddResidualBlock(ReprojectionCost::Create(K, x[k], o.reprojection_sigma_px),
-                             huber.get(), p, pts[k].data());
+    AddReprojection(problem, cam, x[k], pts[k].data(), o.reprojection_sigma_px, huber.get());
     problem.SetParameterBlockConstant(pts[k].data());
   }
   ceres::Solver::Options so;
@@ -300,9 +257,7 @@ PairRefinementResult RefineSinglePose(const Eigen::Matrix3d& K, const Pose& meas
   result.iterations = static_cast<int>(summary.iterations.size());
   result.initial_cost = summary.initial_cost;
   result.final_cost = summary.final_cost;
-  if (result.ok)
-    result.pose1 =
-        Pose::FromAngleAxis(Eigen::Vector3d(p[3], p[4], p[5]), Eigen::Vector3d(p[0], p[1], p[2]));
+  if (result.ok) result.pose1 = cam.ToPose();
   return result;
 }
 

@@ -1,17 +1,20 @@
 #pragma once
 // Two-view pose refinement of the DEM matcher: a small Ceres bundle adjustment over the
-// primary matches.
+// primary matches, built from core/adjust's cost terms (cost_functions.h).
 //
-// Unknowns: both poses (angle-axis of R_cam_from_world and centre C, ENU) and one 3D point per
-// match (initialised by intersecting image 1's ray with the scene). Residuals:
-//   reprojection   (K R (X - C))^ - x_obs, in both images, / reprojection_sigma_px, Huber loss;
-//   pose prior     C - C_measured (/ position_sigma_m) and the rotation vector of
-//                  R R_measured^T (/ rotation_sigma_deg) per camera;
-//   scene error    (X.z - scene height at X.xy) / scene_sigma_m per point.
+// Unknowns: both poses (centre C and angle-axis of R_cam_from_world, ENU, as separate blocks
+// like core/adjust) and one 3D point per match (initialised by intersecting image 1's ray with
+// the scene). Residuals:
+//   reprojection   adjust::CreateReprojectionCost, in both images, / reprojection_sigma_px,
+//                  Huber loss; the intrinsics block is the pinhole K (no distortion: the
+//                  observations are undistorted pixels), held constant;
+//   pose prior     adjust::CreateDeviationPrior on C (/ position_sigma_m) and
+//                  adjust::CreateRotationPrior, the rotation vector of R R_measured^T
+//                  (/ rotation_sigma_deg), per camera;
+//   scene error    adjust::CreateSceneCost on the scene model (distance to the surface's local
+//                  tangent plane) / scene_sigma_m per point.
 // The priors fix the gauge (datum) of the two-view problem; the scene term ties the scale of
-// the baseline to the terrain. Observations are undistorted pixels (pinhole K).
-// This is the minimal local problem the issue allows until core/adjust's functors can be
-// shared; core/adjust links above matching, so matching cannot reuse them directly.
+// the baseline to the terrain.
 
 #include <Eigen/Core>
 #include <vector>

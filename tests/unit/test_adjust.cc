@@ -4,9 +4,12 @@
 #include <ceres/loss_function.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <cmath>
 #include <memory>
 
 #include "core/adjust/bundle_adjuster.h"
+#include "core/adjust/cost_functions.h"
 #include "core/adjust/losses.h"
 #include "core/util/error.h"
 #include "test_adjust_synthetic.h"
@@ -32,6 +35,56 @@ double MaxRotationErrorDeg(const Block& b, const std::vector<Pose>& truth) {
 }
 
 }  // namespace
+
+// ---- cost functions -------------------------------------------------------------------------
+
+// The rotation prior against an independent evaluation: the rotation vector of R R_meas^T from
+// core/camera (Eigen, no Ceres), whitened per axis; its Jacobian against central differences
+// of that evaluation.
+TEST(CostFunctions, RotationPriorMatchesNumericEvaluation) {
+  const Eigen::Vector3d aa_meas(0.3, -1.1, 2.4);
+  const Eigen::Matrix3d R_meas =
+      Pose::FromAngleAxis(Eigen::Vector3d::Zero(), aa_meas).R_cam_from_world;
+  const Eigen::Vector3d sigma_deg(0.5, 1.0, 2.0);
+  std::unique_ptr<ceres::CostFunction> cost(CreateRotationPrior(R_meas, sigma_deg));
+  ASSERT_EQ(cost->num_residuals(), 3);
+  ASSERT_EQ(cost->parameter_block_sizes(), std::vector<int32_t>{3});
+  const auto expected = [&](const Eigen::Vector3d& aa) -> Eigen::Vector3d {
+    const Eigen::Matrix3d R = Pose::FromAngleAxis(Eigen::Vector3d::Zero(), aa).R_cam_from_world;
+    return RotationVectorDeg(R * R_meas.transpose()).cwiseQuotient(sigma_deg);
+  };
+  // At the measurement the residual vanishes; off it, it equals the independent evaluation.
+  for (const Eigen::Vector3d& aa :
+       {aa_meas, Eigen::Vector3d(aa_meas + Eigen::Vector3d(0.01, -0.02, 0.015)),
+        Eigen::Vector3d(aa_meas + Eigen::Vector3d(-0.2, 0.1, 0.05))}) {
+    const double* params[] = {aa.data()};
+    double r[3], J[9];
+    double* jacobians[] = {J};
+    ASSERT_TRUE(cost->Evaluate(params, r, jacobians));
+    const Eigen::Vector3d want = expected(aa);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(r[i], want[i], 1e-9) << "residual " << i;
+    constexpr double kStep = 1e-6;
+    for (int c = 0; c < 3; ++c) {
+      Eigen::Vector3d lo = aa, hi = aa;
+      lo[c] -= kStep;
+      hi[c] += kStep;
+      const Eigen::Vector3d d = (expected(hi) - expected(lo)) / (2 * kStep);
+      for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(J[3 * i + c], d[i], 1e-5 * std::max(1.0, std::abs(d[i])))
+            << "d r" << i << " / d aa" << c;
+    }
+  }
+  // A one-degree rotation about the camera's x axis is one sigma on that axis's 1-degree prior.
+  std::unique_ptr<ceres::CostFunction> unit(CreateRotationPrior(R_meas, Eigen::Vector3d::Ones()));
+  const Eigen::Matrix3d R_off = Eigen::AngleAxisd(M_PI / 180.0, Eigen::Vector3d::UnitX()) * R_meas;
+  const Eigen::Vector3d aa_off = Pose{Eigen::Vector3d::Zero(), R_off}.AngleAxis();
+  const double* params[] = {aa_off.data()};
+  double r[3];
+  ASSERT_TRUE(unit->Evaluate(params, r, nullptr));
+  EXPECT_NEAR(r[0], 1.0, 1e-9);
+  EXPECT_NEAR(r[1], 0.0, 1e-9);
+  EXPECT_NEAR(r[2], 0.0, 1e-9);
+}
 
 // ---- losses ---------------------------------------------------------------------------------
 
