@@ -2833,8 +2833,8 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
     </message>
     <message>
         <location filename="../app/gui/main.cc" line="37"/>
-        <source>View to show: image, scene, points.</source>
-        <translation>Anzuzeigende Ansicht: image, scene, points.</translation>
+        <source>View to show: image, scene, points, adjacency, pair, adjustment.</source>
+        <translation>Anzuzeigende Ansicht: image, scene, points, adjacency, pair, adjustment.</translation>
     </message>
     <message>
         <location filename="../app/gui/main.cc" line="41"/>

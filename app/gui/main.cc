@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
                                        QStringLiteral("file"));
   const QCommandLineOption view_opt(
       QStringLiteral("view"),
-      QApplication::translate("main", "View to show: image, scene, points."),
+      QApplication::translate("main",
+                              "View to show: image, scene, points, adjacency, pair, adjustment."),
       QStringLiteral("name"));
   const QCommandLineOption shot_opt(
       QStringLiteral("screenshot"),

@@ -73,10 +73,14 @@ struct AdjustOptions {
   double scene_sigma_m = 2.0;                   // scene distance sigma, metres
   const SceneSurface* scene_surface = nullptr;  // not owned; required when scene.enabled
 
-  int max_iterations = 100;            // Levenberg-Marquardt iterations
-  double function_tolerance = 1e-12;   // relative cost change to stop
-  double parameter_tolerance = 1e-12;  // relative step size to stop
-  double gradient_tolerance = 1e-14;   // max-norm of the projected gradient to stop
+  int max_iterations = 100;  // Levenberg-Marquardt iterations
+  // Stopping rules. 1e-8 relative cost change (Ceres' default is 1e-6): on the demo block the
+  // cost still creeps down by ~1e-8 per iteration long after the estimates have settled
+  // (camera and check point results agree to 1e-4 m with 1e-12), so a tighter tolerance only
+  // runs every round to max_iterations (adjustment 28 s -> 16 s at scale 0.05).
+  double function_tolerance = 1e-8;
+  double parameter_tolerance = 1e-10;  // relative step size to stop
+  double gradient_tolerance = 1e-12;   // max-norm of the projected gradient to stop
   int num_threads = 2;                 // Jacobian evaluation and linear solver threads
   SolverChoice solver = SolverChoice::kAuto;
   int iterative_min_cameras = 1500;  // kAuto switches to iterative Schur from here

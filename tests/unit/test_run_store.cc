@@ -65,7 +65,7 @@ RunOptions NonDefaultOptions() {
   a.scene_sigma_m = 5;
   a.max_iterations = 42;
   a.function_tolerance = 1e-9;
-  a.parameter_tolerance = 1e-10;
+  a.parameter_tolerance = 1e-9;
   a.gradient_tolerance = 1e-11;
   a.num_threads = 1;
   a.solver = adjust::SolverChoice::kIterativeSchur;
