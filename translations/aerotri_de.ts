@@ -271,316 +271,322 @@ Klicken, um das Paar zu untersuchen</translation>
 <context>
     <name>aerotri::gui::AdjustmentTab</name>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="76"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="78"/>
         <source>tie</source>
         <translation>Verknüpfung</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="78"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="80"/>
         <source>GCP</source>
         <translation>GCP</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="80"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="560"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="82"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="564"/>
         <source>CP</source>
         <translation>CP</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="198"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="200"/>
         <source>Point</source>
         <translation>Punkt</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="200"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="607"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="202"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="611"/>
         <source>Image</source>
         <translation>Bild</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="202"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="204"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="204"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="206"/>
         <source>|r| [px]</source>
         <translation>|r| [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="206"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="420"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="425"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="208"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="424"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="429"/>
         <source>dx [px]</source>
         <translation>dx [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="208"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="421"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="426"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="210"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="425"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="430"/>
         <source>dy [px]</source>
         <translation>dy [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="210"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="212"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="236"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="234"/>
+        <source>behind camera</source>
+        <translation>hinter der Kamera</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/adjustment_tab.cc" line="240"/>
         <source>inlier</source>
         <translation>gültig</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="236"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="240"/>
         <source>removed</source>
         <translation>entfernt</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="250"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="254"/>
         <source>X</source>
         <translation>X</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="250"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="254"/>
         <source>Y</source>
         <translation>Y</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="250"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="254"/>
         <source>Z</source>
         <translation>Z</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="251"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="255"/>
         <source>norm</source>
         <translation>Betrag</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="252"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="272"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="256"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="276"/>
         <source>mean</source>
         <translation>Mittel</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="252"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="256"/>
         <source>median</source>
         <translation>Median</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="252"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="272"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="256"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="276"/>
         <source>std</source>
         <translation>Std.-Abw.</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="253"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="272"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="257"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="276"/>
         <source>max</source>
         <translation>Max.</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="253"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="273"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="257"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="277"/>
         <source>RMS</source>
         <translation>RMS</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="271"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="275"/>
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="271"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="275"/>
         <source>y</source>
         <translation>y</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="309"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="320"/>
         <source>Reprojection [px]</source>
         <translation>Rückprojektion [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="310"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="321"/>
         <source>Check points [m]</source>
         <translation>Kontrollpunkte [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="311"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="322"/>
         <source>GCPs [m]</source>
         <translation>Passpunkte [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="334"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="342"/>
         <source>Per image (worst first)</source>
         <translation>Je Bild (schlechteste zuerst)</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="341"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="349"/>
         <source>Per observation (worst first)</source>
         <translation>Je Messung (schlechteste zuerst)</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="399"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="403"/>
         <source>Adjustment: not yet run. Run the pipeline (Run panel) or open a project whose workspace holds a run.</source>
         <translation>Ausgleichung: noch nicht gerechnet. Starten Sie die Verarbeitung (Bereich „Lauf“) oder öffnen Sie ein Projekt, dessen Arbeitsbereich einen Lauf enthält.</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="405"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="409"/>
         <source>&lt;b&gt;Run %1&lt;/b&gt; (%2) — %3 images, %4 tie points, %5 observations, %6 outliers removed, σ0 = %7; matcher %8, scene %9</source>
         <translation>&lt;b&gt;Lauf %1&lt;/b&gt; (%2) — %3 Bilder, %4 Verknüpfungspunkte, %5 Messungen, %6 Ausreißer entfernt, σ0 = %7; Zuordnung %8, Szene %9</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="420"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="424"/>
         <source>Reprojection residual x</source>
         <translation>Rückprojektionsresiduum x</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="421"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="425"/>
         <source>Reprojection residual y</source>
         <translation>Rückprojektionsresiduum y</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="424"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="428"/>
         <source>Residual scatter</source>
         <translation>Streudiagramm der Residuen</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="449"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="453"/>
         <source>%1 observations; image y axis drawn upwards</source>
         <translation>%1 Messungen; Bild-y-Achse nach oben gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="456"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="460"/>
         <source>Mean residual per image tile</source>
         <translation>Mittleres Residuum je Bildkachel</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="457"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="461"/>
         <source>x [px]</source>
         <translation>x [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="458"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="462"/>
         <source>y [px] (down)</source>
         <translation>y [px] (nach unten)</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="484"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="488"/>
         <source>%1 x %2 tiles; largest mean %3 px, arrows x%4</source>
         <translation>%1 x %2 Kacheln; größtes Mittel %3 px, Pfeile x%4</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="494"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="498"/>
         <source>Radial residual dr against r</source>
         <translation>Radiales Residuum dr über r</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="495"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="499"/>
         <source>r: distance from the principal point [px]</source>
         <translation>r: Abstand vom Bildhauptpunkt [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="496"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="500"/>
         <source>dr [px]</source>
         <translation>dr [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="501"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="505"/>
         <source>mean dr</source>
         <translation>Mittel dr</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="504"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="508"/>
         <source>RMS dr</source>
         <translation>RMS dr</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="524"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="528"/>
         <source>Check point errors (plan view)</source>
         <translation>Kontrollpunktfehler (Grundriss)</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="525"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="529"/>
         <source>East [m]</source>
         <translation>Ost [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="526"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="530"/>
         <source>North [m]</source>
         <translation>Nord [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="561"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="565"/>
         <source>GCP (re-intersected)</source>
         <translation>Passpunkt (neu geschnitten)</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="567"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="571"/>
         <source>camera</source>
         <translation>Kamera</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="573"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="577"/>
         <source>horizontal error vectors x%1 (largest %2 m)</source>
         <translation>horizontale Fehlervektoren x%1 (größter %2 m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="607"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="611"/>
         <source>Observations</source>
         <translation>Messungen</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="607"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="611"/>
         <source>RMS [px]</source>
         <translation>RMS [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="608"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="612"/>
         <source>Max [px]</source>
         <translation>Max. [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="608"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="612"/>
         <source>Mean dx [px]</source>
         <translation>Mittel dx [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="608"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="612"/>
         <source>Mean dy [px]</source>
         <translation>Mittel dy [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="609"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="613"/>
         <source>Removed</source>
         <translation>Entfernt</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="418"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="422"/>
         <source>observations</source>
         <translation>Messungen</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="418"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="422"/>
         <source>residuals</source>
         <translation>Residuen</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="418"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="422"/>
         <source>Gauss σ=%1</source>
         <translation>Gauß σ=%1</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="419"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="423"/>
         <source>Laplace b=%1</source>
         <translation>Laplace b=%1</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="419"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="423"/>
         <source>log-likelihood: Gauss %1, Laplace %2</source>
         <translation>Log-Likelihood: Gauß %1, Laplace %2</translation>
     </message>
     <message>
+        <location filename="../app/gui/adjustment_tab.cc" line="336"/>
         <source>Plots</source>
         <translation>Diagramme</translation>
     </message>
@@ -588,137 +594,137 @@ Klicken, um das Paar zu untersuchen</translation>
 <context>
     <name>aerotri::gui::CompareRunsDialog</name>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="635"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="639"/>
         <source>Compare run %1 and run %2</source>
         <translation>Lauf %1 und Lauf %2 vergleichen</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="649"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="653"/>
         <source>X</source>
         <translation>X</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="649"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="653"/>
         <source>Y</source>
         <translation>Y</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="649"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="653"/>
         <source>Z</source>
         <translation>Z</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="655"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="659"/>
         <source>norm</source>
         <translation>Betrag</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="657"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="661"/>
         <source>count</source>
         <translation>Anzahl</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="658"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="662"/>
         <source>x mean</source>
         <translation>x Mittel</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="659"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="663"/>
         <source>x std</source>
         <translation>x Std.-Abw.</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="660"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="664"/>
         <source>x max</source>
         <translation>x Max.</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="661"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="665"/>
         <source>y mean</source>
         <translation>y Mittel</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="662"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="666"/>
         <source>y std</source>
         <translation>y Std.-Abw.</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="663"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="667"/>
         <source>y max</source>
         <translation>y Max.</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="664"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="668"/>
         <source>RMS</source>
         <translation>RMS</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="665"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="669"/>
         <source>points</source>
         <translation>Punkte</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="666"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="670"/>
         <source>observations</source>
         <translation>Messungen</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="667"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="671"/>
         <source>outliers removed</source>
         <translation>entfernte Ausreißer</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="672"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="676"/>
         <source>run %1</source>
         <translation>Lauf %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="672"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="676"/>
         <source>difference</source>
         <translation>Differenz</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="698"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="702"/>
         <source>Check points [m]</source>
         <translation>Kontrollpunkte [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="699"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="703"/>
         <source>Reprojection [px]</source>
         <translation>Rückprojektion [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="727"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="731"/>
         <source>Image</source>
         <translation>Bild</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="727"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="731"/>
         <source>dE [m]</source>
         <translation>dO [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="727"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="731"/>
         <source>dN [m]</source>
         <translation>dN [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="727"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="731"/>
         <source>dU [m]</source>
         <translation>dH [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="727"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="731"/>
         <source>|dC| [m]</source>
         <translation>|dC| [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="727"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="731"/>
         <source>dRotation [°]</source>
         <translation>dRotation [°]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="744"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="748"/>
         <source>&lt;b&gt;Pose differences&lt;/b&gt; (run %1 − run %2), %3 common images: RMS |dC| %4 m, max %5 m, RMS rotation %6°</source>
         <translation>&lt;b&gt;Posendifferenzen&lt;/b&gt; (Lauf %1 − Lauf %2), %3 gemeinsame Bilder: RMS |dC| %4 m, max. %5 m, RMS Rotation %6°</translation>
     </message>
@@ -1127,145 +1133,145 @@ Klicken, um das Paar zu untersuchen</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="137"/>
+        <location filename="../app/gui/main_window.cc" line="138"/>
         <source>Autosaved to %1</source>
         <translation>Automatisch gesichert in %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="153"/>
+        <location filename="../app/gui/main_window.cc" line="154"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="154"/>
+        <location filename="../app/gui/main_window.cc" line="155"/>
         <source>&amp;New project</source>
         <translation>&amp;Neues Projekt</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="160"/>
+        <location filename="../app/gui/main_window.cc" line="161"/>
         <source>&amp;Open...</source>
         <translation>Ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="163"/>
+        <location filename="../app/gui/main_window.cc" line="164"/>
         <source>Open project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="163"/>
+        <location filename="../app/gui/main_window.cc" line="164"/>
         <source>Aerotri projects (*.json);;All files (*)</source>
         <translation>Aerotri-Projekte (*.json);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="167"/>
+        <location filename="../app/gui/main_window.cc" line="168"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="170"/>
+        <location filename="../app/gui/main_window.cc" line="171"/>
         <source>&amp;Save</source>
         <translation>&amp;Speichern</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="173"/>
-        <location filename="../app/gui/main_window.cc" line="374"/>
+        <location filename="../app/gui/main_window.cc" line="174"/>
+        <location filename="../app/gui/main_window.cc" line="399"/>
         <source>Save project</source>
         <translation>Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="174"/>
-        <location filename="../app/gui/main_window.cc" line="183"/>
-        <location filename="../app/gui/main_window.cc" line="375"/>
+        <location filename="../app/gui/main_window.cc" line="175"/>
+        <location filename="../app/gui/main_window.cc" line="184"/>
+        <location filename="../app/gui/main_window.cc" line="400"/>
         <source>Aerotri projects (*.json)</source>
         <translation>Aerotri-Projekte (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="181"/>
+        <location filename="../app/gui/main_window.cc" line="182"/>
         <source>Save &amp;as...</source>
         <translation>Speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="182"/>
+        <location filename="../app/gui/main_window.cc" line="183"/>
         <source>Save project as</source>
         <translation>Projekt speichern unter</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="188"/>
+        <location filename="../app/gui/main_window.cc" line="189"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="191"/>
+        <location filename="../app/gui/main_window.cc" line="192"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="192"/>
+        <location filename="../app/gui/main_window.cc" line="193"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="194"/>
+        <location filename="../app/gui/main_window.cc" line="195"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="199"/>
+        <location filename="../app/gui/main_window.cc" line="200"/>
         <source>Check image &amp;files</source>
         <translation>Bild&amp;dateien prüfen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="201"/>
+        <location filename="../app/gui/main_window.cc" line="202"/>
         <source>&amp;Import</source>
         <translation>&amp;Import</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="204"/>
+        <location filename="../app/gui/main_window.cc" line="205"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="205"/>
+        <location filename="../app/gui/main_window.cc" line="206"/>
         <source>&amp;Image</source>
         <translation>&amp;Bild</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="206"/>
+        <location filename="../app/gui/main_window.cc" line="207"/>
         <source>&amp;Scene 3D</source>
         <translation>&amp;Szene 3D</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="207"/>
+        <location filename="../app/gui/main_window.cc" line="208"/>
         <source>&amp;Control points</source>
         <translation>&amp;Passpunkte</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="208"/>
+        <location filename="../app/gui/main_window.cc" line="209"/>
         <source>View &amp;graph</source>
         <translation>Ansichts&amp;graph</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="210"/>
+        <location filename="../app/gui/main_window.cc" line="211"/>
         <source>&amp;Adjustment</source>
         <translation>&amp;Ausgleichung</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="219"/>
+        <location filename="../app/gui/main_window.cc" line="220"/>
         <source>&amp;Placement</source>
         <translation>P&amp;unktmessung</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="224"/>
+        <location filename="../app/gui/main_window.cc" line="225"/>
         <source>%1[*] - Aerotri</source>
         <translation>%1[*] - Aerotri</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="238"/>
+        <location filename="../app/gui/main_window.cc" line="239"/>
         <source>Recover unsaved changes?</source>
         <translation>Ungespeicherte Änderungen wiederherstellen?</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="239"/>
+        <location filename="../app/gui/main_window.cc" line="240"/>
         <source>An autosave of %1 is newer than the project file. Aerotri may have been closed without saving.
 
 Recover the autosaved changes?</source>
@@ -1274,32 +1280,37 @@ Recover the autosaved changes?</source>
 Die automatisch gesicherten Änderungen wiederherstellen?</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="245"/>
+        <location filename="../app/gui/main_window.cc" line="246"/>
         <source>Recovered autosaved changes from %1</source>
         <translation>Automatisch gesicherte Änderungen aus %1 wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="251"/>
+        <location filename="../app/gui/main_window.cc" line="252"/>
         <source>Cannot open project</source>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="275"/>
+        <location filename="../app/gui/main_window.cc" line="277"/>
         <source>Cannot save project</source>
         <translation>Projekt kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="280"/>
+        <location filename="../app/gui/main_window.cc" line="282"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="367"/>
+        <location filename="../app/gui/main_window.cc" line="323"/>
+        <source>%1, %2, %3 scene, %4 px RMS, CP %5 / %6 m</source>
+        <translation>%1, %2, Szene %3, %4 px RMS, KP %5 / %6 m</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main_window.cc" line="392"/>
         <source>Unsaved changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="368"/>
+        <location filename="../app/gui/main_window.cc" line="393"/>
         <source>%1 has unsaved changes. Save them?</source>
         <translation>%1 hat ungespeicherte Änderungen. Speichern?</translation>
     </message>
@@ -1607,17 +1618,17 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <translation>Lauf</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="202"/>
+        <location filename="../app/gui/main_window.cc" line="203"/>
         <source>E&amp;xport</source>
         <translation>E&amp;xport</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="209"/>
+        <location filename="../app/gui/main_window.cc" line="210"/>
         <source>&amp;Pair inspector</source>
         <translation>&amp;Paaransicht</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window.cc" line="317"/>
+        <location filename="../app/gui/main_window.cc" line="340"/>
         <source>Reviewing run %1</source>
         <translation>Lauf %1 wird geprüft</translation>
     </message>
@@ -1842,27 +1853,27 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
 <context>
     <name>aerotri::gui::ProblemsList</name>
     <message>
-        <location filename="../app/gui/docks.cc" line="118"/>
+        <location filename="../app/gui/docks.cc" line="126"/>
         <source>Severity</source>
         <translation>Schwere</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="118"/>
+        <location filename="../app/gui/docks.cc" line="126"/>
         <source>Item</source>
         <translation>Element</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="118"/>
+        <location filename="../app/gui/docks.cc" line="126"/>
         <source>Problem</source>
         <translation>Problem</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="174"/>
+        <location filename="../app/gui/docks.cc" line="182"/>
         <source>error</source>
         <translation>Fehler</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="174"/>
+        <location filename="../app/gui/docks.cc" line="182"/>
         <source>warning</source>
         <translation>Warnung</translation>
     </message>
@@ -1937,187 +1948,197 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <source>DEM</source>
         <translation>DGM</translation>
     </message>
+    <message>
+        <location filename="../app/gui/docks.cc" line="94"/>
+        <source>Runs</source>
+        <translation>Läufe</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/docks.cc" line="96"/>
+        <source>Run %1</source>
+        <translation>Lauf %1</translation>
+    </message>
 </context>
 <context>
     <name>aerotri::gui::PropertiesView</name>
     <message>
-        <location filename="../app/gui/docks.cc" line="233"/>
-        <location filename="../app/gui/docks.cc" line="248"/>
+        <location filename="../app/gui/docks.cc" line="241"/>
+        <location filename="../app/gui/docks.cc" line="256"/>
         <source>Sensor</source>
         <translation>Sensor</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="234"/>
+        <location filename="../app/gui/docks.cc" line="242"/>
         <source>Size</source>
         <translation>Größe</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="234"/>
+        <location filename="../app/gui/docks.cc" line="242"/>
         <source>%1 x %2 px</source>
         <translation>%1 x %2 px</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="235"/>
+        <location filename="../app/gui/docks.cc" line="243"/>
         <source>Focal length</source>
         <translation>Brennweite</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="235"/>
+        <location filename="../app/gui/docks.cc" line="243"/>
         <source>%1 px</source>
         <translation>%1 px</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="236"/>
+        <location filename="../app/gui/docks.cc" line="244"/>
         <source>Principal point</source>
         <translation>Bildhauptpunkt</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="236"/>
+        <location filename="../app/gui/docks.cc" line="244"/>
         <source>%1, %2 px</source>
         <translation>%1, %2 px</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="237"/>
+        <location filename="../app/gui/docks.cc" line="245"/>
         <source>Distortion</source>
         <translation>Verzeichnung</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="246"/>
+        <location filename="../app/gui/docks.cc" line="254"/>
         <source>Image</source>
         <translation>Bild</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="247"/>
+        <location filename="../app/gui/docks.cc" line="255"/>
         <source>File</source>
         <translation>Datei</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="249"/>
+        <location filename="../app/gui/docks.cc" line="257"/>
         <source>Group</source>
         <translation>Gruppe</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="250"/>
+        <location filename="../app/gui/docks.cc" line="258"/>
         <source>Time</source>
         <translation>Zeit</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="252"/>
+        <location filename="../app/gui/docks.cc" line="260"/>
         <source>GPS</source>
         <translation>GPS</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="258"/>
+        <location filename="../app/gui/docks.cc" line="266"/>
         <source>Roll, pitch, heading</source>
         <translation>Roll, Nick, Kurs</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="258"/>
+        <location filename="../app/gui/docks.cc" line="266"/>
         <source>Omega, phi, kappa</source>
         <translation>Omega, Phi, Kappa</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="262"/>
+        <location filename="../app/gui/docks.cc" line="270"/>
         <source>Centre (ENU)</source>
         <translation>Zentrum (ENU)</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="266"/>
+        <location filename="../app/gui/docks.cc" line="274"/>
         <source>Pose</source>
         <translation>Orientierung</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="266"/>
+        <location filename="../app/gui/docks.cc" line="274"/>
         <source>none (needs GPS and attitude)</source>
         <translation>keine (braucht GPS und Lage)</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="271"/>
+        <location filename="../app/gui/docks.cc" line="279"/>
         <source>Point</source>
         <translation>Punkt</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="272"/>
+        <location filename="../app/gui/docks.cc" line="280"/>
         <source>Type</source>
         <translation>Typ</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="272"/>
+        <location filename="../app/gui/docks.cc" line="280"/>
         <source>ground control point</source>
         <translation>Passpunkt</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="272"/>
+        <location filename="../app/gui/docks.cc" line="280"/>
         <source>check point</source>
         <translation>Kontrollpunkt</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="273"/>
+        <location filename="../app/gui/docks.cc" line="281"/>
         <source>Coordinates</source>
         <translation>Koordinaten</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="276"/>
+        <location filename="../app/gui/docks.cc" line="284"/>
         <source>Sigma</source>
         <translation>Sigma</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="280"/>
+        <location filename="../app/gui/docks.cc" line="288"/>
         <source>in %1</source>
         <translation>in %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="286"/>
+        <location filename="../app/gui/docks.cc" line="294"/>
         <source>DEM</source>
         <translation>DGM</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="287"/>
+        <location filename="../app/gui/docks.cc" line="295"/>
         <source>Heights</source>
         <translation>Höhen</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="290"/>
+        <location filename="../app/gui/docks.cc" line="298"/>
         <source>Project</source>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="291"/>
+        <location filename="../app/gui/docks.cc" line="299"/>
         <source>CRS</source>
         <translation>KBS</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="294"/>
+        <location filename="../app/gui/docks.cc" line="302"/>
         <source>ENU origin</source>
         <translation>ENU-Ursprung</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="299"/>
+        <location filename="../app/gui/docks.cc" line="307"/>
         <source>Georeference</source>
         <translation>Georeferenz</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="301"/>
+        <location filename="../app/gui/docks.cc" line="309"/>
         <source>Sensors</source>
         <translation>Sensoren</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="302"/>
+        <location filename="../app/gui/docks.cc" line="310"/>
         <source>Images</source>
         <translation>Bilder</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="303"/>
+        <location filename="../app/gui/docks.cc" line="311"/>
         <source>Control points</source>
         <translation>Passpunkte</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="305"/>
+        <location filename="../app/gui/docks.cc" line="313"/>
         <source>Ground plane height</source>
         <translation>Höhe der Bodenebene</translation>
     </message>
     <message>
-        <location filename="../app/gui/docks.cc" line="305"/>
+        <location filename="../app/gui/docks.cc" line="313"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -2827,7 +2848,7 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
     </message>
     <message>
         <location filename="../app/gui/main.cc" line="33"/>
-        <location filename="../app/gui/main.cc" line="61"/>
+        <location filename="../app/gui/main.cc" line="62"/>
         <source>Project file to open.</source>
         <translation>Zu öffnende Projektdatei.</translation>
     </message>
@@ -2837,27 +2858,27 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <translation>Anzuzeigende Ansicht: image, scene, points, adjacency, pair, adjustment.</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cc" line="41"/>
+        <location filename="../app/gui/main.cc" line="42"/>
         <source>Render the view into this PNG and exit.</source>
         <translation>Die Ansicht in diese PNG-Datei rendern und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cc" line="44"/>
+        <location filename="../app/gui/main.cc" line="45"/>
         <source>Image to show in the image view.</source>
         <translation>Im Bildfenster anzuzeigendes Bild.</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cc" line="48"/>
+        <location filename="../app/gui/main.cc" line="49"/>
         <source>Control point to select and centre on.</source>
         <translation>Auszuwählender und zu zentrierender Passpunkt.</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cc" line="52"/>
+        <location filename="../app/gui/main.cc" line="53"/>
         <source>User interface language (e.g. de, en); default: system locale.</source>
         <translation>Sprache der Oberfläche (z. B. de, en); Standard: Systemsprache.</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cc" line="57"/>
+        <location filename="../app/gui/main.cc" line="58"/>
         <source>Window size for screenshots, WIDTHxHEIGHT.</source>
         <translation>Fenstergröße für Bildschirmfotos, BREITExHÖHE.</translation>
     </message>

@@ -229,7 +229,9 @@ class ObservationModel : public QAbstractTableModel {
       case 2:
         return KindName(r->kind);
       case 3:
-        return QString::number(r->norm(), 'f', 3);
+        // NaN: the adjusted point is behind this camera (sorted first, as the worst).
+        return std::isfinite(r->norm()) ? QString::number(r->norm(), 'f', 3)
+                                        : AdjustmentTab::tr("behind camera");
       case 4:
         return QString::number(r->residual.x(), 'f', 3);
       case 5:

@@ -91,8 +91,16 @@ void ProjectTree::Rebuild() {
   }
   auto* dem = group(tr("DEM"), p.dem ? 1 : 0);
   if (p.dem) leaf(dem, "dem", p.dem->path, Q(ToString(p.dem->vertical)));
+  auto* runs = group(tr("Runs"), static_cast<int>(runs_.size()));
+  for (const RunEntry& r : runs_)
+    leaf(runs, "run", std::to_string(r.id), r.details)->setText(0, tr("Run %1").arg(r.id));
   for (int i = 0; i < topLevelItemCount(); ++i)
     topLevelItem(i)->setExpanded(i < static_cast<int>(expanded.size()) ? expanded[i] : i != 1);
+}
+
+void ProjectTree::SetRuns(std::vector<RunEntry> runs) {
+  runs_ = std::move(runs);
+  Rebuild();
 }
 
 void ProjectTree::SelectItem(const ItemRef& ref) {

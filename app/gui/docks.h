@@ -26,12 +26,21 @@ struct ItemRef {
   std::string id;
 };
 
-// Sensors, images, control points and the DEM as a tree.
+// One stored pipeline run as the project tree lists it (item kind "run", id = the run id).
+struct RunEntry {
+  qint64 id = 0;
+  QString details;
+};
+
+// Sensors, images, control points, the DEM and the stored runs (DESIGN.md §7) as a tree.
 class ProjectTree : public QTreeWidget {
   Q_OBJECT
  public:
   ProjectTree(Document* doc, QWidget* parent = nullptr);
   void SelectItem(const ItemRef& ref);
+  // The runs of the project's workspace (the main window reads them; the tree owns no
+  // workspace). Activating one reviews it.
+  void SetRuns(std::vector<RunEntry> runs);
 
  signals:
   void itemSelected(const aerotri::gui::ItemRef& ref);
@@ -40,6 +49,7 @@ class ProjectTree : public QTreeWidget {
  private:
   void Rebuild();
   Document* doc_;
+  std::vector<RunEntry> runs_;
 };
 
 // The project's problems from ValidateProject, refreshed on every edit. Image file checks

@@ -110,6 +110,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // Run review (issue #8).
   connect(run_panel_, &RunPanel::runFinished, this, [this](bool ok, qint64 id) {
     if (ok && id > 0) ReviewRun(id);
+    RefreshRunTree();
   });
   connect(run_panel_, &RunPanel::showRun, this, [this](qint64 id) {
     if (ReviewRun(id)) ShowView(QStringLiteral("adjustment"));
@@ -255,6 +256,7 @@ bool MainWindow::OpenProject(const QString& path, bool ask) {
   if (!doc_->project().images.empty()) image_tab_->OpenImage(doc_->project().images.front().name);
   // Review the latest stored run of the workspace (none: the review tabs say so).
   run_panel_->RefreshRuns();
+  RefreshRunTree();
   SetCurrentRun(nullptr);
   const auto db = Workspace::PathForProject(doc_->project().file);
   if (std::filesystem::exists(db)) {
@@ -310,6 +312,27 @@ void MainWindow::SetCurrentRun(std::shared_ptr<const pipeline::StoredRun> run) {
   doc_->SetRun(current_run_);
 }
 
+void MainWindow::RefreshRunTree() {
+  std::vector<RunEntry> entries;
+  const auto db = Workspace::PathForProject(doc_->project().file);
+  if (!doc_->project().file.empty() && std::filesystem::exists(db)) {
+    try {
+      Workspace ws(db);
+      for (const pipeline::RunInfo& r : pipeline::ListRuns(ws))
+        entries.push_back(
+            {r.id, tr("%1, %2, %3 scene, %4 px RMS, CP %5 / %6 m")
+                       .arg(QString::fromStdString(r.created), QString::fromStdString(r.matcher),
+                            QString::fromStdString(r.scene))
+                       .arg(r.reprojection_rms_px, 0, 'f', 3)
+                       .arg(r.cp_rmse_horizontal_m, 0, 'f', 3)
+                       .arg(r.cp_rmse_vertical_m, 0, 'f', 3)});
+    } catch (const std::exception& e) {
+      LogError(e.what());
+    }
+  }
+  tree_->SetRuns(std::move(entries));
+}
+
 bool MainWindow::ReviewRun(qint64 id) {
   try {
     Workspace ws(Workspace::PathForProject(doc_->project().file));
@@ -358,6 +381,8 @@ void MainWindow::Navigate(const ItemRef& ref) {
     image_tab_->SetCurrentPoint(point);
     if (at != std::string::npos) image_tab_->OpenImage(ref.id.substr(at + 1));
     image_tab_->JumpToSuggestion();
+  } else if (ref.kind == "run") {
+    if (ReviewRun(std::stoll(ref.id))) ShowView(QStringLiteral("adjustment"));
   }
 }
 

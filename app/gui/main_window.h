@@ -49,6 +49,7 @@ class MainWindow : public QMainWindow {
   ImageTab* imageTab() const { return image_tab_; }
   SceneTab* sceneTab() const { return scene_tab_; }
   PointsTab* pointsTab() const { return points_tab_; }
+  ProjectTree* projectTree() const { return tree_; }
   ProblemsList* problems() const { return problems_; }
   LogView* logView() const { return log_; }
   QTabWidget* tabs() const { return tabs_; }
@@ -63,6 +64,8 @@ class MainWindow : public QMainWindow {
   void SetCurrentRun(std::shared_ptr<const pipeline::StoredRun> run);
   // Loads a stored run of the project's workspace and reviews it; false (logged) on failure.
   bool ReviewRun(qint64 id);
+  // Lists the workspace's stored runs in the project dock.
+  void RefreshRunTree();
   // Opens the image view at an observation (adjustment review double-click).
   void OpenObservation(const QString& image, QPointF px, const QString& point);
   // The questions and warnings of the import actions (tests install a scripted one).

@@ -21,11 +21,13 @@
 #include <QTest>
 #include <QTreeWidget>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 
 #include "app/gui/adjustment_tab.h"
 #include "app/gui/automation.h"
+#include "app/gui/docks.h"
 #include "app/gui/document.h"
 #include "app/gui/export_actions.h"
 #include "app/gui/image_tab.h"
@@ -173,6 +175,21 @@ class GuiReviewTest : public QObject {
     QVERIFY(window_->currentRun());
     QCOMPARE(panel()->RunIds().size(), size_t(2));
     QCOMPARE(window_->currentRun()->info.id, panel()->RunIds().back());
+    // The project dock lists both runs (DESIGN.md §7); activating the older one reviews it.
+    {
+      std::vector<QTreeWidgetItem*> run_items;
+      QTreeWidget* tree = window_->projectTree();
+      for (int g = 0; g < tree->topLevelItemCount(); ++g)
+        for (int c = 0; c < tree->topLevelItem(g)->childCount(); ++c)
+          if (tree->topLevelItem(g)->child(c)->data(0, Qt::UserRole + 1).toString() ==
+              QStringLiteral("run"))
+            run_items.push_back(tree->topLevelItem(g)->child(c));
+      QCOMPARE(run_items.size(), size_t(2));
+      emit tree->itemActivated(run_items.front(), 0);
+      QVERIFY(window_->currentRun());
+      QCOMPARE(window_->currentRun()->info.id, panel()->RunIds().front());
+      QVERIFY(window_->ReviewRun(panel()->RunIds().back()));
+    }
     window_->ShowView(QStringLiteral("adjustment"));
     int checked = 0, numbers = 0;
     for (QTableWidget* t : window_->adjustmentTab()->tables())
@@ -203,9 +220,13 @@ class GuiReviewTest : public QObject {
     // The residual lists are worst first.
     QTableView* obs = window_->adjustmentTab()->observationList();
     QVERIFY(obs->model()->rowCount() > 100);
-    double prev = 1e300;
+    // Observations whose adjusted point lies behind the camera (no finite residual) rank
+    // first, as the worst.
+    double prev = std::numeric_limits<double>::infinity();
     for (int r = 0; r < 50; ++r) {
-      const double v = obs->model()->index(r, 3).data().toDouble();
+      bool ok = false;
+      double v = obs->model()->index(r, 3).data().toString().toDouble(&ok);
+      if (!ok) v = std::numeric_limits<double>::infinity();
       QVERIFY(v <= prev + 1e-9);
       prev = v;
     }
@@ -245,9 +266,14 @@ class GuiReviewTest : public QObject {
     QTest::qWait(50);
     // The worst observation's pixel is at the view centre.
     const auto& run = *window_->currentRun();
+    // Worst first: a non-finite residual (point behind the camera) ranks above every finite
+    // one; ties keep the stored order.
+    auto rank = [](const pipeline::StoredResidual& r) {
+      return std::isfinite(r.norm()) ? r.norm() : std::numeric_limits<double>::infinity();
+    };
     const pipeline::StoredResidual* worst = nullptr;
     for (const auto& r : run.residuals)
-      if (std::isfinite(r.norm()) && (!worst || r.norm() > worst->norm())) worst = &r;
+      if (!worst || rank(r) > rank(*worst)) worst = &r;
     QVERIFY(worst);
     QCOMPARE(QString::fromStdString(run.cameras[size_t(worst->camera)].name), image);
     const QPointF c = window_->imageTab()->view()->CentrePx();
