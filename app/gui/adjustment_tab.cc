@@ -84,39 +84,6 @@ QString KindName(adjust::PointKind k) {
   return {};
 }
 
-// The stored run as a Block, so that the evaluation functions of the report apply unchanged.
-adjust::Block BlockOf(const StoredRun& run) {
-  adjust::Block b;
-  for (const auto& s : run.sensors)
-    b.sensors.push_back(adjust::Sensor::FromIntrinsics(s.id, s.intrinsics));
-  for (const auto& c : run.cameras) {
-    adjust::Camera cam;
-    cam.name = c.name;
-    cam.sensor = c.sensor;
-    cam.SetPose(c.pose);
-    b.cameras.push_back(cam);
-  }
-  for (const auto& p : run.points) {
-    adjust::Point pt;
-    pt.X = p.X;
-    pt.kind = p.kind;
-    pt.id = p.id;
-    pt.active = p.active;
-    b.points.push_back(pt);
-  }
-  for (const auto& r : run.residuals) {
-    adjust::Observation o;
-    o.camera = r.camera;
-    o.point = r.point;
-    o.pixel = r.pixel;
-    o.sigma_px = r.sigma_px;
-    o.active = r.inlier && r.camera >= 0 && r.camera < int(run.cameras.size()) &&
-               run.cameras[size_t(r.camera)].adjusted;
-    if (r.camera >= 0 && r.point >= 0) b.observations.push_back(o);
-  }
-  return b;
-}
-
 // labels: y axis, bars, Gauss (%1 = sigma), Laplace (%1 = b), note (%1, %2 = log-likelihoods).
 widgets::Plot HistogramPlot(const std::vector<double>& values, const QString& title,
                             const QString& axis, const QStringList& labels) {
@@ -417,7 +384,7 @@ void AdjustmentTab::Refresh() {
                        .arg(info.sigma0, 0, 'f', 3)
                        .arg(Q(info.matcher), Q(info.scene)));
 
-  const adjust::Block block = BlockOf(*run_);
+  const adjust::Block block = pipeline::BlockFromStoredRun(*run_);
   const pipeline::ReprojectionEvaluation ev = pipeline::EvaluateReprojection(block);
   const QStringList labels = {tr("observations"), tr("residuals"), tr("Gauss σ=%1"),
                               tr("Laplace b=%1"), tr("log-likelihood: Gauss %1, Laplace %2")};

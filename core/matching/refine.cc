@@ -125,6 +125,20 @@ struct GroupReprojectionCost {
   double inv_sigma_;
 };
 
+// One small refinement problem, solved quietly on one thread (pairs and images already run in
+// parallel): DENSE_QR for pose-only problems, DENSE_SCHUR when points are free.
+ceres::Solver::Summary SolveSmall(ceres::Problem& problem, ceres::LinearSolverType solver,
+                                  int max_iterations) {
+  ceres::Solver::Options so;
+  so.linear_solver_type = solver;
+  so.max_num_iterations = max_iterations;
+  so.num_threads = 1;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  return summary;
+}
+
 }  // namespace
 
 // The correction's prior is adjust's deviation prior on each of its two blocks (zero
@@ -161,13 +175,7 @@ GroupRefinementResult RefineGroupPoses(const std::vector<GroupMember>& members,
           new ceres::AutoDiffCostFunction<GroupReprojectionCost, 2, 3, 3>(
               new GroupReprojectionCost(m.K, m.pose, c, m.x[k], m.X[k], o.reprojection_sigma_px)),
           huber.get(), d_rot.data(), t.data());
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = o.max_iterations;
-  so.num_threads = 1;
-  so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
+  const ceres::Solver::Summary summary = SolveSmall(problem, ceres::DENSE_QR, o.max_iterations);
   result.ok = summary.IsSolutionUsable();
   result.iterations = static_cast<int>(summary.iterations.size());
   if (!result.ok) return result;
@@ -210,13 +218,7 @@ PairRefinementResult RefinePairPoses(const Eigen::Matrix3d& K1, const Pose& pose
       problem.AddResidualBlock(adjust::CreateSceneCost(&surface, o.scene_sigma_m), nullptr,
                                X[k].data());
   }
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_SCHUR;
-  so.max_num_iterations = o.max_iterations;
-  so.num_threads = 1;  // pairs run in parallel already
-  so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
+  const ceres::Solver::Summary summary = SolveSmall(problem, ceres::DENSE_SCHUR, o.max_iterations);
   result.ok = summary.IsSolutionUsable();
   result.iterations = static_cast<int>(summary.iterations.size());
   result.initial_cost = summary.initial_cost;
@@ -246,13 +248,7 @@ PairRefinementResult RefineSinglePose(const Eigen::Matrix3d& K, const Pose& meas
     AddReprojection(problem, cam, x[k], pts[k].data(), o.reprojection_sigma_px, huber.get());
     problem.SetParameterBlockConstant(pts[k].data());
   }
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = o.max_iterations;
-  so.num_threads = 1;
-  so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
+  const ceres::Solver::Summary summary = SolveSmall(problem, ceres::DENSE_QR, o.max_iterations);
   result.ok = summary.IsSolutionUsable();
   result.iterations = static_cast<int>(summary.iterations.size());
   result.initial_cost = summary.initial_cost;

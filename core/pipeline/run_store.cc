@@ -427,7 +427,9 @@ adjust::Block BlockFromStoredRun(const StoredRun& run) {
     o.point = r.point;
     o.pixel = r.pixel;
     o.sigma_px = r.sigma_px;
-    o.active = r.inlier;
+    // An image without an adjusted pose took no part: its observations are not evaluated.
+    o.active = r.inlier && r.camera >= 0 && size_t(r.camera) < run.cameras.size() &&
+               run.cameras[size_t(r.camera)].adjusted;
     b.observations.push_back(o);
   }
   b.mounting = run.mounting;

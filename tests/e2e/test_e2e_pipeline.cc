@@ -42,6 +42,31 @@ nlohmann::json ReadJson(const fs::path& p) {
   return nlohmann::json::parse(in);
 }
 
+// A poses CSV (cameras.csv or an export): its header line, then per row the name and the six
+// numbers after it.
+struct PoseRow {
+  std::string name;
+  double v[6];
+};
+std::vector<PoseRow> ReadPoseCsv(const fs::path& p, std::string* header) {
+  std::ifstream csv(p);
+  std::getline(csv, *header);
+  std::vector<PoseRow> rows;
+  std::string line;
+  while (std::getline(csv, line)) {
+    std::stringstream ls(line);
+    std::string field;
+    PoseRow row;
+    std::getline(ls, row.name, ',');
+    for (double& x : row.v) {
+      std::getline(ls, field, ',');
+      x = std::stod(field);
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 }  // namespace
 
 TEST(DemoSurvey, DgpsNineGcpsAccuracyMatchesPrecisionAndGsdTargets) {
@@ -125,20 +150,13 @@ TEST(DemoSurvey, CliRunWritesReportHtmlAndCameras) {
   // cameras.csv against the truth cameras: same CRS and conventions, so they agree to the
   // adjustment's accuracy.
   const nlohmann::json truth = ReadJson(dir / "truth.json");
-  std::ifstream csv(out / "cameras.csv");
-  std::string line;
-  std::getline(csv, line);
-  EXPECT_EQ(line, "name,x,y,z,omega,phi,kappa");
+  std::string header;
+  const std::vector<PoseRow> csv_rows = ReadPoseCsv(out / "cameras.csv", &header);
+  EXPECT_EQ(header, "name,x,y,z,omega,phi,kappa");
   int rows = 0;
-  while (std::getline(csv, line)) {
-    std::stringstream ls(line);
-    std::string name, field;
-    std::getline(ls, name, ',');
-    double v[6];
-    for (double& x : v) {
-      std::getline(ls, field, ',');
-      x = std::stod(field);
-    }
+  for (const PoseRow& row : csv_rows) {
+    const std::string& name = row.name;
+    const double* v = row.v;
     for (const auto& c : truth["cameras"])
       if (c["name"] == name) {
         EXPECT_NEAR(v[0], c["x"].get<double>(), 1.0) << name;
@@ -266,20 +284,13 @@ TEST(DemoSurvey, CliRunIsStoredAndExportsReadByColmap) {
       test::RunCli("export " + project + " --run 1 --format csv-rpy --out " + rpy.string()).status,
       0);
   const nlohmann::json truth = ReadJson(dir / "truth.json");
-  std::ifstream csv(rpy);
-  std::string line;
-  std::getline(csv, line);
-  EXPECT_EQ(line, "name,x,y,z,roll,pitch,heading");
+  std::string header;
+  const std::vector<PoseRow> csv_rows = ReadPoseCsv(rpy, &header);
+  EXPECT_EQ(header, "name,x,y,z,roll,pitch,heading");
   int rows = 0;
-  while (std::getline(csv, line)) {
-    std::stringstream ls(line);
-    std::string name, field;
-    std::getline(ls, name, ',');
-    double v[6];
-    for (double& x : v) {
-      std::getline(ls, field, ',');
-      x = std::stod(field);
-    }
+  for (const PoseRow& row : csv_rows) {
+    const std::string& name = row.name;
+    const double* v = row.v;
     for (const auto& c : truth["cameras"])
       if (c["name"] == name) {
         EXPECT_NEAR(v[0], c["x"].get<double>(), 0.5) << name;
