@@ -282,311 +282,311 @@ Klicken, um das Paar zu untersuchen</translation>
     </message>
     <message>
         <location filename="../app/gui/adjustment_tab.cc" line="82"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="564"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="531"/>
         <source>CP</source>
         <translation>CP</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="200"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="167"/>
         <source>Point</source>
         <translation>Punkt</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="202"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="611"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="169"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="578"/>
         <source>Image</source>
         <translation>Bild</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="204"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="171"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="206"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="173"/>
         <source>|r| [px]</source>
         <translation>|r| [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="208"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="424"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="429"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="175"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="391"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="396"/>
         <source>dx [px]</source>
         <translation>dx [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="210"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="425"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="430"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="177"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="392"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="397"/>
         <source>dy [px]</source>
         <translation>dy [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="212"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="179"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="234"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="201"/>
         <source>behind camera</source>
         <translation>hinter der Kamera</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="240"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="207"/>
         <source>inlier</source>
         <translation>gültig</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="240"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="207"/>
         <source>removed</source>
         <translation>entfernt</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="254"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="221"/>
         <source>X</source>
         <translation>X</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="254"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="221"/>
         <source>Y</source>
         <translation>Y</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="254"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="221"/>
         <source>Z</source>
         <translation>Z</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="255"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="222"/>
         <source>norm</source>
         <translation>Betrag</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="256"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="276"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="223"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="243"/>
         <source>mean</source>
         <translation>Mittel</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="256"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="223"/>
         <source>median</source>
         <translation>Median</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="256"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="276"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="223"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="243"/>
         <source>std</source>
         <translation>Std.-Abw.</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="257"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="276"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="224"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="243"/>
         <source>max</source>
         <translation>Max.</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="257"/>
-        <location filename="../app/gui/adjustment_tab.cc" line="277"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="224"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="244"/>
         <source>RMS</source>
         <translation>RMS</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="275"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="242"/>
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="275"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="242"/>
         <source>y</source>
         <translation>y</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="320"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="287"/>
         <source>Reprojection [px]</source>
         <translation>Rückprojektion [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="321"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="288"/>
         <source>Check points [m]</source>
         <translation>Kontrollpunkte [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="322"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="289"/>
         <source>GCPs [m]</source>
         <translation>Passpunkte [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="342"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="309"/>
         <source>Per image (worst first)</source>
         <translation>Je Bild (schlechteste zuerst)</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="349"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="316"/>
         <source>Per observation (worst first)</source>
         <translation>Je Messung (schlechteste zuerst)</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="403"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="370"/>
         <source>Adjustment: not yet run. Run the pipeline (Run panel) or open a project whose workspace holds a run.</source>
         <translation>Ausgleichung: noch nicht gerechnet. Starten Sie die Verarbeitung (Bereich „Lauf“) oder öffnen Sie ein Projekt, dessen Arbeitsbereich einen Lauf enthält.</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="409"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="376"/>
         <source>&lt;b&gt;Run %1&lt;/b&gt; (%2) — %3 images, %4 tie points, %5 observations, %6 outliers removed, σ0 = %7; matcher %8, scene %9</source>
         <translation>&lt;b&gt;Lauf %1&lt;/b&gt; (%2) — %3 Bilder, %4 Verknüpfungspunkte, %5 Messungen, %6 Ausreißer entfernt, σ0 = %7; Zuordnung %8, Szene %9</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="424"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="391"/>
         <source>Reprojection residual x</source>
         <translation>Rückprojektionsresiduum x</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="425"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="392"/>
         <source>Reprojection residual y</source>
         <translation>Rückprojektionsresiduum y</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="428"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="395"/>
         <source>Residual scatter</source>
         <translation>Streudiagramm der Residuen</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="453"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="420"/>
         <source>%1 observations; image y axis drawn upwards</source>
         <translation>%1 Messungen; Bild-y-Achse nach oben gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="460"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="427"/>
         <source>Mean residual per image tile</source>
         <translation>Mittleres Residuum je Bildkachel</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="461"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="428"/>
         <source>x [px]</source>
         <translation>x [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="462"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="429"/>
         <source>y [px] (down)</source>
         <translation>y [px] (nach unten)</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="488"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="455"/>
         <source>%1 x %2 tiles; largest mean %3 px, arrows x%4</source>
         <translation>%1 x %2 Kacheln; größtes Mittel %3 px, Pfeile x%4</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="498"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="465"/>
         <source>Radial residual dr against r</source>
         <translation>Radiales Residuum dr über r</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="499"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="466"/>
         <source>r: distance from the principal point [px]</source>
         <translation>r: Abstand vom Bildhauptpunkt [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="500"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="467"/>
         <source>dr [px]</source>
         <translation>dr [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="505"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="472"/>
         <source>mean dr</source>
         <translation>Mittel dr</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="508"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="475"/>
         <source>RMS dr</source>
         <translation>RMS dr</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="528"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="495"/>
         <source>Check point errors (plan view)</source>
         <translation>Kontrollpunktfehler (Grundriss)</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="529"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="496"/>
         <source>East [m]</source>
         <translation>Ost [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="530"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="497"/>
         <source>North [m]</source>
         <translation>Nord [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="565"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="532"/>
         <source>GCP (re-intersected)</source>
         <translation>Passpunkt (neu geschnitten)</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="571"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="538"/>
         <source>camera</source>
         <translation>Kamera</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="577"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="544"/>
         <source>horizontal error vectors x%1 (largest %2 m)</source>
         <translation>horizontale Fehlervektoren x%1 (größter %2 m)</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="611"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="578"/>
         <source>Observations</source>
         <translation>Messungen</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="611"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="578"/>
         <source>RMS [px]</source>
         <translation>RMS [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="612"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="579"/>
         <source>Max [px]</source>
         <translation>Max. [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="612"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="579"/>
         <source>Mean dx [px]</source>
         <translation>Mittel dx [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="612"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="579"/>
         <source>Mean dy [px]</source>
         <translation>Mittel dy [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="613"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="580"/>
         <source>Removed</source>
         <translation>Entfernt</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="422"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="389"/>
         <source>observations</source>
         <translation>Messungen</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="422"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="389"/>
         <source>residuals</source>
         <translation>Residuen</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="422"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="389"/>
         <source>Gauss σ=%1</source>
         <translation>Gauß σ=%1</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="423"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="390"/>
         <source>Laplace b=%1</source>
         <translation>Laplace b=%1</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="423"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="390"/>
         <source>log-likelihood: Gauss %1, Laplace %2</source>
         <translation>Log-Likelihood: Gauß %1, Laplace %2</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="336"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="303"/>
         <source>Plots</source>
         <translation>Diagramme</translation>
     </message>
@@ -594,137 +594,137 @@ Klicken, um das Paar zu untersuchen</translation>
 <context>
     <name>aerotri::gui::CompareRunsDialog</name>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="639"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="606"/>
         <source>Compare run %1 and run %2</source>
         <translation>Lauf %1 und Lauf %2 vergleichen</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="653"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="620"/>
         <source>X</source>
         <translation>X</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="653"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="620"/>
         <source>Y</source>
         <translation>Y</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="653"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="620"/>
         <source>Z</source>
         <translation>Z</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="659"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="626"/>
         <source>norm</source>
         <translation>Betrag</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="661"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="628"/>
         <source>count</source>
         <translation>Anzahl</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="662"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="629"/>
         <source>x mean</source>
         <translation>x Mittel</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="663"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="630"/>
         <source>x std</source>
         <translation>x Std.-Abw.</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="664"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="631"/>
         <source>x max</source>
         <translation>x Max.</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="665"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="632"/>
         <source>y mean</source>
         <translation>y Mittel</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="666"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="633"/>
         <source>y std</source>
         <translation>y Std.-Abw.</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="667"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="634"/>
         <source>y max</source>
         <translation>y Max.</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="668"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="635"/>
         <source>RMS</source>
         <translation>RMS</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="669"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="636"/>
         <source>points</source>
         <translation>Punkte</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="670"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="637"/>
         <source>observations</source>
         <translation>Messungen</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="671"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="638"/>
         <source>outliers removed</source>
         <translation>entfernte Ausreißer</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="676"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="643"/>
         <source>run %1</source>
         <translation>Lauf %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="676"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="643"/>
         <source>difference</source>
         <translation>Differenz</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="702"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="669"/>
         <source>Check points [m]</source>
         <translation>Kontrollpunkte [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="703"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="670"/>
         <source>Reprojection [px]</source>
         <translation>Rückprojektion [px]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="731"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="698"/>
         <source>Image</source>
         <translation>Bild</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="731"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="698"/>
         <source>dE [m]</source>
         <translation>dO [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="731"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="698"/>
         <source>dN [m]</source>
         <translation>dN [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="731"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="698"/>
         <source>dU [m]</source>
         <translation>dH [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="731"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="698"/>
         <source>|dC| [m]</source>
         <translation>|dC| [m]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="731"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="698"/>
         <source>dRotation [°]</source>
         <translation>dRotation [°]</translation>
     </message>
     <message>
-        <location filename="../app/gui/adjustment_tab.cc" line="748"/>
+        <location filename="../app/gui/adjustment_tab.cc" line="715"/>
         <source>&lt;b&gt;Pose differences&lt;/b&gt; (run %1 − run %2), %3 common images: RMS |dC| %4 m, max %5 m, RMS rotation %6°</source>
         <translation>&lt;b&gt;Posendifferenzen&lt;/b&gt; (Lauf %1 − Lauf %2), %3 gemeinsame Bilder: RMS |dC| %4 m, max. %5 m, RMS Rotation %6°</translation>
     </message>
@@ -2169,7 +2169,7 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <location filename="../app/gui/run_panel.cc" line="57"/>
         <location filename="../app/gui/run_panel.cc" line="233"/>
         <location filename="../app/gui/run_panel.cc" line="256"/>
-        <location filename="../app/gui/run_panel.cc" line="409"/>
+        <location filename="../app/gui/run_panel.cc" line="419"/>
         <source>Scene</source>
         <translation>Szene</translation>
     </message>
@@ -2245,7 +2245,7 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
     </message>
     <message>
         <location filename="../app/gui/run_panel.cc" line="244"/>
-        <location filename="../app/gui/run_panel.cc" line="409"/>
+        <location filename="../app/gui/run_panel.cc" line="419"/>
         <source>Matcher</source>
         <translation>Zuordnung</translation>
     </message>
@@ -2336,7 +2336,7 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
     </message>
     <message>
         <location filename="../app/gui/run_panel.cc" line="267"/>
-        <location filename="../app/gui/run_panel.cc" line="355"/>
+        <location filename="../app/gui/run_panel.cc" line="365"/>
         <source>px</source>
         <translation>px</translation>
     </message>
@@ -2346,7 +2346,9 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <location filename="../app/gui/run_panel.cc" line="281"/>
         <location filename="../app/gui/run_panel.cc" line="318"/>
         <location filename="../app/gui/run_panel.cc" line="331"/>
-        <location filename="../app/gui/run_panel.cc" line="357"/>
+        <location filename="../app/gui/run_panel.cc" line="341"/>
+        <location filename="../app/gui/run_panel.cc" line="346"/>
+        <location filename="../app/gui/run_panel.cc" line="367"/>
         <source>m</source>
         <translation>m</translation>
     </message>
@@ -2428,164 +2430,179 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <translation>Boresight</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="338"/>
+        <location filename="../app/gui/run_panel.cc" line="339"/>
+        <source>DEM offset per cell</source>
+        <translation>DGM-Versatz je Zelle</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/run_panel.cc" line="341"/>
+        <source>none</source>
+        <translation>keiner</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/run_panel.cc" line="343"/>
+        <source>Scene term: estimate one vertical DEM offset per cell of this size (SRTM errors are correlated over hundreds of metres)</source>
+        <translation>Szenenterm: je Zelle dieser Größe einen vertikalen DGM-Versatz schätzen (SRTM-Fehler sind über Hunderte Meter korreliert)</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/run_panel.cc" line="348"/>
         <source>Focal length</source>
         <translation>Brennweite</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="339"/>
+        <location filename="../app/gui/run_panel.cc" line="349"/>
         <source>Principal point</source>
         <translation>Bildhauptpunkt</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="341"/>
+        <location filename="../app/gui/run_panel.cc" line="351"/>
         <source>Distortion</source>
         <translation>Verzeichnung</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="344"/>
+        <location filename="../app/gui/run_panel.cc" line="354"/>
         <source>Add GPS bias and boresight when &gt;= 3 GCPs carry them</source>
         <translation>GPS-Versatz und Boresight schätzen, wenn &gt;= 3 Passpunkte sie tragen</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="350"/>
+        <location filename="../app/gui/run_panel.cc" line="360"/>
         <source>Outlier removal</source>
         <translation>Ausreißerentfernung</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="354"/>
+        <location filename="../app/gui/run_panel.cc" line="364"/>
         <source>Rounds</source>
         <translation>Durchgänge</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="355"/>
+        <location filename="../app/gui/run_panel.cc" line="365"/>
         <source>Max reprojection error</source>
         <translation>Max. Rückprojektionsfehler</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="357"/>
+        <location filename="../app/gui/run_panel.cc" line="367"/>
         <source>Max scene distance</source>
         <translation>Max. Abstand zur Szene</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="357"/>
-        <location filename="../app/gui/run_panel.cc" line="558"/>
+        <location filename="../app/gui/run_panel.cc" line="367"/>
+        <location filename="../app/gui/run_panel.cc" line="568"/>
         <source>off</source>
         <translation>aus</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="361"/>
+        <location filename="../app/gui/run_panel.cc" line="371"/>
         <source>Min observations per point</source>
         <translation>Min. Messungen je Punkt</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="373"/>
+        <location filename="../app/gui/run_panel.cc" line="383"/>
         <source>&amp;Run</source>
         <translation>&amp;Starten</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="374"/>
+        <location filename="../app/gui/run_panel.cc" line="384"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="405"/>
+        <location filename="../app/gui/run_panel.cc" line="415"/>
         <source>Runs</source>
         <translation>Läufe</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="409"/>
+        <location filename="../app/gui/run_panel.cc" line="419"/>
         <source>Run</source>
         <translation>Lauf</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="409"/>
+        <location filename="../app/gui/run_panel.cc" line="419"/>
         <source>Created</source>
         <translation>Erstellt</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="409"/>
+        <location filename="../app/gui/run_panel.cc" line="419"/>
         <source>Reproj. RMS</source>
         <translation>Rückproj. RMS</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="409"/>
+        <location filename="../app/gui/run_panel.cc" line="419"/>
         <source>CP RMSE H/V</source>
         <translation>CP RMSE H/V</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="416"/>
+        <location filename="../app/gui/run_panel.cc" line="426"/>
         <source>Review</source>
         <translation>Prüfen</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="417"/>
+        <location filename="../app/gui/run_panel.cc" line="427"/>
         <source>Compare two</source>
         <translation>Zwei vergleichen</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="418"/>
+        <location filename="../app/gui/run_panel.cc" line="428"/>
         <source>Use its settings</source>
         <translation>Seine Einstellungen übernehmen</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="446"/>
+        <location filename="../app/gui/run_panel.cc" line="456"/>
         <source>Select exactly two runs to compare.</source>
         <translation>Wählen Sie genau zwei Läufe zum Vergleichen.</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="519"/>
+        <location filename="../app/gui/run_panel.cc" line="529"/>
         <source>Save the project first: runs are stored in its workspace.</source>
         <translation>Speichern Sie zuerst das Projekt: Läufe werden in seinem Arbeitsbereich gespeichert.</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="525"/>
+        <location filename="../app/gui/run_panel.cc" line="535"/>
         <source>The project has no images.</source>
         <translation>Das Projekt hat keine Bilder.</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="553"/>
+        <location filename="../app/gui/run_panel.cc" line="563"/>
         <source>stored</source>
         <translation>gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="592"/>
+        <location filename="../app/gui/run_panel.cc" line="602"/>
         <source>Running...</source>
         <translation>Läuft...</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="601"/>
+        <location filename="../app/gui/run_panel.cc" line="611"/>
         <source>Cancelling...</source>
         <translation>Wird abgebrochen...</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="637"/>
-        <location filename="../app/gui/run_panel.cc" line="654"/>
+        <location filename="../app/gui/run_panel.cc" line="647"/>
+        <location filename="../app/gui/run_panel.cc" line="664"/>
         <source>done</source>
         <translation>fertig</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="640"/>
+        <location filename="../app/gui/run_panel.cc" line="650"/>
         <source>ETA %1</source>
         <translation>Rest %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="659"/>
+        <location filename="../app/gui/run_panel.cc" line="669"/>
         <source>Cancelled. The workspace is as it was before the cancelled stage.</source>
         <translation>Abgebrochen. Der Arbeitsbereich ist wie vor dem abgebrochenen Schritt.</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="661"/>
+        <location filename="../app/gui/run_panel.cc" line="671"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="664"/>
+        <location filename="../app/gui/run_panel.cc" line="674"/>
         <source>Run failed: %1</source>
         <translation>Lauf fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="694"/>
+        <location filename="../app/gui/run_panel.cc" line="704"/>
         <source>%1 images, %2 points, %3 observations, %4 outliers removed</source>
         <translation>%1 Bilder, %2 Punkte, %3 Messungen, %4 Ausreißer entfernt</translation>
     </message>

@@ -335,6 +335,16 @@ void RunPanel::BuildForm() {
   fg->addWidget(
       bind_double(spin(0.0001, 10, 0.05, 4, tr("°")), "/adjustment/boresight_sigma_deg", true),
       row++, 2);
+  // The scene term's DEM offsets: one per cell, 0 = none (a DEM known exactly).
+  fg->addWidget(new QLabel(tr("DEM offset per cell")), row, 0);
+  auto* cell =
+      bind_double(spin(0, 100000, 100, 0, tr("m"), tr("none")), "/adjustment/scene_cell_m");
+  cell->setToolTip(
+      tr("Scene term: estimate one vertical DEM offset per cell of this size "
+         "(SRTM errors are correlated over hundreds of metres)"));
+  fg->addWidget(cell, row, 1);
+  fg->addWidget(bind_double(spin(0.01, 1000, 0.5, 2, tr("m")), "/adjustment/scene_cell_sigma_m"),
+                row++, 2);
   fg->addWidget(bind_check(new QCheckBox(tr("Focal length")), "/block/estimate_focal"), row, 0);
   fg->addWidget(bind_check(new QCheckBox(tr("Principal point")), "/block/estimate_principal_point"),
                 row, 1);

@@ -3,8 +3,10 @@
 #include <ceres/iteration_callback.h>
 #include <ceres/solver.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "core/adjust/problem_builder.h"
 #include "core/sfm/triangulation.h"
@@ -57,6 +59,8 @@ std::vector<std::string> AdjustOptions::Check() const {
   if (!(group_sigma_m > 0)) p.push_back("group_sigma_m must be positive");
   if (!(group_sigma_deg > 0)) p.push_back("group_sigma_deg must be positive");
   if (!(scene_sigma_m > 0)) p.push_back("scene_sigma_m must be positive");
+  if (!(scene_cell_m >= 0)) p.push_back("scene_cell_m must be >= 0 (0 = no DEM offsets)");
+  if (!(scene_cell_sigma_m > 0)) p.push_back("scene_cell_sigma_m must be positive");
   if (scene.enabled && !scene_surface) p.push_back("scene term enabled without a scene surface");
   if (max_iterations < 1) p.push_back("max_iterations must be >= 1");
   if (num_threads < 1) p.push_back("num_threads must be >= 1");
@@ -72,6 +76,8 @@ std::vector<std::string> OutlierOptions::Check() const {
   if (!(max_reprojection_px > 0)) p.push_back("max_reprojection_px must be positive");
   if (!(max_scene_distance_m >= 0)) p.push_back("max_scene_distance_m must be >= 0");
   if (min_observations < 2) p.push_back("min_observations must be >= 2");
+  if (!(removal_function_tolerance > 0 && removal_function_tolerance < 1))
+    p.push_back("removal_function_tolerance must be in (0, 1)");
   return p;
 }
 
@@ -167,6 +173,11 @@ AdjustSummary Adjust(Block& block, const AdjustOptions& options, Progress& progr
   problem.Evaluate(eo, &cost, nullptr, nullptr, nullptr);
   const int redundancy = out.residuals - out.parameters;
   out.sigma0 = redundancy > 0 ? std::sqrt(2.0 * cost / redundancy) : 0.0;
+  if (!builder.scene_offsets().empty()) {
+    out.scene_offsets.cell_m = options.scene_cell_m;
+    for (size_t i = 0; i < builder.scene_offsets().size(); ++i)
+      out.scene_offsets.offset_m[builder.scene_cells()[i]] = builder.scene_offsets()[i];
+  }
   out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!out.usable) LogWarning("adjustment: " + out.termination);
   return out;
@@ -202,6 +213,24 @@ int TriangulateCheckPoints(Block& block) {
   return n;
 }
 
+std::pair<int64_t, int64_t> SceneOffsets::Cell(const Eigen::Vector3d& X) const {
+  return {int64_t(std::floor(X.x() / cell_m)), int64_t(std::floor(X.y() / cell_m))};
+}
+
+double SceneOffsets::At(const Eigen::Vector3d& X) const {
+  if (!(cell_m > 0)) return 0.0;
+  const auto it = offset_m.find(Cell(X));
+  return it == offset_m.end() ? 0.0 : it->second;
+}
+
+namespace {
+std::string Metres(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+}  // namespace
+
 OutlierLoopResult AdjustWithOutlierRemoval(Block& block, const AdjustOptions& options,
                                            const OutlierOptions& outliers, Progress& progress) {
   if (auto problems = outliers.Check(); !problems.empty())
@@ -209,13 +238,21 @@ OutlierLoopResult AdjustWithOutlierRemoval(Block& block, const AdjustOptions& op
   OutlierLoopResult result;
   const int total = outliers.rounds + 1;
   const Block backup = block;
+  AdjustOptions removal_options = options;
+  removal_options.function_tolerance =
+      std::max(options.function_tolerance, outliers.removal_function_tolerance);
+  bool final_round = total == 1;
   try {
-    for (int round = 1; round <= total; ++round) {
-      auto sub = progress.Sub(double(round - 1) / total, double(round) / total,
-                              "round " + std::to_string(round) + ": ");
+    for (int round = 1;; ++round) {
+      final_round |= round == total;
+      // Progress: removal rounds share the first 60 %, the final adjustment the rest (it starts
+      // near the solution but converges further).
+      const double begin = final_round ? 0.6 : 0.6 * (round - 1) / (total - 1);
+      const double end = final_round ? 1.0 : 0.6 * round / (total - 1);
+      auto sub = progress.Sub(begin, end, "round " + std::to_string(round) + ": ");
       OutlierRound r;
       r.round = round;
-      r.adjust = Adjust(block, options, *sub);
+      r.adjust = Adjust(block, final_round ? options : removal_options, *sub);
       result.final = r.adjust;
       // Residuals after this round.
       const auto by_point = block.ObservationsByPoint();
@@ -241,9 +278,9 @@ OutlierLoopResult AdjustWithOutlierRemoval(Block& block, const AdjustOptions& op
         }
         bool bad_scene = false;
         if (outliers.max_scene_distance_m > 0 && options.scene_surface)
-          bad_scene = std::abs(options.scene_surface->SignedDistance(pt.X, nullptr)) >
-                      outliers.max_scene_distance_m;
-        if (round == total) continue;  // the last round only measures
+          bad_scene = std::abs(options.scene_surface->SignedDistance(pt.X, nullptr) -
+                               r.adjust.scene_offsets.At(pt.X)) > outliers.max_scene_distance_m;
+        if (final_round) continue;  // the last round only measures
         if (bad_px || active < outliers.min_observations) {
           pt.active = false;
           ++r.removed_reprojection;
@@ -258,10 +295,20 @@ OutlierLoopResult AdjustWithOutlierRemoval(Block& block, const AdjustOptions& op
       LogInfo("adjustment round " + std::to_string(round) + ": rms " + std::to_string(r.rms_px) +
               " px, removed " + std::to_string(r.removed_reprojection) + " (reprojection) + " +
               std::to_string(r.removed_scene) + " (scene)");
-      if (round < total && r.removed_reprojection + r.removed_scene == 0) {
-        // Nothing removed: the solution of this round is final.
-        break;
+      if (const auto& cells = r.adjust.scene_offsets.offset_m; !cells.empty()) {
+        double sum = 0, lo = cells.begin()->second, hi = lo;
+        for (const auto& [key, v] : cells) {
+          sum += v;
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
+        LogInfo("adjustment round " + std::to_string(round) + ": DEM offset over " +
+                std::to_string(cells.size()) + " cells: mean " + Metres(sum / cells.size()) +
+                " m (" + Metres(lo) + " .. " + Metres(hi) + " m)");
       }
+      if (final_round) break;
+      // Nothing removed: the remaining removal rounds would not change the set either.
+      if (r.removed_reprojection + r.removed_scene == 0) final_round = true;
     }
   } catch (const Cancelled&) {
     block = backup;

@@ -21,8 +21,11 @@
 // ComputePrecision reports that no precision is available.
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/adjust/block.h"
@@ -68,9 +71,18 @@ struct AdjustOptions {
   bool estimate_gps_drift = false;
   Eigen::Vector3d gps_drift_sigma_m_s = Eigen::Vector3d::Constant(0.01);  // prior towards 0, m/s
 
-  double group_sigma_m = 0.005;                 // camera-group relative position sigma, metres
-  double group_sigma_deg = 0.002;               // camera-group relative rotation sigma, degrees
-  double scene_sigma_m = 2.0;                   // scene distance sigma, metres
+  double group_sigma_m = 0.005;    // camera-group relative position sigma, metres
+  double group_sigma_deg = 0.002;  // camera-group relative rotation sigma, degrees
+  // Scene error model. A DEM's error is mostly correlated (SRTM: a bias of metres plus errors
+  // that vary over hundreds of metres), so thousands of points each weighted with an
+  // independent sigma would "know" the block's height to centimetres and overrule the GCPs.
+  // The term therefore estimates one vertical DEM offset per cell of scene_cell_m (prior sigma
+  // scene_cell_sigma_m, the DEM's absolute accuracy) and weights each point's distance to the
+  // offset surface with scene_sigma_m (the DEM's local, uncorrelated part).
+  // scene_cell_m = 0: no offsets, every point independent (a surface known exactly).
+  double scene_sigma_m = 5.0;       // scene distance sigma about the cell's offset, metres
+  double scene_cell_m = 500.0;      // cell size of the DEM offsets, metres (0 = none)
+  double scene_cell_sigma_m = 5.0;  // prior sigma of a cell's DEM offset, metres
   const SceneSurface* scene_surface = nullptr;  // not owned; required when scene.enabled
 
   int max_iterations = 100;  // Levenberg-Marquardt iterations
@@ -88,6 +100,17 @@ struct AdjustOptions {
   std::vector<std::string> Check() const;
 };
 
+// The DEM offsets the scene term estimated (AdjustOptions::scene_cell_m): cells of a grid
+// anchored at the world origin, keyed by floor(x / cell_m), floor(y / cell_m).
+struct SceneOffsets {
+  double cell_m = 0;  // 0: none estimated
+  std::map<std::pair<int64_t, int64_t>, double> offset_m;
+
+  std::pair<int64_t, int64_t> Cell(const Eigen::Vector3d& X) const;
+  // The offset of X's cell (positive: the surface lies below the points); 0 without one.
+  double At(const Eigen::Vector3d& X) const;
+};
+
 struct AdjustSummary {
   bool usable = false;      // Ceres Solver::Summary::IsSolutionUsable
   std::string termination;  // Ceres message
@@ -98,8 +121,9 @@ struct AdjustSummary {
   int cameras = 0, points = 0, observations = 0;  // in the problem
   int residuals = 0;                              // scalar residuals
   int parameters = 0;                             // free parameters (tangent space)
-  double sigma0 = 0;  // a-posteriori sigma of unit weight sqrt(sum r^2 / (m - n)),
-                      // residuals without the robust loss
+  double sigma0 = 0;           // a-posteriori sigma of unit weight sqrt(sum r^2 / (m - n)),
+                               // residuals without the robust loss
+  SceneOffsets scene_offsets;  // estimated DEM offsets (scene term with scene_cell_m > 0)
 };
 
 // Adjusts the block in place. Throws Cancelled (block unchanged) when the progress is
@@ -116,6 +140,11 @@ struct OutlierOptions {
   double max_reprojection_px = 3.0;  // tau_px: remove a tie point if any residual exceeds it
   double max_scene_distance_m = 0;   // tau_m: remove if |distance to the scene| exceeds it; 0 = off
   int min_observations = 2;          // tie points need at least this many active observations
+  // Relative cost change at which a removal round stops (the final adjustment uses
+  // AdjustOptions::function_tolerance). A removal round only has to tell residuals above tau_px
+  // from the rest; converging it to 1e-8 spent most of the demo adjustment on the slow creep of
+  // the very points it then removes (100 iterations instead of ~50, 39 -> 25 s).
+  double removal_function_tolerance = 1e-6;
 
   std::vector<std::string> Check() const;
 };
@@ -134,7 +163,9 @@ struct OutlierLoopResult {
   int removed_total = 0;
 };
 
-// N rounds of Adjust + removal; stops early when a round removes nothing.
+// N rounds of Adjust + removal (the scene distance tested against tau_m is the distance to the
+// offset surface when the adjustment estimated DEM offsets), then a final Adjust that only
+// measures. A round that removes nothing skips the remaining removal rounds.
 OutlierLoopResult AdjustWithOutlierRemoval(Block& block, const AdjustOptions& options,
                                            const OutlierOptions& outliers, Progress& progress);
 

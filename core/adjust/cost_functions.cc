@@ -201,6 +201,44 @@ class SceneCost : public ceres::SizedCostFunction<1, 3> {
   double inv_sigma_;
 };
 
+// The offset is the distance the cell's points have in common. For a DEM that is wrong by a
+// vertical shift v the normal distance of a point changes by v * n_z, which is v for gentle
+// terrain; the cell's offset absorbs the shift either way, so it is modelled along the
+// distance itself and reported as a vertical offset.
+class SceneOffsetCost : public ceres::SizedCostFunction<1, 3, 1> {
+ public:
+  SceneOffsetCost(const SceneSurface* surface, double sigma)
+      : surface_(surface), inv_sigma_(1 / sigma) {}
+  bool Evaluate(double const* const* p, double* residuals, double** jacobians) const override {
+    const Eigen::Vector3d X(p[0][0], p[0][1], p[0][2]);
+    Eigen::Vector3d g;
+    const double d = surface_->SignedDistance(X, &g);
+    if (!std::isfinite(d)) return false;  // outside the DEM: Ceres rejects the step
+    residuals[0] = (d - p[1][0]) * inv_sigma_;
+    if (jacobians && jacobians[0])
+      for (int i = 0; i < 3; ++i) jacobians[0][i] = g[i] * inv_sigma_;
+    if (jacobians && jacobians[1]) jacobians[1][0] = -inv_sigma_;
+    return true;
+  }
+
+ private:
+  const SceneSurface* surface_;
+  double inv_sigma_;
+};
+
+class ScalarPrior : public ceres::SizedCostFunction<1, 1> {
+ public:
+  explicit ScalarPrior(double sigma) : inv_sigma_(1 / sigma) {}
+  bool Evaluate(double const* const* p, double* residuals, double** jacobians) const override {
+    residuals[0] = p[0][0] * inv_sigma_;
+    if (jacobians && jacobians[0]) jacobians[0][0] = inv_sigma_;
+    return true;
+  }
+
+ private:
+  double inv_sigma_;
+};
+
 }  // namespace
 
 ceres::CostFunction* CreateReprojectionCost(const Eigen::Vector2d& pixel, double sigma_px,
@@ -243,6 +281,14 @@ ceres::CostFunction* CreateDeviationPrior(const Eigen::Vector3d& prior,
 
 ceres::CostFunction* CreateSceneCost(const SceneSurface* surface, double sigma_m) {
   return new SceneCost(surface, sigma_m);
+}
+
+ceres::CostFunction* CreateSceneOffsetCost(const SceneSurface* surface, double sigma_m) {
+  return new SceneOffsetCost(surface, sigma_m);
+}
+
+ceres::CostFunction* CreateScalarPrior(double sigma) {
+  return new ScalarPrior(sigma);
 }
 
 }  // namespace aerotri::adjust

@@ -48,4 +48,11 @@ ceres::CostFunction* CreateDeviationPrior(const Eigen::Vector3d& prior,
 // Scene distance: block [X(3)], residual distance / sigma_m. The surface must outlive the cost.
 ceres::CostFunction* CreateSceneCost(const SceneSurface* surface, double sigma_m);
 
+// Scene distance about an estimated vertical DEM offset: blocks [X(3), offset(1)], residual
+// (distance - offset) / sigma_m (the offset is how far the surface lies below the point).
+ceres::CostFunction* CreateSceneOffsetCost(const SceneSurface* surface, double sigma_m);
+
+// offset / sigma_m on a 1-vector block (the prior of a DEM offset).
+ceres::CostFunction* CreateScalarPrior(double sigma);
+
 }  // namespace aerotri::adjust

@@ -2,6 +2,9 @@
 
 #include <ceres/manifold.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <map>
 
 #include "core/adjust/cost_functions.h"
@@ -181,10 +184,42 @@ void ProblemBuilder::AddScene(const AdjustOptions& options) {
   if (!options.scene.enabled) return;
   if (!options.scene_surface)
     throw InputError("adjust: the scene term is enabled but no scene surface was given");
+  std::vector<int> points;
   for (size_t p = 0; p < block_.points.size(); ++p)
-    if (point_used_[p] && block_.points[p].kind == PointKind::kTie)
+    if (point_used_[p] && block_.points[p].kind == PointKind::kTie) points.push_back(int(p));
+  if (!(options.scene_cell_m > 0)) {
+    for (int p : points)
       problem_->AddResidualBlock(CreateSceneCost(options.scene_surface, options.scene_sigma_m),
                                  MakeLoss(options.scene.loss), block_.points[p].X.data());
+    return;
+  }
+  // Cells on a grid anchored at the world origin, from the points' current plan positions
+  // (fixed for this problem). Each offset starts at the median distance of its points, which
+  // is its value before any point moves.
+  SceneOffsets grid;
+  grid.cell_m = options.scene_cell_m;
+  std::map<std::pair<int64_t, int64_t>, std::vector<int>> cells;
+  for (int p : points) cells[grid.Cell(block_.points[p].X)].push_back(p);
+  scene_offsets_.assign(cells.size(), 0.0);
+  size_t cell = 0;
+  for (const auto& [key, members] : cells) {
+    scene_cells_.push_back(key);
+    std::vector<double> d;
+    for (int p : members) {
+      const double v = options.scene_surface->SignedDistance(block_.points[p].X, nullptr);
+      if (std::isfinite(v)) d.push_back(v);
+    }
+    double& offset = scene_offsets_[cell++];
+    if (!d.empty()) {
+      std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+      offset = d[d.size() / 2];
+    }
+    problem_->AddResidualBlock(CreateScalarPrior(options.scene_cell_sigma_m), nullptr, &offset);
+    for (int p : members)
+      problem_->AddResidualBlock(
+          CreateSceneOffsetCost(options.scene_surface, options.scene_sigma_m),
+          MakeLoss(options.scene.loss), block_.points[p].X.data(), &offset);
+  }
 }
 
 void ProblemBuilder::SetVariability(const AdjustOptions& options) {

@@ -33,6 +33,11 @@ class ProblemBuilder {
   // Free parameters (tangent size of the non-constant blocks).
   int NumFreeParameters() const;
 
+  // The DEM offsets of the scene term (AdjustOptions::scene_cell_m), one per cell with points;
+  // their storage is the builder's.
+  const std::vector<double>& scene_offsets() const { return scene_offsets_; }
+  const std::vector<std::pair<int64_t, int64_t>>& scene_cells() const { return scene_cells_; }
+
  private:
   void AddReprojection(const AdjustOptions& options);
   void AddNavigation(const AdjustOptions& options);
@@ -49,6 +54,8 @@ class ProblemBuilder {
   std::vector<char> bias_used_, drift_used_;
   Eigen::Vector3d zero_drift_ = Eigen::Vector3d::Zero();  // cameras without a strip
   GpsBiasMode bias_mode_ = GpsBiasMode::kNone;
+  std::vector<double> scene_offsets_;  // sized once in AddScene: Ceres keeps pointers into it
+  std::vector<std::pair<int64_t, int64_t>> scene_cells_;  // SceneOffsets keys, same order
 };
 
 }  // namespace aerotri::adjust::internal

@@ -274,6 +274,8 @@ void ReadAdjustment(Reader r, RunOptions* o) {
   r.Double("group_sigma_m", &a.group_sigma_m);
   r.Double("group_sigma_deg", &a.group_sigma_deg);
   r.Double("scene_sigma_m", &a.scene_sigma_m);
+  r.Double("scene_cell_m", &a.scene_cell_m);
+  r.Double("scene_cell_sigma_m", &a.scene_cell_sigma_m);
   r.Integer("max_iterations", &a.max_iterations);
   r.Double("function_tolerance", &a.function_tolerance);
   r.Double("parameter_tolerance", &a.parameter_tolerance);
@@ -299,6 +301,7 @@ void ReadAdjustment(Reader r, RunOptions* o) {
     out->Double("max_reprojection_px", &l.max_reprojection_px);
     out->Double("max_scene_distance_m", &l.max_scene_distance_m);
     out->Integer("min_observations", &l.min_observations);
+    out->Double("removal_function_tolerance", &l.removal_function_tolerance);
     out->Done();
     if (const auto p = l.Check(); !p.empty()) out->Fail(r.Key("outliers"), p.front());
   }
@@ -380,6 +383,8 @@ nlohmann::ordered_json RunOptionsToJson(const RunOptions& o) {
                {"group_sigma_m", a.group_sigma_m},
                {"group_sigma_deg", a.group_sigma_deg},
                {"scene_sigma_m", a.scene_sigma_m},
+               {"scene_cell_m", a.scene_cell_m},
+               {"scene_cell_sigma_m", a.scene_cell_sigma_m},
                {"max_iterations", a.max_iterations},
                {"function_tolerance", a.function_tolerance},
                {"parameter_tolerance", a.parameter_tolerance},
@@ -391,7 +396,8 @@ nlohmann::ordered_json RunOptionsToJson(const RunOptions& o) {
                 {{"rounds", l.rounds},
                  {"max_reprojection_px", l.max_reprojection_px},
                  {"max_scene_distance_m", l.max_scene_distance_m},
-                 {"min_observations", l.min_observations}}},
+                 {"min_observations", l.min_observations},
+                 {"removal_function_tolerance", l.removal_function_tolerance}}},
                {"precision",
                 {{"compute", o.adjustment.compute_precision},
                  {"cameras", o.adjustment.precision.cameras},

@@ -73,12 +73,16 @@ AdjustmentSummary run_adjustment(const Project& project, Workspace& workspace,
                                  const AdjustmentStageOptions& options, PipelineState& state,
                                  Progress& progress) {
   (void)project;
-  if (auto p = options.Check(); !p.empty())
+  // The scene term uses the run's scene approximation unless the caller gave a surface; attach
+  // it before validating, or the check reports a missing surface the run is about to supply.
+  AdjustmentStageOptions checked = options;
+  if (checked.adjust.scene.enabled && !checked.adjust.scene_surface)
+    checked.adjust.scene_surface = state.scene.get();
+  if (auto p = checked.Check(); !p.empty())
     throw InputError(Location{"", 0, "adjustment options"}, p.front());
   const auto t0 = std::chrono::steady_clock::now();
   AdjustmentSummary out;
-  adjust::AdjustOptions ao = options.adjust;
-  if (ao.scene.enabled && !ao.scene_surface) ao.scene_surface = state.scene.get();
+  adjust::AdjustOptions ao = checked.adjust;
   adjust::OutlierOptions oo = options.outliers;
 
   // Work on a copy: a cancelled adjustment leaves the state as it was.

@@ -125,6 +125,51 @@ TEST(DemoSurvey, DgpsNineGcpsAccuracyMatchesPrecisionAndGsdTargets) {
   }
 }
 
+// The DEM term with the survey's SRTM-like user DEM (metres of bias and correlated error, no
+// buildings) on a GCP-controlled block: the run estimates the DEM's offsets, removes points far
+// from the offset DEM, and the check points still meet the GSD targets against the truth.
+TEST(DemoSurvey, SceneTermWithTheUserDemKeepsTheGcpAccuracy) {
+  const fs::path dir = TempDir("demo_scene");
+  synth::SurveyOptions so = synth::SurveyPreset("demo");
+  so.render_images = false;
+  so.nav = synth::NavErrorOptions::Preset(synth::NavGrade::kDgps);
+  so.gcps = 9;
+  so.cps = 16;
+  synth::GenerateSurvey(so, dir, Progress::Null());
+  const Project project = LoadProject(dir / "project.json");
+  Workspace workspace(Workspace::PathForProject(project.file));
+
+  pipeline::RunOptions o;
+  o.correspondences_from_truth = true;
+  o.truth_correspondences.noise_px = 0.3;
+  o.triangulation.tie_sigma_px = 0.3;
+  o.scene = pipeline::SceneKind::kDem;
+  o.scene_term = true;
+  o.adjustment.outliers.max_scene_distance_m = 30;
+  o.adjustment.compute_precision = false;
+  const pipeline::RunResult r = pipeline::RunPipeline(project, workspace, o, Progress::Null());
+  const auto& a = r.report.adjustment;
+  ASSERT_TRUE(a.loop.final.usable) << a.loop.final.termination;
+  ASSERT_EQ(r.report.scene, "dem");
+  EXPECT_FALSE(a.loop.final.scene_offsets.offset_m.empty());
+  // Every remaining tie point lies within tau_m of the offset DEM.
+  const auto& scene = *r.state.scene;
+  for (const auto& p : r.state.block.points) {
+    if (p.kind != adjust::PointKind::kTie || !p.active) continue;
+    ASSERT_LE(std::abs(scene.SignedDistance(p.X, nullptr) - a.loop.final.scene_offsets.At(p.X)),
+              30.0 + 1.0);  // + the move of the final adjustment
+  }
+  ASSERT_TRUE(r.report.gsd_m);
+  const double gsd = *r.report.gsd_m;
+  std::printf(
+      "demo with the DEM term: CP RMSE horizontal %.4f m (%.2f GSD), vertical %.4f m "
+      "(%.2f GSD)\n",
+      a.check_points.rmse_horizontal, a.check_points.rmse_horizontal / gsd,
+      a.check_points.rmse_vertical, a.check_points.rmse_vertical / gsd);
+  EXPECT_LE(a.check_points.rmse_horizontal, 0.5 * gsd);
+  EXPECT_LE(a.check_points.rmse_vertical, 1.5 * gsd);
+}
+
 TEST(DemoSurvey, CliRunWritesReportHtmlAndCameras) {
   const fs::path dir = TempDir("cli");
   const auto s = test::RunCli("synth --preset demo --no-images --out " + dir.string());

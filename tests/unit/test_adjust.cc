@@ -366,6 +366,7 @@ TEST(Adjust, SceneTermPullsPointsOntoTheSurface) {
   o.scene.enabled = true;
   o.scene.loss.type = LossType::kSquared;
   o.scene_sigma_m = 0.001;
+  o.scene_cell_m = 0;  // the surface is exact: no DEM offsets
   o.scene_surface = &plane;
   Adjust(b, o, Progress::Null());
   double worst = 0;
@@ -375,6 +376,67 @@ TEST(Adjust, SceneTermPullsPointsOntoTheSurface) {
   o.scene.enabled = true;
   o.scene_surface = nullptr;
   EXPECT_FALSE(o.Check().empty());
+}
+
+// A DEM that is 3 m too low everywhere (the bias SRTM typically has) on a GCP-controlled block
+// over flat ground. With DEM offsets the scene term measures the bias and leaves the block where
+// the GCPs put it; weighting every point independently lets hundreds of points "know" the
+// height to centimetres and drags the block towards the wrong DEM.
+TEST(Adjust, SceneTermEstimatesADemBiasInsteadOfFollowingIt) {
+  test::SynthOptions so;
+  so.noise_px = 0.5;
+  so.gps_sigma = 1.0;  // DGPS class: the height comes from the GCPs
+  so.gcp_sigma = 0.02;
+  so.seed = 7;
+  auto flat_block = [&] {
+    test::Synth s = test::MakeSynth(so);
+    Block& b = s.block;
+    for (size_t p = 0; p < b.points.size(); ++p) s.true_points[p].z() = 0;
+    for (Observation& ob : b.observations)
+      ob.pixel =
+          *ProjectPoint(b.sensors[0].Current(), s.true_poses[ob.camera], s.true_points[ob.point]);
+    for (Point& p : b.points) {
+      p.known.z() = 0;
+      p.X.z() = 0;
+    }
+    b.mounting.boresight_deg.setZero();
+    test::InitialiseFromPriors(b);
+    return s;
+  };
+  auto mean_cp_dz = [](const test::Synth& s, Block b) {
+    TriangulateCheckPoints(b);
+    double sum = 0;
+    int n = 0;
+    for (size_t p = 0; p < b.points.size(); ++p)
+      if (b.points[p].kind == PointKind::kCheck && b.points[p].active) {
+        sum += b.points[p].X.z() - s.true_points[p].z();
+        ++n;
+      }
+    EXPECT_GT(n, 5);
+    return sum / std::max(1, n);
+  };
+  const double bias = 3.0;
+  PlaneSurface dem(-bias);
+  AdjustOptions o;
+  o.scene.enabled = true;
+  o.scene_surface = &dem;
+  o.scene_sigma_m = 0.5;
+  o.scene_cell_m = 200;
+  o.scene_cell_sigma_m = 5.0;
+
+  test::Synth with_offsets = flat_block();
+  const AdjustSummary sum = Adjust(with_offsets.block, o, Progress::Null());
+  ASSERT_TRUE(sum.usable);
+  ASSERT_GE(sum.scene_offsets.offset_m.size(), 4u);
+  for (const auto& [cell, offset] : sum.scene_offsets.offset_m) EXPECT_NEAR(offset, bias, 0.1);
+  const double dz_offsets = mean_cp_dz(with_offsets, with_offsets.block);
+  EXPECT_LT(std::abs(dz_offsets), 0.05);
+
+  test::Synth independent = flat_block();
+  o.scene_cell_m = 0;
+  Adjust(independent.block, o, Progress::Null());
+  const double dz_independent = mean_cp_dz(independent, independent.block);
+  EXPECT_LT(dz_independent, -0.3) << "an exact-DEM model should be dragged towards the bias";
 }
 
 TEST(Adjust, CameraGroupTermKeepsRelativePoses) {

@@ -62,7 +62,9 @@ RunOptions NonDefaultOptions() {
   a.gps_drift_sigma_m_s = {0.001, 0.002, 0.003};
   a.group_sigma_m = 0.01;
   a.group_sigma_deg = 0.004;
-  a.scene_sigma_m = 5;
+  a.scene_sigma_m = 4;
+  a.scene_cell_m = 250;
+  a.scene_cell_sigma_m = 7;
   a.max_iterations = 42;
   a.function_tolerance = 1e-9;
   a.parameter_tolerance = 1e-9;
@@ -70,7 +72,7 @@ RunOptions NonDefaultOptions() {
   a.num_threads = 1;
   a.solver = adjust::SolverChoice::kIterativeSchur;
   a.iterative_min_cameras = 77;
-  o.adjustment.outliers = {5, 2.5, 3.5, 3};
+  o.adjustment.outliers = {5, 2.5, 3.5, 3, 1e-5};
   o.adjustment.compute_precision = false;
   o.adjustment.precision = {false, false, false};
   return o;
