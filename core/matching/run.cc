@@ -12,6 +12,7 @@
 #include "core/matching/flann.h"
 #include "core/matching/matcher.h"
 #include "core/matching/reconstructing.h"
+#include "core/matching/stage.h"
 #include "core/sfm/tracks.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
@@ -226,6 +227,9 @@ void StoreMatches(Workspace& workspace, const MatchingRun& run) {
   workspace.DeleteMatches(run.statistics.method);
   for (const PairResult& r : run.pairs)
     if (r.ok) workspace.WriteMatches(r.matches);
+  // The statistics go with the matches: a later run on the stored matches reports the
+  // correspondences before verification and the prediction errors only the matcher knew.
+  workspace.AddRun("matching", StatisticsToJson(run.statistics).dump());
   tx.Commit();
 }
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "core/matching/matcher.h"
@@ -50,6 +51,20 @@ Correspondences LoadCorrespondences(const Project& project, Workspace& workspace
   }
   return c;
 }
+
+namespace {
+// The statistics of the newest matching run of this method in the workspace's run log.
+std::optional<nlohmann::json> LatestMatchingStatistics(const Workspace& workspace,
+                                                       const std::string& method) {
+  const auto runs = workspace.Runs();
+  for (auto it = runs.rbegin(); it != runs.rend(); ++it) {
+    if (it->stage != "matching") continue;
+    auto j = nlohmann::json::parse(it->json, nullptr, /*allow_exceptions=*/false);
+    if (j.is_object() && j.value("method", std::string()) == method) return j;
+  }
+  return std::nullopt;
+}
+}  // namespace
 
 RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOptions& options,
                       Progress& progress) {
@@ -119,7 +134,23 @@ RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOpt
       r.notes.push_back("Matches read from the workspace (method " + method + ").");
     }
     corr = LoadCorrespondences(project, workspace, method);
-    if (matched_all) corr.all = *matched_all;
+    if (matched_all) {
+      corr.all = *matched_all;
+    } else if (const auto stats = LatestMatchingStatistics(workspace, method)) {
+      // Stored matches: the statistics the matching run recorded with them.
+      corr.all = stats->value("correspondences_all", corr.all);
+      const auto& pe = (*stats)["prediction_error_px"];
+      if (pe.is_object()) {
+        if (pe["before_median"].is_number())
+          r.prediction_before_median_px = pe["before_median"].get<double>();
+        if (pe["after_median"].is_number())
+          r.prediction_after_median_px = pe["after_median"].get<double>();
+      }
+    } else {
+      r.notes.push_back(
+          "The workspace holds no statistics of the matching run: correspondences "
+          "before verification are reported as the verified ones.");
+    }
   }
   r.matching_method = corr.method;
   r.matching_from_truth = corr.from_truth;

@@ -68,6 +68,19 @@ TEST(MatchingE2E, BenchMatchingOnDemoSurvey) {
       << matching.dump();
   EXPECT_LT(matching["prediction_error_px"]["after_median"].get<double>(),
             matching["prediction_error_px"]["before_median"].get<double>());
+  // A run on the stored matches reports the matching statistics stored with them, not the
+  // verified count twice.
+  const auto stored = test::RunCli("run " + (dir / "project.json").string() +
+                                   " --matcher dem --scene dem --stored-matches --no-precision"
+                                   " --out " +
+                                   (dir / "stored").string());
+  ASSERT_EQ(stored.status, 0) << stored.out;
+  std::ifstream sr(dir / "stored" / "report.json");
+  const nlohmann::json stored_report = nlohmann::json::parse(sr);
+  EXPECT_EQ(stored_report["matching"]["correspondences_all"], matching["correspondences_all"]);
+  EXPECT_EQ(stored_report["matching"]["correspondences_verified"],
+            matching["correspondences_verified"]);
+  EXPECT_EQ(stored_report["matching"]["prediction_error_px"], matching["prediction_error_px"]);
   std::filesystem::remove_all(dir);
 }
 
