@@ -67,23 +67,29 @@ std::vector<PoseRow> ReadPoseCsv(const fs::path& p, std::string* header) {
   return rows;
 }
 
-}  // namespace
-
-TEST(DemoSurvey, DgpsNineGcpsAccuracyMatchesPrecisionAndGsdTargets) {
-  const fs::path dir = TempDir("demo9");
+// The demo survey without images, DGPS-class navigation, 9 GCPs and 16 check points (more
+// than the preset: a meaningful RMSE), and run options with test-only correspondences of
+// 0.3 px noise.
+Project DgpsNineGcpSurvey(const fs::path& dir, pipeline::RunOptions* options) {
   synth::SurveyOptions so = synth::SurveyPreset("demo");
   so.render_images = false;
   so.nav = synth::NavErrorOptions::Preset(synth::NavGrade::kDgps);
   so.gcps = 9;
-  so.cps = 16;  // more check points than the preset: a meaningful RMSE
+  so.cps = 16;
   synth::GenerateSurvey(so, dir, Progress::Null());
-  const Project project = LoadProject(dir / "project.json");
-  Workspace workspace(Workspace::PathForProject(project.file));
+  options->correspondences_from_truth = true;
+  options->truth_correspondences.noise_px = 0.3;
+  options->triangulation.tie_sigma_px = 0.3;
+  return LoadProject(dir / "project.json");
+}
 
+}  // namespace
+
+TEST(DemoSurvey, DgpsNineGcpsAccuracyMatchesPrecisionAndGsdTargets) {
+  const fs::path dir = TempDir("demo9");
   pipeline::RunOptions o;
-  o.correspondences_from_truth = true;
-  o.truth_correspondences.noise_px = 0.3;
-  o.triangulation.tie_sigma_px = 0.3;
+  const Project project = DgpsNineGcpSurvey(dir, &o);
+  Workspace workspace(Workspace::PathForProject(project.file));
   const pipeline::RunResult r = pipeline::RunPipeline(project, workspace, o, Progress::Null());
   const auto& a = r.report.adjustment;
   ASSERT_TRUE(a.loop.final.usable) << a.loop.final.termination;
@@ -130,19 +136,9 @@ TEST(DemoSurvey, DgpsNineGcpsAccuracyMatchesPrecisionAndGsdTargets) {
 // from the offset DEM, and the check points still meet the GSD targets against the truth.
 TEST(DemoSurvey, SceneTermWithTheUserDemKeepsTheGcpAccuracy) {
   const fs::path dir = TempDir("demo_scene");
-  synth::SurveyOptions so = synth::SurveyPreset("demo");
-  so.render_images = false;
-  so.nav = synth::NavErrorOptions::Preset(synth::NavGrade::kDgps);
-  so.gcps = 9;
-  so.cps = 16;
-  synth::GenerateSurvey(so, dir, Progress::Null());
-  const Project project = LoadProject(dir / "project.json");
-  Workspace workspace(Workspace::PathForProject(project.file));
-
   pipeline::RunOptions o;
-  o.correspondences_from_truth = true;
-  o.truth_correspondences.noise_px = 0.3;
-  o.triangulation.tie_sigma_px = 0.3;
+  const Project project = DgpsNineGcpSurvey(dir, &o);
+  Workspace workspace(Workspace::PathForProject(project.file));
   o.scene = pipeline::SceneKind::kDem;
   o.scene_term = true;
   o.adjustment.outliers.max_scene_distance_m = 30;

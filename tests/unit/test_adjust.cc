@@ -345,9 +345,10 @@ TEST(Adjust, NoDatumMeansNoPrecision) {
   EXPECT_NE(prec.message.find("datum"), std::string::npos);
 }
 
-TEST(Adjust, SceneTermPullsPointsOntoTheSurface) {
-  test::SynthOptions so;
-  so.noise_px = 0.5;
+// The synthetic block over flat ground: the terrain replaced by the plane z = 0, observations
+// re-projected exactly, the initial state from the priors.
+namespace {
+test::Synth FlatGroundSynth(const test::SynthOptions& so) {
   test::Synth s = test::MakeSynth(so);
   Block& b = s.block;
   // Flat ground: replace the terrain by the plane z = 0 and re-project.
@@ -361,6 +362,15 @@ TEST(Adjust, SceneTermPullsPointsOntoTheSurface) {
   }
   b.mounting.boresight_deg.setZero();
   test::InitialiseFromPriors(b);
+  return s;
+}
+}  // namespace
+
+TEST(Adjust, SceneTermPullsPointsOntoTheSurface) {
+  test::SynthOptions so;
+  so.noise_px = 0.5;
+  test::Synth s = FlatGroundSynth(so);
+  Block& b = s.block;
   PlaneSurface plane(0.0);
   AdjustOptions o;
   o.scene.enabled = true;
@@ -388,21 +398,6 @@ TEST(Adjust, SceneTermEstimatesADemBiasInsteadOfFollowingIt) {
   so.gps_sigma = 1.0;  // DGPS class: the height comes from the GCPs
   so.gcp_sigma = 0.02;
   so.seed = 7;
-  auto flat_block = [&] {
-    test::Synth s = test::MakeSynth(so);
-    Block& b = s.block;
-    for (size_t p = 0; p < b.points.size(); ++p) s.true_points[p].z() = 0;
-    for (Observation& ob : b.observations)
-      ob.pixel =
-          *ProjectPoint(b.sensors[0].Current(), s.true_poses[ob.camera], s.true_points[ob.point]);
-    for (Point& p : b.points) {
-      p.known.z() = 0;
-      p.X.z() = 0;
-    }
-    b.mounting.boresight_deg.setZero();
-    test::InitialiseFromPriors(b);
-    return s;
-  };
   auto mean_cp_dz = [](const test::Synth& s, Block b) {
     TriangulateCheckPoints(b);
     double sum = 0;
@@ -424,7 +419,7 @@ TEST(Adjust, SceneTermEstimatesADemBiasInsteadOfFollowingIt) {
   o.scene_cell_m = 200;
   o.scene_cell_sigma_m = 5.0;
 
-  test::Synth with_offsets = flat_block();
+  test::Synth with_offsets = FlatGroundSynth(so);
   const AdjustSummary sum = Adjust(with_offsets.block, o, Progress::Null());
   ASSERT_TRUE(sum.usable);
   ASSERT_GE(sum.scene_offsets.offset_m.size(), 4u);
@@ -432,7 +427,7 @@ TEST(Adjust, SceneTermEstimatesADemBiasInsteadOfFollowingIt) {
   const double dz_offsets = mean_cp_dz(with_offsets, with_offsets.block);
   EXPECT_LT(std::abs(dz_offsets), 0.05);
 
-  test::Synth independent = flat_block();
+  test::Synth independent = FlatGroundSynth(so);
   o.scene_cell_m = 0;
   Adjust(independent.block, o, Progress::Null());
   const double dz_independent = mean_cp_dz(independent, independent.block);
