@@ -226,6 +226,32 @@ std::vector<FeatureMatch> MatchInWindows(const MatchImage& a, const MatchImage& 
   return MatchQueriesInWindows(a.features, q, &lines, b, radius, band, tests);
 }
 
+namespace {
+// The secondary pass shared by the guided matchers: every predicted feature of a outside the
+// primary set, matched in a window around its prediction inside the epipolar band of F, then
+// primary + secondary verified together. t0 is when the predictions started (matching time).
+std::vector<FeatureMatch> MatchAndVerifySecondary(const MatchImage& a, const MatchImage& b,
+                                                  const std::vector<FeatureMatch>& primary,
+                                                  const Predictions& pred, const Eigen::Matrix3d& F,
+                                                  const MatchingOptions& o,
+                                                  const DescriptorTests& tests, double t0,
+                                                  PairResult* r,
+                                                  std::vector<uint8_t>* secondary_verified) {
+  std::vector<uint8_t> in_primary(a.features.size(), 0);
+  for (const auto& m : primary) in_primary[m.index1] = 1;
+  std::vector<uint32_t> rest;
+  for (uint32_t i : ValidIndices(pred))
+    if (!in_primary[i]) rest.push_back(i);
+  auto secondary = MatchInWindows(a, b, Queries(rest, pred), o.secondary_radius_px, &F,
+                                  o.epipolar_band_px, tests);
+  r->matching_s += (ThreadCpuSeconds() - t0);
+  const double t = ThreadCpuSeconds();
+  Verify(a, b, primary, secondary, o, r, secondary_verified);
+  r->verification_s += (ThreadCpuSeconds() - t);
+  return secondary;
+}
+}  // namespace
+
 PairResult MatchPairHomography(const MatchImage& a, const MatchImage& b, double plane_height,
                                const MatchingOptions& o, uint64_t seed) {
   PairResult r = NewResult(a, b, MatcherName(MatcherKind::kHomography));
@@ -262,18 +288,9 @@ PairResult MatchPairHomography(const MatchImage& a, const MatchImage& b, double 
   const Predictions pred = PredictAll(a, b, [&](uint32_t i) -> std::optional<Eigen::Vector2d> {
     return ApplyHomography(*H, P(a, i));
   });
-  std::vector<uint8_t> in_primary(a.features.size(), 0);
-  for (const auto& m : primary) in_primary[m.index1] = 1;
-  std::vector<uint32_t> rest;
-  for (uint32_t i : ValidIndices(pred))
-    if (!in_primary[i]) rest.push_back(i);
-  const auto secondary = MatchInWindows(a, b, Queries(rest, pred), o.secondary_radius_px, &coarse.F,
-                                        o.epipolar_band_px, tests);
-  r.matching_s += (ThreadCpuSeconds() - t);
-  t = ThreadCpuSeconds();
   std::vector<uint8_t> sec_ok;
-  Verify(a, b, primary, secondary, o, &r, &sec_ok);
-  r.verification_s += (ThreadCpuSeconds() - t);
+  const auto secondary =
+      MatchAndVerifySecondary(a, b, primary, pred, coarse.F, o, tests, t, &r, &sec_ok);
   for (size_t s = 0; s < secondary.size(); ++s) {
     if (!sec_ok[s]) continue;
     const Eigen::Vector2d x = P(a, secondary[s].index1), y = P(b, secondary[s].index2);
@@ -394,18 +411,9 @@ PairResult MatchPairDem(const MatchImage& a, const MatchImage& b, const SceneMod
     if (!X) return std::nullopt;
     return ProjectUndistorted(b.K, r.refined2, *X);
   });
-  std::vector<uint8_t> in_primary(a.features.size(), 0);
-  for (const auto& m : primary) in_primary[m.index1] = 1;
-  std::vector<uint32_t> rest;
-  for (uint32_t i : ValidIndices(pred))
-    if (!in_primary[i]) rest.push_back(i);
-  const auto secondary = MatchInWindows(a, b, Queries(rest, pred), o.secondary_radius_px, &coarse.F,
-                                        o.epipolar_band_px, tests);
-  r.matching_s += (ThreadCpuSeconds() - t);
-  t = ThreadCpuSeconds();
   std::vector<uint8_t> sec_ok;
-  Verify(a, b, primary, secondary, o, &r, &sec_ok);
-  r.verification_s += (ThreadCpuSeconds() - t);
+  const auto secondary =
+      MatchAndVerifySecondary(a, b, primary, pred, coarse.F, o, tests, t, &r, &sec_ok);
   for (size_t s = 0; s < secondary.size(); ++s) {
     if (!sec_ok[s]) continue;
     const uint32_t i = secondary[s].index1;
