@@ -57,21 +57,29 @@ void ProblemBuilder::AddReprojection(const AdjustOptions& options) {
     int active = 0;
     for (int o : by_point[p]) active += block_.observations[o].active;
     if (active < 2) continue;
-    for (int o : by_point[p]) {
-      const Observation& ob = block_.observations[o];
-      if (!ob.active) continue;
-      Camera& cam = block_.cameras[ob.camera];
-      Sensor& s = block_.sensors[cam.sensor];
-      problem_->AddResidualBlock(CreateReprojectionCost(ob.pixel, ob.sigma_px, s.intrinsics.skew),
-                                 MakeLoss(options.reprojection.loss), s.params.data(), cam.C.data(),
-                                 cam.angle_axis.data(), pt.X.data());
-      camera_used_[ob.camera] = 1;
-      sensor_used_[cam.sensor] = 1;
-      ++num_observations_;
-    }
+    AddImageObservations(by_point[p], pt, options.reprojection.loss);
     point_used_[p] = 1;
     ++num_points_;
   }
+}
+
+int ProblemBuilder::AddImageObservations(const std::vector<int>& observations, Point& pt,
+                                         const LossOptions& loss) {
+  int added = 0;
+  for (int o : observations) {
+    const Observation& ob = block_.observations[o];
+    if (!ob.active) continue;
+    Camera& cam = block_.cameras[ob.camera];
+    Sensor& s = block_.sensors[cam.sensor];
+    problem_->AddResidualBlock(CreateReprojectionCost(ob.pixel, ob.sigma_px, s.intrinsics.skew),
+                               MakeLoss(loss), s.params.data(), cam.C.data(), cam.angle_axis.data(),
+                               pt.X.data());
+    camera_used_[ob.camera] = 1;
+    sensor_used_[cam.sensor] = 1;
+    ++num_observations_;
+    ++added;
+  }
+  return added;
 }
 
 void ProblemBuilder::AddControl(const AdjustOptions& options) {
@@ -80,21 +88,7 @@ void ProblemBuilder::AddControl(const AdjustOptions& options) {
   for (size_t p = 0; p < block_.points.size(); ++p) {
     Point& pt = block_.points[p];
     if (pt.kind != PointKind::kGcp || !pt.active) continue;
-    int added = 0;
-    for (int o : by_point[p]) {
-      const Observation& ob = block_.observations[o];
-      if (!ob.active) continue;
-      Camera& cam = block_.cameras[ob.camera];
-      Sensor& s = block_.sensors[cam.sensor];
-      problem_->AddResidualBlock(CreateReprojectionCost(ob.pixel, ob.sigma_px, s.intrinsics.skew),
-                                 MakeLoss(options.gcp.loss), s.params.data(), cam.C.data(),
-                                 cam.angle_axis.data(), pt.X.data());
-      camera_used_[ob.camera] = 1;
-      sensor_used_[cam.sensor] = 1;
-      ++num_observations_;
-      ++added;
-    }
-    if (added == 0) continue;
+    if (AddImageObservations(by_point[p], pt, options.gcp.loss) == 0) continue;
     point_used_[p] = 1;
     ++num_points_;
     if (pt.sigma.maxCoeff() > 0) {

@@ -40,6 +40,9 @@ class ProblemBuilder {
 
  private:
   void AddReprojection(const AdjustOptions& options);
+  // The reprojection residuals of a point's active observations; returns how many.
+  int AddImageObservations(const std::vector<int>& observations, Point& pt,
+                           const LossOptions& loss);
   void AddNavigation(const AdjustOptions& options);
   void AddGroups(const AdjustOptions& options);
   void AddScene(const AdjustOptions& options);
