@@ -30,6 +30,7 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
+#include <QSurfaceFormat>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -712,6 +713,14 @@ void SceneView::wheelEvent(QWheelEvent* e) {
     update();
   }
   e->accept();
+}
+
+void SetDefaultSurfaceFormatForVtk() {
+  QSurfaceFormat format;
+  format.setVersion(3, 2);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  QSurfaceFormat::setDefaultFormat(format);
 }
 
 }  // namespace aerotri::widgets

@@ -81,6 +81,10 @@ struct SceneData {
   Eigen::Vector3d origin = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
+// The default surface format VTK's OpenGL2 backend needs (3.2 core profile, depth buffer).
+// Call before the QApplication is created.
+void SetDefaultSurfaceFormatForVtk();
+
 class SceneView : public QOpenGLWidget {
   Q_OBJECT
  public:

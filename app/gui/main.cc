@@ -4,21 +4,16 @@
 #include <QCommandLineParser>
 #include <QLibraryInfo>
 #include <QLocale>
-#include <QSurfaceFormat>
 #include <QTranslator>
 
 #include "app/gui/automation.h"
 #include "app/gui/docks.h"
 #include "app/gui/main_window.h"
 #include "core/util/log.h"
+#include "widgets/scene_view.h"
 
 int main(int argc, char** argv) {
-  // VTK's OpenGL2 backend needs a 3.2 core profile; must be set before QApplication.
-  QSurfaceFormat format;
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  QSurfaceFormat::setDefaultFormat(format);
+  aerotri::widgets::SetDefaultSurfaceFormatForVtk();  // before QApplication
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("Aerotri"));
   QApplication::setOrganizationName(QStringLiteral("Aerotri"));

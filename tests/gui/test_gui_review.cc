@@ -13,7 +13,6 @@
 #include <QFile>
 #include <QProcess>
 #include <QPushButton>
-#include <QSurfaceFormat>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
@@ -37,6 +36,7 @@
 #include "app/gui/view_graph_tab.h"
 #include "core/pipeline/run_store.h"
 #include "core/store/workspace.h"
+#include "tests/gui/gui_test_main.h"
 #include "widgets/image_view.h"
 #include "widgets/plot_view.h"
 
@@ -465,16 +465,7 @@ class GuiReviewTest : public QObject {
 };
 
 int main(int argc, char** argv) {
-  QSurfaceFormat format;
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  QSurfaceFormat::setDefaultFormat(format);
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName(QStringLiteral("AerotriTest"));
-  QApplication::setApplicationName(QStringLiteral("AerotriGuiReviewTest"));
-  GuiReviewTest test;
-  return QTest::qExec(&test, argc, argv);
+  return aerotri::test::RunGuiTest<GuiReviewTest>(argc, argv, "AerotriGuiReviewTest");
 }
 
 #include "test_gui_review.moc"

@@ -14,7 +14,6 @@
 #include <QFile>
 #include <QMouseEvent>
 #include <QProcess>
-#include <QSurfaceFormat>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -43,6 +42,7 @@
 #include "core/geo/georeference.h"
 #include "core/pipeline/checks.h"
 #include "core/pipeline/run_store.h"
+#include "tests/gui/gui_test_main.h"
 #include "tests/gui/test_project.h"
 #include "widgets/image_pyramid.h"
 #include "widgets/image_view.h"
@@ -869,16 +869,7 @@ class GuiWorkstationTest : public QObject {
 };
 
 int main(int argc, char** argv) {
-  QSurfaceFormat format;
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  QSurfaceFormat::setDefaultFormat(format);
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName(QStringLiteral("AerotriTest"));
-  QApplication::setApplicationName(QStringLiteral("AerotriGuiTest"));
-  GuiWorkstationTest test;
-  return QTest::qExec(&test, argc, argv);
+  return aerotri::test::RunGuiTest<GuiWorkstationTest>(argc, argv, "AerotriGuiTest");
 }
 
 #include "test_gui_workstation.moc"
