@@ -119,23 +119,33 @@ struct InsFunctor {
   Eigen::Matrix3d R_nominal_;
 };
 
+// The rigid part of a camera group is the INS (virtual INS, for sweep frames) side of the
+// mounting: the mechanism fixes how the frames' INS frames lie to each other, the boresight maps
+// each of them into its camera. Comparing camera rotations directly would conjugate the known
+// relative rotation by the boresight error (0.1 deg over a 50 deg sweep: 0.08 deg, forty times
+// a typical group sigma).
 struct RelativePoseFunctor {
-  RelativePoseFunctor(const Eigen::Matrix3d& R_ij, const Eigen::Vector3d& t_ij, double sigma_m,
-                      double sigma_deg)
+  RelativePoseFunctor(const Eigen::Matrix3d& R_ij, const Eigen::Vector3d& t_ij,
+                      const Eigen::Matrix3d& R_nominal, double sigma_m, double sigma_deg)
       : R_ij_T_(R_ij.transpose()),
         t_ij_(t_ij),
+        R_nominal_(R_nominal),
         inv_sigma_m_(1.0 / sigma_m),
         inv_sigma_rad_(1.0 / (sigma_deg * kDegToRad)) {}
 
   template <typename T>
-  bool operator()(const T* C_i, const T* aa_i, const T* C_j, const T* aa_j, T* residual) const {
-    const Mat3<T> R_i = RotationFromAngleAxis(aa_i), R_j = RotationFromAngleAxis(aa_j);
-    const Mat3<T> dR = R_i * R_j.transpose() * R_ij_T_.cast<T>();
+  bool operator()(const T* C_i, const T* aa_i, const T* C_j, const T* aa_j, const T* boresight_deg,
+                  T* residual) const {
+    const Mat3<T> S = CamFromIns(boresight_deg, R_nominal_);  // cam from INS
+    const Mat3<T> Q_i = RotationFromAngleAxis(aa_i), Q_j = RotationFromAngleAxis(aa_j);
+    // INS_i from INS_j = W_i^T W_j with W = R_world_from_ins = Q^T S.
+    const Mat3<T> E = S.transpose() * Q_i * Q_j.transpose() * S;
+    const Mat3<T> dR = E * R_ij_T_.cast<T>();
     T d[3];
     AngleAxisFromRotation(dR, d);
     Eigen::Matrix<T, 3, 1> b;
     for (int k = 0; k < 3; ++k) b[k] = C_i[k] - C_j[k];
-    const Eigen::Matrix<T, 3, 1> t = R_j * b;
+    const Eigen::Matrix<T, 3, 1> t = S.transpose() * (Q_j * b);  // in INS frame j
     for (int k = 0; k < 3; ++k) {
       residual[k] = d[k] * inv_sigma_rad_;
       residual[3 + k] = (t[k] - t_ij_[k]) * inv_sigma_m_;
@@ -145,6 +155,7 @@ struct RelativePoseFunctor {
 
   Eigen::Matrix3d R_ij_T_;
   Eigen::Vector3d t_ij_;
+  Eigen::Matrix3d R_nominal_;
   double inv_sigma_m_, inv_sigma_rad_;
 };
 
@@ -262,10 +273,12 @@ ceres::CostFunction* CreateInsCost(const Eigen::Matrix3d& R_world_from_ins,
 }
 
 ceres::CostFunction* CreateRelativePoseCost(const Eigen::Matrix3d& R_ij_measured,
-                                            const Eigen::Vector3d& t_ij_measured, double sigma_m,
-                                            double sigma_deg) {
-  return new ceres::AutoDiffCostFunction<RelativePoseFunctor, 6, 3, 3, 3, 3>(
-      new RelativePoseFunctor(R_ij_measured, t_ij_measured, sigma_m, sigma_deg));
+                                            const Eigen::Vector3d& t_ij_measured,
+                                            const Eigen::Matrix3d& R_cam_from_ins_nominal,
+                                            double sigma_m, double sigma_deg) {
+  return new ceres::AutoDiffCostFunction<RelativePoseFunctor, 6, 3, 3, 3, 3, 3>(
+      new RelativePoseFunctor(R_ij_measured, t_ij_measured, R_cam_from_ins_nominal, sigma_m,
+                              sigma_deg));
 }
 
 ceres::CostFunction* CreateRotationPrior(const Eigen::Matrix3d& R_cam_from_world_measured,

@@ -29,11 +29,14 @@ ceres::CostFunction* CreateInsCost(const Eigen::Matrix3d& R_world_from_ins,
                                    const Eigen::Vector3d& sigma_deg,
                                    const Eigen::Matrix3d& R_cam_from_ins_nominal);
 
-// Camera-group relative pose: blocks [C_i, aa_i, C_j, aa_j], residual 6: rotation vector of
-// R_i R_j^T (R_i R_j^T)_meas^T / sigma_rad and (R_j (C_i - C_j) - t_meas) / sigma_m.
+// Camera-group relative pose of the INS frames: blocks [C_i, aa_i, C_j, aa_j, boresight_deg],
+// residual 6: rotation vector of (W_i^T W_j) R_ij_meas^T / sigma_rad and
+// (W_j^T (C_i - C_j) - t_meas) / sigma_m, with W = R_world_from_ins = R_cam_from_world^T
+// R_cam_from_ins (boresight applied to the nominal mapping).
 ceres::CostFunction* CreateRelativePoseCost(const Eigen::Matrix3d& R_ij_measured,
-                                            const Eigen::Vector3d& t_ij_measured, double sigma_m,
-                                            double sigma_deg);
+                                            const Eigen::Vector3d& t_ij_measured,
+                                            const Eigen::Matrix3d& R_cam_from_ins_nominal,
+                                            double sigma_m, double sigma_deg);
 
 // Rotation prior: block [angle_axis(3)] of R_cam_from_world, residual 3: the rotation vector of
 // R R_measured^T (camera frame) divided by sigma in radians. For a pose prior without a mounting

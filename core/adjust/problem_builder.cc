@@ -28,8 +28,8 @@ ProblemBuilder::ProblemBuilder(Block& block, const AdjustOptions& options) : blo
 
   AddReprojection(options);
   AddControl(options);
-  AddNavigation(options);
-  AddGroups(options);
+  AddGroups(options);      // before the navigation: it may use the boresight, whose prior
+  AddNavigation(options);  // AddNavigation adds for every user of the block
   AddScene(options);
   SetVariability(options);
 }
@@ -163,14 +163,20 @@ void ProblemBuilder::AddGroups(const AdjustOptions& options) {
     auto [it, inserted] = first.emplace(cam.group, int(c));
     if (inserted) continue;
     Camera& ref = block_.cameras[it->second];
-    const Pose& mi = *cam.measured;
-    const Pose& mj = *ref.measured;
-    const Eigen::Matrix3d R_ij = mi.R_cam_from_world * mj.R_cam_from_world.transpose();
-    const Eigen::Vector3d t_ij = mj.R_cam_from_world * (mi.C - mj.C);
+    // The measured poses came through the prior mounting: their INS frames are
+    // W = R_cam_from_world^T R_cam_from_ins(prior).
+    const Eigen::Matrix3d S = block_.mounting_prior.R_cam_from_ins();
+    const Eigen::Matrix3d W_i = cam.measured->R_cam_from_world.transpose() * S;
+    const Eigen::Matrix3d W_j = ref.measured->R_cam_from_world.transpose() * S;
+    const Eigen::Matrix3d R_ij = W_i.transpose() * W_j;
+    const Eigen::Vector3d t_ij = W_j.transpose() * (cam.measured->C - ref.measured->C);
+    Mounting& m = block_.mounting;
     problem_->AddResidualBlock(
-        CreateRelativePoseCost(R_ij, t_ij, options.group_sigma_m, options.group_sigma_deg),
+        CreateRelativePoseCost(R_ij, t_ij, m.R_cam_from_ins_nominal, options.group_sigma_m,
+                               options.group_sigma_deg),
         MakeLoss(options.camera_groups.loss), cam.C.data(), cam.angle_axis.data(), ref.C.data(),
-        ref.angle_axis.data());
+        ref.angle_axis.data(), m.boresight_deg.data());
+    boresight_used_ = true;
   }
 }
 

@@ -167,37 +167,13 @@ MatchingInputs PrepareMatching(const Project& project, const Workspace& workspac
     in.scene = std::make_unique<DemScene>(surface);
   else
     in.scene = std::make_unique<PlaneScene>(*plane);
-  // Camera groups: Image::group also names strips and flights, whose measured poses are not
-  // mutually rigid. A group counts as a camera group (rig, sweep) when all its members have an
-  // exposure time and those span at most camera_group_max_span_s.
-  std::map<std::string, std::pair<double, double>> span;  // group -> (min, max) time
-  std::map<std::string, bool> timed;
-  for (const Cam& c : cams) {
-    const Image& im = project.images[c.index];
-    if (im.group.empty()) continue;
-    auto [t, inserted] = timed.emplace(im.group, true);
-    if (!im.time) {
-      t->second = false;
-      continue;
-    }
-    auto [it, first] = span.emplace(im.group, std::make_pair(*im.time, *im.time));
-    if (!first) {
-      it->second.first = std::min(it->second.first, *im.time);
-      it->second.second = std::max(it->second.second, *im.time);
-    }
-  }
-  std::map<std::string, int> groups;
-  for (const auto& [name, ok] : timed) {
-    const auto it = span.find(name);
-    if (ok && it != span.end() && it->second.second - it->second.first <= camera_group_max_span_s)
-      groups.emplace(name, static_cast<int>(groups.size()));
-  }
+  const std::vector<int> groups = CameraGroupIndices(project, camera_group_max_span_s);
   for (size_t k = 0; k < cams.size(); ++k) {
     progress.ThrowIfCancelled();
     const Image& im = project.images[cams[k].index];
     in.images.push_back(
         MatchImage::Make(im.name, cams[k].k, cams[k].pose, workspace.ReadFeatures(im.name)));
-    if (const auto g = groups.find(im.group); g != groups.end()) in.images.back().group = g->second;
+    in.images.back().group = groups[cams[k].index];
     in.project_index.push_back(cams[k].index);
     progress.Report(0.7 + 0.3 * (k + 1) / cams.size(), "loading features");
   }

@@ -86,6 +86,7 @@ void InitialiseBlock(const Project& project, const BlockOptions& options, Pipeli
     b.strip_t0.assign(groups, std::numeric_limits<double>::infinity());
   }
 
+  const std::vector<int> camera_groups = CameraGroupIndices(project);
   state.has_pose.assign(project.images.size(), 0);
   for (size_t i = 0; i < project.images.size(); ++i) {
     const Image& im = project.images[i];
@@ -97,8 +98,8 @@ void InitialiseBlock(const Project& project, const BlockOptions& options, Pipeli
                        "names unknown sensor '" + im.sensor + "'");
     cam.sensor = sit->second;
     cam.time = im.time.value_or(0.0);
-    const int group = im.group.empty() ? -1 : group_index[im.group];
-    cam.group = group;
+    const int group = im.group.empty() ? -1 : group_index[im.group];  // strip / flight
+    cam.group = camera_groups[i];  // rigid (rig, sweep) only: the group term's relative poses
     const auto pose = MeasuredPose(project, im, georef);
     if (pose) {
       cam.SetPose(*pose);

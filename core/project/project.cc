@@ -2,7 +2,9 @@
 
 #include "core/project/project.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "core/util/error.h"
 
@@ -178,6 +180,35 @@ std::optional<Pose> MeasuredPose(const Project& project, const Image& image,
   pose.C = *antenna - R_world_from_ins *
                           (project.mounting.lever_arm_gps_ins - project.mounting.lever_arm_ins_cam);
   return pose;
+}
+
+std::vector<int> CameraGroupIndices(const Project& project, double max_span_s) {
+  struct Span {
+    double lo = 0, hi = 0;
+    bool timed = true, seen = false;
+  };
+  std::map<std::string, Span> spans;
+  for (const Image& im : project.images) {
+    if (im.group.empty()) continue;
+    Span& s = spans[im.group];
+    if (!im.time) {
+      s.timed = false;
+      continue;
+    }
+    s.lo = s.seen ? std::min(s.lo, *im.time) : *im.time;
+    s.hi = s.seen ? std::max(s.hi, *im.time) : *im.time;
+    s.seen = true;
+  }
+  std::map<std::string, int> index;
+  for (const auto& [name, s] : spans)
+    if (s.timed && s.seen && s.hi - s.lo <= max_span_s) index.emplace(name, int(index.size()));
+  std::vector<int> out;
+  out.reserve(project.images.size());
+  for (const Image& im : project.images) {
+    const auto it = index.find(im.group);
+    out.push_back(it == index.end() ? -1 : it->second);
+  }
+  return out;
 }
 
 }  // namespace aerotri

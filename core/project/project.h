@@ -183,6 +183,12 @@ geo::Georeference MakeGeoreference(const Project& project);
 // The origin MakeGeoreference would use.
 geo::Geodetic ProjectOrigin(const Project& project);
 
+// Camera groups (rig, sweep camera: frames whose measured poses are mutually rigid), as an
+// index per project image (-1 = none). Image::group also names strips and flights, which are
+// not rigid, so a group counts only when every member has an exposure time and those span at
+// most max_span_s.
+std::vector<int> CameraGroupIndices(const Project& project, double max_span_s = 2.0);
+
 // The measured camera pose in ENU implied by an image's GPS + attitude through the mounting
 // model (camera/mounting.h):
 //  - roll/pitch/heading: INS attitude against local NED (Georeference::R_enu_from_local_ned at

@@ -534,15 +534,28 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
   bool first = true;
   const Eigen::Vector3d sig(o.nav.sigma_horizontal_m, o.nav.sigma_horizontal_m,
                             o.nav.sigma_vertical_m);
+  // A sweep camera's frames are under a second apart and come from one GNSS/INS solution,
+  // whose error does not change in that time: the frames of one sweep share the position error
+  // and the body attitude error (what the camera-group term relies on).
+  const bool sweeps = o.flight.sweep_frames > 0;
+  std::string sweep_group;
+  RollPitchHeading attitude_error;
   nlohmann::ordered_json truth_cameras = nlohmann::ordered_json::array();
   for (const Exposure& e : plan.exposures) {
+    const bool same_sweep = sweeps && !first && e.group == sweep_group;
+    sweep_group = e.group;
     // Correlated position error, advanced in time order (exposures are in flight order).
-    const double phi = first || o.nav.correlation_time_s <= 0
-                           ? 0.0
-                           : std::exp(-(e.time - t_prev) / o.nav.correlation_time_s);
-    for (int a = 0; a < 3; ++a) gm[a] = phi * gm[a] + std::sqrt(1 - phi * phi) * nav_rng.Normal();
+    if (!same_sweep) {
+      const double phi = first || o.nav.correlation_time_s <= 0
+                             ? 0.0
+                             : std::exp(-(e.time - t_prev) / o.nav.correlation_time_s);
+      for (int a = 0; a < 3; ++a) gm[a] = phi * gm[a] + std::sqrt(1 - phi * phi) * nav_rng.Normal();
+      attitude_error.roll_deg = nav_rng.Normal(o.nav.sigma_roll_pitch_deg);
+      attitude_error.pitch_deg = nav_rng.Normal(o.nav.sigma_roll_pitch_deg);
+      attitude_error.heading_deg = nav_rng.Normal(o.nav.sigma_heading_deg);
+      t_prev = e.time;
+    }
     first = false;
-    t_prev = e.time;
     const Eigen::Vector3d antenna_true =
         PredictNavMeasurement(e.pose, o.mounting, gps_truth, e.time, Eigen::Matrix3d::Identity())
             .antenna;
@@ -550,11 +563,18 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
     // INS attitude against NED at the (measured) antenna, as MeasuredPose evaluates it.
     const NavMeasurement m = PredictNavMeasurement(e.pose, o.mounting, gps_truth, e.time,
                                                    georef.R_enu_from_local_ned(antenna));
-    RollPitchHeading rph = RollPitchHeadingFrom(m.R_ned_from_body);
-    rph.roll_deg += nav_rng.Normal(o.nav.sigma_roll_pitch_deg);
-    rph.pitch_deg += nav_rng.Normal(o.nav.sigma_roll_pitch_deg);
-    rph.heading_deg =
-        std::remainder(rph.heading_deg + nav_rng.Normal(o.nav.sigma_heading_deg), 360.0);
+    // The error acts on the body attitude; a sweep frame's virtual INS frame is the body
+    // rotated by the sweep angle about body x, and carries the body's error.
+    // (flight.cc: R_world_from_ins = R_world_from_body * Rx(-sweep)).
+    const Eigen::Matrix3d R_body_from_virtual =
+        Eigen::AngleAxisd(-e.sweep_deg * M_PI / 180.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    RollPitchHeading rph = RollPitchHeadingFrom(
+        e.sweep_deg == 0 ? m.R_ned_from_body
+                         : Eigen::Matrix3d(m.R_ned_from_body * R_body_from_virtual.transpose()));
+    rph.roll_deg += attitude_error.roll_deg;
+    rph.pitch_deg += attitude_error.pitch_deg;
+    rph.heading_deg = std::remainder(rph.heading_deg + attitude_error.heading_deg, 360.0);
+    if (e.sweep_deg != 0) rph = RollPitchHeadingFrom(R_ned_from_body(rph) * R_body_from_virtual);
 
     Image img;
     img.name = e.name;

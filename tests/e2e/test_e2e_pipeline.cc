@@ -166,6 +166,52 @@ TEST(DemoSurvey, SceneTermWithTheUserDemKeepsTheGcpAccuracy) {
   EXPECT_LE(a.check_points.rmse_vertical, 1.5 * gsd);
 }
 
+// The oblique preset: sweeps of 7 narrow frames (camera groups) with a 0.1 deg class boresight
+// misalignment. The group term (the sweep's INS frames are rigid to each other) must agree with
+// the images — sigma0 stays ~1 — and, by adding what the mechanism knows, bring the cameras
+// closer to the truth than the same run without it. Strips (the frame camera's groups) are no
+// camera groups.
+TEST(ObliqueSurvey, CameraGroupTermIsConsistentAndImprovesThePoses) {
+  const fs::path dir = TempDir("oblique");
+  synth::SurveyOptions so = synth::SurveyPreset("oblique");
+  so.render_images = false;
+  synth::GenerateSurvey(so, dir, Progress::Null());
+  const Project project = LoadProject(dir / "project.json");
+  Workspace workspace(Workspace::PathForProject(project.file));
+  const std::vector<int> groups = CameraGroupIndices(project);
+  ASSERT_EQ(groups.size(), project.images.size());
+  EXPECT_EQ(*std::max_element(groups.begin(), groups.end()) + 1,
+            int(project.images.size()) / so.flight.sweep_frames);
+
+  pipeline::RunOptions o;
+  o.correspondences_from_truth = true;
+  o.truth_correspondences.noise_px = 0.3;
+  o.triangulation.tie_sigma_px = 0.3;
+  o.adjustment.compute_precision = false;
+  const pipeline::RunResult free = pipeline::RunPipeline(project, workspace, o, Progress::Null());
+  o.adjustment.adjust.camera_groups.enabled = true;
+  const pipeline::RunResult rigid = pipeline::RunPipeline(project, workspace, o, Progress::Null());
+  const auto& gf = *free.report.ground_truth;
+  const auto& gr = *rigid.report.ground_truth;
+  std::printf(
+      "oblique: camera position RMSE %.3f -> %.3f m, rotation %.4f -> %.4f deg with the "
+      "group term, sigma0 %.3f -> %.3f\n",
+      gf.camera_position_rmse_m, gr.camera_position_rmse_m, gf.camera_rotation_rmse_deg,
+      gr.camera_rotation_rmse_deg, free.report.adjustment.loop.final.sigma0,
+      rigid.report.adjustment.loop.final.sigma0);
+  EXPECT_NEAR(rigid.report.adjustment.loop.final.sigma0, 1.0, 0.1);
+  EXPECT_LT(gr.camera_position_rmse_m, gf.camera_position_rmse_m);
+  EXPECT_LT(gr.camera_rotation_rmse_deg, gf.camera_rotation_rmse_deg);
+
+  // The demo's groups are strips (minutes long): not rigid.
+  pipeline::RunOptions demo_options;
+  const fs::path demo_dir = TempDir("strips");
+  const Project demo = DgpsNineGcpSurvey(demo_dir, &demo_options);
+  for (int g : CameraGroupIndices(demo)) EXPECT_EQ(g, -1);
+  fs::remove_all(dir);
+  fs::remove_all(demo_dir);
+}
+
 TEST(DemoSurvey, CliRunWritesReportHtmlAndCameras) {
   const fs::path dir = TempDir("cli");
   const auto s = test::RunCli("synth --preset demo --no-images --out " + dir.string());
