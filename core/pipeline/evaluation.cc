@@ -1,8 +1,10 @@
 #include "core/pipeline/evaluation.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "core/sfm/triangulation.h"
 
@@ -162,6 +164,38 @@ ReprojectionEvaluation EvaluateReprojection(const adjust::Block& block, int tile
   return e;
 }
 
+namespace {
+// The precision of a point intersected from its image observations with the cameras held
+// fixed: sqrt(diag((sum J^T J / sigma_px^2)^-1)), J the 2x3 derivative of the projection
+// (central differences through the full camera model). It leaves out the cameras' own
+// uncertainty, so it is a lower bound — but it tells a GCP seen in two near-parallel images
+// (metres) from a well-intersected one (centimetres). nullopt when the normal matrix is singular.
+std::optional<Eigen::Vector3d> IntersectionSigma(const std::vector<sfm::ViewObservation>& views,
+                                                 const std::vector<double>& sigma_px,
+                                                 const Eigen::Vector3d& X) {
+  Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
+  const double h = 1e-3;  // metres
+  for (size_t v = 0; v < views.size(); ++v) {
+    Eigen::Matrix<double, 2, 3> J;
+    for (int a = 0; a < 3; ++a) {
+      Eigen::Vector3d lo = X, hi = X;
+      lo[a] -= h;
+      hi[a] += h;
+      const auto p_lo = ProjectPoint(*views[v].intrinsics, *views[v].pose, lo);
+      const auto p_hi = ProjectPoint(*views[v].intrinsics, *views[v].pose, hi);
+      if (!p_lo || !p_hi) return std::nullopt;
+      J.col(a) = (*p_hi - *p_lo) / (2 * h);
+    }
+    N += J.transpose() * J / (sigma_px[v] * sigma_px[v]);
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(N);
+  if (eig.info() != Eigen::Success || !(eig.eigenvalues().minCoeff() > 1e-12 * N.trace()))
+    return std::nullopt;
+  const Eigen::Matrix3d cov = N.inverse();
+  return cov.diagonal().cwiseSqrt();
+}
+}  // namespace
+
 ControlEvaluation EvaluateControl(const adjust::Block& block, adjust::PointKind kind,
                                   const adjust::Precision* precision) {
   ControlEvaluation e;
@@ -178,15 +212,18 @@ ControlEvaluation EvaluateControl(const adjust::Block& block, adjust::PointKind 
     if (pt.kind != kind) continue;
     Eigen::Vector3d X = pt.X;
     int views = 0;
+    std::optional<Eigen::Vector3d> gcp_sigma;
     if (kind == adjust::PointKind::kCheck) {
       if (!pt.active) continue;
       for (int o : by_point[p]) views += block.observations[o].active;
     } else {
       std::vector<sfm::ViewObservation> v;
+      std::vector<double> sigma_px;
       for (int o : by_point[p]) {
         const adjust::Observation& ob = block.observations[o];
-        if (ob.active)
-          v.push_back({&k[block.cameras[ob.camera].sensor], &poses[ob.camera], ob.pixel});
+        if (!ob.active) continue;
+        v.push_back({&k[block.cameras[ob.camera].sensor], &poses[ob.camera], ob.pixel});
+        sigma_px.push_back(ob.sigma_px);
       }
       sfm::TriangulationOptions opt;
       opt.min_angle_deg = 0.5;
@@ -194,11 +231,13 @@ ControlEvaluation EvaluateControl(const adjust::Block& block, adjust::PointKind 
       if (!r.ok()) continue;
       X = r.X;
       views = int(v.size());
+      gcp_sigma = IntersectionSigma(v, sigma_px, X);
     }
     PointError pe;
     pe.id = pt.id;
     pe.observations = views;
     pe.error = X - pt.known;
+    pe.sigma = gcp_sigma;
     if (precision)
       for (const auto& pp : precision->check_points)
         if (pp.point == int(p)) pe.sigma = pp.sigma;

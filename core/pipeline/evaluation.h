@@ -70,7 +70,9 @@ struct PointError {
   std::string id;
   int observations = 0;
   Eigen::Vector3d error = Eigen::Vector3d::Zero();  // triangulated - known, metres
-  std::optional<Eigen::Vector3d> sigma;             // predicted (covariance), metres
+  // Predicted, metres: check points from the adjustment's covariance; GCPs (re-intersected
+  // from the images) from the intersection with the cameras fixed (a lower bound).
+  std::optional<Eigen::Vector3d> sigma;
 };
 struct ControlEvaluation {
   size_t count = 0;

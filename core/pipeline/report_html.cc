@@ -180,7 +180,10 @@ std::string StatsRow(const std::string& name, const Stats& st, int d = 4) {
          F(st.max_abs, d) + "</td><td>" + F(st.rms, d) + "</td></tr>";
 }
 
-std::string ControlTable(const ControlEvaluation& e, const std::optional<double>& gsd) {
+// predicted: what the sigmas are ("covariance-predicted", or for GCPs re-intersected from the
+// images "intersection-predicted ...").
+std::string ControlTable(const ControlEvaluation& e, const std::optional<double>& gsd,
+                         const std::string& predicted) {
   std::ostringstream s;
   s << "<table><tr><th></th><th>n</th><th>mean</th><th>median</th><th>std</th><th>max "
        "|.|</th><th>RMS</th></tr>"
@@ -191,7 +194,7 @@ std::string ControlTable(const ControlEvaluation& e, const std::optional<double>
   if (gsd && *gsd > 0)
     s << " (" << F(e.rmse_horizontal / *gsd, 2) << " / " << F(e.rmse_vertical / *gsd, 2) << " GSD)";
   if (e.predicted_horizontal)
-    s << "; covariance-predicted RMS sigma horizontal " << F(*e.predicted_horizontal, 4)
+    s << "; " << predicted << " RMS sigma horizontal " << F(*e.predicted_horizontal, 4)
       << " m, vertical " << F(*e.predicted_vertical, 4) << " m";
   s << ".</p><table><tr><th>id</th><th>obs</th><th>dX</th><th>dY</th><th>dZ</th><th>&#963;X</"
        "th><th>&#963;Y</th><th>&#963;Z</th></tr>";
@@ -257,7 +260,8 @@ std::string ReportToHtml(const RunReport& r, const adjust::Block& block) {
     << HistogramSvg(a.reprojection.dy, "y residual histogram", "px") << TilesSvg(a.reprojection)
     << RadialSvg(a.reprojection);
 
-  s << "<h2>Check points (not used in the adjustment)</h2>" << ControlTable(a.check_points, r.gsd_m)
+  s << "<h2>Check points (not used in the adjustment)</h2>"
+    << ControlTable(a.check_points, r.gsd_m, "covariance-predicted")
     << ControlSvg(a.check_points, "check point horizontal errors (dashed: predicted RMS sigma)");
   {
     std::vector<double> ez;
@@ -265,7 +269,9 @@ std::string ReportToHtml(const RunReport& r, const adjust::Block& block) {
     s << HistogramSvg(ez, "check point dZ histogram", "m");
   }
   s << "<h2>GCPs (re-intersected from their image observations)</h2>"
-    << ControlTable(a.gcps, r.gsd_m) << ControlSvg(a.gcps, "GCP horizontal errors");
+    << ControlTable(a.gcps, r.gsd_m,
+                    "intersection-predicted (adjusted cameras held fixed: a lower bound)")
+    << ControlSvg(a.gcps, "GCP horizontal errors");
 
   s << "<h2>Systematic parameters</h2><table><tr><th></th><th>x</th><th>y</th><th>z</th><th>&#963; "
        "x</th><th>&#963; y</th><th>&#963; z</th></tr>";

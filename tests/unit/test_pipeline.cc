@@ -148,3 +148,45 @@ TEST(Report, CamerasCsvUsesTheProjectCrsAndOmegaPhiKappa) {
       std::string::npos)
       << csv;
 }
+
+// A GCP seen by the normal stereo case: two nadir cameras at height H with base B (focal f px,
+// pixel sigma s). Textbook precision of the intersection: sigma_Z = sqrt(2) H^2 s / (B f) and,
+// for the point midway below the base, sigma_X = s H / (f sqrt(2)) (x from both images), sigma_Y
+// the same. The report's GCP sigma is exactly this intersection precision.
+TEST(Evaluation, GcpSigmaIsTheNormalCaseIntersectionPrecision) {
+  const double H = 1000, B = 300, f = 5000, s = 0.5;
+  adjust::Block b;
+  b.sensors.push_back(adjust::Sensor::FromIntrinsics("cam", Intrinsics::Ideal(8000, 6000, f)));
+  for (double x : {-B / 2, B / 2}) {
+    adjust::Camera c;
+    c.name = "c" + std::to_string(b.cameras.size());
+    Pose pose;
+    pose.C = Eigen::Vector3d(x, 0, H);
+    pose.R_cam_from_world = Eigen::Vector3d(1, -1, -1).asDiagonal();  // looking down
+    c.SetPose(pose);
+    b.cameras.push_back(c);
+  }
+  adjust::Point gcp;
+  gcp.kind = adjust::PointKind::kGcp;
+  gcp.id = "G1";
+  gcp.X = gcp.known = Eigen::Vector3d(0, 0, 0);
+  b.points.push_back(gcp);
+  for (int c = 0; c < 2; ++c) {
+    adjust::Observation ob;
+    ob.camera = c;
+    ob.point = 0;
+    ob.pixel = *ProjectPoint(b.sensors[0].Current(), b.cameras[c].pose(), gcp.X);
+    ob.sigma_px = s;
+    b.observations.push_back(ob);
+  }
+  const ControlEvaluation e = EvaluateControl(b, adjust::PointKind::kGcp, nullptr);
+  ASSERT_EQ(e.points.size(), 1u);
+  ASSERT_TRUE(e.points[0].sigma);
+  const Eigen::Vector3d sigma = *e.points[0].sigma;
+  EXPECT_NEAR(sigma.z(), std::sqrt(2.0) * H * H * s / (B * f), 1e-4);
+  EXPECT_NEAR(sigma.x(), s * H / (f * std::sqrt(2.0)), 1e-5);
+  EXPECT_NEAR(sigma.y(), s * H / (f * std::sqrt(2.0)), 1e-5);
+  EXPECT_LT(e.points[0].error.norm(), 1e-6);
+  ASSERT_TRUE(e.predicted_vertical);
+  EXPECT_NEAR(*e.predicted_vertical, sigma.z(), 1e-9);
+}
