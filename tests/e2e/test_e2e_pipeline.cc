@@ -129,6 +129,7 @@ TEST(DemoSurvey, DgpsNineGcpsAccuracyMatchesPrecisionAndGsdTargets) {
               3 * (*a.precision.sigma_boresight_deg)[i])
         << "boresight axis " << i;
   }
+  fs::remove_all(dir);
 }
 
 // The DEM term with the survey's SRTM-like user DEM (metres of bias and correlated error, no
@@ -164,6 +165,7 @@ TEST(DemoSurvey, SceneTermWithTheUserDemKeepsTheGcpAccuracy) {
       a.check_points.rmse_vertical, a.check_points.rmse_vertical / gsd);
   EXPECT_LE(a.check_points.rmse_horizontal, 0.5 * gsd);
   EXPECT_LE(a.check_points.rmse_vertical, 1.5 * gsd);
+  fs::remove_all(dir);
 }
 
 // The oblique preset: sweeps of 7 narrow frames (camera groups) with a 0.1 deg class boresight

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <system_error>
 
 #include "core/pipeline/run.h"
 #include "core/project/project.h"
@@ -18,6 +19,11 @@
 namespace aerotri::test {
 
 struct DemoRun {
+  // The shared run lives until the test process exits; its directory goes with it.
+  ~DemoRun() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
   std::filesystem::path dir;
   Project project;
   pipeline::RunOptions options;
