@@ -344,19 +344,19 @@ void Document::SetRun(std::shared_ptr<const pipeline::StoredRun> run) {
   if (run_) {
     geometry_valid_ = false;
     const geo::Georeference* g = georef();
-    const auto same = [](const geo::Geodetic& a, const geo::Geodetic& b) {
-      return std::abs(a.lat_deg - b.lat_deg) < 1e-9 && std::abs(a.lon_deg - b.lon_deg) < 1e-9 &&
-             std::abs(a.h - b.h) < 1e-4;
-    };
-    if (!g || run_->crs != project_.crs || !same(run_->origin, g->frame().origin())) {
-      // Poses in another frame would put every suggestion off by the frame difference.
+    if (!g || run_->crs != project_.crs) {
+      // Poses in another CRS would put every suggestion off by the difference of the CRSs.
       LogWarning("run " + std::to_string(run_->info.id) +
-                 ": made in another CRS or ENU origin than the project now has; its adjusted "
-                 "poses are not used");
+                 ": made in another CRS than the project now has; its adjusted poses are not used");
     } else {
+      // The ENU origin moves when images are added to a project without a fixed origin: carry
+      // the run's poses into the current frame (exact, both frames are Cartesian).
+      geo::LocalFrame::Transform now_from_run;
+      if (!pipeline::SameOrigin(run_->origin, g->frame().origin()))
+        now_from_run = g->frame().FromFrame(geo::LocalFrame(run_->origin));
       for (const pipeline::StoredCamera& c : run_->cameras) {
         if (!c.adjusted || !project_.FindImage(c.name)) continue;
-        run_pose_[c.name] = c.pose;
+        run_pose_[c.name] = pipeline::PoseInFrame(c.pose, now_from_run);
         if (c.sensor >= 0 && c.sensor < static_cast<int>(run_->sensors.size()))
           run_sensor_[c.name] = run_->sensors[static_cast<size_t>(c.sensor)].intrinsics;
       }

@@ -59,6 +59,13 @@ Eigen::Vector3d LocalFrame::EnuToEcef(const Eigen::Vector3d& enu) const {
   return origin_ecef_ + R_ecef_from_frame_ * enu;
 }
 
+LocalFrame::Transform LocalFrame::FromFrame(const LocalFrame& other) const {
+  Transform t;
+  t.R = R_ecef_from_frame_.transpose() * other.R_ecef_from_frame_;
+  t.offset = R_ecef_from_frame_.transpose() * (other.origin_ecef_ - origin_ecef_);
+  return t;
+}
+
 Eigen::Vector3d LocalFrame::ToEnu(const Geodetic& g) const {
   return EcefToEnu(GeodeticToEcef(g));
 }

@@ -35,6 +35,15 @@ class LocalFrame {
   Eigen::Vector3d EcefToEnu(const Eigen::Vector3d& ecef) const;
   Eigen::Vector3d EnuToEcef(const Eigen::Vector3d& enu) const;
 
+  // The rigid motion taking coordinates of another local frame into this one:
+  // x_this = offset + R * x_other (both frames are Cartesian, so this is exact).
+  struct Transform {
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d Apply(const Eigen::Vector3d& x) const { return offset + R * x; }
+  };
+  Transform FromFrame(const LocalFrame& other) const;
+
   // Rotation taking vectors in the local ENU axes at point g into this frame's axes. Identity at
   // the origin; about 0.009 degrees per kilometre away from it.
   Eigen::Matrix3d R_frame_from_local_enu(const Geodetic& g) const;

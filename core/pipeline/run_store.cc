@@ -439,27 +439,27 @@ adjust::Block BlockFromStoredRun(const StoredRun& run) {
   return b;
 }
 
+bool SameOrigin(const geo::Geodetic& a, const geo::Geodetic& b) {
+  return a.lat_deg == b.lat_deg && a.lon_deg == b.lon_deg && a.h == b.h;
+}
+
+Pose PoseInFrame(const Pose& pose, const geo::LocalFrame::Transform& to_from_pose) {
+  Pose out;
+  out.C = to_from_pose.Apply(pose.C);
+  // x_cam = R (X_from - C_from) = R T^T (X_to - C_to).
+  out.R_cam_from_world = pose.R_cam_from_world * to_from_pose.R.transpose();
+  return out;
+}
+
 RunComparison CompareRuns(const StoredRun& a, const StoredRun& b) {
   if (a.crs != b.crs)
     throw InputError(
         Location{"", 0, "runs " + std::to_string(a.info.id) + " and " + std::to_string(b.info.id)},
         "cannot compare runs in different CRSs (" + a.crs + ", " + b.crs + ")");
-  // b's ENU -> ECEF -> a's ENU: an offset plus a rotation (both frames are Cartesian). The
-  // rotation's columns come from 10 km steps (the ECEF round trip is good to ~1e-6 m, so unit
-  // steps would leave 1e-6 errors in the matrix), re-orthonormalised.
-  const bool same_frame = a.origin.lat_deg == b.origin.lat_deg &&
-                          a.origin.lon_deg == b.origin.lon_deg && a.origin.h == b.origin.h;
-  Eigen::Vector3d b0 = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d R_a_from_b = Eigen::Matrix3d::Identity();
-  if (!same_frame) {
-    const geo::LocalFrame fa(a.origin), fb(b.origin);
-    b0 = fa.EcefToEnu(fb.EnuToEcef(Eigen::Vector3d::Zero()));
-    constexpr double kStep = 1e4;
-    for (int k = 0; k < 3; ++k)
-      R_a_from_b.col(k) =
-          (fa.EcefToEnu(fb.EnuToEcef(kStep * Eigen::Vector3d::Unit(k))) - b0) / kStep;
-    R_a_from_b = Eigen::Quaterniond(R_a_from_b).normalized().toRotationMatrix();
-  }
+  // b's ENU -> a's ENU: an offset plus a rotation (both frames are Cartesian).
+  geo::LocalFrame::Transform a_from_b;
+  if (!SameOrigin(a.origin, b.origin))
+    a_from_b = geo::LocalFrame(a.origin).FromFrame(geo::LocalFrame(b.origin));
   RunComparison out;
   std::map<std::string, int> index_b;
   for (size_t c = 0; c < b.cameras.size(); ++c)
@@ -469,10 +469,9 @@ RunComparison CompareRuns(const StoredRun& a, const StoredRun& b) {
     const StoredCamera& ca = a.cameras[c];
     const auto it = index_b.find(ca.name);
     if (!ca.adjusted || it == index_b.end()) continue;
-    const Pose& pb = b.cameras[it->second].pose;
-    const Eigen::Vector3d Cb = b0 + R_a_from_b * pb.C;
-    // x_cam = R_b (X_b - C_b) = R_b R_a_from_b^T (X_a - C_a): the rotation in a's frame.
-    const Eigen::Matrix3d Rb = pb.R_cam_from_world * R_a_from_b.transpose();
+    const Pose pb = PoseInFrame(b.cameras[it->second].pose, a_from_b);
+    const Eigen::Vector3d& Cb = pb.C;
+    const Eigen::Matrix3d& Rb = pb.R_cam_from_world;
     CameraDifference d;
     d.name = ca.name;
     d.camera_a = int(c);

@@ -192,6 +192,11 @@ StoredRun MakeStoredRun(const Project& project, const RunOptions& options, const
 // numbers the run reported.
 adjust::Block BlockFromStoredRun(const StoredRun& run);
 
+// Whether two ENU origins are the same (exactly: a stored run keeps the origin it used).
+bool SameOrigin(const geo::Geodetic& a, const geo::Geodetic& b);
+// A camera pose carried into another local frame (to_from_pose: LocalFrame::FromFrame).
+Pose PoseInFrame(const Pose& pose, const geo::LocalFrame::Transform& to_from_pose);
+
 // Two runs side by side (the GUI's run comparison). Cameras are matched by image name, control
 // points by id. Differences are b - a in run a's ENU frame: when the runs have different
 // origins (the project's images changed in between), b's poses are carried over exactly through

@@ -502,6 +502,35 @@ class GuiWorkstationTest : public QObject {
     tab->adjustedPosesBox()->setChecked(true);
     colour->setCurrentIndex(0);
     tab->ellipsoidScaleBox()->setCurrentIndex(0);
+    // The same run stored in an ENU frame 5 km away (the origin moves when images are added):
+    // its poses are carried into the current frame and give the same suggestion. The test
+    // re-expresses the poses through geodetic coordinates, independently of the transform.
+    {
+      const geo::LocalFrame now = doc()->georef()->frame();
+      const geo::Geodetic o = now.origin();
+      const geo::LocalFrame there({o.lat_deg + 0.045, o.lon_deg - 0.02, o.h + 40});
+      auto to_there = [&](const Eigen::Vector3d& x) { return there.ToEnu(now.FromEnu(x)); };
+      Eigen::Matrix3d R_there_from_now;
+      for (int k = 0; k < 3; ++k)
+        R_there_from_now.col(k) =
+            (to_there(1e4 * Eigen::Vector3d::Unit(k)) - to_there(Eigen::Vector3d::Zero())) / 1e4;
+      auto moved = std::make_shared<pipeline::StoredRun>(*run);
+      moved->origin = there.origin();
+      for (pipeline::StoredCamera& c : moved->cameras) {
+        c.pose.C = to_there(c.pose.C);
+        c.pose.R_cam_from_world = c.pose.R_cam_from_world * R_there_from_now.transpose();
+      }
+      doc()->SetRun(moved);
+      QCOMPARE(doc()->AdjustedImageCount(), static_cast<int>(block_.images.size()));
+      bool again = false;
+      for (const gui::Suggestion& sg : doc()->Suggestions(block_.gcp))
+        if (sg.image == block_.images[2]) {
+          again = true;
+          QVERIFY2((sg.px - expect).norm() < 1e-3,
+                   qPrintable(QStringLiteral("%1 px off").arg((sg.px - expect).norm())));
+        }
+      QVERIFY(again);
+    }
     // Without the run: measured poses again.
     doc()->SetRun(nullptr);
     QVERIFY((doc()->ImagePose(block_.images[2])->C - measured->C).norm() < 1e-9);

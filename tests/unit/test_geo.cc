@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cmath>
 
 #include "core/geo/crs.h"
@@ -72,6 +73,24 @@ TEST(Geodesy, EnuRoundTripAndAxes) {
   }
   EXPECT_LT((frame.R_frame_from_local_enu(frame.origin()) - Eigen::Matrix3d::Identity()).norm(),
             1e-15);
+}
+
+// Carrying coordinates between two ENU frames 20 km apart: the same geodetic points, a proper
+// rotation whose angle is the angle between the two verticals (~0.18 deg for 20 km).
+TEST(Geodesy, FrameToFrameTransformKeepsGeodeticPoints) {
+  const LocalFrame a({44.27, -71.30, 300}), b({44.40, -71.12, 0});
+  const LocalFrame::Transform a_from_b = a.FromFrame(b);
+  for (const Geodetic& g : {Geodetic{44.30, -71.20, 1500}, Geodetic{44.45, -71.05, 200},
+                            Geodetic{44.27, -71.30, 300}}) {
+    EXPECT_LT((a_from_b.Apply(b.ToEnu(g)) - a.ToEnu(g)).norm(), 1e-6);
+  }
+  EXPECT_LT((a_from_b.R * a_from_b.R.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-14);
+  EXPECT_NEAR(a_from_b.R.determinant(), 1.0, 1e-14);
+  const Eigen::Vector3d up_b_in_a = a_from_b.R * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d up_b = b.R_frame_from_local_enu(b.origin()) * Eigen::Vector3d::UnitZ();
+  EXPECT_LT((up_b_in_a - a.R_frame_from_local_enu(b.origin()) * up_b).norm(), 1e-12);
+  const double dist_m = (a.ToEnu(b.origin())).head<2>().norm();
+  EXPECT_NEAR(std::acos(up_b_in_a.z()), dist_m / 6.37e6, 0.01 * dist_m / 6.37e6);
 }
 
 TEST(Geodesy, UtmZones) {
