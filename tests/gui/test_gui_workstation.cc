@@ -23,6 +23,7 @@
 #include <deque>
 #include <exiv2/exiv2.hpp>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -455,14 +456,14 @@ class GuiWorkstationTest : public QObject {
     Pose adjusted = block_.true_poses[2];
     adjusted.C += shift;
     const Eigen::Vector2d expect = *ProjectPoint(block_.intrinsics, adjusted, block_.gcp_enu);
-    bool found = false;
-    for (const gui::Suggestion& sg : doc()->Suggestions(block_.gcp))
-      if (sg.image == block_.images[2]) {
-        found = true;
-        QVERIFY2((sg.px - expect).norm() < 1e-6,
-                 qPrintable(QStringLiteral("%1 px off").arg((sg.px - expect).norm())));
-      }
-    QVERIFY(found);
+    // How far the GCP's suggestion in image 2 is from `expect` (infinite: no suggestion).
+    auto suggestion_off = [&] {
+      for (const gui::Suggestion& sg : doc()->Suggestions(block_.gcp))
+        if (sg.image == block_.images[2]) return (sg.px - expect).norm();
+      return std::numeric_limits<double>::infinity();
+    };
+    QVERIFY2(suggestion_off() < 1e-6,
+             qPrintable(QStringLiteral("%1 px off").arg(suggestion_off())));
     QVERIFY((doc()->MeasuredImagePose(block_.images[2])->C - measured->C).norm() < 1e-9);
 
     window_->ShowView(QStringLiteral("scene"));
@@ -522,14 +523,8 @@ class GuiWorkstationTest : public QObject {
       }
       doc()->SetRun(moved);
       QCOMPARE(doc()->AdjustedImageCount(), static_cast<int>(block_.images.size()));
-      bool again = false;
-      for (const gui::Suggestion& sg : doc()->Suggestions(block_.gcp))
-        if (sg.image == block_.images[2]) {
-          again = true;
-          QVERIFY2((sg.px - expect).norm() < 1e-3,
-                   qPrintable(QStringLiteral("%1 px off").arg((sg.px - expect).norm())));
-        }
-      QVERIFY(again);
+      QVERIFY2(suggestion_off() < 1e-3,
+               qPrintable(QStringLiteral("%1 px off").arg(suggestion_off())));
     }
     // Without the run: measured poses again.
     doc()->SetRun(nullptr);
