@@ -235,6 +235,9 @@ OutlierLoopResult AdjustWithOutlierRemoval(Block& block, const AdjustOptions& op
                                            const OutlierOptions& outliers, Progress& progress) {
   if (auto problems = outliers.Check(); !problems.empty())
     throw InputError(Location{"", 0, "outlier options"}, problems.front());
+  if (outliers.max_scene_distance_m > 0 && !options.scene_surface)
+    throw InputError(Location{"", 0, "outlier options"},
+                     "max_scene_distance_m (tau_m) needs a scene surface to measure distances to");
   OutlierLoopResult result;
   const int total = outliers.rounds + 1;
   const Block backup = block;

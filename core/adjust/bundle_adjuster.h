@@ -138,8 +138,10 @@ int TriangulateCheckPoints(Block& block);
 struct OutlierOptions {
   int rounds = 3;                    // adjust-and-remove rounds (a final adjust follows)
   double max_reprojection_px = 3.0;  // tau_px: remove a tie point if any residual exceeds it
-  double max_scene_distance_m = 0;   // tau_m: remove if |distance to the scene| exceeds it; 0 = off
-  int min_observations = 2;          // tie points need at least this many active observations
+  // tau_m: remove if |distance to the scene| exceeds it; 0 = off. Uses
+  // AdjustOptions::scene_surface whether or not the scene term is enabled.
+  double max_scene_distance_m = 0;
+  int min_observations = 2;  // tie points need at least this many active observations
   // Relative cost change at which a removal round stops (the final adjustment uses
   // AdjustOptions::function_tolerance). A removal round only has to tell residuals above tau_px
   // from the rest; converging it to 1e-8 spent most of the demo adjustment on the slow creep of

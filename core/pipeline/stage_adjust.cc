@@ -75,9 +75,9 @@ AdjustmentSummary run_adjustment(const Project& project, Workspace& workspace,
   (void)project;
   // The scene term uses the run's scene approximation unless the caller gave a surface; attach
   // it before validating, or the check reports a missing surface the run is about to supply.
+  // The outlier loop's distance test (tau_m) uses the surface too, with or without the term.
   AdjustmentStageOptions checked = options;
-  if (checked.adjust.scene.enabled && !checked.adjust.scene_surface)
-    checked.adjust.scene_surface = state.scene.get();
+  if (!checked.adjust.scene_surface) checked.adjust.scene_surface = state.scene.get();
   if (auto p = checked.Check(); !p.empty())
     throw InputError(Location{"", 0, "adjustment options"}, p.front());
   const auto t0 = std::chrono::steady_clock::now();

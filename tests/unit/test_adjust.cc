@@ -434,6 +434,34 @@ TEST(Adjust, SceneTermEstimatesADemBiasInsteadOfFollowingIt) {
   EXPECT_LT(dz_independent, -0.3) << "an exact-DEM model should be dragged towards the bias";
 }
 
+// tau_m is a test of its own: it removes points far from the scene with the scene term off.
+TEST(Adjust, SceneDistanceRemovalWorksWithoutTheSceneTerm) {
+  test::SynthOptions so;
+  so.noise_px = 0.5;
+  test::Synth s = test::MakeSynth(so);  // undulating ground around z = 0
+  Block& b = s.block;
+  b.mounting.boresight_deg.setZero();
+  test::InitialiseFromPriors(b);
+  PlaneSurface plane(0.0);
+  AdjustOptions o;
+  ASSERT_FALSE(o.scene.enabled);
+  OutlierOptions out;
+  out.max_scene_distance_m = 1.0;
+  EXPECT_THROW(AdjustWithOutlierRemoval(b, o, out, Progress::Null()), InputError);
+  o.scene_surface = &plane;
+  const OutlierLoopResult r = AdjustWithOutlierRemoval(b, o, out, Progress::Null());
+  int beyond_truth = 0;
+  for (size_t p = 0; p < b.points.size(); ++p)
+    if (b.points[p].kind == PointKind::kTie) beyond_truth += std::abs(s.true_points[p].z()) > 1.2;
+  ASSERT_GT(beyond_truth, 10) << "the test needs ground more than tau_m off the plane";
+  EXPECT_GE(r.rounds.front().removed_scene, beyond_truth / 2);
+  for (const Point& p : b.points) {
+    if (p.kind == PointKind::kTie && p.active) {
+      EXPECT_LE(std::abs(p.X.z()), 1.0 + 0.05);
+    }
+  }
+}
+
 TEST(Adjust, CameraGroupTermKeepsRelativePoses) {
   test::SynthOptions so;
   so.noise_px = 0.5;
