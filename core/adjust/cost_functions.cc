@@ -40,6 +40,14 @@ Mat3<T> CamFromIns(const T* boresight_deg, const Eigen::Matrix3d& R_nominal) {
   return RotationFromAngleAxis(bs) * R_nominal.cast<T>();
 }
 
+// residual[i] = (rotation vector of dR)[i] * inv_sigma_rad[i]: the attitude priors' residual.
+template <typename T>
+void WhitenedRotationVector(const Mat3<T>& dR, const Eigen::Vector3d& inv_sigma_rad, T* residual) {
+  T d[3];
+  AngleAxisFromRotation(dR, d);
+  for (int i = 0; i < 3; ++i) residual[i] = d[i] * inv_sigma_rad[i];
+}
+
 struct ReprojectionFunctor {
   ReprojectionFunctor(const Eigen::Vector2d& pixel, double sigma, double skew)
       : pixel_(pixel), inv_sigma_(1.0 / sigma), skew_(skew) {}
@@ -108,9 +116,7 @@ struct InsFunctor {
     const Mat3<T> R_cam_from_world = RotationFromAngleAxis(aa);
     const Mat3<T> R_pred = R_cam_from_world.transpose() * CamFromIns(boresight_deg, R_nominal_);
     const Mat3<T> dR = R_meas_T_.cast<T>() * R_pred;
-    T d[3];
-    AngleAxisFromRotation(dR, d);
-    for (int i = 0; i < 3; ++i) residual[i] = d[i] * inv_sigma_[i];
+    WhitenedRotationVector(dR, inv_sigma_, residual);
     return true;
   }
 
@@ -166,9 +172,7 @@ struct RotationPriorFunctor {
   template <typename T>
   bool operator()(const T* aa, T* residual) const {
     const Mat3<T> dR = RotationFromAngleAxis(aa) * R_meas_T_.cast<T>();
-    T d[3];
-    AngleAxisFromRotation(dR, d);
-    for (int i = 0; i < 3; ++i) residual[i] = d[i] * inv_sigma_[i];
+    WhitenedRotationVector(dR, inv_sigma_, residual);
     return true;
   }
 

@@ -83,7 +83,7 @@ AdjustmentSummary run_adjustment(const Project& project, Workspace& workspace,
   const auto t0 = std::chrono::steady_clock::now();
   AdjustmentSummary out;
   adjust::AdjustOptions ao = checked.adjust;
-  adjust::OutlierOptions oo = options.outliers;
+  adjust::OutlierOptions oo = checked.outliers;
 
   // Work on a copy: a cancelled adjustment leaves the state as it was.
   adjust::Block block = state.block;

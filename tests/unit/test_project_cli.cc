@@ -57,6 +57,17 @@ void WriteSurvey(const fs::path& dir) {
             "C1;cp;48.2007;16.3699;181;0.03\n");
 }
 
+// WriteSurvey, then `aerotri-cli new` on its images and poses: DIR/project.json, or an empty
+// path when `new` failed.
+fs::path NewSurveyProject(const fs::path& dir) {
+  WriteSurvey(dir);
+  const fs::path project = dir / "project.json";
+  const auto r = RunCli("new " + Q(project) + " --images " + Q(dir / "images") + " --poses " +
+                        Q(dir / "poses.csv") + " --poses-crs EPSG:4326 --sensor f_px=60");
+  EXPECT_EQ(r.status, 0) << r.out;
+  return r.status == 0 ? project : fs::path();
+}
+
 }  // namespace
 
 TEST(CliNew, BuildsAProjectFromImagesPosesAndControl) {
@@ -213,12 +224,8 @@ TEST(CliCheck, OneObservationCpMissingImageAndNanGpsGiveThreeErrors) {
 
 TEST(CliCheck, CleanProjectExitsZeroAndUnparseableFileExitsOne) {
   TempDir tmp;
-  WriteSurvey(tmp.path());
-  const fs::path project = tmp.path() / "project.json";
-  ASSERT_EQ(RunCli("new " + Q(project) + " --images " + Q(tmp.path() / "images") + " --poses " +
-                   Q(tmp.path() / "poses.csv") + " --poses-crs EPSG:4326 --sensor f_px=60")
-                .status,
-            0);
+  const fs::path project = NewSurveyProject(tmp.path());
+  ASSERT_FALSE(project.empty());
   auto r = RunCli("check " + Q(project));
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(LinesStartingWith(r.out, "error: ").empty()) << r.out;
@@ -233,12 +240,8 @@ TEST(CliCheck, CleanProjectExitsZeroAndUnparseableFileExitsOne) {
 // valid setting passes.
 TEST(CliCheck, StageSettingsAreValidated) {
   TempDir tmp;
-  WriteSurvey(tmp.path());
-  const fs::path project = tmp.path() / "project.json";
-  ASSERT_EQ(RunCli("new " + Q(project) + " --images " + Q(tmp.path() / "images") + " --poses " +
-                   Q(tmp.path() / "poses.csv") + " --poses-crs EPSG:4326 --sensor f_px=60")
-                .status,
-            0);
+  const fs::path project = NewSurveyProject(tmp.path());
+  ASSERT_FALSE(project.empty());
   auto p = aerotri::LoadProject(project);
   p.settings["adjustment"] = {{"outliers", {{"rounds", 2}}}};
   aerotri::SaveProject(p, project);
