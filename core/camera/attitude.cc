@@ -85,4 +85,28 @@ OmegaPhiKappa OpkFromCameraRotation(const Eigen::Matrix3d& R_cam_from_world,
   return OmegaPhiKappaFrom(R_enu_from_grid.transpose() * R_world_from_photo);
 }
 
+Eigen::Matrix3d R_cam_from_camera_head() {
+  Eigen::Matrix3d R;
+  R << 0, 1, 0, -1, 0, 0, 0, 0, 1;
+  return R;
+}
+
+Eigen::Matrix3d R_ned_from_camera_head(const CameraYawPitchRoll& a) {
+  return R_ned_from_body(RollPitchHeading{a.roll_deg, a.pitch_deg, a.yaw_deg});
+}
+
+Eigen::Matrix3d CameraRotationFromYpr(const CameraYawPitchRoll& ypr,
+                                      const Eigen::Matrix3d& R_enu_from_ned) {
+  const Eigen::Matrix3d R_world_from_head = R_enu_from_ned * R_ned_from_camera_head(ypr);
+  return R_cam_from_camera_head() * R_world_from_head.transpose();
+}
+
+CameraYawPitchRoll YprFromCameraRotation(const Eigen::Matrix3d& R_cam_from_world,
+                                         const Eigen::Matrix3d& R_enu_from_ned) {
+  const Eigen::Matrix3d R_ned_from_head =
+      R_enu_from_ned.transpose() * R_cam_from_world.transpose() * R_cam_from_camera_head();
+  const RollPitchHeading a = RollPitchHeadingFrom(R_ned_from_head);
+  return CameraYawPitchRoll{a.heading_deg, a.pitch_deg, a.roll_deg};
+}
+
 }  // namespace aerotri

@@ -167,6 +167,63 @@ TEST(Attitude, GridConvergenceOfOneDegreeSeparatesHeadingFromKappa) {
   EXPECT_GT(std::abs(wrong.kappa_deg), 0.9);
 }
 
+// ---- camera yaw/pitch/roll (drone gimbals; DJI, OpenSfM, OpenDroneMap)
+
+TEST(CameraYpr, YawNinetyPitchThirtyLooksEastThirtyDegreesOffNadir) {
+  // NED = ENU rotated: world ENU with R_enu_from_ned of the flat-earth frame.
+  const Eigen::Matrix3d R = CameraRotationFromYpr({90, 30, 0}, geo::R_enu_from_ned());
+  Pose pose;
+  pose.R_cam_from_world = R;
+  const double s = std::sin(30 * M_PI / 180), c = std::cos(30 * M_PI / 180);
+  // Viewing direction: east and down, 30 deg from the vertical.
+  EXPECT_LT((pose.ViewDirection() - Eigen::Vector3d(s, 0, -c)).norm(), 1e-12);
+  // Image top (-camera y) points east and up, perpendicular to the view; image x points south.
+  EXPECT_LT((-R.row(1).transpose() - Eigen::Vector3d(c, 0, s)).norm(), 1e-12);
+  EXPECT_LT((R.row(0).transpose() - Eigen::Vector3d(0, -1, 0)).norm(), 1e-12);
+}
+
+TEST(CameraYpr, NadirIsOpkZeroWithKappaMinusYaw) {
+  // Pitch 0 = nadir; yaw clockwise from north, kappa counter-clockwise: kappa = -yaw.
+  for (double yaw : {0.0, 37.0, -120.0}) {
+    const Eigen::Matrix3d R = CameraRotationFromYpr({yaw, 0, 0}, geo::R_enu_from_ned());
+    const OmegaPhiKappa opk = OpkFromCameraRotation(R, Eigen::Matrix3d::Identity());
+    EXPECT_NEAR(opk.omega_deg, 0, 1e-9);
+    EXPECT_NEAR(opk.phi_deg, 0, 1e-9);
+    EXPECT_NEAR(opk.kappa_deg, -yaw, 1e-9);
+  }
+}
+
+TEST(CameraYpr, PositiveRollTurnsTheViewToTheImageLeft) {
+  // Image top north, roll +10: the view swings towards the image left = west.
+  Pose pose;
+  pose.R_cam_from_world = CameraRotationFromYpr({0, 0, 10}, geo::R_enu_from_ned());
+  const Eigen::Vector3d v = pose.ViewDirection();
+  EXPECT_NEAR(v.x(), -std::sin(10 * M_PI / 180), 1e-12);
+  EXPECT_NEAR(v.y(), 0, 1e-12);
+}
+
+TEST(CameraYpr, IsTheInsModelWithTheDefaultMountingAndRoundTrips) {
+  // Camera yaw/pitch/roll = INS roll/pitch/heading of the camera head through the default
+  // nominal mounting, without boresight: the same rotation as PoseFromNavMeasurement.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const geo::Georeference georef("EPSG:32633", geo::Geodetic{47.0, 15.0, 0.0});
+  const Eigen::Matrix3d R_enu_from_ned = georef.R_enu_from_local_ned({800, -300, 120});
+  for (int i = 0; i < 100; ++i) {
+    const CameraYawPitchRoll ypr{u(rng) * 179, 45 + u(rng) * 44, u(rng) * 20};
+    const Eigen::Matrix3d R = CameraRotationFromYpr(ypr, R_enu_from_ned);
+    NavMeasurement nav;
+    nav.R_ned_from_body = R_ned_from_body({ypr.roll_deg, ypr.pitch_deg, ypr.yaw_deg});
+    const Pose ins = PoseFromNavMeasurement(nav, Mounting{}, {}, R_enu_from_ned);
+    EXPECT_LT((ins.R_cam_from_world - R).norm(), 1e-12);
+    const CameraYawPitchRoll back = YprFromCameraRotation(R, R_enu_from_ned);
+    EXPECT_NEAR(back.yaw_deg, ypr.yaw_deg, 1e-8);
+    EXPECT_NEAR(back.pitch_deg, ypr.pitch_deg, 1e-8);
+    EXPECT_NEAR(back.roll_deg, ypr.roll_deg, 1e-8);
+  }
+  EXPECT_EQ(R_cam_from_camera_head(), Mounting::DefaultNominal());
+}
+
 TEST(Mounting, ForwardAndInverseAreExactInverses) {
   Mounting m;
   m.lever_arm_gps_ins = {0.12, -0.3, -1.45};
