@@ -199,6 +199,11 @@
         <translation>Bildfußabdruck nicht vom DGM %1 abgedeckt (%2 seiner Eck-/Mittelpunkte außerhalb)</translation>
     </message>
     <message>
+        <location filename="../app/gui/problem_text.cc" line="55"/>
+        <source>%2 of the footprint lies outside the DEM %1 (the terrain there continues as a plane)</source>
+        <translation>%2 des Bildfußabdrucks liegen außerhalb des DGM %1 (das Gelände wird dort als Ebene fortgesetzt)</translation>
+    </message>
+    <message>
         <location filename="../app/gui/problem_text.cc" line="57"/>
         <source>footprint touches voids of the DEM %1 (%2 points; they will be filled)</source>
         <translation>Bildfußabdruck berührt Lücken des DGM %1 (%2 Punkte; sie werden aufgefüllt)</translation>

@@ -55,6 +55,9 @@ const char* const kTexts[] = {
                       "footprint not covered by the DEM %1 (%2 of its corner/centre points "
                       "outside)"),
     QT_TRANSLATE_NOOP("Problem",
+                      "%2 of the footprint lies outside the DEM %1 (the terrain there continues "
+                      "as a plane)"),
+    QT_TRANSLATE_NOOP("Problem",
                       "footprint touches voids of the DEM %1 (%2 points; they will be filled)"),
     QT_TRANSLATE_NOOP("Problem", "DEM coverage cannot be checked: %1"),
 };

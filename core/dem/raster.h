@@ -2,10 +2,20 @@
 // DEM rasters read with GDAL and resampled into the computation frame.
 //
 // Input: any raster GDAL reads that carries a CRS (SRTM .hgt, GeoTIFF, DTED, USGS ASCII DEM,
-// ...), in any horizontal CRS PROJ can transform to WGS84. Heights in the file are labelled by
-// the caller (the project's "dem.vertical"): orthometric on EGM96 or ellipsoidal on WGS84. They
-// are never guessed; a label that contradicts the file's own metadata (DTED "E96") is warned
-// about.
+// ...), in any horizontal CRS PROJ can transform to WGS84.
+//
+// Vertical datum. The heights' reference comes from the file's own CRS or from the operator's
+// statement (the project's "dem.vertical", `--dem-vertical`): orthometric on EGM96 or
+// ellipsoidal on WGS84. The rule (ResolveVertical in raster.cc):
+//  - the file's CRS has a vertical part (compound CRS, or 3D geographic/projected: ellipsoidal
+//    heights) that PROJ transforms to WGS84 ellipsoidal heights exactly (no ballpark operation,
+//    grids installed): it is used; a statement that contradicts it is warned about;
+//  - otherwise, when the vertical datum is stated, the DEM's horizontal CRS (sub-CRS 0 of a
+//    compound CRS, the 2D part of a 3D CRS) is used with the stated datum, and a file vertical
+//    CRS that was overridden is logged, naming both;
+//  - otherwise (not stated, and no usable vertical CRS in the file) LoadDem / CheckDemCoverage
+//    throw InputError naming the file's vertical CRS, the problem and the fix.
+// A DTED/metadata hint ("E96") that contradicts the statement is warned about.
 //
 // Output: a DemGrid, a regular grid in the project's local ENU frame (metres, DESIGN.md §3)
 // whose values are ENU z of the terrain. Node (col, row) lies at
@@ -16,14 +26,25 @@
 // the grid: a flat DEM at 10 km from the origin has z about -7.8 m.
 //
 // Native sample positions are pixel centres (GDAL geotransform + 0.5). Voids (the nodata value,
-// non-finite values, or heights below -12000 m) are filled by GDAL's inverse-distance
-// interpolation (GDALFillNodata) with a warning that names the count.
+// non-finite values, or heights below -12000 m) are of two kinds:
+//  - holes, enclosed by valid samples: filled by GDAL's inverse-distance interpolation
+//    (GDALFillNodata) with a warning that names the count;
+//  - exterior voids, connected to the border of the window read (the nodata collar of a DSM
+//    clipped to a flight, a DEM cut to a polygon): treated as outside the DEM.
+//
+// Clipped DEMs. The grid always spans the whole region of interest (plus margin). Nodes outside
+// the DEM's raster or in its exterior voids continue as a PLANE of ellipsoidal height over the
+// DEM's native x/y, fitted by least squares to the valid samples in a band along the border of
+// the covered part (DemPlane). Such nodes are marked "not covered" in the grid (Covered,
+// CoveredAt, FractionUncovered) and counted in DemLoadReport. Loading fails only when the region
+// of interest does not touch the DEM's valid data at all.
 //
 // Thread safety: DemGrid is immutable after construction; all const members are thread-safe.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -36,7 +57,8 @@ namespace aerotri::dem {
 
 // The vertical reference of the heights stored in a DEM file.
 enum class VerticalDatum { kEgm96, kEllipsoidal };
-// "egm96" | "ellipsoidal" (case-insensitive); nullopt for anything else.
+// "egm96" | "ellipsoidal" (case-insensitive); nullopt for anything else. Functions below take
+// std::optional<VerticalDatum>: nullopt = "not stated, take it from the file's CRS".
 std::optional<VerticalDatum> ParseVerticalDatum(std::string_view s);
 const char* VerticalDatumName(VerticalDatum v);
 
@@ -54,6 +76,10 @@ struct DemInfo {
   double spacing_x = 0.0;     // native sample spacing (CRS units: degrees or metres)
   double spacing_y = 0.0;
   std::optional<double> nodata;  // nodata value of band 1
+  // The file's vertical CRS: the vertical sub-CRS of a compound CRS ("EGM2008 height"),
+  // "ellipsoidal height (<datum>)" for a 3D CRS, or "" when the CRS is horizontal only.
+  std::string vertical_crs;
+  std::string horizontal_crs_name;  // the horizontal part (== crs_name for a 2D CRS)
 };
 
 // Opens a DEM and describes it. Throws InputError naming the file if GDAL cannot read it, it
@@ -61,12 +87,13 @@ struct DemInfo {
 DemInfo ReadDemInfo(const std::string& path);
 
 struct DemLoadOptions {
-  // Margin added on every side of the region of interest, metres. The margin is clipped to the
-  // DEM's extent (with a warning); the region itself must be covered.
+  // Margin added on every side of the region of interest, metres. Margin nodes outside the DEM
+  // continue as the plane, like the region's own nodes outside it.
   double margin_m = 200.0;
   // Spacing of the ENU grid, metres. 0 = the DEM's native spacing (the finer of x and y).
   double spacing_m = 0.0;
-  // Loading fails when more than this fraction of the cropped samples are voids.
+  // Loading fails when more than this fraction of the DEM's samples in the window are holes
+  // (enclosed voids; exterior voids count as outside the DEM, not as voids).
   double max_void_fraction = 0.5;
   // Upper bound on the number of ENU grid nodes (memory guard: 8 bytes per node).
   size_t max_nodes = 50'000'000;
@@ -74,23 +101,50 @@ struct DemLoadOptions {
   std::vector<std::string> Check() const;
 };
 
+// The plane continuing a clipped DEM beyond its edge / valid data:
+//   h = height + gradient . (native - origin_native)
+// h is the WGS84 ellipsoidal height (metres, after the vertical datum is applied); native is the
+// DEM's native horizontal coordinate (CRS units, GIS order: easting/longitude first).
+struct DemPlane {
+  Eigen::Vector2d origin_native = Eigen::Vector2d::Zero();  // centroid of the fitted samples
+  double height = 0.0;                                      // h at origin_native
+  Eigen::Vector2d gradient = Eigen::Vector2d::Zero();       // dh/dnative (metres per CRS unit)
+  double slope = 0.0;       // magnitude of the gradient, metres per metre
+  double aspect_deg = 0.0;  // direction of steepest ascent, degrees clockwise from grid north
+  double rms_m = 0.0;       // RMS residual of the fit
+  size_t samples = 0;       // valid DEM samples used
+  double At(const Eigen::Vector2d& native) const {
+    return height + gradient.dot(native - origin_native);
+  }
+};
+
 // What LoadDem did (for logs, the problems dock and tests).
 struct DemLoadReport {
   std::string path;
   int native_cols = 0, native_rows = 0;  // size of the cropped native window
-  size_t voids_filled = 0;               // native samples filled by interpolation
-  double void_fraction = 0.0;            // voids_filled / native samples in the window
-  size_t margin_nodes_outside = 0;       // ENU nodes in the margin outside the DEM (edge-extended)
-  double undulation_min = 0.0, undulation_max = 0.0;  // EGM96 N applied, metres (0 if none)
+  size_t voids_filled = 0;               // native hole samples filled by interpolation
+  double void_fraction = 0.0;            // voids_filled / DEM samples (not exterior) in the window
+  size_t exterior_voids = 0;             // native void samples connected to the window border
+  size_t margin_nodes_outside = 0;       // ENU nodes of the margin that are plane continuation
+  size_t nodes_outside = 0;              // ENU nodes of the whole grid that are plane continuation
+  double roi_fraction_outside = 0.0;     // fraction of the region's nodes (margin excluded) that
+                                         // are plane continuation (outside the DEM / its data)
+  std::optional<DemPlane> plane;         // the continuation plane, when any node uses it
+  std::string vertical_crs;              // the file's vertical CRS (DemInfo::vertical_crs)
+  std::string vertical_used;             // how heights were read, e.g. "egm96 (stated)",
+                                         // "EGM96 height (the file's vertical CRS)"
+  double undulation_min = 0.0, undulation_max = 0.0;  // N applied (h = H + N), metres (0 if none)
 };
 
 // Terrain heights on a regular ENU grid. See the header comment for the node layout.
 class DemGrid {
  public:
   DemGrid() = default;
-  // z has cols * rows values, row-major from the south-west node. Throws InternalError if the
-  // sizes disagree, spacing <= 0 or there are fewer than 2 x 2 nodes.
-  DemGrid(double x0, double y0, double spacing, int cols, int rows, std::vector<double> z);
+  // z has cols * rows values, row-major from the south-west node. covered is empty (every node
+  // is real DEM) or has cols * rows flags (1 = DEM, 0 = plane continuation). Throws
+  // InternalError if the sizes disagree, spacing <= 0 or there are fewer than 2 x 2 nodes.
+  DemGrid(double x0, double y0, double spacing, int cols, int rows, std::vector<double> z,
+          std::vector<uint8_t> covered = {});
 
   // A grid sampled from a height function z(x, y) over a box (synthetic terrain, tests).
   template <typename F>
@@ -115,31 +169,58 @@ class DemGrid {
   // Bilinear height at (x, y); nullopt outside the extent.
   std::optional<double> HeightAt(double x, double y) const;
 
+  // Whether node (col, row) is real DEM (true) or plane continuation beyond the DEM (false).
+  bool Covered(int col, int row) const {
+    return covered_.empty() || covered_[static_cast<size_t>(row) * cols_ + col] != 0;
+  }
+  // Whether the height at (x, y) comes from the DEM only: inside the extent and all nodes of
+  // its bilinear cell covered. False outside the extent.
+  bool CoveredAt(double x, double y) const;
+  // Fraction of the grid nodes inside a polygon (ENU xy, simple, either orientation; e.g. an
+  // image footprint) that are plane continuation. Nodes outside the grid's extent count as
+  // not covered. A polygon enclosing no node is judged by CoveredAt at its vertices.
+  double FractionUncovered(const std::vector<Eigen::Vector2d>& polygon) const;
+  // Per-node flags (1 = DEM, 0 = plane), row-major like values(); empty when all are DEM.
+  const std::vector<uint8_t>& covered() const { return covered_; }
+  bool fully_covered() const { return uncovered_ == 0; }
+  size_t uncovered_nodes() const { return uncovered_; }
+
  private:
   double x0_ = 0.0, y0_ = 0.0, spacing_ = 1.0;
   int cols_ = 0, rows_ = 0;
   std::vector<double> z_;
+  std::vector<uint8_t> covered_;
+  size_t uncovered_ = 0;
   double min_z_ = 0.0, max_z_ = 0.0;
 };
 
-// Loads the part of a DEM that covers `roi` (plus options.margin_m) into the ENU frame.
-// Throws InputError naming the file when it cannot be read, the CRS cannot be transformed, the
-// DEM does not cover the region of interest (the message gives both extents in lat/lon), or it
-// has too many voids. Reports progress over the rows of the ENU grid and honours cancellation.
-DemGrid LoadDem(const std::string& path, VerticalDatum vertical, const geo::LocalFrame& frame,
-                const EnuBox& roi, const DemLoadOptions& options, Progress& progress,
-                DemLoadReport* report = nullptr);
+// Loads a DEM over `roi` (plus options.margin_m) into the ENU frame; nodes beyond the DEM
+// continue as a plane (see the header comment). `vertical` is the operator's statement of the
+// vertical datum, nullopt when not stated. Throws InputError naming the file when it cannot be
+// read, the CRS cannot be transformed, the vertical datum is neither stated nor usable from the
+// file, the region of interest does not touch the DEM's valid data (the message gives both
+// extents in lat/lon), or it has too many holes. Reports progress over the rows of the ENU grid
+// and honours cancellation.
+DemGrid LoadDem(const std::string& path, std::optional<VerticalDatum> vertical,
+                const geo::LocalFrame& frame, const EnuBox& roi, const DemLoadOptions& options,
+                Progress& progress, DemLoadReport* report = nullptr);
 
-// Which of a set of ENU points (e.g. image footprint corners at the ground-plane height) a DEM
-// file covers, for project validation. Reads only the header and the samples next to each point.
+// Which of a set of ENU points (e.g. image footprint samples at the ground-plane height) a DEM
+// file covers, for project validation. Reads the header, the validity mask at a reduced
+// resolution (at most ~1024 x 1024, to tell exterior voids from holes) and the samples next to
+// each point.
 struct DemCoverage {
-  std::vector<size_t> outside;  // indices of points outside the DEM's extent
-  std::vector<size_t> in_void;  // indices of covered points next to a void sample (will be filled)
+  std::vector<size_t> outside;  // indices of points outside the DEM's extent or in its exterior
+                                // voids (LoadDem continues them as a plane)
+  std::vector<size_t> in_void;  // indices of covered points next to a hole sample (filled)
   bool covered() const { return outside.empty(); }
 };
-// Throws InputError naming the file if it cannot be opened or its CRS cannot be transformed.
+// `vertical` as for LoadDem (the same rule decides which CRS the points are mapped with). Throws
+// InputError naming the file if it cannot be opened, its CRS cannot be transformed, or the
+// vertical datum is neither stated nor usable from the file.
 DemCoverage CheckDemCoverage(const std::string& path, const geo::LocalFrame& frame,
-                             const std::vector<Eigen::Vector3d>& enu_points);
+                             const std::vector<Eigen::Vector3d>& enu_points,
+                             std::optional<VerticalDatum> vertical);
 
 // ---------------------------------------------------------------------------------------------
 
@@ -152,7 +233,7 @@ DemGrid DemGrid::FromFunction(const EnuBox& box, double spacing, F&& z_of_xy) {
     for (int c = 0; c < cols; ++c)
       z[static_cast<size_t>(r) * cols + c] =
           z_of_xy(box.min().x() + c * spacing, box.min().y() + r * spacing);
-  return DemGrid(box.min().x(), box.min().y(), spacing, cols, rows, std::move(z));
+  return DemGrid(box.min().x(), box.min().y(), spacing, cols, rows, std::move(z), {});
 }
 
 }  // namespace aerotri::dem

@@ -1,5 +1,6 @@
 #include "core/pipeline/checks.h"
 
+#include <cstdio>
 #include <map>
 #include <memory>
 
@@ -13,6 +14,8 @@ namespace {
 
 constexpr std::string_view kOutside =
     "footprint not covered by the DEM %1 (%2 of its corner/centre points outside)";
+constexpr std::string_view kPartlyOutside =
+    "%2 of the footprint lies outside the DEM %1 (the terrain there continues as a plane)";
 constexpr std::string_view kVoids =
     "footprint touches voids of the DEM %1 (%2 points; they will "
     "be filled)";
@@ -59,8 +62,12 @@ std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageC
   }
   const double plane_z = GroundPlaneZ(project, *georef);
 
+  // Per image: its four corners and centre (named in the "not covered" error), then a 9 x 9
+  // lattice over the image (the fraction of the footprint outside the DEM).
+  constexpr int kLattice = 9;
   std::vector<Eigen::Vector3d> points;
   std::vector<size_t> image_of_point;
+  std::vector<bool> is_corner;
   for (size_t i = 0; i < project.images.size(); ++i) {
     const Image& im = project.images[i];
     CoverageCamera cam;
@@ -79,34 +86,61 @@ std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageC
     if (!cam.pose || !cam.intrinsics) continue;
     const Intrinsics& k = *cam.intrinsics;
     const double height = std::max(1.0, cam.pose->C.z() - plane_z);
-    const Eigen::Vector2d px[] = {{-0.5, -0.5},
-                                  {k.width - 0.5, -0.5},
-                                  {k.width - 0.5, k.height - 0.5},
-                                  {-0.5, k.height - 0.5},
-                                  {0.5 * (k.width - 1), 0.5 * (k.height - 1)}};
-    for (const auto& p : px)
+    std::vector<std::pair<Eigen::Vector2d, bool>> px = {
+        {{-0.5, -0.5}, true},
+        {{k.width - 0.5, -0.5}, true},
+        {{k.width - 0.5, k.height - 0.5}, true},
+        {{-0.5, k.height - 0.5}, true},
+        {{0.5 * (k.width - 1), 0.5 * (k.height - 1)}, true}};
+    for (int a = 0; a < kLattice; ++a)
+      for (int b = 0; b < kLattice; ++b)
+        px.push_back(
+            {{-0.5 + k.width * (a + 0.5) / kLattice, -0.5 + k.height * (b + 0.5) / kLattice},
+             false});
+    for (const auto& [p, corner] : px)
       // Oblique corners above the horizon or very far away are not part of the footprint.
       if (auto g = dem::BackProjectToPlane(k, *cam.pose, p, plane_z, 10.0 * height)) {
         points.push_back(*g);
         image_of_point.push_back(i);
+        is_corner.push_back(corner);
       }
   }
   if (points.empty()) return out;
   dem::DemCoverage cov;
   try {
-    cov =
-        dem::CheckDemCoverage(project.Resolve(project.dem->path).string(), georef->frame(), points);
+    const auto vertical = project.dem->vertical == DemRef::Vertical::kEgm96
+                              ? dem::VerticalDatum::kEgm96
+                              : dem::VerticalDatum::kEllipsoidal;
+    cov = dem::CheckDemCoverage(project.Resolve(project.dem->path).string(), georef->frame(),
+                                points, vertical);
   } catch (const std::exception& e) {
     out.push_back(
         MakeProblem(Problem::Severity::kError, "dem", project.dem->path, kUnreadable, {e.what()}));
     return out;
   }
-  std::map<size_t, int> outside, in_void;
-  for (size_t k : cov.outside) ++outside[image_of_point[k]];
+  // An image whose footprint does not touch the DEM is an error; one partly outside it is a
+  // warning with the fraction (LoadDem continues the terrain there as a plane).
+  std::map<size_t, int> samples, samples_outside, corners_outside, in_void;
+  for (size_t k = 0; k < points.size(); ++k) ++samples[image_of_point[k]];
+  std::vector<bool> outside(points.size(), false);
+  for (size_t k : cov.outside) outside[k] = true;
+  for (size_t k = 0; k < points.size(); ++k) {
+    if (!outside[k]) continue;
+    ++samples_outside[image_of_point[k]];
+    if (is_corner[k]) ++corners_outside[image_of_point[k]];
+  }
   for (size_t k : cov.in_void) ++in_void[image_of_point[k]];
-  for (const auto& [i, n] : outside)
-    out.push_back(MakeProblem(Problem::Severity::kError, "image", project.images[i].name, kOutside,
-                              {project.dem->path, std::to_string(n)}));
+  for (const auto& [i, n] : samples_outside) {
+    if (n == samples[i]) {
+      out.push_back(MakeProblem(Problem::Severity::kError, "image", project.images[i].name,
+                                kOutside, {project.dem->path, std::to_string(corners_outside[i])}));
+    } else {
+      char pct[32];
+      std::snprintf(pct, sizeof pct, "%.0f %%", 100.0 * n / samples[i]);
+      out.push_back(MakeProblem(Problem::Severity::kWarning, "image", project.images[i].name,
+                                kPartlyOutside, {project.dem->path, pct}));
+    }
+  }
   for (const auto& [i, n] : in_void)
     out.push_back(MakeProblem(Problem::Severity::kWarning, "image", project.images[i].name, kVoids,
                               {project.dem->path, std::to_string(n)}));
@@ -114,7 +148,8 @@ std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageC
 }
 
 const std::vector<std::string_view>& CheckTexts() {
-  static const std::vector<std::string_view> texts = {kOutside, kVoids, kUnreadable};
+  static const std::vector<std::string_view> texts = {kOutside, kPartlyOutside, kVoids,
+                                                      kUnreadable};
   return texts;
 }
 

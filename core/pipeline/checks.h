@@ -23,10 +23,12 @@ struct CoverageCamera {
 };
 using CoverageCameraFn = std::function<CoverageCamera(const Image&)>;
 
-// The footprint of every posed image (its four corners and its centre, cut with the ground
-// plane: ground_plane_height, else the mean surveyed control point height, else the ENU origin
-// height) must lie on the project DEM: an error per image with points outside, a warning per
-// image touching voids (they are filled). No DEM: no problems. An unreadable DEM is one error
+// The footprint of every posed image (its four corners, its centre and a 9 x 9 lattice, cut
+// with the ground plane: ground_plane_height, else the mean surveyed control point height, else
+// the ENU origin height) is checked against the project DEM: an error per image whose footprint
+// does not touch the DEM, a warning naming the fraction outside for one partly outside it (the
+// terrain continues as a plane there, dem::LoadDem), a warning per image touching voids (they
+// are filled). No DEM: no problems. An unreadable DEM is one error
 // of kind "dem". `camera` defaults to the measured GPS/INS pose and the sensor's intrinsics.
 std::vector<Problem> DemCoverageProblems(const Project& project,
                                          const CoverageCameraFn& camera = {});

@@ -152,26 +152,44 @@ TEST(DemRaster, SrtmNodesLieOnTheFileSurfaceWithEgm96) {
   EXPECT_NEAR(g.z(c0, r0) - e.z(c0, r0), geo::Egm96Undulation(p0.lat_deg, p0.lon_deg), 0.01);
 }
 
-TEST(DemRaster, FailsClearlyWhenTheRegionIsNotCovered) {
+TEST(DemRaster, FailsClearlyOnlyWhenTheRegionDoesNotTouchTheDem) {
   const std::string path = kDemDir + "N44W072.hgt";
-  // 44.02 N is 2.2 km from the tile's southern edge: a 5 km box leaves it.
-  const geo::LocalFrame frame({44.02, -71.5, 0.0});
+  // 43.9 N is 11 km south of the tile's southern edge: a 5 km box does not touch it.
+  const geo::LocalFrame far({43.9, -71.5, 0.0});
   try {
-    LoadDem(path, VerticalDatum::kEgm96, frame, Box(5000), {}, Progress::Null());
+    LoadDem(path, VerticalDatum::kEgm96, far, Box(5000), {}, Progress::Null());
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find(path), std::string::npos) << m;
-    EXPECT_NE(m.find("does not cover"), std::string::npos) << m;
+    EXPECT_NE(m.find("does not touch the DEM"), std::string::npos) << m;
+    EXPECT_NE(m.find("the DEM spans lat 44.00"), std::string::npos) << m;
   }
-  // A margin that leaves the tile is only clipped (warned about); the region is covered.
+  // 44.02 N is 2.2 km from the southern edge: a 5 km box leaves it. The part outside continues
+  // as a plane; the fraction outside is (5000 - 2220) / 10000 of the box (rows south of 44 N).
+  const geo::LocalFrame frame({44.02, -71.5, 0.0});
   WarningCapture capture;
   DemLoadOptions options;
-  options.margin_m = 3000;
+  options.margin_m = 1000;
   DemLoadReport report;
-  LoadDem(path, VerticalDatum::kEgm96, frame, Box(1500), options, Progress::Null(), &report);
+  const DemGrid g =
+      LoadDem(path, VerticalDatum::kEgm96, frame, Box(5000), options, Progress::Null(), &report);
+  const double south_m = 0.02 * 111132.0;  // 44.02 N -> 44.00 N, metres
+  EXPECT_NEAR(report.roi_fraction_outside, (5000.0 - south_m) / 10000.0, 0.01);
   EXPECT_GT(report.margin_nodes_outside, 0u);
+  ASSERT_TRUE(report.plane.has_value());
   EXPECT_FALSE(capture.warnings.empty());
+  for (int r = 0; r < g.rows(); ++r)
+    for (int c = 0; c < g.cols(); ++c) {
+      const geo::Geodetic p = frame.FromEnu(g.Node(c, r));
+      // South of the last sample row (44 N) nodes are plane continuation, north of it DEM.
+      if (p.lat_deg < 44.0 - 1e-6) {
+        ASSERT_FALSE(g.Covered(c, r)) << c << " " << r;
+        EXPECT_NEAR(p.h, report.plane->At({p.lon_deg, p.lat_deg}), 1e-4);
+      } else if (p.lat_deg > 44.0 + 1.0 / 1200) {
+        ASSERT_TRUE(g.Covered(c, r)) << c << " " << r;
+      }
+    }
 }
 
 TEST(DemRaster, CoverageCheckForValidation) {
@@ -180,7 +198,7 @@ TEST(DemRaster, CoverageCheckForValidation) {
   // 1 deg of latitude is 111 km: points 50 km out are inside, 60 km north are outside.
   const std::vector<Eigen::Vector3d> pts = {
       {0, 0, 0}, {30000, 50000, 200}, {0, 60000, 0}, {-45000, -20000, 0}};
-  const DemCoverage cov = CheckDemCoverage(path, frame, pts);
+  const DemCoverage cov = CheckDemCoverage(path, frame, pts, VerticalDatum::kEgm96);
   ASSERT_EQ(cov.outside.size(), 2u);
   EXPECT_EQ(cov.outside[0], 2u);  // 45.04 N
   EXPECT_EQ(cov.outside[1], 3u);  // 72.06 W
@@ -213,7 +231,7 @@ TEST(DemRaster, DtedVoidsAreFilledWithAWarning) {
   std::vector<Eigen::Vector3d> pts;
   for (int i = -20; i <= 20; ++i)
     for (int j = -20; j <= 20; ++j) pts.emplace_back(i * 150.0, j * 150.0, 0.0);
-  const DemCoverage cov = CheckDemCoverage(path, frame, pts);
+  const DemCoverage cov = CheckDemCoverage(path, frame, pts, VerticalDatum::kEgm96);
   EXPECT_TRUE(cov.covered());
   EXPECT_FALSE(cov.in_void.empty());
   // Labelled ellipsoidal although the file says E96: a warning, not an error.
