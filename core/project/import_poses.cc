@@ -23,7 +23,10 @@ AttitudeConvention ParseAttitudeConvention(const std::string& text) {
   if (t == "auto" || t.empty()) return AttitudeConvention::kAuto;
   if (t == "rpy" || t == "rph" || t == "ypr") return AttitudeConvention::kRollPitchHeading;
   if (t == "opk") return AttitudeConvention::kOmegaPhiKappa;
-  throw InputError("attitude convention '" + text + "' is not one of rpy, opk, auto");
+  if (t == "ypr-camera" || t == "gimbal" || t == "odm")
+    return AttitudeConvention::kCameraYawPitchRoll;
+  throw InputError("attitude convention '" + text +
+                   "' is not one of rpy, opk, ypr-camera (alias gimbal, odm), auto");
 }
 
 std::vector<std::string> PoseCsvOptions::Check() const {
@@ -33,6 +36,8 @@ std::vector<std::string> PoseCsvOptions::Check() const {
     if (!(default_sigma_m[i] > 0)) problems.push_back("default_sigma_m: must be positive (metres)");
     if (!(default_sigma_deg[i] > 0))
       problems.push_back("default_sigma_deg: must be positive (degrees)");
+    if (!(default_camera_ypr_sigma_deg[i] > 0))
+      problems.push_back("default_camera_ypr_sigma_deg: must be positive (degrees)");
   }
   return problems;
 }
@@ -127,9 +132,10 @@ PoseTable ReadPoseCsv(const fs::path& file, const PoseCsvOptions& options) {
   }
   std::array<int, 3> c_att{-1, -1, -1};
   SigmaColumns att_sigma;
-  if (conv == AttitudeConvention::kRollPitchHeading) {
+  const bool camera_ypr = conv == AttitudeConvention::kCameraYawPitchRoll;
+  if (conv == AttitudeConvention::kRollPitchHeading || camera_ypr) {
     c_att = {t.Require("roll", {"roll"}), t.Require("pitch", {"pitch"}),
-             t.Require("heading", {"heading", "yaw"})};
+             t.Require(camera_ypr ? "yaw" : "heading", {"heading", "yaw"})};
     att_sigma.x = t.Find({"sigma_roll"});
     att_sigma.y = t.Find({"sigma_pitch"});
     att_sigma.z = t.Find({"sigma_heading", "sigma_yaw"});
@@ -176,11 +182,19 @@ PoseTable ReadPoseCsv(const fs::path& file, const PoseCsvOptions& options) {
           throw InputError(t.Where(row, c_att[i]), "angle outside [-360, 360] (degrees expected)");
       }
       AttitudeFix fix;
-      if (conv == AttitudeConvention::kRollPitchHeading)
+      fix.source = "csv";
+      if (conv == AttitudeConvention::kRollPitchHeading) {
         fix.rph = RollPitchHeading{a[0], a[1], a[2]};
-      else
+      } else if (camera_ypr) {
+        // Kept as roll/pitch/yaw here; converted to omega/phi/kappa below, once the positions
+        // are checked.
+        fix.rph = RollPitchHeading{a[0], a[1], a[2]};
+        fix.source = "csv-ypr-camera";
+      } else {
         fix.opk = OmegaPhiKappa{a[0], a[1], a[2]};
-      fix.sigma_deg = att_sigma.Read(t, row, options.default_sigma_deg);
+      }
+      fix.sigma_deg = att_sigma.Read(
+          t, row, camera_ypr ? options.default_camera_ypr_sigma_deg : options.default_sigma_deg);
       r.attitude = fix;
     }
     if (c_time) r.time = t.OptionalNumber(row, *c_time);
@@ -189,6 +203,28 @@ PoseTable ReadPoseCsv(const fs::path& file, const PoseCsvOptions& options) {
     out.rows.push_back(std::move(r));
   }
   if (out.rows.empty()) throw InputError(Location{out.file, 0, ""}, "no rows after the header");
+  if (camera_ypr) {
+    // Camera yaw/pitch/roll -> the camera's omega/phi/kappa against the file CRS's grid, through
+    // a common ENU frame (any origin nearby works; the first row's is used). TransformPoses then
+    // carries them to the project CRS like any omega/phi/kappa.
+    const geo::Georeference georef =
+        geo::Georeference::AtMapPoint(out.crs, out.rows.front().gps.xyz);
+    for (PoseRecord& r : out.rows) {
+      const RollPitchHeading& a = *r.attitude->rph;
+      const Location where{out.file, r.line, "image '" + r.name + "'"};
+      Eigen::Matrix3d R_enu_from_ned, R_enu_from_grid;
+      try {
+        R_enu_from_ned = georef.R_enu_from_local_ned(georef.MapToEnu(r.gps.xyz));
+        R_enu_from_grid = georef.R_enu_from_grid(r.gps.xyz);
+      } catch (const InputError& e) {
+        throw InputError(where, e.what());
+      }
+      const Eigen::Matrix3d R = CameraRotationFromYpr(
+          CameraYawPitchRoll{a.heading_deg, a.pitch_deg, a.roll_deg}, R_enu_from_ned);
+      r.attitude->rph.reset();
+      r.attitude->opk = OpkFromCameraRotation(R, R_enu_from_grid);
+    }
+  }
   return out;
 }
 

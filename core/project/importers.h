@@ -29,8 +29,15 @@ enum class AttitudeConvention {
   kAuto,              // whichever attitude columns the header has (none: positions only)
   kRollPitchHeading,  // roll, pitch, heading (alias yaw) of the INS against local NED
   kOmegaPhiKappa,     // omega, phi, kappa of the camera against the file CRS's grid axes
+  // roll, pitch, yaw (alias heading) of the CAMERA as drones give them (OpenDroneMap's
+  // odm_lla_rpy.csv, DJI gimbal angles): yaw from true north, pitch 0 = nadir, 90 = horizon
+  // (DJI GimbalPitchDegree + 90); core/camera/attitude.h CameraYawPitchRoll. Converted on
+  // reading to the camera's omega/phi/kappa (source "csv-ypr-camera"): a gimbal reports the
+  // camera itself, not a rigidly mounted INS, so the prior must not go through the INS mounting.
+  kCameraYawPitchRoll,
 };
-// "auto", "rpy" | "rph", "opk". Throws InputError naming the value otherwise.
+// "auto", "rpy" | "rph" | "ypr", "opk", "ypr-camera" | "gimbal" | "odm". Throws InputError
+// naming the value otherwise.
 AttitudeConvention ParseAttitudeConvention(const std::string& text);
 
 struct PoseCsvOptions {
@@ -42,6 +49,9 @@ struct PoseCsvOptions {
   // Sigmas for rows without sigma columns: metres (x, y, z) and degrees (per angle).
   Eigen::Vector3d default_sigma_m{3.0, 3.0, 5.0};
   Eigen::Vector3d default_sigma_deg{0.5, 0.5, 1.0};
+  // The same for camera yaw/pitch/roll (roll, pitch, yaw): a drone gimbal's angles
+  // (derive_attitude.h DeriveAttitudeOptions::gimbal_sigma_deg explains the values).
+  Eigen::Vector3d default_camera_ypr_sigma_deg{2.0, 2.0, 3.0};
 
   std::vector<std::string> Check() const;
 };
@@ -67,7 +77,8 @@ struct PoseTable {
 //   x | easting | east | lon | longitude | long         required (GIS order: x = easting/lon)
 //   y | northing | north | lat | latitude               required
 //   z | h | height | alt | altitude | elevation         required
-//   roll, pitch, heading | yaw   /   omega, phi, kappa  degrees
+//   roll, pitch, heading | yaw   /   omega, phi, kappa  degrees (camera yaw/pitch/roll with
+//                                  AttitudeConvention::kCameraYawPitchRoll: roll, pitch, yaw)
 //   sigma (all three axes) | sigma_xy + sigma_z | sigma_x, sigma_y, sigma_z     metres
 //   sigma_deg | sigma_roll, sigma_pitch, sigma_heading | sigma_omega, ...        degrees
 //   time | t | gps_time,  group | strip | flight,  sensor | camera

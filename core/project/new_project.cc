@@ -4,6 +4,7 @@
 #include <map>
 
 #include "core/geo/crs.h"
+#include "core/project/derive_attitude.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
 
@@ -129,6 +130,12 @@ Project CreateProject(const NewProjectOptions& o, Progress& progress) {
     }
     auto sub = progress.Sub(0.5, 0.9, "EXIF");
     ImportExifGps(p, o.exif_sigma_m, *sub);
+  }
+
+  // ---- attitude priors for images with GPS and no attitude (XMP, then strip heading)
+  if (o.derive_attitude) {
+    auto sub = progress.Sub(0.9, 0.95, "attitude priors: ");
+    DeriveMissingAttitudes(p, o.attitude_priors, *sub);
   }
 
   // ---- control points

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/project/derive_attitude.h"
 #include "core/project/importers.h"
 #include "core/project/project.h"
 #include "core/util/progress.h"
@@ -38,6 +39,10 @@ struct NewProjectOptions {
   std::string crs;
   // Sigma of EXIF GPS positions (consumer receivers), metres.
   Eigen::Vector3d exif_sigma_m{5.0, 5.0, 10.0};
+  // Attitude priors for images that have GPS but no attitude: XMP gimbal angles, else the
+  // direction of flight (core/project/derive_attitude.h; each records its "source").
+  bool derive_attitude = true;
+  DeriveAttitudeOptions attitude_priors;
 
   std::vector<std::string> Check() const;
 };

@@ -67,7 +67,7 @@ bool AttitudeFix::operator==(const AttitudeFix& o) const {
   const Eigen::Vector3d a = Angles(), b = o.Angles();
   for (int i = 0; i < 3; ++i)
     if (!SameDouble(a[i], b[i])) return false;
-  return SameVector(sigma_deg, o.sigma_deg);
+  return SameVector(sigma_deg, o.sigma_deg) && source == o.source;
 }
 
 std::filesystem::path Project::dir() const {

@@ -62,11 +62,21 @@ struct GpsFix {
 // A measured attitude in exactly one convention (core/camera/attitude.h):
 //  - rph: INS roll/pitch/heading of the INS body against local NED at the exposure;
 //  - opk: photogrammetric omega/phi/kappa of the camera against the map CRS grid axes.
-// JSON "attitude": {"roll","pitch","heading","sigma_deg":[..]} or {"omega","phi","kappa",...}.
+// JSON "attitude": {"roll","pitch","heading","sigma_deg":[..]} or {"omega","phi","kappa",...},
+// optionally with "source" (absent in older files, read as "").
+// The adjustment applies sigma_deg about the INS body axes (x forward, y right, z down); for a
+// camera attitude (opk) those are the camera head axes through the nominal mounting (image top,
+// image right, viewing direction), so a drone prior's sigmas are (roll, pitch, yaw).
 struct AttitudeFix {
   std::optional<RollPitchHeading> rph;
   std::optional<OmegaPhiKappa> opk;
   Eigen::Vector3d sigma_deg{0.5, 0.5, 1.0};  // degrees, per angle in the order given
+  // Where the prior came from, for the report and `check` (core/project/derive_attitude.h):
+  // "" (not recorded), "csv" (roll/pitch/heading or omega/phi/kappa columns as given),
+  // "csv-ypr-camera" (camera yaw/pitch/roll columns, converted to omega/phi/kappa),
+  // "xmp-dji", "xmp-dji-flight", "xmp-parrot", "xmp-camera", "xmp-camera-sensefly" (image XMP),
+  // "strip-heading" (direction of flight between neighbouring exposures).
+  std::string source;
 
   // The three angles in file order (roll, pitch, heading) or (omega, phi, kappa).
   Eigen::Vector3d Angles() const;

@@ -224,7 +224,8 @@ std::optional<GpsFix> ReadGps(const Ctx& ctx, const json& j, const std::string& 
 std::optional<AttitudeFix> ReadAttitude(const Ctx& ctx, const json& j, const std::string& path) {
   if (j.is_null()) return std::nullopt;
   RequireObject(ctx, j, path);
-  WarnUnknownKeys(ctx, j, path, {"roll", "pitch", "heading", "omega", "phi", "kappa", "sigma_deg"});
+  WarnUnknownKeys(ctx, j, path,
+                  {"roll", "pitch", "heading", "omega", "phi", "kappa", "sigma_deg", "source"});
   const bool has_rph = j.contains("roll") || j.contains("pitch") || j.contains("heading");
   const bool has_opk = j.contains("omega") || j.contains("phi") || j.contains("kappa");
   if (has_rph == has_opk)
@@ -241,6 +242,7 @@ std::optional<AttitudeFix> ReadAttitude(const Ctx& ctx, const json& j, const std
                           RequireNumber(ctx, j, "phi", path, true),
                           RequireNumber(ctx, j, "kappa", path, true)};
   a.sigma_deg = Vector3Or(ctx, j, "sigma_deg", path, a.sigma_deg, true);
+  a.source = StringOr(ctx, j, "source", path, "");
   return a;
 }
 
@@ -516,6 +518,7 @@ ordered_json ProjectToJson(const Project& p, const fs::path& dir) {
       else
         ji["attitude"] = {{"omega", Num(a[0])}, {"phi", Num(a[1])}, {"kappa", Num(a[2])}};
       ji["attitude"]["sigma_deg"] = Vec(im.attitude->sigma_deg);
+      if (!im.attitude->source.empty()) ji["attitude"]["source"] = im.attitude->source;
     } else {
       ji["attitude"] = nullptr;
     }

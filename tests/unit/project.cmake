@@ -1,6 +1,8 @@
 aerotri_add_gtest(test_project SOURCES test_project.cc LINK aerotri_project LABELS unit)
 aerotri_add_gtest(test_project_import SOURCES test_project_import.cc
   LINK aerotri_project aerotri::opencv aerotri::exiv2 LABELS unit)
+aerotri_add_gtest(test_project_attitude SOURCES test_project_attitude.cc
+  LINK aerotri_project aerotri::opencv aerotri::exiv2 LABELS unit)
 aerotri_add_gtest(test_project_validation SOURCES test_project_validation.cc
   LINK aerotri_project aerotri::opencv LABELS unit)
 # Through the real aerotri-cli binary (new, check).
