@@ -1,6 +1,9 @@
 // aerotri-cli geo --from CRS --to CRS A B C
 // Geographic coordinates are read and printed as latitude longitude height; everything else in
 // the CRS's easting/northing (or X/Y/Z) order. Metres with 4 decimals, degrees with 9.
+// CRS arguments are anything geo::NormalizeCrs reads (EPSG codes, PROJ strings with or without
+// +type=crs, WKT1/ESRI/WKT2, the path of a .prj/.wkt file, shorthands). Which CRS PROJ
+// understood goes to stderr ("geo: from ..."), so stdout stays the one line "A' B' C'".
 
 #include <cstdio>
 
@@ -9,6 +12,7 @@
 #include "core/geo/crs.h"
 #include "core/geo/geodesy.h"
 #include "core/util/error.h"
+#include "core/util/log.h"
 #include "core/util/strings.h"
 
 namespace aerotri::cli {
@@ -48,6 +52,8 @@ int RunGeo(const Argv& argv, Progress&) {
     to_def = geo::UtmEpsgFor(ll.y(), ll.x());
   }
   const geo::CrsInfo to = geo::DescribeCrs(to_def);
+  LogInfo("geo: from " + from.summary);
+  LogInfo("geo: to " + to.summary);
   const Eigen::Vector3d r = geo::CrsTransform(from.definition, to.definition).Apply(p);
   if (to.kind == geo::CrsKind::kGeographic)
     std::printf("%.9f %.9f %.4f\n", r.y(), r.x(), r.z());

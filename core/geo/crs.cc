@@ -3,7 +3,11 @@
 #include <proj.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <mutex>
+#include <sstream>
+#include <vector>
 
 #include "core/util/error.h"
 #include "core/util/strings.h"
@@ -89,10 +93,83 @@ bool AnyBallparkCandidate(PJ_CONTEXT* ctx, PJ* src, PJ* dst) {
   return any;
 }
 
+// "AUTH:CODE" of the CRS itself, else of the one EPSG CRS PROJ identifies it with at 100 %.
+std::string IdOf(PJ_CONTEXT* ctx, PJ* crs) {
+  if (const char* auth = proj_get_id_auth_name(crs, 0))
+    if (const char* code = proj_get_id_code(crs, 0)) return std::string(auth) + ":" + code;
+  int* confidence = nullptr;
+  PJ_OBJ_LIST* matches = proj_identify(ctx, crs, "EPSG", nullptr, &confidence);
+  std::string id;
+  if (matches && proj_list_get_count(matches) >= 1 && confidence[0] == 100 &&
+      (proj_list_get_count(matches) == 1 || confidence[1] < 100)) {
+    PjPtr match(proj_list_get(ctx, matches, 0));
+    const char* auth = match ? proj_get_id_auth_name(match.get(), 0) : nullptr;
+    const char* code = match ? proj_get_id_code(match.get(), 0) : nullptr;
+    if (auth && code) id = std::string(auth) + ":" + code;
+  }
+  proj_int_list_destroy(confidence);
+  if (matches) proj_list_destroy(matches);
+  return id;
+}
+
+std::string NameOf(PJ* obj) {
+  const char* n = obj ? proj_get_name(obj) : nullptr;
+  return n ? n : "";
+}
+
+// Kind, projection method, datum and vertical CRS of a (compound, bound) CRS.
+std::string Summary(PJ_CONTEXT* ctx, PJ* crs, const CrsInfo& info) {
+  std::vector<std::string> parts;
+  PjPtr horizontal, vertical;
+  PJ* h = crs;
+  if (proj_get_type(crs) == PJ_TYPE_COMPOUND_CRS) {
+    horizontal.reset(proj_crs_get_sub_crs(ctx, crs, 0));
+    vertical.reset(proj_crs_get_sub_crs(ctx, crs, 1));
+    if (horizontal) h = horizontal.get();
+  }
+  PjPtr base;
+  if (proj_get_type(h) == PJ_TYPE_BOUND_CRS) {
+    base.reset(proj_get_source_crs(ctx, h));
+    if (base) h = base.get();
+  }
+  switch (info.kind) {
+    case CrsKind::kGeographic:
+      parts.push_back(proj_get_type(h) == PJ_TYPE_GEOGRAPHIC_3D_CRS ? "geographic 3D"
+                                                                    : "geographic 2D");
+      break;
+    case CrsKind::kProjected: {
+      parts.push_back("projected");
+      PjPtr conversion(proj_crs_get_coordoperation(ctx, h));
+      const char* method = nullptr;
+      if (conversion &&
+          proj_coordoperation_get_method_info(ctx, conversion.get(), &method, nullptr, nullptr) &&
+          method)
+        parts.push_back(method);
+      break;
+    }
+    case CrsKind::kGeocentric:
+      parts.push_back("geocentric");
+      break;
+    case CrsKind::kOther:
+      break;
+  }
+  PjPtr datum(proj_crs_get_datum_forced(ctx, h));
+  if (datum && !NameOf(datum.get()).empty()) parts.push_back("datum " + NameOf(datum.get()));
+  if (vertical) parts.push_back("heights " + NameOf(vertical.get()));
+  std::string s = info.name.empty() || info.name == "unknown" ? "unnamed CRS" : info.name;
+  std::string details;
+  for (const auto& p : parts) details += (details.empty() ? "" : ", ") + p;
+  if (!info.id.empty()) details = info.id + (details.empty() ? "" : "; " + details);
+  if (!details.empty()) s += " (" + details + ")";
+  return s;
+}
+
 }  // namespace
 
-std::string ExpandCrsShorthand(const std::string& crs) {
-  const std::string s = ToLower(Trim(crs));
+namespace {
+
+std::string ExpandShorthand(const std::string& trimmed) {
+  const std::string s = ToLower(trimmed);
   if (s == "wgs84") return kWgs84;
   if (s == "ecef") return kEcef;
   if (s == "egm96") return kEgm96;
@@ -105,7 +182,53 @@ std::string ExpandCrsShorthand(const std::string& crs) {
         return "EPSG:" + std::to_string((hemi == 'n' ? 32600 : 32700) + *zone);
     }
   }
-  return Trim(crs);
+  return trimmed;
+}
+
+// WKT, PROJJSON and PROJ strings are definitions, never file names.
+bool LooksLikeDefinition(const std::string& s) {
+  return s.empty() || s[0] == '+' || s.find('[') != std::string::npos ||
+         s.find('{') != std::string::npos;
+}
+
+std::string ReadCrsFile(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  if (in) text << in.rdbuf();
+  if (!in && !in.eof())
+    throw InputError(Location{file.string(), 0, "CRS file"}, "cannot read the file");
+  std::string content = text.str();
+  if (StartsWith(content, "\xEF\xBB\xBF")) content.erase(0, 3);  // UTF-8 byte-order mark
+  content = Trim(content);
+  if (content.empty())
+    throw InputError(Location{file.string(), 0, "CRS file"},
+                     "empty (expected WKT or a PROJ string, as in a .prj file)");
+  return content;
+}
+
+}  // namespace
+
+std::string NormalizeCrs(const std::string& crs) {
+  std::string s = ExpandShorthand(Trim(crs));
+  if (!LooksLikeDefinition(s) && s.size() < 4096) {
+    const std::filesystem::path path(s);
+    const std::string ext = ToLower(path.extension().string());
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(path, ec)) {
+      s = ExpandShorthand(ReadCrsFile(path));
+    } else if (ext == ".prj" || ext == ".wkt") {
+      throw InputError(Location{s, 0, "CRS file"}, "not found");
+    }
+  }
+  // PROJ reads "+proj=..." as a coordinate operation unless it says +type=crs.
+  if (StartsWith(s, "+") && s.find("+proj=") != std::string::npos &&
+      s.find("+type=crs") == std::string::npos)
+    s += " +type=crs";
+  return s;
+}
+
+std::string ExpandCrsShorthand(const std::string& crs) {
+  return NormalizeCrs(crs);
 }
 
 bool IsBareUtmShorthand(const std::string& crs) {
@@ -123,6 +246,8 @@ CrsInfo DescribeCrs(const std::string& definition) {
   const PJ_TYPE type = proj_get_type(crs.get());
   info.has_vertical = type == PJ_TYPE_COMPOUND_CRS || type == PJ_TYPE_GEOGRAPHIC_3D_CRS ||
                       type == PJ_TYPE_GEOCENTRIC_CRS;
+  info.id = IdOf(ctx.get(), crs.get());
+  info.summary = Summary(ctx.get(), crs.get(), info);
   return info;
 }
 

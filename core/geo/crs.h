@@ -20,16 +20,35 @@ inline constexpr const char* kWgs84 = "EPSG:4979";       // lat, lon, ellipsoida
 inline constexpr const char* kEcef = "EPSG:4978";        // WGS84 geocentric
 inline constexpr const char* kEgm96 = "EPSG:4326+5773";  // lat, lon, EGM96 orthometric height
 
-// Expands the shorthands wgs84, ecef, egm96 and utmNN[n|s] ("utm33n"); returns anything else
-// unchanged. The bare shorthand "utm" needs a point and is resolved by ResolveUtm().
+// The one place where a CRS as an operator writes it becomes a definition PROJ reads as a CRS.
+// Every CRS string that enters Aerotri (CLI arguments, CSV/gcp_list CRS, project.json "crs")
+// passes through here; DescribeCrs and CrsTransform call it themselves. It
+//  - expands the shorthands wgs84, ecef, egm96 and utmNN[n|s] ("utm33n") to EPSG codes;
+//  - replaces the path of an existing file (a .prj or .wkt as GIS software writes next to a
+//    block) by the file's content, itself normalised;
+//  - appends "+type=crs" to a PROJ string that lacks it ("+proj=tmerc +lon_0=25 ... +no_defs",
+//    as .prj files, ODM and users write them): PROJ reads a PROJ string as a CRS only with it;
+//  - passes everything else (EPSG:xxxx, WKT1, ESRI WKT, WKT2, PROJJSON) through, trimmed.
+// Idempotent. The bare shorthand "utm" needs a point (IsBareUtmShorthand; callers pick the zone).
+// Throws InputError naming the path for a .prj/.wkt path that does not exist or cannot be read.
+std::string NormalizeCrs(const std::string& crs);
+// Same as NormalizeCrs (the older name, kept for its callers).
 std::string ExpandCrsShorthand(const std::string& crs);
 bool IsBareUtmShorthand(const std::string& crs);
 
 enum class CrsKind { kGeographic, kProjected, kGeocentric, kOther };
 
 struct CrsInfo {
-  std::string definition;  // as given (after shorthand expansion)
-  std::string name;        // PROJ's name, e.g. "WGS 84 / UTM zone 33N"
+  std::string definition;  // as given, after NormalizeCrs
+  std::string name;        // PROJ's name, e.g. "WGS 84 / UTM zone 33N" ("unknown" for most
+                           // PROJ strings)
+  // "EPSG:32633": the CRS's own identifier, or the EPSG CRS PROJ identifies it with at 100 %
+  // confidence (ESRI WKT of a UTM zone); empty when there is none.
+  std::string id;
+  // What PROJ understood, for the operator to check: name, id, kind, map projection method,
+  // datum and vertical CRS, e.g. "WGS 84 / UTM zone 51N (EPSG:32651; projected, Transverse
+  // Mercator, datum World Geodetic System 1984)".
+  std::string summary;
   CrsKind kind = CrsKind::kOther;
   bool has_vertical = false;  // compound CRS or 3D geographic/geocentric
 };

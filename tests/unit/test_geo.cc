@@ -3,9 +3,12 @@
 // published EGM96 test values.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/LU>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "core/geo/crs.h"
 #include "core/geo/geodesy.h"
@@ -165,6 +168,8 @@ TEST(Crs, Shorthands) {
   EXPECT_EQ(ExpandCrsShorthand("WGS84"), "EPSG:4979");
   EXPECT_EQ(ExpandCrsShorthand("utm33n"), "EPSG:32633");
   EXPECT_EQ(ExpandCrsShorthand("utm19s"), "EPSG:32719");
+  EXPECT_EQ(NormalizeCrs(" egm96 "), "EPSG:4326+5773");
+  EXPECT_EQ(NormalizeCrs("ecef"), "EPSG:4978");
   EXPECT_TRUE(IsBareUtmShorthand(" utm "));
   EXPECT_EQ(DescribeCrs("EPSG:32633").kind, CrsKind::kProjected);
   EXPECT_EQ(DescribeCrs("wgs84").kind, CrsKind::kGeographic);
@@ -178,6 +183,124 @@ TEST(Crs, UnknownCrsIsNamed) {
     FAIL() << "no exception";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("EPSG:999999"), std::string::npos) << e.what();
+  }
+}
+
+// ------------------------------------------------------------ CRS as operators write them
+
+namespace {
+
+// The .prj content of a block in a custom Transverse Mercator (central meridian 25 E, k = 1,
+// no false easting), as GDAL writes a PROJ-string .prj: no "+type=crs".
+const char* kTmercProj =
+    "+proj=tmerc +lat_0=0 +lon_0=25 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +no_defs";
+
+// UTM zone 51N as ArcGIS writes it in a .prj (ESRI WKT1, one line).
+const char* kEsriUtm51 =
+    "PROJCS[\"WGS_1984_UTM_Zone_51N\",GEOGCS[\"GCS_WGS_1984\",DATUM[\"D_WGS_1984\","
+    "SPHEROID[\"WGS_1984\",6378137.0,298.257223563]],PRIMEM[\"Greenwich\",0.0],"
+    "UNIT[\"Degree\",0.0174532925199433]],PROJECTION[\"Transverse_Mercator\"],"
+    "PARAMETER[\"False_Easting\",500000.0],PARAMETER[\"False_Northing\",0.0],"
+    "PARAMETER[\"Central_Meridian\",123.0],PARAMETER[\"Scale_Factor\",0.9996],"
+    "PARAMETER[\"Latitude_Of_Origin\",0.0],UNIT[\"Meter\",1.0]]";
+
+// The same CRS in WKT2 (ISO 19162:2019), as QGIS and gdalsrsinfo -o wkt2 write it.
+const char* kWkt2Utm51 = R"(PROJCRS["WGS 84 / UTM zone 51N",
+    BASEGEOGCRS["WGS 84",
+        DATUM["World Geodetic System 1984",
+            ELLIPSOID["WGS 84",6378137,298.257223563,LENGTHUNIT["metre",1]]],
+        PRIMEM["Greenwich",0,ANGLEUNIT["degree",0.0174532925199433]]],
+    CONVERSION["UTM zone 51N",
+        METHOD["Transverse Mercator",ID["EPSG",9807]],
+        PARAMETER["Latitude of natural origin",0,ANGLEUNIT["degree",0.0174532925199433]],
+        PARAMETER["Longitude of natural origin",123,ANGLEUNIT["degree",0.0174532925199433]],
+        PARAMETER["Scale factor at natural origin",0.9996,SCALEUNIT["unity",1]],
+        PARAMETER["False easting",500000,LENGTHUNIT["metre",1]],
+        PARAMETER["False northing",0,LENGTHUNIT["metre",1]]],
+    CS[Cartesian,2],
+        AXIS["easting",east,ORDER[1],LENGTHUNIT["metre",1]],
+        AXIS["northing",north,ORDER[2],LENGTHUNIT["metre",1]]])";
+
+class TempFolder {
+ public:
+  TempFolder() {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "aerotri-geo-XXXXXX").string();
+    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+    path_ = tmpl;
+  }
+  ~TempFolder() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path Write(const std::string& name, const std::string& text) const {
+    std::ofstream(path_ / name, std::ios::binary) << text;
+    return path_ / name;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace
+
+TEST(Crs, ProjStringWithoutTypeCrsIsACrs) {
+  // PROJ alone reads this as a coordinate operation; the pose CSV of a block was rejected with
+  // "unknown or invalid coordinate reference system".
+  const CrsInfo info = DescribeCrs(kTmercProj);
+  EXPECT_EQ(info.kind, CrsKind::kProjected);
+  EXPECT_EQ(info.definition, std::string(kTmercProj) + " +type=crs");
+  EXPECT_EQ(NormalizeCrs(info.definition), info.definition);  // idempotent
+  EXPECT_NE(info.summary.find("Transverse Mercator"), std::string::npos) << info.summary;
+  EXPECT_NE(info.summary.find("World Geodetic System 1984"), std::string::npos) << info.summary;
+  // On the central meridian with k = 1: x = 0, y = the meridian arc (Helmert's series above).
+  CrsTransform t(kWgs84, kTmercProj);
+  for (double lat : {0.0, 35.0, 60.0}) {
+    const Eigen::Vector3d p = t.Apply({25.0, lat, 100.0});
+    EXPECT_NEAR(p.x(), 0.0, 1e-6) << lat;
+    EXPECT_NEAR(p.y(), MeridianArc(lat), 1e-3) << lat;
+    EXPECT_NEAR(p.z(), 100.0, 1e-9);
+  }
+}
+
+TEST(Crs, PrjAndWktFilesAndEsriWkt) {
+  TempFolder dir;
+  // The Miaoli block (Taiwan): zone 51N; GeographicLib's UTM is the reference.
+  const double lat = 24.68027804, lon = 120.9517016;
+  const UtmResult ref = ToUtm(lat, lon);
+  ASSERT_EQ(ref.zone, 51);
+  const std::string esri_prj = dir.Write("block.prj", kEsriUtm51).string();
+  const std::string wkt2_file = dir.Write("block.wkt", kWkt2Utm51).string();
+  for (const std::string& crs : {std::string(kEsriUtm51), esri_prj, std::string(kWkt2Utm51),
+                                 wkt2_file, std::string("EPSG:32651"), std::string("utm51n")}) {
+    const CrsInfo info = DescribeCrs(crs);
+    EXPECT_EQ(info.kind, CrsKind::kProjected) << crs;
+    EXPECT_EQ(info.name, "WGS 84 / UTM zone 51N") << crs;
+    EXPECT_EQ(info.id, "EPSG:32651") << crs;  // identified even where the WKT has no ID
+    const Eigen::Vector3d p = CrsTransform(kWgs84, crs).Apply({lon, lat, 186.57});
+    EXPECT_NEAR(p.x(), ref.easting, 1e-3) << crs;
+    EXPECT_NEAR(p.y(), ref.northing, 1e-3) << crs;
+  }
+  // A .prj holding a PROJ string (GDAL's ESRI-less form) with a byte-order mark and newline.
+  const std::string tmerc_prj =
+      dir.Write("tmerc.prj", "\xEF\xBB\xBF" + std::string(kTmercProj) + "\n").string();
+  EXPECT_EQ(NormalizeCrs(tmerc_prj), std::string(kTmercProj) + " +type=crs");
+  EXPECT_NEAR(CrsTransform(kWgs84, tmerc_prj).Apply({25.0, 60.0, 0.0}).y(), MeridianArc(60.0),
+              1e-3);
+
+  // A .prj that is not there is named, not read as a CRS definition.
+  try {
+    DescribeCrs((dir.path() / "missing.prj").string());
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.prj"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not found"), std::string::npos) << e.what();
+  }
+  try {
+    DescribeCrs(dir.Write("empty.prj", "\n").string());
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("empty.prj"), std::string::npos) << e.what();
   }
 }
 
