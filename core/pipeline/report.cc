@@ -56,7 +56,8 @@ nlohmann::ordered_json ReportToJson(const RunReport& r) {
   j["view_selection"] = {{"scene", r.scene},
                          {"pairs", Opt(r.pairs)},
                          {"min_overlap", Opt(r.min_overlap)},
-                         {"max_angle_deg", Opt(r.max_angle_deg)}};
+                         {"max_angle_deg", Opt(r.max_angle_deg)},
+                         {"pairs_added_for_connectivity", Opt(r.pairs_added_for_connectivity)}};
   j["matching"] = {{"method", r.matching_method},
                    {"correspondences_all", r.correspondences_all},
                    {"correspondences_verified", r.correspondences_verified},

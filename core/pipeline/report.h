@@ -26,6 +26,7 @@ struct RunReport {
   std::string scene;  // "plane" | "dem"
   std::optional<size_t> pairs;
   std::optional<double> min_overlap, max_angle_deg;
+  std::optional<size_t> pairs_added_for_connectivity;  // of `pairs`, added by the connectivity rule
   // Matching.
   std::string matching_method;
   bool matching_from_truth = false;  // test-only correspondences, named in the report

@@ -234,8 +234,16 @@ std::string ReportToHtml(const RunReport& r, const adjust::Block& block) {
     << r.triangulation.triangulated << " / " << r.triangulation.rejected << "</td></tr>"
     << "<tr><td>mean observations per point</td><td>"
     << F(r.triangulation.mean_observations_per_point, 2) << "</td></tr>"
-    << "<tr><td>scene</td><td>" << Esc(r.scene) << "</td></tr>"
-    << "<tr><td>adjusted points / observations</td><td>" << a.points << " / " << a.observations
+    << "<tr><td>scene</td><td>" << Esc(r.scene) << "</td></tr>";
+  if (r.pairs) {
+    s << "<tr><td>view pairs matched</td><td>" << *r.pairs;
+    if (r.pairs_added_for_connectivity)
+      s << " (" << *r.pairs_added_for_connectivity
+        << " of the selected pairs added for connectivity: below the O_ij / &#945;_ij thresholds, "
+           "so that every image keeps its best partners and the view graph is connected)";
+    s << "</td></tr>";
+  }
+  s << "<tr><td>adjusted points / observations</td><td>" << a.points << " / " << a.observations
     << "</td></tr><tr><td>solver</td><td>" << Esc(a.loop.final.solver) << ", "
     << a.loop.final.iterations << " iterations, " << Esc(a.loop.final.termination) << "</td></tr>"
     << "<tr><td>&#963;0 (a-posteriori, unit weight)</td><td>" << F(a.loop.final.sigma0, 4)

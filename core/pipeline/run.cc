@@ -125,6 +125,7 @@ RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOpt
       r.pairs = m.pairs;
       r.min_overlap = m.min_overlap;
       r.max_angle_deg = m.max_angle_deg;
+      r.pairs_added_for_connectivity = m.selection.result.AddedForConnectivity();
       r.prediction_before_median_px = m.prediction_before_median_px;
       r.prediction_after_median_px = m.prediction_after_median_px;
       result.selection = m.selection;

@@ -870,6 +870,7 @@ StoredSelection MakeStoredSelection(const Project& project, const selection::Pro
       std::swap(p.overlap_ij, p.overlap_ji);
     }
     p.angle_deg = vp.angle_deg;
+    p.reason = vp.reason;
     s.pairs.push_back(p);
   }
   std::sort(s.pairs.begin(), s.pairs.end(), [](const StoredViewPair& a, const StoredViewPair& b) {
@@ -880,8 +881,13 @@ StoredSelection MakeStoredSelection(const Project& project, const selection::Pro
 
 nlohmann::ordered_json SelectionToStoredJson(const StoredSelection& s) {
   ojson pairs = ojson::array();
-  for (const StoredViewPair& p : s.pairs)
-    pairs.push_back(ojson::array({p.i, p.j, p.overlap, p.overlap_ij, p.overlap_ji, p.angle_deg}));
+  for (const StoredViewPair& p : s.pairs) {
+    ojson a = ojson::array({p.i, p.j, p.overlap, p.overlap_ij, p.overlap_ji, p.angle_deg});
+    // A 7th element names the connectivity rule that added the pair (absent: the thresholds).
+    if (p.reason != selection::PairReason::kThresholds)
+      a.push_back(selection::PairReasonName(p.reason));
+    pairs.push_back(std::move(a));
+  }
   ojson has = ojson::array();
   for (char c : s.has_camera) has.push_back(c ? 1 : 0);
   return {{"scene", s.scene},
@@ -923,12 +929,21 @@ StoredSelection SelectionFromStoredJson(const nlohmann::json& j, const std::stri
   for (size_t k = 0; k < it->size(); ++k) {
     const json& a = (*it)[k];
     const std::string item = "selection.pairs[" + std::to_string(k) + "]";
-    if (!a.is_array() || a.size() != 6 || !a[0].is_number_integer() || !a[1].is_number_integer())
+    if (!a.is_array() || (a.size() != 6 && a.size() != 7) || !a[0].is_number_integer() ||
+        !a[1].is_number_integer())
       fail(item);
     for (int c = 2; c < 6; ++c)
       if (!a[c].is_number()) fail(item);
-    StoredViewPair p{a[0].get<int>(),    a[1].get<int>(),    a[2].get<double>(),
-                     a[3].get<double>(), a[4].get<double>(), a[5].get<double>()};
+    StoredViewPair p;
+    p.i = a[0].get<int>();
+    p.j = a[1].get<int>();
+    p.overlap = a[2].get<double>();
+    p.overlap_ij = a[3].get<double>();
+    p.overlap_ji = a[4].get<double>();
+    p.angle_deg = a[5].get<double>();
+    if (a.size() == 7 &&
+        (!a[6].is_string() || !selection::PairReasonFromName(a[6].get<std::string>(), &p.reason)))
+      fail(item);
     if (p.i < 0 || p.j >= n || p.i >= p.j) fail(item);
     s.pairs.push_back(p);
   }

@@ -122,8 +122,9 @@ struct StoredControlError {
 
 struct StoredViewPair {
   int i = 0, j = 0;  // indices into StoredSelection::image_names, i < j
-  double overlap = 0, overlap_ij = 0, overlap_ji = 0;  // O_ij and its two directions
-  double angle_deg = 0;                                // alpha_ij
+  double overlap = 0, overlap_ij = 0, overlap_ji = 0;                 // O_ij and its two directions
+  double angle_deg = 0;                                               // alpha_ij
+  selection::PairReason reason = selection::PairReason::kThresholds;  // why it was selected
 };
 
 struct StoredSelection {

@@ -54,6 +54,15 @@ ProjectSelectionOptions ProjectSelectionOptions::FromProject(const Project& proj
     ReadSetting(s, "min_overlap", &o.selection.min_overlap, file);
     ReadSetting(s, "max_angle_deg", &o.selection.max_angle_deg, file);
     ReadSetting(s, "threads", &o.selection.threads, file);
+    ReadSetting(s, "min_partners", &o.selection.min_partners, file);
+    ReadSetting(s, "floor_overlap", &o.selection.floor_overlap, file);
+    ReadSetting(s, "connect_max_angle_deg", &o.selection.connect_max_angle_deg, file);
+    if (s.contains("connect_components")) {
+      if (!s.at("connect_components").is_boolean())
+        throw InputError(Location{file, 0, "settings.selection.connect_components"},
+                         "must be true or false");
+      o.selection.connect_components = s.at("connect_components").get<bool>();
+    }
     ReadSetting(s, "dem_max_faces", &o.tin.max_faces, file);
     ReadSetting(s, "dem_max_error_m", &o.tin.max_error_m, file);
   }
@@ -143,6 +152,10 @@ nlohmann::ordered_json SelectionToJson(const ProjectSelection& s, const Selectio
   j["scene"] = SceneKindName(s.result.scene);
   j["min_overlap"] = o.min_overlap;
   j["max_angle_deg"] = o.max_angle_deg;
+  j["min_partners"] = o.min_partners;
+  j["floor_overlap"] = o.floor_overlap;
+  j["connect_max_angle_deg"] = o.connect_max_angle_deg;
+  j["connect_components"] = o.connect_components;
   j["cameras"] = s.result.cameras;
   j["candidates"] = s.result.candidates;
   j["evaluated"] = s.result.evaluated;
@@ -153,6 +166,9 @@ nlohmann::ordered_json SelectionToJson(const ProjectSelection& s, const Selectio
   int components = 0;
   s.result.Components(&components);
   j["components"] = components;
+  j["pairs_added_for_connectivity"] = s.result.AddedForConnectivity();
+  j["pairs_added_min_partners"] = s.result.added_min_partners;
+  j["pairs_added_components"] = s.result.added_components;
   auto& pairs = j["pairs"] = nlohmann::ordered_json::array();
   for (const auto& p : s.result.pairs) {
     nlohmann::ordered_json e;
@@ -164,6 +180,7 @@ nlohmann::ordered_json SelectionToJson(const ProjectSelection& s, const Selectio
     e["overlap_ij"] = p.overlap_ij;
     e["overlap_ji"] = p.overlap_ji;
     e["angle_deg"] = p.angle_deg;
+    e["reason"] = PairReasonName(p.reason);
     pairs.push_back(std::move(e));
   }
   j["skipped"] = s.skipped;

@@ -59,6 +59,27 @@ const char* SceneKindName(SceneKind kind) {
   return kind == SceneKind::kDem ? "dem" : "plane";
 }
 
+const char* PairReasonName(PairReason reason) {
+  switch (reason) {
+    case PairReason::kMinPartners:
+      return "min_partners";
+    case PairReason::kComponents:
+      return "components";
+    case PairReason::kThresholds:
+      break;
+  }
+  return "thresholds";
+}
+
+bool PairReasonFromName(const std::string& name, PairReason* reason) {
+  for (PairReason r : {PairReason::kThresholds, PairReason::kMinPartners, PairReason::kComponents})
+    if (name == PairReasonName(r)) {
+      *reason = r;
+      return true;
+    }
+  return false;
+}
+
 std::vector<std::string> SelectionOptions::Check() const {
   std::vector<std::string> problems;
   if (!(min_overlap >= 0.0 && min_overlap < 1.0))
@@ -67,6 +88,15 @@ std::vector<std::string> SelectionOptions::Check() const {
   if (!(max_angle_deg > 0.0 && max_angle_deg <= 180.0))
     problems.push_back("selection.max_angle_deg must be in (0, 180] (got " +
                        std::to_string(max_angle_deg) + ")");
+  if (min_partners < 0)
+    problems.push_back("selection.min_partners must be >= 0 (got " + std::to_string(min_partners) +
+                       ")");
+  if (!(floor_overlap >= 0.0 && floor_overlap < 1.0))
+    problems.push_back("selection.floor_overlap must be in [0, 1) (got " +
+                       std::to_string(floor_overlap) + ")");
+  if (!(connect_max_angle_deg > 0.0 && connect_max_angle_deg <= 180.0))
+    problems.push_back("selection.connect_max_angle_deg must be in (0, 180] (got " +
+                       std::to_string(connect_max_angle_deg) + ")");
   if (threads < 0)
     problems.push_back("selection.threads must be >= 0 (got " + std::to_string(threads) + ")");
   for (auto& p : view.Check()) problems.push_back("selection." + p);
@@ -197,8 +227,15 @@ SelectionResult SelectViews(const std::vector<SelectionCamera>& cameras, const S
   result.candidates = candidates.size();
   progress.ThrowIfCancelled();
 
-  // 3. Angle test first (cheap), then the overlap on both cores.
-  const double cos_max = std::cos(options.max_angle_deg * M_PI / 180.0);
+  // 3. Angle test first (cheap), then the overlap on both cores. With the connectivity rule on,
+  // pairs up to its wider angle are measured too: they form the pool it adds pairs from.
+  const bool connectivity = options.min_partners > 0 || options.connect_components;
+  const double measure_angle = connectivity
+                                   ? std::max(options.max_angle_deg, options.connect_max_angle_deg)
+                                   : options.max_angle_deg;
+  const double cos_max = std::cos(measure_angle * M_PI / 180.0);
+  auto within = [](double angle_deg, double limit_deg) { return angle_deg <= limit_deg + 1e-9; };
+  std::vector<ViewPair> pool;
   std::mutex merge_mutex;
   std::atomic<size_t> evaluated{0};
   {
@@ -213,7 +250,6 @@ SelectionResult SelectViews(const std::vector<SelectionCamera>& cameras, const S
       evaluated.fetch_add(1, std::memory_order_relaxed);
       const auto [oij, oji] = PairOverlap(cameras[i], views[i], cameras[j], views[j]);
       const double o = std::min(oij, oji);
-      if (!(o > options.min_overlap)) return;
       ViewPair p;
       p.i = i;
       p.j = j;
@@ -221,9 +257,54 @@ SelectionResult SelectViews(const std::vector<SelectionCamera>& cameras, const S
       p.overlap_ij = oij;
       p.overlap_ji = oji;
       p.angle_deg = std::acos(c) * 180.0 / M_PI;
-      std::lock_guard lock(merge_mutex);
-      selected.push_back(p);
+      if (o > options.min_overlap && within(p.angle_deg, options.max_angle_deg)) {
+        std::lock_guard lock(merge_mutex);
+        selected.push_back(p);
+      } else if (connectivity && o > options.floor_overlap &&
+                 within(p.angle_deg, options.connect_max_angle_deg)) {
+        std::lock_guard lock(merge_mutex);
+        pool.push_back(p);
+      }
     });
+    // 4. The connectivity rule over the pool, best overlap first (ties by (i, j), so the
+    // result does not depend on the thread schedule).
+    std::sort(pool.begin(), pool.end(), [](const ViewPair& a, const ViewPair& b) {
+      if (a.overlap != b.overlap) return a.overlap > b.overlap;
+      return a.i < b.i || (a.i == b.i && a.j < b.j);
+    });
+    std::vector<char> taken(pool.size(), 0);
+    if (options.min_partners > 0) {
+      std::vector<int> degree(cameras.size(), 0);
+      for (const auto& p : selected) ++degree[p.i], ++degree[p.j];
+      for (size_t k = 0; k < pool.size(); ++k) {
+        ViewPair& p = pool[k];
+        if (degree[p.i] >= options.min_partners && degree[p.j] >= options.min_partners) continue;
+        p.reason = PairReason::kMinPartners;
+        ++degree[p.i], ++degree[p.j];
+        taken[k] = 1;
+        selected.push_back(p);
+        ++result.added_min_partners;
+      }
+    }
+    if (options.connect_components) {
+      std::vector<int> parent(cameras.size());
+      std::iota(parent.begin(), parent.end(), 0);
+      auto find = [&](int x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+      };
+      for (const auto& p : selected) parent[find(p.i)] = find(p.j);
+      for (size_t k = 0; k < pool.size(); ++k) {
+        if (taken[k]) continue;
+        ViewPair& p = pool[k];
+        const int a = find(p.i), b = find(p.j);
+        if (a == b) continue;
+        parent[a] = b;
+        p.reason = PairReason::kComponents;
+        selected.push_back(p);
+        ++result.added_components;
+      }
+    }
     std::sort(selected.begin(), selected.end(), [](const ViewPair& a, const ViewPair& b) {
       return a.i < b.i || (a.i == b.i && a.j < b.j);
     });
@@ -231,7 +312,9 @@ SelectionResult SelectViews(const std::vector<SelectionCamera>& cameras, const S
   }
   result.evaluated = evaluated.load();
   result.seconds_pairs = Seconds(t1);
-  progress.Report(1.0, std::to_string(result.pairs.size()) + " pairs selected");
+  progress.Report(1.0, std::to_string(result.pairs.size()) + " pairs selected (" +
+                           std::to_string(result.AddedForConnectivity()) +
+                           " added for connectivity)");
   return result;
 }
 

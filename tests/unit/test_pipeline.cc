@@ -95,7 +95,8 @@ TEST(Report, JsonHasExactlyTheDesignKeys) {
   EXPECT_EQ(keys(j["timings_s"]), (std::set<std::string>{"features", "view_selection", "matching",
                                                          "triangulation", "adjustment", "total"}));
   EXPECT_EQ(keys(j["view_selection"]),
-            (std::set<std::string>{"scene", "pairs", "min_overlap", "max_angle_deg"}));
+            (std::set<std::string>{"scene", "pairs", "min_overlap", "max_angle_deg",
+                                   "pairs_added_for_connectivity"}));
   EXPECT_EQ(keys(j["matching"]),
             (std::set<std::string>{"method", "correspondences_all", "correspondences_verified",
                                    "prediction_error_px", "mean_observations_per_point"}));

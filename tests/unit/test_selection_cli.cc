@@ -89,7 +89,10 @@ TEST(CliSelect, WritesPairsForPlaneAndDem) {
   const nlohmann::json jd = ReadJson(out_dem);
   EXPECT_EQ(jd["scene"], "dem");
   EXPECT_GT(jd["dem_faces"].get<int>(), 1000);
-  for (const auto& p : jd["pairs"]) EXPECT_GT(p["overlap"].get<double>(), 0.3);
+  // Pairs the terrain pushed below 0.3 come back only through the connectivity rule, as the
+  // images' best remaining partners above the 0.1 floor, and say so.
+  for (const auto& p : jd["pairs"])
+    EXPECT_GT(p["overlap"].get<double>(), p["reason"] == "thresholds" ? 0.3 : 0.1) << p.dump();
 
   // Both results are in the workspace database, per scene, with the same pairs as the JSON
   // (the GUI's view graph reads them from there).
@@ -115,5 +118,70 @@ TEST(CliSelect, WritesPairsForPlaneAndDem) {
   EXPECT_NE(bad.out.find("--scene"), std::string::npos) << bad.out;
   const auto missing = RunCli("select " + (dir / "nope.json").string());
   EXPECT_EQ(missing.status, 1);
+  fs::remove_all(dir);
+}
+
+// Two strips of two images (the shape of a small real block): 44 % forward overlap along the
+// strips, 27 % side overlap between them. The thresholds keep only the two along-strip pairs
+// (0.44), two separate strips; the connectivity rule adds both cross-strip pairs (0.27) so every
+// image has two partners, and says so in the JSON and in the workspace.
+TEST(CliSelect, ConnectivityRuleJoinsTwoStripsAndRecordsWhy) {
+  const fs::path dir = fs::temp_directory_path() / "aerotri_test_cli_select_strips";
+  fs::remove_all(dir);
+  const fs::path project = WriteProject(dir);
+  nlohmann::json p = ReadJson(project);
+  const double W = 1000 * 2500 / 900.0, L = 800 * 2500 / 900.0;
+  const double x0 = p["images"][0]["gps"]["x"], y0 = p["images"][0]["gps"]["y"];
+  nlohmann::json images = nlohmann::json::array();
+  for (int k = 0; k < 4; ++k) {
+    nlohmann::json img = p["images"][0];
+    img["name"] = img["path"] =
+        "images/S" + std::to_string(k / 2) + "_" + std::to_string(k % 2) + ".tif";
+    img["gps"]["x"] = x0 + (k / 2) * 0.73 * W;
+    img["gps"]["y"] = y0 + (k % 2) * 0.56 * L;
+    images.push_back(img);
+  }
+  p["images"] = images;
+  std::ofstream(project) << p.dump(1);
+
+  const fs::path out = dir / "pairs.json";
+  const auto r = RunCli("select " + project.string() + " --scene plane --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json j = ReadJson(out);
+  EXPECT_EQ(j["components"], 1);
+  EXPECT_EQ(j["pairs_added_for_connectivity"], 2);
+  EXPECT_EQ(j["min_partners"], 2);
+  ASSERT_EQ(j["pairs"].size(), 4u);
+  for (const auto& e : j["pairs"]) {
+    const bool cross = e["i"].get<int>() / 2 != e["j"].get<int>() / 2;
+    EXPECT_EQ(e["reason"], cross ? "min_partners" : "thresholds") << e.dump();
+    EXPECT_NEAR(e["overlap"].get<double>(), cross ? 0.27 : 0.44, 0.01) << e.dump();
+  }
+  {
+    aerotri::Workspace ws(aerotri::Workspace::PathForProject(project));
+    const auto stored = aerotri::pipeline::LoadSelection(ws, aerotri::pipeline::SceneKind::kPlane);
+    ASSERT_TRUE(stored);
+    ASSERT_EQ(stored->pairs.size(), 4u);
+    for (size_t k = 0; k < 4; ++k)
+      EXPECT_EQ(aerotri::selection::PairReasonName(stored->pairs[k].reason),
+                j["pairs"][k]["reason"].get<std::string>());
+  }
+
+  // settings.selection turns the rule off: the thresholds alone, two components.
+  p["settings"]["selection"] = {{"min_partners", 0}, {"connect_components", false}};
+  std::ofstream(project) << p.dump(1);
+  const auto off = RunCli("select " + project.string() + " --scene plane --out " + out.string());
+  ASSERT_EQ(off.status, 0) << off.out;
+  const nlohmann::json jo = ReadJson(out);
+  EXPECT_EQ(jo["pairs"].size(), 2u);
+  EXPECT_EQ(jo["components"], 2);
+  EXPECT_EQ(jo["pairs_added_for_connectivity"], 0);
+
+  // A bad value is named with the file and key.
+  p["settings"]["selection"] = {{"connect_components", "yes"}};
+  std::ofstream(project) << p.dump(1);
+  const auto bad = RunCli("select " + project.string() + " --scene plane");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.out.find("settings.selection.connect_components"), std::string::npos) << bad.out;
   fs::remove_all(dir);
 }
