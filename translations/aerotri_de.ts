@@ -194,6 +194,21 @@
         <translation>Abdeckungsprüfung fehlgeschlagen: %1</translation>
     </message>
     <message>
+        <location filename="../app/gui/problem_text.cc" line="53"/>
+        <source>no focal length (f_px is %1): run needs one; set it with aerotri-cli new --sensor f_mm=F,pixel_um=P or --sensor f_px=F, or &quot;f_px&quot; of this sensor in project.json</source>
+        <translation>keine Brennweite (f_px ist %1): der Lauf braucht eine; mit aerotri-cli new --sensor f_mm=F,pixel_um=P oder --sensor f_px=F setzen, oder &quot;f_px&quot; dieses Sensors in project.json</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/problem_text.cc" line="57"/>
+        <source>%1 of %2 images with GPS have no attitude (e.g. &apos;%3&apos;): run leaves them out (no measured pose); add roll/pitch/yaw columns to the poses CSV (aerotri-cli new --poses CSV --attitude ypr-camera|rpy|opk), or create the project with aerotri-cli new, which derives priors from XMP gimbal angles or the strip heading</source>
+        <translation>%1 von %2 Bildern mit GPS haben keine Lage (z. B. &apos;%3&apos;): der Lauf lässt sie aus (keine gemessene Orientierung); roll/pitch/yaw-Spalten in die Orientierungs-CSV aufnehmen (aerotri-cli new --poses CSV --attitude ypr-camera|rpy|opk) oder das Projekt mit aerotri-cli new anlegen, das Näherungswerte aus den XMP-Gimbalwinkeln oder der Streifenrichtung ableitet</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/problem_text.cc" line="63"/>
+        <source>neither a DEM nor a ground height: run estimates the ground height from the first matches; to set it: aerotri-cli new --ground-height H or &quot;ground_plane_height&quot; in project.json</source>
+        <translation>weder ein DGM noch eine Geländehöhe: der Lauf schätzt die Geländehöhe aus den ersten Zuordnungen; zum Setzen: aerotri-cli new --ground-height H oder &quot;ground_plane_height&quot; in project.json</translation>
+    </message>
+    <message>
         <location filename="../app/gui/problem_text.cc" line="54"/>
         <source>footprint not covered by the DEM %1 (%2 of its corner/centre points outside)</source>
         <translation>Bildfußabdruck nicht vom DGM %1 abgedeckt (%2 seiner Eck-/Mittelpunkte außerhalb)</translation>

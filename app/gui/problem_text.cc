@@ -50,6 +50,20 @@ const char* const kTexts[] = {
     QT_TRANSLATE_NOOP("Problem", "sigma_px must be positive (got %1)"),
     QT_TRANSLATE_NOOP("Problem", "pixel (%1, %2) is outside the %3x%4 image"),
     QT_TRANSLATE_NOOP("Problem", "coverage check failed: %1"),
+    QT_TRANSLATE_NOOP("Problem",
+                      "no focal length (f_px is %1): run needs one; set it with aerotri-cli new "
+                      "--sensor f_mm=F,pixel_um=P or --sensor f_px=F, or \"f_px\" of this sensor "
+                      "in project.json"),
+    QT_TRANSLATE_NOOP("Problem",
+                      "%1 of %2 images with GPS have no attitude (e.g. '%3'): run leaves them out "
+                      "(no measured pose); add roll/pitch/yaw columns to the poses CSV "
+                      "(aerotri-cli new --poses CSV --attitude ypr-camera|rpy|opk), or create the "
+                      "project with aerotri-cli new, which derives priors from XMP gimbal angles "
+                      "or the strip heading"),
+    QT_TRANSLATE_NOOP("Problem",
+                      "neither a DEM nor a ground height: run estimates the ground height from "
+                      "the first matches; to set it: aerotri-cli new --ground-height H or "
+                      "\"ground_plane_height\" in project.json"),
     // core/pipeline/checks.cc (DEM coverage), also covered by the GUI test.
     QT_TRANSLATE_NOOP("Problem",
                       "footprint not covered by the DEM %1 (%2 of its corner/centre points "

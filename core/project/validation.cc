@@ -96,6 +96,18 @@ constexpr const char* kPixelNaN = "pixel coordinates (%1, %2) are not numbers";
 constexpr const char* kSigmaPx = "sigma_px must be positive (got %1)";
 constexpr const char* kPixelOutside = "pixel (%1, %2) is outside the %3x%4 image";
 constexpr const char* kCoverageFailed = "coverage check failed: %1";
+// What `run` will need (core/project/validation.h "run needs").
+constexpr const char* kNoFocal =
+    "no focal length (f_px is %1): run needs one; set it with aerotri-cli new --sensor "
+    "f_mm=F,pixel_um=P or --sensor f_px=F, or \"f_px\" of this sensor in project.json";
+constexpr const char* kGpsNoAttitude =
+    "%1 of %2 images with GPS have no attitude (e.g. '%3'): run leaves them out (no measured "
+    "pose); add roll/pitch/yaw columns to the poses CSV (aerotri-cli new --poses CSV --attitude "
+    "ypr-camera|rpy|opk), or create the project with aerotri-cli new, which derives priors from "
+    "XMP gimbal angles or the strip heading";
+constexpr const char* kNoGroundHeight =
+    "neither a DEM nor a ground height: run estimates the ground height from the first matches; "
+    "to set it: aerotri-cli new --ground-height H or \"ground_plane_height\" in project.json";
 }  // namespace text
 
 std::string Num(double v) {
@@ -172,7 +184,8 @@ const std::vector<std::string_view>& ProblemTexts() {
       kGpsTransform,   kGpsSigma,     kAttitudeSigma,   kPointSigma,     kNoAngles,
       kAngleNaN,       kAngleRange,   kDuplicatePoint,  kCoordinatesNaN, kCpOneObservation,
       kCpObservations, kGcpUnused,    kUnknownImage,    kObservedTwice,  kPixelNaN,
-      kSigmaPx,        kPixelOutside, kCoverageFailed};
+      kSigmaPx,        kPixelOutside, kCoverageFailed,  kNoFocal,        kGpsNoAttitude,
+      kNoGroundHeight};
   return all;
 }
 
@@ -210,7 +223,10 @@ std::vector<Problem> ValidateProject(const Project& project, const ValidationOpt
   for (const Sensor& s : project.sensors) {
     if (s.id.empty()) c.Error("sensor", s.id, text::kEmptyId);
     if (!sensor_ids.insert(s.id).second) c.Error("sensor", s.id, text::kDuplicateSensor);
-    for (const auto& p : s.intrinsics.Check()) c.Error("sensor", s.id, text::kVerbatim, {p});
+    for (const auto& p : s.intrinsics.Check())
+      if (!(std::isnan(s.intrinsics.f) && p.rfind("f_px", 0) == 0))  // named with its fix below
+        c.Error("sensor", s.id, text::kVerbatim, {p});
+    if (std::isnan(s.intrinsics.f)) c.Error("sensor", s.id, text::kNoFocal, {Num(s.intrinsics.f)});
   }
 
   // ---- images
@@ -284,6 +300,32 @@ std::vector<Problem> ValidateProject(const Project& project, const ValidationOpt
     }
     if (im.attitude) CheckAttitude(c, im);
   }
+
+  // ---- what run needs: a measured pose (GPS + attitude) per image
+  {
+    int with_gps = 0, without_attitude = 0, posed = 0;
+    std::string example;
+    for (const Image& im : project.images) {
+      if (!im.gps) continue;
+      ++with_gps;
+      if (im.attitude) {
+        ++posed;
+      } else if (++without_attitude == 1) {
+        example = im.name;
+      }
+    }
+    if (without_attitude > 0) {
+      // Without any measured pose run has no block to start from: an error then.
+      const std::vector<std::string> args = {std::to_string(without_attitude),
+                                             std::to_string(with_gps), example};
+      if (posed == 0)
+        c.Error("project", "", text::kGpsNoAttitude, args);
+      else
+        c.Warning("project", "", text::kGpsNoAttitude, args);
+    }
+  }
+  if (!project.images.empty() && !project.dem && !project.ground_plane_height)
+    c.Warning("project", "", text::kNoGroundHeight);
 
   // ---- control points
   std::map<std::string, int> point_count;

@@ -14,6 +14,10 @@
 //    observations (warning: it is unused), observations naming an unknown image, lying outside
 //    their image, observing the same image twice, or with sigma_px <= 0;
 //  - DEM: file missing or unreadable; coverage through ValidationOptions::dem_coverage.
+//  - what `run` will need, with the fix in the message ("run needs"): a sensor without focal
+//    length (error); images with GPS but no attitude (warning; an error when no image has one,
+//    as run then has no measured pose at all); neither a DEM nor a ground plane height (warning:
+//    run estimates the height from the first matches).
 
 #include <functional>
 #include <string>

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
 
@@ -47,6 +48,7 @@ struct Fixture {
     c.observations = {Observation{"IMG_2.tif", {30, 30}, 1.0},
                       Observation{"IMG_3.tif", {40, 40}, 1.0}};
     p.control_points = {g, c};
+    p.ground_plane_height = 180.0;  // run needs a scene height (or a DEM)
   }
 };
 
@@ -156,6 +158,68 @@ TEST(Validation, WarningsDoNotBlock) {
   EXPECT_EQ(problems[0].ToString(), "warning: image 'IMG_1.tif': no GPS position");
   EXPECT_EQ(problems[1].ToString(),
             "warning: control point 'G1': GCP has no observations and is unused");
+}
+
+// What `run` will need and does not have: each is named with its fix; a warning where run can
+// proceed, an error where it cannot.
+TEST(Validation, RunNeedsAreNamedWithTheirFix) {
+  {
+    Fixture f;
+    f.p.images[1].attitude.reset();
+    f.p.images[2].attitude.reset();
+    const auto problems = ValidateProject(f.p);
+    EXPECT_FALSE(HasErrors(problems)) << Dump(problems);
+    ASSERT_EQ(problems.size(), 1u) << Dump(problems);
+    EXPECT_EQ(problems[0].ToString().rfind(
+                  "warning: project: 2 of 3 images with GPS have no attitude (e.g. 'IMG_2.tif'): "
+                  "run leaves them out (no measured pose); add roll/pitch/yaw columns to the "
+                  "poses CSV (aerotri-cli new --poses CSV --attitude ypr-camera|rpy|opk)",
+                  0),
+              0u)
+        << problems[0].ToString();
+    EXPECT_EQ(FormatProblemText(problems[0].text, problems[0].args), problems[0].message);
+    // No image with an attitude at all: run has no block to start from.
+    f.p.images[0].attitude.reset();
+    const auto errors = Errors(ValidateProject(f.p));
+    ASSERT_EQ(errors.size(), 1u) << Dump(errors);
+    EXPECT_EQ(errors[0].ToString().rfind("error: project: 3 of 3 images with GPS have no", 0), 0u);
+    // Images without GPS are reported as such, not twice.
+    f.p.images[0].gps.reset();
+    EXPECT_EQ(Errors(ValidateProject(f.p))[0].args[0], "2");
+  }
+  {
+    Fixture f;
+    f.p.ground_plane_height.reset();
+    const auto problems = ValidateProject(f.p);
+    ASSERT_EQ(problems.size(), 1u) << Dump(problems);
+    EXPECT_EQ(problems[0].ToString(),
+              "warning: project: neither a DEM nor a ground height: run estimates the ground "
+              "height from the first matches; to set it: aerotri-cli new --ground-height H or "
+              "\"ground_plane_height\" in project.json");
+    // A DEM is a ground height (the DEM's file checks are off here: no DEM file is needed).
+    f.p.dem = DemRef{"dem.tif", DemRef::Vertical::kEgm96};
+    ValidationOptions o;
+    o.check_dem_file = false;
+    EXPECT_TRUE(ValidateProject(f.p, o).empty()) << Dump(ValidateProject(f.p, o));
+  }
+  {
+    // A sensor without focal length (null f_px in project.json): one error with the fix, not
+    // also Intrinsics::Check's "f_px must be a finite number".
+    Fixture f;
+    f.p.sensors[0].intrinsics.f = kNaN;
+    const auto errors = Errors(ValidateProject(f.p));
+    ASSERT_EQ(errors.size(), 1u) << Dump(errors);
+    EXPECT_EQ(errors[0].ToString(),
+              "error: sensor 'cam0': no focal length (f_px is null/NaN): run needs one; set it "
+              "with aerotri-cli new --sensor f_mm=F,pixel_um=P or --sensor f_px=F, or \"f_px\" "
+              "of this sensor in project.json");
+  }
+  const auto& texts = ProblemTexts();
+  for (const char* t : {"no focal length (f_px is %1)", "%1 of %2 images with GPS have no",
+                        "neither a DEM nor a ground height"})
+    EXPECT_TRUE(std::any_of(texts.begin(), texts.end(), [&](std::string_view x) {
+      return x.rfind(t, 0) == 0;
+    })) << t;
 }
 
 TEST(Validation, FileChecksCanBeSkippedAndDemCoverageHookIsCalled) {
