@@ -1,4 +1,4 @@
-// aerotri-cli new PROJECT --images DIR [--poses CSV --poses-crs CRS --attitude rpy|opk]
+// aerotri-cli new PROJECT --images DIR [--poses CSV --poses-crs CRS --attitude rpy|opk|ypr-camera]
 //     [--sensor f_mm=F,pixel_um=P | --sensor f_px=F] [--control FILE [--control-crs CRS]]
 //     [--dem FILE --dem-vertical egm96|ellipsoidal] [--crs CRS] [--force]
 // Builds a project headless from the importers (core/project/new_project.h), saves it and
@@ -18,7 +18,7 @@ namespace aerotri::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "new PROJECT --images DIR [--poses CSV --poses-crs CRS --attitude rpy|opk] "
+    "new PROJECT --images DIR [--poses CSV --poses-crs CRS --attitude rpy|opk|ypr-camera] "
     "[--sensor f_mm=F,pixel_um=P | --sensor f_px=F] [--control FILE [--control-crs CRS]] "
     "[--dem FILE --dem-vertical egm96|ellipsoidal] [--crs CRS] [--force]";
 

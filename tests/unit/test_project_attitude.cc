@@ -462,3 +462,43 @@ TEST(StripHeading, StatedGimbalPitchAndBadOptions) {
   EXPECT_CONTAINS(ErrorOf([&] { DeriveMissingAttitudes(p, o, Progress::Null()); }),
                   "strip_pitch_deg");
 }
+
+// ------------------------------------------------------------------ project.json "source"
+
+TEST(AttitudeSource, RoundTripsThroughProjectJsonAndOldFilesRead) {
+  TempDir tmp;
+  Project p;
+  p.crs = "EPSG:32651";
+  Image im;
+  im.name = "DJI_0001.JPG";
+  im.sensor = "cam0";
+  im.gps = GpsFix{{292746.19, 2731093.469, 186.56}, {5, 5, 10}};
+  im.attitude = AttitudeFix{};
+  im.attitude->opk = OmegaPhiKappa{-2.2, -29.9, -94.3};
+  im.attitude->sigma_deg = {2, 2, 3};
+  im.attitude->source = "xmp-dji";
+  p.images.push_back(im);
+  im.name = "DJI_0002.JPG";
+  im.attitude->source.clear();  // not recorded: no key written
+  p.images.push_back(im);
+  const fs::path file = tmp.path() / "project.json";
+  SaveProject(p, file);
+  std::ifstream in(file);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_CONTAINS(text, "\"source\": \"xmp-dji\"");
+  EXPECT_EQ(text.find("\"source\"", text.find("DJI_0002")), std::string::npos);
+  const Project back = LoadProject(file);
+  EXPECT_EQ(back.images[0].attitude->source, "xmp-dji");
+  EXPECT_EQ(back.images[1].attitude->source, "");
+  EXPECT_EQ(back.images, p.images);
+  // A file written before "source" existed reads as before; a wrong type names its JSON path.
+  const std::string old_file = R"({"format": "aerotri-project", "version": 1, "crs": "EPSG:32651",
+    "images": [{"name": "a.JPG", "attitude": {"roll": 0, "pitch": 30, "heading": 92.9}}]})";
+  const Project old = ParseProject(old_file, tmp.path() / "old.json");
+  ASSERT_TRUE(old.images[0].attitude && old.images[0].attitude->rph);
+  EXPECT_EQ(old.images[0].attitude->source, "");
+  std::string bad = old_file;
+  bad.replace(bad.find("\"heading\": 92.9"), 15, "\"heading\": 92.9, \"source\": 7");
+  EXPECT_CONTAINS(ErrorOf([&] { ParseProject(bad, tmp.path() / "bad.json"); }),
+                  "images[0].attitude.source");
+}

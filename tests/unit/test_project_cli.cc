@@ -157,7 +157,9 @@ TEST(CliNew, GpsAndFocalLengthFromExif) {
   EXPECT_NEAR(p.images[1].gps->xyz.x(), u.easting, 1e-2);
   EXPECT_NEAR(p.images[1].gps->xyz.y(), u.northing, 1e-2);
   EXPECT_NEAR(p.images[1].gps->xyz.z(), 450.0 + geo::Egm96Undulation(47.505, 9.0), 1e-2);
-  EXPECT_FALSE(p.images[1].attitude.has_value());
+  // No attitude in the files: `new` derives a strip-heading prior (derive_attitude.h).
+  ASSERT_TRUE(p.images[1].attitude.has_value());
+  EXPECT_EQ(p.images[1].attitude->source, "strip-heading");
 }
 
 TEST(CliNew, BadInputExitsOneNamingFileLineAndField) {
