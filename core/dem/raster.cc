@@ -302,25 +302,12 @@ std::string VerticalHint(GDALDataset& ds) {
   return {};
 }
 
-// Samples of a native window, bilinear between pixel centres, clamped at the window edges.
+// Samples of a native window (full-raster pixel indices c0.., r0..).
 struct Window {
   int c0 = 0, r0 = 0, cols = 0, rows = 0;
   std::vector<double> v;
 
   double At(int c, int r) const { return v[static_cast<size_t>(r) * cols + c]; }
-  // (col, row) in full-raster pixel indices. *outside is set when clamping was needed.
-  double Bilinear(double col, double row, bool* outside) const {
-    double u = col - c0, w = row - r0;
-    const double eps = 1e-9;
-    if (u < -eps || w < -eps || u > cols - 1 + eps || w > rows - 1 + eps) *outside = true;
-    u = std::clamp(u, 0.0, cols - 1.0);
-    w = std::clamp(w, 0.0, rows - 1.0);
-    const int i = std::min(static_cast<int>(u), cols - 2);
-    const int j = std::min(static_cast<int>(w), rows - 2);
-    const double fu = u - i, fw = w - j;
-    return (1 - fw) * ((1 - fu) * At(i, j) + fu * At(i + 1, j)) +
-           fw * ((1 - fu) * At(i, j + 1) + fu * At(i + 1, j + 1));
-  }
 };
 
 std::string LatLonRange(const Eigen::AlignedBox2d& latlon) {
@@ -984,22 +971,39 @@ DemGrid LoadDem(const std::string& path, std::optional<VerticalDatum> vertical,
                " of the region) by interpolation");
   }
 
-  // Ellipsoidal height of the DEM surface at a native pixel position; *covered tells real DEM
-  // (all samples of the bilinear cell valid or filled holes, inside the raster) from plane.
-  auto height_at = [&](const Eigen::Vector2d& px, bool* covered) {
-    if (!InRaster(d, px) && plane) {
-      *covered = false;
-      return plane->At(px.x(), px.y());
+  // Ellipsoidal height of the DEM surface at a native pixel position, bilinear between samples;
+  // samples beyond the raster are the plane (so the surface stays continuous across its edge).
+  // *covered: every sample of the bilinear cell is real DEM (valid or a filled hole).
+  auto sample = [&](int ci, int rj, bool* real) {
+    if (ci < 0 || rj < 0 || ci >= d.width || rj >= d.height) {
+      *real = false;
+      if (plane) return plane->At(ci, rj);
     }
-    bool clamped = false;
-    const double h = w.Bilinear(px.x(), px.y(), &clamped);
-    const double u = std::clamp(px.x() - w.c0, 0.0, w.cols - 1.0);
-    const double v = std::clamp(px.y() - w.r0, 0.0, w.rows - 1.0);
-    const int i = std::min(static_cast<int>(u), w.cols - 2);
-    const int j = std::min(static_cast<int>(v), w.rows - 2);
-    auto L = [&](int a, int b) { return label[static_cast<size_t>(b) * w.cols + a]; };
-    *covered = InRaster(d, px) && L(i, j) != kExterior && L(i + 1, j) != kExterior &&
-               L(i, j + 1) != kExterior && L(i + 1, j + 1) != kExterior;
+    const int a = std::clamp(ci - w.c0, 0, w.cols - 1), b = std::clamp(rj - w.r0, 0, w.rows - 1);
+    if (ci >= 0 && rj >= 0 && ci < d.width && rj < d.height)
+      *real = label[static_cast<size_t>(b) * w.cols + a] != kExterior;
+    return w.At(a, b);
+  };
+  auto height_at = [&](const Eigen::Vector2d& px, bool* covered) {
+    int i, j;
+    double fu, fv;
+    if (InRaster(d, px)) {
+      const double u = std::clamp(px.x(), 0.0, d.width - 1.0);
+      const double v = std::clamp(px.y(), 0.0, d.height - 1.0);
+      i = std::min(static_cast<int>(u), d.width - 2);
+      j = std::min(static_cast<int>(v), d.height - 2);
+      fu = u - i;
+      fv = v - j;
+    } else {
+      i = static_cast<int>(std::floor(px.x()));
+      j = static_cast<int>(std::floor(px.y()));
+      fu = px.x() - i;
+      fv = px.y() - j;
+    }
+    bool r00 = true, r10 = true, r01 = true, r11 = true;
+    const double h = (1 - fv) * ((1 - fu) * sample(i, j, &r00) + fu * sample(i + 1, j, &r10)) +
+                     fv * ((1 - fu) * sample(i, j + 1, &r01) + fu * sample(i + 1, j + 1, &r11));
+    *covered = r00 && r10 && r01 && r11;
     return h;
   };
 
