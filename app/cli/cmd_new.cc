@@ -1,6 +1,6 @@
 // aerotri-cli new PROJECT --images DIR [--poses CSV --poses-crs CRS --attitude rpy|opk|ypr-camera]
 //     [--sensor f_mm=F,pixel_um=P | --sensor f_px=F] [--control FILE [--control-crs CRS]]
-//     [--dem FILE --dem-vertical egm96|ellipsoidal] [--crs CRS] [--force]
+//     [--dem FILE --dem-vertical egm96|ellipsoidal] [--ground-height H] [--crs CRS] [--force]
 // Builds a project headless from the importers (core/project/new_project.h), saves it and
 // prints the validation problems (as `check` would). Exit 0 even with validation problems:
 // the project was created; `check` decides whether it can run.
@@ -20,7 +20,7 @@ namespace {
 constexpr const char* kUsage =
     "new PROJECT --images DIR [--poses CSV --poses-crs CRS --attitude rpy|opk|ypr-camera] "
     "[--sensor f_mm=F,pixel_um=P | --sensor f_px=F] [--control FILE [--control-crs CRS]] "
-    "[--dem FILE --dem-vertical egm96|ellipsoidal] [--crs CRS] [--force]";
+    "[--dem FILE --dem-vertical egm96|ellipsoidal] [--ground-height H] [--crs CRS] [--force]";
 
 // "f_mm=35,pixel_um=4.6" or "f_px=7600".
 void ParseSensor(const std::string& text, NewProjectOptions& o) {
@@ -46,7 +46,7 @@ void ParseSensor(const std::string& text, NewProjectOptions& o) {
 int RunNew(const Argv& argv, Progress& progress) {
   Args args("new", argv,
             {"images", "poses", "poses-crs", "attitude", "sensor", "control", "control-crs", "dem",
-             "dem-vertical", "crs"},
+             "dem-vertical", "crs", "ground-height"},
             {"force"});
   args.RequirePositional(1, kUsage);
   NewProjectOptions o;
@@ -73,6 +73,12 @@ int RunNew(const Argv& argv, Progress& progress) {
       throw InputError("aerotri-cli new: --dem-vertical '" + *v + "' is not egm96 or ellipsoidal");
   }
   o.crs = args.GetOr("crs", "");
+  if (auto v = args.Get("ground-height")) {
+    o.ground_plane_height = ParseFiniteDouble(*v);
+    if (!o.ground_plane_height)
+      throw InputError("aerotri-cli new: --ground-height '" + *v +
+                       "' is not a finite number (metres, project CRS heights)");
+  }
 
   auto build = progress.Sub(0.0, 0.8, "new");
   const Project project = CreateProject(o, *build);

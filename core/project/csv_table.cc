@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <optional>
 
 #include "core/util/strings.h"
 
@@ -11,9 +12,48 @@ namespace aerotri::internal {
 
 namespace {
 
-// Splits one line on `sep` (0 = whitespace), honouring double quotes ("a,b" and "" escapes).
-std::vector<std::string> SplitLine(const std::string& line, char sep) {
-  if (sep == 0) return SplitWhitespace(line);
+// Whitespace-separated fields, each optionally in double or single quotes, as OpenDroneMap
+// writes them: odm_lla_rpy.csv has "dji fc6310r 5472 3648 brown 0.6666", odm_xyz_opk.csv
+// 'filename' 'x' ... A doubled quote inside a quoted field is one quote. nullopt for an
+// unterminated quote.
+std::optional<std::vector<std::string>> SplitWhitespaceQuoted(const std::string& line) {
+  std::vector<std::string> out;
+  const auto space = [](char c) { return c == ' ' || c == '\t'; };
+  size_t i = 0;
+  while (true) {
+    while (i < line.size() && space(line[i])) ++i;
+    if (i >= line.size()) break;
+    std::string field;
+    if (line[i] == '"' || line[i] == '\'') {
+      const char q = line[i++];
+      bool closed = false;
+      while (i < line.size()) {
+        if (line[i] == q && i + 1 < line.size() && line[i + 1] == q) {
+          field += q;
+          i += 2;
+        } else if (line[i] == q) {
+          ++i;
+          closed = true;
+          break;
+        } else {
+          field += line[i++];
+        }
+      }
+      if (!closed) return std::nullopt;
+      // A quoted field ends at the closing quote; text glued to it continues the field.
+      while (i < line.size() && !space(line[i])) field += line[i++];
+    } else {
+      while (i < line.size() && !space(line[i])) field += line[i++];
+    }
+    out.push_back(Trim(field));
+  }
+  return out;
+}
+
+// Splits one line on `sep` (0 = whitespace, with quotes as above), honouring double quotes
+// ("a,b" and "" escapes). nullopt for an unterminated quote in a whitespace-separated line.
+std::optional<std::vector<std::string>> SplitLine(const std::string& line, char sep) {
+  if (sep == 0) return SplitWhitespaceQuoted(line);
   std::vector<std::string> out;
   std::string field;
   bool quoted = false;
@@ -72,6 +112,13 @@ CsvTable CsvTable::Read(const std::filesystem::path& file,
   std::string line, last_comment;
   int n = 0, last_comment_line = 0;
   char sep = 0;
+  const auto split = [&](const std::string& text, char separator) {
+    auto fields = SplitLine(text, separator);
+    if (!fields)
+      throw InputError(Location{t.file_, n, ""},
+                       "unterminated quote (a field opened with \" or ' is not closed)");
+    return *fields;
+  };
   while (std::getline(in, line)) {
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -84,19 +131,20 @@ CsvTable CsvTable::Read(const std::filesystem::path& file,
     }
     if (t.header_line_ == 0) {
       sep = DetectSeparator(trimmed);
-      t.header_ = SplitLine(trimmed, sep);
+      t.header_ = split(trimmed, sep);
       t.header_line_ = n;
       if (header_words.empty() || HasHeaderWord(t.header_, header_words) || last_comment.empty())
         continue;
       const char comment_sep = DetectSeparator(last_comment);
-      std::vector<std::string> commented = SplitLine(last_comment, comment_sep);
+      std::vector<std::string> commented =
+          SplitLine(last_comment, comment_sep).value_or(std::vector<std::string>{});
       if (!HasHeaderWord(commented, header_words)) continue;
       // The commented header; this line is the first data row.
       sep = comment_sep;
       t.header_ = std::move(commented);
       t.header_line_ = last_comment_line;
     }
-    CsvRow row{n, SplitLine(trimmed, sep)};
+    CsvRow row{n, split(trimmed, sep)};
     if (row.fields.size() != t.header_.size())
       throw InputError(Location{t.file_, n, ""}, "expected " + std::to_string(t.header_.size()) +
                                                      " fields as in the header (line " +

@@ -2,8 +2,10 @@
 // Internal to core/project: a small delimited-text reader for the importers. Not a public API.
 //
 // Accepts ',', ';' or tab separated files (the separator is detected from the header line; a
-// header without any of them is split on whitespace), optional double quotes around fields, a
-// UTF-8 byte-order mark, '#' comment lines and blank lines. Column names are matched
+// header without any of them is split on whitespace), optional double quotes around fields
+// (and, in whitespace-separated files, single quotes too, as OpenDroneMap writes
+// odm_xyz_opk.csv; quoted fields may hold spaces), a UTF-8 byte-order mark, '#' comment lines
+// and blank lines. Column names are matched
 // case-insensitively against alias lists.
 
 #include <filesystem>

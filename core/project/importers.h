@@ -115,14 +115,39 @@ struct ExifGps {
 // if the file cannot be read or a tag is malformed.
 std::optional<ExifGps> ReadExifGps(const std::filesystem::path& image);
 
-// Focal length from EXIF, when present: FocalLength (mm) with FocalPlaneXResolution/
-// ResolutionUnit gives pixels exactly; otherwise FocalLengthIn35mmFilm gives an approximation.
+// Focal-length tags of an image's EXIF. Read with exiv2 and, where exiv2 finds no EXIF (a TIFF
+// written by GDAL keeps it in its GDAL_METADATA tag), from GDAL's EXIF_* metadata; the same
+// holds for ReadExifGps.
 struct ExifFocal {
-  std::optional<double> f_mm;
-  std::optional<double> f_px;       // from focal-plane resolution (exact)
-  std::optional<double> f_35mm_mm;  // 35 mm equivalent
+  std::optional<double> f_mm;       // FocalLength
+  std::optional<double> px_per_mm;  // FocalPlaneXResolution / FocalPlaneResolutionUnit
+  std::optional<double> f_px;       // f_mm * px_per_mm: pixels of the camera's own image size
+  std::optional<double> f_35mm_mm;  // FocalLengthIn35mmFilm
+  std::optional<int> exif_width, exif_height;  // PixelXDimension, PixelYDimension
+  std::string make, model;                     // Make, Model (trimmed)
 };
 ExifFocal ReadExifFocal(const std::filesystem::path& image);
+
+struct ImageSize;  // image files section below
+
+// A focal length in pixels and the rule that gave it (for the log).
+struct FocalFromExif {
+  double f_px = 0.0;
+  std::string rule;
+};
+// The focal length in pixels of an image stored at `size`, by the first rule that applies:
+//  1. FocalLength x FocalPlaneXResolution, scaled by stored / camera long side when the frame
+//     was resized after capture (camera size: PixelX/YDimension, else the focal-plane
+//     resolution times the known sensor width);
+//  2. FocalLengthIn35mmFilm as the diagonal field of view of a 36 x 24 mm frame:
+//     f_px = f35 * hypot(width, height) / hypot(36, 24) (see the comment in the code for why
+//     the diagonal and not the width);
+//  3. FocalLength / KnownSensorWidthMm(Make, Model) x the stored long side.
+// nullopt when none applies.
+std::optional<FocalFromExif> FocalLengthFromExif(const ExifFocal& exif, const ImageSize& size);
+// Sensor width in mm (the long side) of common survey cameras by EXIF Make and Model
+// (case-insensitive), e.g. DJI FC6310R -> 13.2; nullopt for cameras not in the table.
+std::optional<double> KnownSensorWidthMm(const std::string& make, const std::string& model);
 
 // Sets the GPS of every project image that has none from its EXIF, transformed from
 // EPSG:4326+5773 (lat, lon, EGM96 height) to the project CRS; images without EXIF altitude are

@@ -1,7 +1,9 @@
 #include "core/project/new_project.h"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
+#include <set>
 
 #include "core/geo/crs.h"
 #include "core/project/derive_attitude.h"
@@ -30,6 +32,8 @@ std::vector<std::string> NewProjectOptions::Check() const {
   if (!dem && dem_vertical) p.push_back("--dem-vertical without --dem");
   for (int i = 0; i < 3; ++i)
     if (!(exif_sigma_m[i] > 0)) p.push_back("exif_sigma_m must be positive");
+  if (ground_plane_height && !std::isfinite(*ground_plane_height))
+    p.push_back("--ground-height must be a finite number");
   return p;
 }
 
@@ -47,17 +51,16 @@ Intrinsics SensorFor(const NewProjectOptions& o, const ImageSize& size, const fs
   if (o.f_px) return Intrinsics::Ideal(size.width, size.height, *o.f_px);
   if (o.f_mm) return Intrinsics::FromMillimetres(size.width, size.height, *o.f_mm, *o.pixel_um);
   const ExifFocal f = ReadExifFocal(sample);
-  if (f.f_px) {
-    LogInfo(sample.string() + ": focal length " + std::to_string(*f.f_px) +
-            " px from EXIF FocalLength and FocalPlaneXResolution");
-    return Intrinsics::Ideal(size.width, size.height, *f.f_px);
-  }
-  if (f.f_35mm_mm) {
-    // 35 mm equivalent: the same diagonal field of view as a 36 x 24 mm frame.
-    const double f_px = *f.f_35mm_mm * std::hypot(size.width, size.height) / std::hypot(36.0, 24.0);
-    LogWarning(sample.string() + ": focal length " + std::to_string(f_px) +
-               " px approximated from EXIF FocalLengthIn35mmFilm; give --sensor for accuracy");
-    return Intrinsics::Ideal(size.width, size.height, f_px);
+  if (const auto focal = FocalLengthFromExif(f, size)) {
+    char f_px[32];
+    std::snprintf(f_px, sizeof f_px, "%.1f", focal->f_px);
+    const std::string line = sample.string() + ": focal length " + f_px + " px from " + focal->rule;
+    // Only the focal-plane resolution is a measurement; the others are nominal values.
+    if (f.f_px)
+      LogInfo(line);
+    else
+      LogWarning(line + "; give --sensor for accuracy");
+    return Intrinsics::Ideal(size.width, size.height, focal->f_px);
   }
   throw InputError(Location{sample.string(), 0, "sensor"},
                    "no focal length in EXIF; give --sensor f_mm=F,pixel_um=P or --sensor f_px=F");
@@ -71,8 +74,11 @@ Project CreateProject(const NewProjectOptions& o, Progress& progress) {
     for (size_t i = 0; i < problems.size(); ++i) m += (i ? "; " : "") + problems[i];
     throw InputError(m);
   }
+  // The project file's folder may not exist yet (`new sub/project.json`), and a path relative to
+  // it ("../images/a.tif") cannot be opened through a missing folder. So the importers see the
+  // image paths as listed (p.file stays empty until the end) and the paths are made relative
+  // to the project's folder last.
   Project p;
-  p.file = o.project_file;
   const fs::path project_dir =
       o.project_file.parent_path().empty() ? fs::path(".") : o.project_file.parent_path();
 
@@ -93,7 +99,7 @@ Project CreateProject(const NewProjectOptions& o, Progress& progress) {
     }
     Image im;
     im.name = files[i].filename().string();
-    im.path = RelativeTo(files[i], project_dir);
+    im.path = files[i].string();
     im.sensor = it->second;
     p.images.push_back(std::move(im));
   }
@@ -112,6 +118,18 @@ Project CreateProject(const NewProjectOptions& o, Progress& progress) {
       p.crs = geo::DescribeCrs(geo::ExpandCrsShorthand(o.crs)).definition;
     }
     TransformPoses(table, p.crs);
+    // Sensors come from the image sizes (cam0, ...). A camera column that names none of them is
+    // another program's camera description (ODM: "dji fc6310r 5472 3648 brown 0.6666"), not a
+    // sensor id: it is ignored, with a warning, rather than leaving images on a missing sensor.
+    std::set<std::string> ignored;
+    for (PoseRecord& r : table.rows) {
+      if (r.sensor.empty() || p.FindSensor(r.sensor)) continue;
+      if (ignored.insert(r.sensor).second)
+        LogWarning(table.file + ":" + std::to_string(r.line) + ": camera '" + r.sensor +
+                   "' is not a sensor of the new project (sensors come from the image sizes); "
+                   "ignored");
+      r.sensor.clear();
+    }
     const int n = ApplyPoses(table, p);
     LogInfo(o.poses_csv->string() + ": poses for " + std::to_string(n) + " of " +
             std::to_string(p.images.size()) + " images");
@@ -152,6 +170,9 @@ Project CreateProject(const NewProjectOptions& o, Progress& progress) {
     ReadImageSize(*o.dem);  // GDAL must be able to open it
     p.dem = DemRef{RelativeTo(*o.dem, project_dir), *o.dem_vertical};
   }
+  p.ground_plane_height = o.ground_plane_height;
+  p.file = o.project_file;
+  for (Image& im : p.images) im.path = RelativeTo(im.path, project_dir);
   progress.Report(1.0, "project created");
   return p;
 }

@@ -37,6 +37,9 @@ struct NewProjectOptions {
   std::optional<DemRef::Vertical> dem_vertical;
   // Project CRS; empty = the WGS84 UTM zone of the block centre, ellipsoidal heights.
   std::string crs;
+  // Height of the ground plane (project CRS heights, metres): the scene where there is no DEM
+  // (project.json "ground_plane_height", DESIGN.md §4). nullopt: not set.
+  std::optional<double> ground_plane_height;
   // Sigma of EXIF GPS positions (consumer receivers), metres.
   Eigen::Vector3d exif_sigma_m{5.0, 5.0, 10.0};
   // Attitude priors for images that have GPS but no attitude: XMP gimbal angles, else the

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/geo/geodesy.h"
+#include "core/project/importers.h"
 #include "core/project/project.h"
 #include "tests/support/run_cli.h"
 #include "tests/unit/test_project_util.h"
@@ -162,6 +163,73 @@ TEST(CliNew, GpsAndFocalLengthFromExif) {
   EXPECT_EQ(p.images[1].attitude->source, "strip-heading");
 }
 
+TEST(CliNew, RealDjiTiffFramesIntoAFolderThatDoesNotExistYet) {
+  // The shared Phantom 4 RTK frames (JPEG-in-TIFF, EXIF kept in GDAL's metadata, cut down 4x),
+  // no --poses, no --sensor, and the project in a new sub folder: "image file not found" and
+  // "no poses" before.
+  const fs::path miaoli = fs::path(AEROTRI_SHARED_DIR) / "data/real/uav_oblique_miaoli";
+  TempDir tmp;
+  const fs::path project = tmp.path() / "sub" / "deeper" / "project.json";
+  const auto r =
+      RunCli("new " + Q(project) + " --images " + Q(miaoli / "images") + " --ground-height 80.5");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const Project p = LoadProject(project);
+  EXPECT_EQ(p.crs, "EPSG:32651");  // 120.95 E
+  ASSERT_TRUE(p.ground_plane_height.has_value());
+  EXPECT_EQ(*p.ground_plane_height, 80.5);
+  // Focal length from FocalLengthIn35mmFilm (24 mm), logged with its rule; OpenSfM's
+  // self-calibration of the same block: 0.66646 x 1368 = 911.7 px.
+  ASSERT_EQ(p.sensors.size(), 1u);
+  EXPECT_NEAR(p.sensors[0].intrinsics.f, 911.7, 0.02 * 911.7);
+  EXPECT_NE(r.out.find("px from EXIF FocalLengthIn35mmFilm"), std::string::npos) << r.out;
+  // EXIF GPS of every frame; ODM's reading of the same EXIF and GeographicLib's UTM as reference.
+  PoseCsvOptions o;
+  o.crs = "egm96";
+  const PoseTable odm = ReadPoseCsv(miaoli / "odm_lla_rpy.csv", o);
+  ASSERT_EQ(p.images.size(), 4u);
+  for (const PoseRecord& row : odm.rows) {
+    const Image* im = p.FindImage(row.name);
+    ASSERT_TRUE(im && im->gps) << row.name;
+    EXPECT_TRUE(fs::exists(p.Resolve(im->path))) << im->path;
+    const geo::UtmResult u = geo::ToUtm(row.gps.xyz.y(), row.gps.xyz.x());
+    EXPECT_NEAR(im->gps->xyz.x(), u.easting, 0.005) << row.name;
+    EXPECT_NEAR(im->gps->xyz.y(), u.northing, 0.005) << row.name;
+  }
+}
+
+TEST(CliNew, OdmOpkCsvWithAnEsriPrjAsItsCrs) {
+  // odm_xyz_opk.csv ('single quoted', names without extension, ODM's camera id in a column) in
+  // UTM 51N given as the .prj ArcGIS writes.
+  const fs::path miaoli = fs::path(AEROTRI_SHARED_DIR) / "data/real/uav_oblique_miaoli";
+  TempDir tmp;
+  WriteText(tmp.path() / "block.prj",
+            "PROJCS[\"WGS_1984_UTM_Zone_51N\",GEOGCS[\"GCS_WGS_1984\",DATUM[\"D_WGS_1984\","
+            "SPHEROID[\"WGS_1984\",6378137.0,298.257223563]],PRIMEM[\"Greenwich\",0.0],"
+            "UNIT[\"Degree\",0.0174532925199433]],PROJECTION[\"Transverse_Mercator\"],"
+            "PARAMETER[\"False_Easting\",500000.0],PARAMETER[\"False_Northing\",0.0],"
+            "PARAMETER[\"Central_Meridian\",123.0],PARAMETER[\"Scale_Factor\",0.9996],"
+            "PARAMETER[\"Latitude_Of_Origin\",0.0],UNIT[\"Meter\",1.0]]");
+  const fs::path project = tmp.path() / "p" / "project.json";
+  const auto r = RunCli("new " + Q(project) + " --images " + Q(miaoli / "images") + " --poses " +
+                        Q(miaoli / "odm_xyz_opk.csv") + " --poses-crs " +
+                        Q(tmp.path() / "block.prj") + " --attitude opk --crs utm51n");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const Project p = LoadProject(project);
+  EXPECT_EQ(p.crs, "EPSG:32651");
+  const Image* im = p.FindImage("100_0005_0142.tif");
+  ASSERT_TRUE(im && im->gps && im->attitude && im->attitude->opk);
+  EXPECT_NEAR(im->gps->xyz.x(), 292710.217, 1e-3);
+  EXPECT_NEAR(im->gps->xyz.y(), 2731048.771, 1e-3);
+  EXPECT_NEAR(im->gps->xyz.z(), 186.446, 1e-3);
+  EXPECT_NEAR(im->attitude->opk->omega_deg, 28.831, 1e-6);  // the same grid: unchanged
+  EXPECT_NEAR(im->attitude->opk->kappa_deg, 1.782, 1e-6);
+  // ODM's camera id is not a sensor of the project: ignored with a warning.
+  EXPECT_EQ(im->sensor, "cam0");
+  EXPECT_NE(r.out.find("camera 'dji fc6310r 5472 3648 brown 0.6666' is not a sensor"),
+            std::string::npos)
+      << r.out;
+}
+
 TEST(CliNew, BadInputExitsOneNamingFileLineAndField) {
   TempDir tmp;
   WriteSurvey(tmp.path());
@@ -178,6 +246,11 @@ TEST(CliNew, BadInputExitsOneNamingFileLineAndField) {
              " --poses-crs EPSG:4326 --dem x.tif");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("--dem-vertical"), std::string::npos) << r.out;
+
+  r = RunCli(base + "--poses " + Q(tmp.path() / "poses.csv") +
+             " --poses-crs EPSG:4326 --ground-height 12m");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("--ground-height '12m'"), std::string::npos) << r.out;
 
   r = RunCli(base + "--poses " + Q(tmp.path() / "poses.csv") +
              " --poses-crs EPSG:4326 --sensor f_px=abc");

@@ -3,9 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <GeographicLib/Constants.hpp>
+#include <GeographicLib/TransverseMercator.hpp>
 #include <cmath>
 #include <exiv2/exiv2.hpp>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "core/geo/crs.h"
 #include "core/geo/geodesy.h"
@@ -436,6 +440,163 @@ TEST(ForeignFormats, MetashapePix4dAndOdmFixtures) {
   EXPECT_EQ(pts[0].observations[0].px, Eigen::Vector2d(1024.0, 767.75));
   EXPECT_EQ(pts[1].id, "cp01");
   EXPECT_NEAR(pts[1].xyz.z(), 182.0, 1e-9);
+}
+
+// ------------------------------------------------------------------ real files as operators have
+// them
+
+namespace {
+
+const fs::path kMiaoli = fs::path(AEROTRI_SHARED_DIR) / "data/real/uav_oblique_miaoli";
+
+// OpenSfM's self-calibrated focal length of the Miaoli camera (reconstruction.json "focal_x",
+// normalised by the larger image side).
+double OpenSfmFocalX() {
+  std::ifstream in(kMiaoli / "reconstruction.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  const size_t at = s.find("\"focal_x\":");
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no focal_x in reconstruction.json";
+    return 0.0;
+  }
+  return std::stod(s.substr(at + 10));
+}
+
+}  // namespace
+
+TEST(PoseCsv, OdmSpaceSeparatedQuotedFiles) {
+  // odm_lla_rpy.csv: space separated, "double quoted" camera ids with spaces, extension in names.
+  PoseCsvOptions o;
+  o.crs = "egm96";
+  const PoseTable lla = ReadPoseCsv(kMiaoli / "odm_lla_rpy.csv", o);
+  ASSERT_EQ(lla.rows.size(), 4u);
+  EXPECT_EQ(lla.rows[0].line, 2);
+  EXPECT_EQ(lla.rows[0].name, "100_0005_0018.tif");
+  EXPECT_EQ(lla.rows[0].gps.xyz, Eigen::Vector3d(120.9517016, 24.68027804, 186.57));
+  EXPECT_EQ(lla.rows[3].gps.xyz, Eigen::Vector3d(120.95135295, 24.67986947, 186.44));
+  EXPECT_EQ(lla.rows[1].sensor, "dji fc6310r 5472 3648 brown 0.6666");
+
+  // odm_xyz_opk.csv: space separated, every field 'single quoted', names without extension.
+  o.crs = "EPSG:32651";
+  o.attitude = AttitudeConvention::kOmegaPhiKappa;
+  PoseTable opk = ReadPoseCsv(kMiaoli / "odm_xyz_opk.csv", o);
+  ASSERT_EQ(opk.rows.size(), 4u);
+  EXPECT_EQ(opk.rows[0].name, "100_0005_0142");
+  EXPECT_EQ(opk.rows[0].gps.xyz, Eigen::Vector3d(292710.217, 2731048.771, 186.446));
+  ASSERT_TRUE(opk.rows[0].attitude && opk.rows[0].attitude->opk);
+  EXPECT_EQ(opk.rows[0].attitude->opk->omega_deg, 28.831);
+  EXPECT_EQ(opk.rows[0].attitude->opk->phi_deg, 0.94);
+  EXPECT_EQ(opk.rows[0].attitude->opk->kappa_deg, 1.782);
+  EXPECT_EQ(opk.rows[3].sensor, "dji fc6310r 5472 3648 brown 0.6666");
+  Project p = ProjectWithImages(
+      {"100_0005_0018.tif", "100_0005_0136.tif", "100_0005_0140.tif", "100_0005_0142.tif"},
+      "EPSG:32651");
+  TransformPoses(opk, p.crs);
+  EXPECT_EQ(ApplyPoses(opk, p), 4);  // stems match the .tif names
+  EXPECT_EQ(p.images[3].gps->xyz, Eigen::Vector3d(292710.217, 2731048.771, 186.446));
+
+  // An unterminated quote is named with its line.
+  TempDir tmp;
+  WriteText(tmp.path() / "odm.csv", "'filename' 'x' 'y' 'z'\n'a' 1 2 3\n'b 4 5 6\n");
+  EXPECT_CONTAINS(ErrorOf([&] { ReadPoseCsv(tmp.path() / "odm.csv", o); }),
+                  "odm.csv:3: unterminated quote");
+}
+
+TEST(PoseCsv, CrsFromAPrjFileWithAProjStringLackingTypeCrs) {
+  // The block's .prj holds a bare PROJ string; this CSV was rejected as "unknown or invalid
+  // coordinate reference system". GeographicLib's Transverse Mercator (k0 = 1) is the reference.
+  TempDir tmp;
+  WriteText(tmp.path() / "block.prj",
+            "+proj=tmerc +lat_0=0 +lon_0=25 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +no_defs\n");
+  const GeographicLib::TransverseMercator tm(GeographicLib::Constants::WGS84_a(),
+                                             GeographicLib::Constants::WGS84_f(), 1.0);
+  double x = 0, y = 0;
+  tm.Forward(25.0, 60.17, 24.94, x, y);  // Helsinki
+  std::ostringstream csv;
+  csv.precision(12);
+  csv << "name,x,y,z\nIMG_1," << x << "," << y << ",150\n";
+  WriteText(tmp.path() / "poses.csv", csv.str());
+  PoseCsvOptions o;
+  o.crs = (tmp.path() / "block.prj").string();
+  PoseTable t = ReadPoseCsv(tmp.path() / "poses.csv", o);
+  TransformPoses(t, geo::kWgs84);
+  EXPECT_NEAR(t.rows[0].gps.xyz.x(), 24.94, 1e-9);
+  EXPECT_NEAR(t.rows[0].gps.xyz.y(), 60.17, 1e-9);
+  EXPECT_NEAR(t.rows[0].gps.xyz.z(), 150.0, 1e-6);
+}
+
+TEST(ExifGps, JpegInTiffFramesThroughGdalMetadata) {
+  // The shared DJI frames were re-encoded by GDAL: their EXIF lives in GDAL's metadata, which
+  // exiv2 does not see. ODM's reading of the same EXIF (odm_lla_rpy.csv) is the reference.
+  PoseCsvOptions o;
+  o.crs = "egm96";
+  const PoseTable odm = ReadPoseCsv(kMiaoli / "odm_lla_rpy.csv", o);
+  ASSERT_EQ(odm.rows.size(), 4u);
+  for (const PoseRecord& r : odm.rows) {
+    const auto g = ReadExifGps(kMiaoli / "images" / r.name);
+    ASSERT_TRUE(g.has_value()) << r.name;
+    // GDAL prints the seconds to 1e-4" (2.8e-8 deg, 3 mm), ODM the degrees to 8 decimals.
+    EXPECT_NEAR(g->lat_deg, r.gps.xyz.y(), 4e-8) << r.name;
+    EXPECT_NEAR(g->lon_deg, r.gps.xyz.x(), 4e-8) << r.name;
+    ASSERT_TRUE(g->altitude_msl.has_value()) << r.name;
+    EXPECT_NEAR(*g->altitude_msl, r.gps.xyz.z(), 0.005) << r.name;  // ODM: 2 decimals
+  }
+}
+
+TEST(ExifFocal, DjiFrameCutDown4xAgreesWithOpenSfm) {
+  const fs::path frame = kMiaoli / "images" / "100_0005_0018.tif";
+  const ImageSize size = ReadImageSize(frame);
+  ASSERT_EQ(size.width, 1368);
+  const double opensfm_px = OpenSfmFocalX() * 1368;  // 911.7 px
+  const ExifFocal f = ReadExifFocal(frame);
+  EXPECT_EQ(f.make, "DJI");
+  EXPECT_EQ(f.model, "FC6310R");
+  ASSERT_TRUE(f.f_mm && f.f_35mm_mm && f.exif_width && f.exif_height);
+  EXPECT_NEAR(*f.f_mm, 8.8, 1e-9);
+  EXPECT_EQ(*f.f_35mm_mm, 24.0);
+  EXPECT_EQ(*f.exif_width, 5472);  // the camera's size; the file is 4x smaller
+  EXPECT_FALSE(f.f_px.has_value());
+
+  // Rule 2: the 35 mm equivalent.
+  auto focal = FocalLengthFromExif(f, size);
+  ASSERT_TRUE(focal.has_value());
+  EXPECT_CONTAINS(focal->rule, "FocalLengthIn35mmFilm");
+  EXPECT_NEAR(focal->f_px, opensfm_px, 0.02 * opensfm_px);
+
+  // Rule 3: FocalLength and the sensor table (1" sensor, 13.2 mm wide).
+  ExifFocal no35 = f;
+  no35.f_35mm_mm.reset();
+  focal = FocalLengthFromExif(no35, size);
+  ASSERT_TRUE(focal.has_value());
+  EXPECT_CONTAINS(focal->rule, "sensor width");
+  EXPECT_NEAR(focal->f_px, 8.8 / 13.2 * 1368, 1e-9);
+  EXPECT_NEAR(focal->f_px, opensfm_px, 0.02 * opensfm_px);
+
+  // Rule 1: a focal-plane resolution is in pixels of the camera's image (5472 px over
+  // 13.2 mm): scaled to the stored 1368 px.
+  ExifFocal plane = f;
+  plane.px_per_mm = 5472 / 13.2;
+  plane.f_px = 8.8 * *plane.px_per_mm;
+  focal = FocalLengthFromExif(plane, size);
+  ASSERT_TRUE(focal.has_value());
+  EXPECT_CONTAINS(focal->rule, "scaled by 0.25");
+  EXPECT_NEAR(focal->f_px, 8.8 * 5472 / 13.2 / 4, 1e-9);
+  // Without PixelX/YDimension the camera's width is the resolution times the known sensor.
+  plane.exif_width.reset();
+  plane.exif_height.reset();
+  EXPECT_NEAR(FocalLengthFromExif(plane, size)->f_px, 8.8 * 5472 / 13.2 / 4, 1e-9);
+
+  // Neither rule: nothing (the caller asks for --sensor).
+  ExifFocal unknown;
+  unknown.f_mm = 8.8;
+  unknown.make = "ACME";
+  unknown.model = "X1";
+  EXPECT_FALSE(FocalLengthFromExif(unknown, size).has_value());
+  EXPECT_EQ(KnownSensorWidthMm(" dji", "fc6310r "), 13.2);
+  EXPECT_EQ(KnownSensorWidthMm("SONY", "ILCE-7RM2"), 35.9);
+  EXPECT_FALSE(KnownSensorWidthMm("DJI", "FC9999").has_value());
 }
 
 // ------------------------------------------------------------------ CreateProject
