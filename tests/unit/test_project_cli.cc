@@ -353,7 +353,7 @@ TEST(CliCheck, DemCoverageOfFootprints) {
     GDALClose(ds);
   }
   fs::create_directories(tmp.path() / "images");
-  for (const char* n : {"IMG_1.tif", "IMG_2.tif"})
+  for (const char* n : {"IMG_1.tif", "IMG_2.tif", "IMG_3.tif"})
     cv::imwrite((tmp.path() / "images" / n).string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(1)));
   auto image = [](const char* name, double e, double n) {
     return std::string(R"({"name": ")") + name + R"(", "path": "images/)" + name +
@@ -365,7 +365,8 @@ TEST(CliCheck, DemCoverageOfFootprints) {
   "sensors": [{"id": "cam0", "width": 64, "height": 48, "f_px": 50}],
   "images": [)") +
                 image("IMG_1.tif", e0 + 500, n0 + 500) + ", " +
-                image("IMG_2.tif", e0 + 5500, n0 + 500) +
+                image("IMG_2.tif", e0 + 5500, n0 + 500) + ", " +
+                image("IMG_3.tif", e0 + 1000, n0 + 500) +
                 R"(], "dem": {"path": "dem.tif", "vertical": "ellipsoidal"},
   "ground_plane_height": 180})");
   const auto r = RunCli("check " + Q(tmp.path() / "project.json"));
@@ -376,4 +377,12 @@ TEST(CliCheck, DemCoverageOfFootprints) {
                 "error: image 'IMG_2.tif': footprint not covered by the DEM dem.tif (5 of", 0),
             0u)
       << errors[0];
+  // IMG_3 straddles the DEM's east edge (x = e0 + 808 .. 1192, last sample centre e0 + 995):
+  // a warning with the fraction of its 9 x 9 footprint samples outside (5 of 9 columns).
+  const auto warnings = LinesStartingWith(r.out, "warning: ");
+  ASSERT_EQ(warnings.size(), 1u) << r.out;
+  EXPECT_EQ(warnings[0],
+            "warning: image 'IMG_3.tif': 56 % of the footprint lies outside the DEM dem.tif (the "
+            "terrain there continues as a plane)")
+      << r.out;
 }
