@@ -218,6 +218,12 @@ std::optional<double> KnownSensorWidthMm(const std::string& make, const std::str
   return std::nullopt;
 }
 
+std::optional<std::string> ReadExifTagText(const fs::path& file, const std::string& tag) {
+  const ExifTags exif = ExifTags::Read(file);
+  if (!exif.Find(tag)) return std::nullopt;
+  return exif.Text(tag);
+}
+
 std::optional<ExifGps> ReadExifGps(const fs::path& file) {
   const ExifTags exif = ExifTags::Read(file);
   if (!exif.Find("GPSLatitude") || !exif.Find("GPSLongitude")) return std::nullopt;

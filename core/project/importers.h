@@ -115,6 +115,13 @@ struct ExifGps {
 // if the file cannot be read or a tag is malformed.
 std::optional<ExifGps> ReadExifGps(const std::filesystem::path& image);
 
+// The text of one EXIF tag by its EXIF name ("DateTimeOriginal", "SubSecTimeOriginal", "Make"),
+// trimmed; read like ReadExifGps (exiv2, else GDAL's EXIF_* metadata, so it works for the
+// JPEG-in-TIFF frames GDAL wrote). nullopt when the tag is absent. Throws InputError naming the
+// file if it is missing or unreadable.
+std::optional<std::string> ReadExifTagText(const std::filesystem::path& image,
+                                           const std::string& tag);
+
 // Focal-length tags of an image's EXIF. Read with exiv2 and, where exiv2 finds no EXIF (a TIFF
 // written by GDAL keeps it in its GDAL_METADATA tag), from GDAL's EXIF_* metadata; the same
 // holds for ReadExifGps.

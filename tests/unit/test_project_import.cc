@@ -545,6 +545,15 @@ TEST(ExifGps, JpegInTiffFramesThroughGdalMetadata) {
   }
 }
 
+TEST(ExifGps, TagTextFromGdalMetadataAndExiv2) {
+  EXPECT_EQ(ReadExifTagText(kMiaoli / "images" / "100_0005_0136.tif", "Model"), "FC6310R");
+  EXPECT_EQ(ReadExifTagText(kMiaoli / "images" / "100_0005_0136.tif", "GPSLatitudeRef"), "N");
+  EXPECT_FALSE(ReadExifTagText(kMiaoli / "images" / "100_0005_0136.tif", "NoSuchTag"));
+  TempDir tmp;
+  WriteImageWithGps(tmp.path() / "a.jpg", 10.0, 20.0, 5.0);  // exiv2-written JPEG
+  EXPECT_EQ(ReadExifTagText(tmp.path() / "a.jpg", "GPSLongitudeRef"), "E");
+}
+
 TEST(ExifFocal, DjiFrameCutDown4xAgreesWithOpenSfm) {
   const fs::path frame = kMiaoli / "images" / "100_0005_0018.tif";
   const ImageSize size = ReadImageSize(frame);
