@@ -35,11 +35,13 @@ std::vector<std::string> DeriveAttitudeOptions::Check() const {
   if (!(turn_deg > 0 && turn_deg < 180)) p.push_back("turn_deg must be in (0, 180)");
   if (!(min_baseline_m >= 0)) p.push_back("min_baseline_m must not be negative");
   if (!(max_gap_factor > 1)) p.push_back("max_gap_factor must be above 1");
+  if (!(max_time_gap_s > 0)) p.push_back("max_time_gap_s must be positive (seconds)");
   return p;
 }
 
 std::vector<std::optional<double>> StripHeadingsDeg(const std::vector<Eigen::Vector2d>& en,
-                                                    const DeriveAttitudeOptions& o) {
+                                                    const DeriveAttitudeOptions& o,
+                                                    const std::vector<double>* times) {
   const size_t n = en.size();
   std::vector<std::optional<double>> out(n);
   if (n < 2) return out;
@@ -51,7 +53,12 @@ std::vector<std::optional<double>> StripHeadingsDeg(const std::vector<Eigen::Vec
   if (steps.empty()) return out;
   std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
   const double max_step = o.max_gap_factor * steps[steps.size() / 2];
-  auto gap = [&](size_t k) { return (en[k + 1] - en[k]).norm() > max_step; };  // k -> k + 1
+  auto gap = [&](size_t k) {  // k -> k + 1
+    if (times && k + 1 < times->size() &&
+        std::abs((*times)[k + 1] - (*times)[k]) > o.max_time_gap_s)
+      return true;
+    return (en[k + 1] - en[k]).norm() > max_step;
+  };
   // The nearest exposure before / after i that is far enough to give a direction, without
   // crossing a gap; -1 if none.
   auto previous = [&](size_t i) -> long {
@@ -164,16 +171,34 @@ DerivedAttitudes DeriveMissingAttitudes(Project& project, const DeriveAttitudeOp
       if (im.gps && im.gps->IsFinite()) groups[im.group].push_back(i);
     }
     for (auto& [group, members] : groups) {
-      const bool timed = std::all_of(members.begin(), members.end(),
-                                     [&](size_t i) { return project.images[i].time.has_value(); });
+      // Exposure times: the project's, else EXIF DateTimeOriginal, for every member or none.
+      std::map<size_t, double> time;
+      for (size_t i : members)
+        if (project.images[i].time) time[i] = *project.images[i].time;
+      if (time.size() != members.size()) {
+        time.clear();
+        for (size_t i : members) {
+          const fs::path file = project.Resolve(project.images[i].path);
+          std::error_code ec;
+          if (project.images[i].path.empty() || !fs::exists(file, ec)) break;
+          const auto t = ReadExifExposureTime(file);
+          if (!t) break;
+          time[i] = *t;
+        }
+        if (time.size() != members.size()) time.clear();
+      }
+      const bool timed = !time.empty();
       std::stable_sort(members.begin(), members.end(), [&](size_t a, size_t b) {
-        const Image &ia = project.images[a], &ib = project.images[b];
-        if (timed && *ia.time != *ib.time) return *ia.time < *ib.time;
-        return ia.name < ib.name;
+        if (timed && time.at(a) != time.at(b)) return time.at(a) < time.at(b);
+        return project.images[a].name < project.images[b].name;
       });
       std::vector<Eigen::Vector2d> en;
-      for (size_t i : members) en.push_back(enu_of(project.images[i]).head<2>());
-      const auto headings = StripHeadingsDeg(en, o);
+      std::vector<double> t;
+      for (size_t i : members) {
+        en.push_back(enu_of(project.images[i]).head<2>());
+        if (timed) t.push_back(time.at(i));
+      }
+      const auto headings = StripHeadingsDeg(en, o, timed ? &t : nullptr);
       for (size_t k = 0; k < members.size(); ++k) {
         const size_t i = members[k];
         if (project.images[i].attitude || !headings[k]) continue;

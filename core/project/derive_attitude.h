@@ -58,6 +58,11 @@ struct XmpAttitude {
 // when the file cannot be read or a tag is not a finite number of degrees in range.
 std::optional<XmpAttitude> ReadXmpAttitude(const std::filesystem::path& image);
 
+// Exposure time from EXIF DateTimeOriginal (+ SubSecTimeOriginal), seconds since 1970 of the
+// camera's clock read as UTC (consistent within a block, which is all ordering needs). nullopt
+// when absent or malformed; throws InputError naming the file if it cannot be read.
+std::optional<double> ReadExifExposureTime(const std::filesystem::path& image);
+
 struct DeriveAttitudeOptions {
   bool use_xmp = true;
   bool use_strip_heading = true;
@@ -88,6 +93,9 @@ struct DeriveAttitudeOptions {
   // duplicates); farther than max_gap_factor x the median spacing, they are another strip.
   double min_baseline_m = 0.5;
   double max_gap_factor = 5.0;
+  // Exposures further apart in time are another strip (mapping drones trigger every 2-5 s; a
+  // pause of half a minute is a turn, a new flight or a hand-picked frame).
+  double max_time_gap_s = 30.0;
 
   std::vector<std::string> Check() const;
 };
@@ -99,8 +107,10 @@ struct DeriveAttitudeOptions {
 // usable neighbour; an exposure at a turn (change of direction above turn_deg) takes the
 // direction of the leg that runs straight through it (the side whose next step continues that
 // direction), and where that does not decide, of its nearer neighbour.
+// With `times` (seconds, same order), a step longer than max_time_gap_s is a gap too.
 std::vector<std::optional<double>> StripHeadingsDeg(const std::vector<Eigen::Vector2d>& en,
-                                                    const DeriveAttitudeOptions& options);
+                                                    const DeriveAttitudeOptions& options,
+                                                    const std::vector<double>* times = nullptr);
 
 struct DerivedAttitudes {
   std::map<std::string, int> by_source;  // source -> images that got a prior from it
@@ -109,7 +119,8 @@ struct DerivedAttitudes {
 
 // Sets an attitude prior on every image that has finite GPS and no attitude, from XMP and then
 // from the strip heading. Strip sequences: images of one Image::group (all images when groups
-// are empty), ordered by exposure time when every image of the group has one, else by name.
+// are empty), ordered by exposure time when every image of the group has one (Image::time, else
+// EXIF DateTimeOriginal of every image file), else by name.
 // Logs how many images got which prior. Throws InputError for bad options or an unreadable image
 // (naming the file).
 DerivedAttitudes DeriveMissingAttitudes(Project& project, const DeriveAttitudeOptions& options,

@@ -1,6 +1,11 @@
 // Camera attitude from the XMP of drone images (exiv2); conventions in derive_attitude.h.
 
+#include <cpl_error.h>
+#include <gdal.h>
+
 #include <cmath>
+#include <cstdio>
+#include <ctime>
 #include <exiv2/exiv2.hpp>
 #include <map>
 #include <mutex>
@@ -114,6 +119,58 @@ std::optional<XmpAttitude> ReadXmpAttitude(const fs::path& file) {
   if (auto a = angles(Schema::kDji, "FlightYawDegree", "FlightPitchDegree", "FlightRollDegree"))
     return XmpAttitude{*a, "xmp-dji-flight"};
   return std::nullopt;
+}
+
+std::optional<double> ReadExifExposureTime(const fs::path& file) {
+  if (!fs::exists(file)) throw InputError(Location{file.string(), 0, ""}, "image file not found");
+  std::string stamp, subsec;
+  try {
+    Exiv2::Image::AutoPtr image = Exiv2::ImageFactory::open(file.string());
+    if (!image.get()) throw InputError(Location{file.string(), 0, ""}, "cannot read EXIF");
+    image->readMetadata();
+    const Exiv2::ExifData& exif = image->exifData();
+    for (const char* key : {"Exif.Photo.DateTimeOriginal", "Exif.Image.DateTime"})
+      if (auto it = exif.findKey(Exiv2::ExifKey(key)); it != exif.end() && stamp.empty())
+        stamp = Trim(it->toString());
+    if (auto it = exif.findKey(Exiv2::ExifKey("Exif.Photo.SubSecTimeOriginal")); it != exif.end())
+      subsec = Trim(it->toString());
+  } catch (const Exiv2::AnyError& e) {
+    throw InputError(Location{file.string(), 0, ""}, std::string("cannot read EXIF: ") + e.what());
+  }
+  if (stamp.empty()) {
+    // EXIF kept only as GDAL metadata (JPEG-in-TIFF written by GDAL: "EXIF_DateTimeOriginal").
+    static std::once_flag once;
+    std::call_once(once, [] { GDALAllRegister(); });
+    CPLPushErrorHandler(CPLQuietErrorHandler);
+    GDALDatasetH ds =
+        GDALOpenEx(file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
+    CPLPopErrorHandler();
+    if (ds) {
+      for (const char* domain : {"", "EXIF"}) {
+        if (const char* v = GDALGetMetadataItem(ds, "EXIF_DateTimeOriginal", domain);
+            v && stamp.empty())
+          stamp = Trim(v);
+        if (const char* v = GDALGetMetadataItem(ds, "EXIF_SubSecTimeOriginal", domain);
+            v && subsec.empty())
+          subsec = Trim(v);
+      }
+      GDALClose(ds);
+    }
+  }
+  // "YYYY:MM:DD HH:MM:SS"
+  std::tm tm{};
+  if (stamp.size() < 19 ||
+      std::sscanf(stamp.c_str(), "%4d:%2d:%2d %2d:%2d:%2d", &tm.tm_year, &tm.tm_mon, &tm.tm_mday,
+                  &tm.tm_hour, &tm.tm_min, &tm.tm_sec) != 6)
+    return std::nullopt;
+  tm.tm_year -= 1900;
+  tm.tm_mon -= 1;
+  const std::time_t t = timegm(&tm);
+  if (t == std::time_t(-1)) return std::nullopt;
+  double seconds = double(t);
+  if (!subsec.empty() && subsec.find_first_not_of("0123456789") == std::string::npos)
+    seconds += std::stod("0." + subsec);
+  return seconds;
 }
 
 }  // namespace aerotri

@@ -502,3 +502,57 @@ TEST(AttitudeSource, RoundTripsThroughProjectJsonAndOldFilesRead) {
   EXPECT_CONTAINS(ErrorOf([&] { ParseProject(bad, tmp.path() / "bad.json"); }),
                   "images[0].attitude.source");
 }
+
+// ------------------------------------------------------------------ exposure times
+
+TEST(StripHeading, ExposureTimesOrderAndSplitStrips) {
+  // The real frames' EXIF DateTimeOriginal: OpenSfM's capture_time (reconstruction.json) of the
+  // same frames is the independent reading.
+  std::ifstream in(kMiaoli / "reconstruction.json");
+  const nlohmann::json rec = nlohmann::json::parse(in)[0];
+  for (const char* stem : {"100_0005_0018", "100_0005_0136", "100_0005_0140", "100_0005_0142"}) {
+    const auto t = ReadExifExposureTime(kMiaoli / "images" / (std::string(stem) + ".tif"));
+    ASSERT_TRUE(t) << stem;
+    EXPECT_DOUBLE_EQ(*t, rec["shots"][stem]["capture_time"].get<double>()) << stem;
+  }
+  // A pause longer than max_time_gap_s starts a new strip even where the positions continue.
+  DeriveAttitudeOptions o;
+  const std::vector<Eigen::Vector2d> en = {{0, 0}, {0, 20}, {0, 40}, {20, 40}, {40, 40}};
+  const std::vector<double> t = {0, 2, 4, 200, 202};
+  const auto h = StripHeadingsDeg(en, o, &t);
+  EXPECT_NEAR(*h[2], 0.0, 1e-9);   // end of the first strip: north
+  EXPECT_NEAR(*h[3], 90.0, 1e-9);  // start of the second: east
+  // Without times the corner frame at (0, 40) would take the mean direction of a turn.
+  EXPECT_NEAR(*StripHeadingsDeg(en, o)[2], 0.0, 1e-9);
+}
+
+TEST(XmpAttitude, RealDjiFramesMatchOdmsAdjustedOrientation) {
+  // `new` on the real DJI frames without a poses file: GPS from EXIF, attitude from their DJI
+  // XMP (GimbalYawDegree "+92.90", GimbalPitchDegree "-60.00", ...), compared with ODM's
+  // adjusted omega/phi/kappa.
+  TempDir tmp;
+  NewProjectOptions no;
+  no.project_file = tmp.path() / "project.json";
+  no.images_dir = kMiaoli / "images";
+  no.f_px = 912.0;
+  const Project p = CreateProject(no, Progress::Null());
+  const auto odm = OdmAdjustedOpk();
+  ASSERT_EQ(p.images.size(), 4u);
+  for (const Image& im : p.images) {
+    ASSERT_TRUE(im.attitude && im.attitude->opk) << im.name;
+    EXPECT_EQ(im.attitude->source, "xmp-dji");
+    const double d = OpkDifferenceDeg(*im.attitude->opk, odm.at(fs::path(im.name).stem().string()));
+    std::printf("%s: XMP gimbal prior vs ODM adjusted %.3f deg\n", im.name.c_str(), d);
+    EXPECT_LT(d, 3.0) << im.name;
+  }
+  // Without XMP: the strip heading in EXIF time order. 100_0005_0018 was taken 331 s before
+  // the others: no neighbour within max_time_gap_s, so no prior (and `check` says so).
+  no.attitude_priors.use_xmp = false;
+  const Project q = CreateProject(no, Progress::Null());
+  std::map<std::string, std::string> source;
+  for (const Image& im : q.images) source[im.name] = im.attitude ? im.attitude->source : "";
+  EXPECT_EQ(source.at("100_0005_0018.tif"), "");
+  EXPECT_EQ(source.at("100_0005_0136.tif"), "strip-heading");
+  EXPECT_EQ(source.at("100_0005_0140.tif"), "strip-heading");
+  EXPECT_EQ(source.at("100_0005_0142.tif"), "strip-heading");
+}
