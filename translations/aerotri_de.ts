@@ -1982,6 +1982,14 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
 <context>
     <name>aerotri::gui::PropertiesView</name>
     <message>
+        <source>not set (m)</source>
+        <translation>nicht gesetzt (m)</translation>
+    </message>
+    <message>
+        <source>Set ground plane height</source>
+        <translation>Höhe der Bodenebene setzen</translation>
+    </message>
+    <message>
         <location filename="../app/gui/docks.cc" line="241"/>
         <location filename="../app/gui/docks.cc" line="256"/>
         <source>Sensor</source>

@@ -1,15 +1,24 @@
 #include "app/gui/docks.h"
 
+#include <QDoubleValidator>
+#include <QHBoxLayout>
 #include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
 #include <QScrollBar>
 #include <QTextBrowser>
 #include <QTime>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
 #include "app/gui/document.h"
 #include "app/gui/problem_text.h"
+#include "core/geo/crs.h"
 #include "core/pipeline/checks.h"
+#include "core/util/error.h"
 
 namespace aerotri::gui {
 namespace {
@@ -215,6 +224,33 @@ PropertiesView::PropertiesView(Document* doc, QWidget* parent) : QWidget(parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(text_);
+  // The project's ground plane height (project CRS heights), edited as one undoable command.
+  auto* ground = new QWidget(this);
+  ground->setObjectName(QStringLiteral("groundPlaneRow"));
+  auto* ground_layout = new QHBoxLayout(ground);
+  ground_layout->setContentsMargins(4, 0, 4, 4);
+  ground_layout->addWidget(new QLabel(tr("Ground plane height"), ground));
+  auto* height = new QLineEdit(ground);
+  height->setObjectName(QStringLiteral("groundPlaneHeight"));
+  height->setPlaceholderText(tr("not set (m)"));
+  auto* validator = new QDoubleValidator(-12000.0, 100000.0, 3, height);
+  validator->setLocale(QLocale::c());
+  height->setValidator(validator);
+  ground_layout->addWidget(height, 1);
+  layout->addWidget(ground);
+  connect(height, &QLineEdit::editingFinished, this, [this, height] {
+    const QString text = height->text().trimmed();
+    std::optional<double> value;
+    if (!text.isEmpty()) {
+      bool ok = false;
+      value = QLocale::c().toDouble(text, &ok);
+      if (!ok || !std::isfinite(*value)) return;
+    }
+    if (value == doc_->project().ground_plane_height) return;
+    Project edited = doc_->project();
+    edited.ground_plane_height = value;
+    doc_->ReplaceProject(edited, tr("Set ground plane height"));
+  });
   connect(doc_, &Document::changed, this, [this] { Show(current_); });
   Show({"project", ""});
 }
@@ -296,7 +332,21 @@ void PropertiesView::Show(const ItemRef& ref_in) {
     }
   } else {
     row(tr("Project"), doc_->displayName().toHtmlEscaped());
-    row(tr("CRS"), H(p.crs));
+    // What PROJ understood (name, EPSG id, projection, datum) next to the definition as written.
+    std::string crs_summary;
+    if (const geo::Georeference* g = doc_->georef()) {
+      crs_summary = g->crs_info().summary;
+    } else if (!p.crs.empty()) {
+      try {
+        crs_summary = geo::DescribeCrs(p.crs).summary;
+      } catch (const InputError& e) {
+        crs_summary = e.what();
+      }
+    }
+    const std::string crs_def = p.crs.size() > 300 ? p.crs.substr(0, 300) + "..." : p.crs;
+    row(tr("CRS"), crs_summary.empty()
+                       ? H(crs_def)
+                       : QStringLiteral("%1<br><small>%2</small>").arg(H(crs_summary), H(crs_def)));
     if (const geo::Georeference* g = doc_->georef()) {
       const auto& o = g->frame().origin();
       row(tr("ENU origin"), QStringLiteral("%1°, %2°, %3 m")
@@ -314,6 +364,13 @@ void PropertiesView::Show(const ItemRef& ref_in) {
   }
   html += QStringLiteral("</table>");
   text_->setHtml(html);
+  if (auto* ground = findChild<QWidget*>(QStringLiteral("groundPlaneRow"))) {
+    ground->setVisible(ref.kind == "project");
+    auto* height = ground->findChild<QLineEdit*>(QStringLiteral("groundPlaneHeight"));
+    if (height && !height->hasFocus())
+      height->setText(p.ground_plane_height ? QLocale::c().toString(*p.ground_plane_height, 'f', 3)
+                                            : QString());
+  }
 }
 
 }  // namespace aerotri::gui
