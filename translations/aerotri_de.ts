@@ -287,6 +287,20 @@ Klicken, um das Paar zu untersuchen</translation>
         <source> (selected under the other scene)</source>
         <translation> (in der anderen Szene ausgewählt)</translation>
     </message>
+    <message>
+        <location filename="../app/gui/view_graph_tab.cc" line="222"/>
+        <source>
+added for connectivity: an image had fewer partners than required</source>
+        <translation>
+für den Zusammenhang hinzugefügt: ein Bild hatte weniger Partner als verlangt</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/view_graph_tab.cc" line="224"/>
+        <source>
+added for connectivity: joins two otherwise separate parts of the block</source>
+        <translation>
+für den Zusammenhang hinzugefügt: verbindet zwei sonst getrennte Teile des Blocks</translation>
+    </message>
 </context>
 <context>
     <name>aerotri::gui::AdjustmentTab</name>
@@ -2788,6 +2802,11 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <translation>Zellen: O_ij von weiß (0) bis blau (1); orangefarbener Rahmen: nur in der anderen Szene ausgewählt; roter Rahmen: nur in dieser. Maus darüber zeigt O_ij und α_ij, Klick öffnet das Paar.</translation>
     </message>
     <message>
+        <location filename="../app/gui/view_graph_tab.cc" line="284"/>
+        <source>Green dot / green line: pair added for connectivity (below the thresholds, so that every image keeps its best partners and the block stays connected).</source>
+        <translation>Grüner Punkt / grüne Linie: für den Zusammenhang hinzugefügtes Paar (unter den Schwellen, damit jedes Bild seine besten Partner behält und der Block zusammenhängt).</translation>
+    </message>
+    <message>
         <location filename="../app/gui/view_graph_tab.cc" line="336"/>
         <source>Recompute</source>
         <translation>Neu rechnen</translation>
@@ -2823,6 +2842,11 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <translation>%1 Bilder, %2 Paare aus %3 Kandidaten ausgewählt (O_ij &gt; %4, α_ij ≤ %5°)</translation>
     </message>
     <message>
+        <location filename="../app/gui/view_graph_tab.cc" line="389"/>
+        <source>; %1 added for connectivity</source>
+        <translation>; %1 für den Zusammenhang hinzugefügt</translation>
+    </message>
+    <message>
         <location filename="../app/gui/view_graph_tab.cc" line="364"/>
         <source>; vs. %1: %2 only here, %3 only there</source>
         <translation>; gegenüber %1: %2 nur hier, %3 nur dort</translation>
@@ -2836,6 +2860,11 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <location filename="../app/gui/view_graph_tab.cc" line="378"/>
         <source>pair (opacity = O_ij)</source>
         <translation>Paar (Deckkraft = O_ij)</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/view_graph_tab.cc" line="408"/>
+        <source>pair added for connectivity</source>
+        <translation>für den Zusammenhang hinzugefügtes Paar</translation>
     </message>
     <message>
         <location filename="../app/gui/view_graph_tab.cc" line="389"/>

@@ -13,6 +13,7 @@
 #include <QToolTip>
 #include <QVBoxLayout>
 #include <QtConcurrent>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -33,6 +34,14 @@ QString Q(const std::string& s) {
 QColor OverlapColour(double o) {
   const double t = std::clamp(o, 0.0, 1.0);
   return QColor::fromRgbF(float(1 - 0.85 * t), float(1 - 0.65 * t), float(1 - 0.25 * t));
+}
+
+// Pairs the connectivity rule added (below the O_ij / α_ij thresholds): green, in the matrix (a
+// dot in the cell) and in the geometry graph.
+const QColor kAddedColour(0, 150, 70);
+
+bool Added(const pipeline::StoredViewPair& p) {
+  return p.reason != selection::PairReason::kThresholds;
 }
 
 }  // namespace
@@ -138,7 +147,15 @@ void AdjacencyMatrixView::paintEvent(QPaintEvent*) {
         continue;
       }
       const size_t idx = size_t(i) * n_ + j;
-      if (cell_[idx] >= 0) p.fillRect(cell, OverlapColour(sel_->pairs[size_t(cell_[idx])].overlap));
+      if (cell_[idx] >= 0) {
+        const auto& pr = sel_->pairs[size_t(cell_[idx])];
+        p.fillRect(cell, OverlapColour(pr.overlap));
+        if (Added(pr)) {
+          p.setPen(Qt::NoPen);
+          p.setBrush(kAddedColour);
+          p.drawEllipse(cell.center(), std::max(1.5, c / 5), std::max(1.5, c / 5));
+        }
+      }
       if (other_only_[idx] || this_only_[idx]) {
         // Differences between the scenes: orange = only under the other scene, red frame =
         // only under this one.
@@ -200,6 +217,10 @@ bool AdjacencyMatrixView::event(QEvent* e) {
                  .arg(pr->overlap_ij, 0, 'f', 3)
                  .arg(pr->overlap_ji, 0, 'f', 3)
                  .arg(pr->angle_deg, 0, 'f', 2);
+      if (pr->reason == selection::PairReason::kMinPartners)
+        text += tr("\nadded for connectivity: an image had fewer partners than required");
+      else if (pr->reason == selection::PairReason::kComponents)
+        text += tr("\nadded for connectivity: joins two otherwise separate parts of the block");
     } else {
       text = tr("%1 – %2: not selected").arg(a, b);
       if (other_only_[size_t(i) * n_ + j]) text += tr(" (selected under the other scene)");
@@ -257,7 +278,10 @@ ViewGraphTab::ViewGraphTab(Document* doc, QWidget* parent) : QWidget(parent), do
   v->addWidget(split, 1);
   auto* legend = new QLabel(
       tr("Cells: O_ij from white (0) to blue (1); orange frame: selected only under the other "
-         "scene; red frame: only under this one. Hover for O_ij and α_ij, click to inspect."),
+         "scene; red frame: only under this one. Hover for O_ij and α_ij, click to inspect.") +
+          QStringLiteral(" ") +
+          tr("Green dot / green line: pair added for connectivity (below the thresholds, so that "
+             "every image keeps its best partners and the block stays connected)."),
       this);
   legend->setWordWrap(true);
   legend->setStyleSheet(QStringLiteral("color: gray"));
@@ -360,6 +384,8 @@ void ViewGraphTab::Refresh() {
                      .arg(s->candidates)
                      .arg(s->min_overlap)
                      .arg(s->max_angle_deg);
+  const auto added = std::count_if(s->pairs.begin(), s->pairs.end(), Added);
+  if (added > 0) text += tr("; %1 added for connectivity").arg(added);
   if (other)
     text += tr("; vs. %1: %2 only here, %3 only there")
                 .arg(scene_ == "dem" ? tr("plane") : tr("DEM"))
@@ -376,11 +402,17 @@ void ViewGraphTab::Refresh() {
   edges.color = QColor(20, 60, 170);
   edges.line_px = 2.0;
   edges.name = tr("pair (opacity = O_ij)");
+  widgets::PlotSeries added_edges = edges;
+  added_edges.color = kAddedColour;
+  added_edges.name = tr("pair added for connectivity");
   for (const auto& p : s->pairs) {
     if (!centre[p.i] || !centre[p.j]) continue;
-    edges.x.insert(edges.x.end(), {centre[p.i]->x(), centre[p.j]->x()});
-    edges.y.insert(edges.y.end(), {centre[p.i]->y(), centre[p.j]->y()});
-    edges.w.push_back(0.1 + 0.9 * std::clamp(p.overlap, 0.0, 1.0));
+    widgets::PlotSeries& e = Added(p) ? added_edges : edges;
+    e.x.insert(e.x.end(), {centre[p.i]->x(), centre[p.j]->x()});
+    e.y.insert(e.y.end(), {centre[p.i]->y(), centre[p.j]->y()});
+    // Added pairs have low O_ij by construction: opacity from 0.4 so they stay visible.
+    e.w.push_back((Added(p) ? 0.4 : 0.1) +
+                  (Added(p) ? 0.6 : 0.9) * std::clamp(p.overlap, 0.0, 1.0));
   }
   widgets::PlotSeries cams;
   cams.kind = widgets::PlotSeries::Kind::kPoints;
@@ -395,7 +427,9 @@ void ViewGraphTab::Refresh() {
     cams.y.push_back(centre[i]->y());
     if (labels) cams.labels.push_back(Q(s->image_names[i]));
   }
-  plot.series = {edges, cams};
+  plot.series = {edges};
+  if (!added_edges.x.empty()) plot.series.push_back(added_edges);
+  plot.series.push_back(cams);
   graph_->SetPlot(plot);
 }
 
