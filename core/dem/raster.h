@@ -35,7 +35,10 @@
 // Clipped DEMs. The grid always spans the whole region of interest (plus margin). Nodes outside
 // the DEM's raster or in its exterior voids continue as a PLANE of ellipsoidal height over the
 // DEM's native x/y, fitted by least squares to the valid samples in a band along the border of
-// the covered part (DemPlane). Such nodes are marked "not covered" in the grid (Covered,
+// the covered part (DemPlane). The surface is continuous: samples beyond the raster and in
+// exterior voids take the plane's value, so within one native sample of the edge it blends
+// bilinearly from the DEM into the plane. Nodes whose bilinear cell has any such sample are
+// marked "not covered" in the grid (Covered,
 // CoveredAt, FractionUncovered) and counted in DemLoadReport. Loading fails only when the region
 // of interest does not touch the DEM's valid data at all.
 //
