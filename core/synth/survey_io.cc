@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/geo/crs.h"
 #include "core/util/error.h"
 
 namespace aerotri::synth {
@@ -27,7 +28,7 @@ void WriteGeoTiff(const GeoRaster& r, const std::filesystem::path& path) {
   double gt[6] = {r.x0, r.dx, 0.0, r.y0, 0.0, -r.dy};
   ds->SetGeoTransform(gt);
   OGRSpatialReference srs;
-  if (srs.SetFromUserInput(r.crs.c_str()) != OGRERR_NONE)
+  if (srs.SetFromUserInput(geo::NormalizeCrs(r.crs).c_str()) != OGRERR_NONE)
     throw InputError(where, "GDAL does not know the CRS '" + r.crs + "'");
   srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   ds->SetSpatialRef(&srs);
