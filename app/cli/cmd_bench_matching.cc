@@ -15,6 +15,8 @@
 #include "core/features/sift.h"
 #include "core/matching/stage.h"
 #include "core/pipeline/matching_stage.h"
+#include "core/pipeline/scene.h"
+#include "core/pipeline/settings.h"
 #include "core/project/project.h"
 #include "core/selection/project_selection.h"
 #include "core/store/workspace.h"
@@ -54,7 +56,8 @@ std::string Fmt(double v, const char* f = "%.2f") {
 
 int RunBenchMatching(const Argv& argv, Progress& progress) {
   const char* usage =
-      "bench-matching PROJECT [--out FILE] [--methods LIST] [--scene plane|dem] [--min-overlap F] "
+      "bench-matching PROJECT [--out FILE] [--methods LIST] [--scene auto|plane|dem] "
+      "[--min-overlap F] "
       "[--threads N]";
   Args args("bench-matching", argv, {"out", "methods", "scene", "min-overlap", "threads"});
   args.RequirePositional(1, usage);
@@ -67,10 +70,10 @@ int RunBenchMatching(const Argv& argv, Progress& progress) {
       throw InputError("aerotri-cli bench-matching: --min-overlap must be in [0, 1)");
     selection_options.selection.min_overlap = *v;
   }
-  const std::string scene_name = args.GetOr("scene", project.dem ? "dem" : "plane");
-  if (scene_name != "plane" && scene_name != "dem")
-    throw InputError("aerotri-cli bench-matching: --scene must be plane or dem (got '" +
-                     scene_name + "')");
+  std::optional<selection::SceneKind> scene_kind;
+  if (const auto v = args.Get("scene"); v && !pipeline::SceneSettingFromName(*v, &scene_kind))
+    throw InputError("aerotri-cli bench-matching: --scene must be auto, plane or dem (got '" + *v +
+                     "')");
 
   Workspace workspace(Workspace::PathForProject(project.file));
   SiftOptions sift = matching::SiftOptionsFromProject(project);
@@ -82,12 +85,14 @@ int RunBenchMatching(const Argv& argv, Progress& progress) {
   auto p_features = progress.Sub(0.0, 0.3, "features: ");
   const ExtractionSummary extraction =
       ExtractFeatures(matching::ImagesToExtract(project), workspace, sift, *p_features);
-  auto p_prepare = progress.Sub(0.3, 0.35, "prepare: ");
-  const matching::MatchingInputs in = matching::PrepareMatching(project, workspace, *p_prepare);
+  auto p_scene = progress.Sub(0.3, 0.33, "scene: ");
+  const pipeline::ProjectScene scene = pipeline::BuildProjectScene(project, scene_kind, *p_scene);
+  auto p_prepare = progress.Sub(0.33, 0.35, "prepare: ");
+  const matching::MatchingInputs in =
+      matching::PrepareMatching(project, workspace, scene.ForMatching(), scene.plane_z, *p_prepare);
   auto p_select = progress.Sub(0.35, 0.4, "view selection: ");
-  const selection::ProjectSelection sel = selection::SelectViewsForProject(
-      project, scene_name == "dem" ? selection::SceneKind::kDem : selection::SceneKind::kPlane,
-      selection_options, *p_select);
+  const selection::ProjectSelection sel =
+      selection::SelectViewsForProject(project, scene.ForSelection(), selection_options, *p_select);
   const std::vector<std::pair<int, int>> pairs =
       pipeline::MatchingPairsFromSelection(project, in, sel);
   size_t total_features = 0;

@@ -1,8 +1,9 @@
-// aerotri-cli run PROJECT [--matcher M] [--scene plane|dem] [--out DIR] [--settings FILE] [...]
-// Chains the stages (core/pipeline/run.h) with the project's settings (core/pipeline/settings.h:
-// project.json "settings" sections run, block, triangulation, adjustment), then a settings file
-// and the flags on top; writes report.json, report.html and cameras.csv into the output folder
-// (default: <project dir>/run) and stores the run in the project's workspace (run_store.h).
+// aerotri-cli run PROJECT [--matcher auto|M] [--scene auto|plane|dem] [--out DIR] [--settings FILE]
+// [...] Chains the stages (core/pipeline/run.h) with the project's settings
+// (core/pipeline/settings.h: project.json "settings" sections run, block, triangulation,
+// adjustment), then a settings file and the flags on top; writes report.json, report.html and
+// cameras.csv into the output folder (default: <project dir>/run) and stores the run in the
+// project's workspace (run_store.h).
 
 #include <cstdio>
 #include <filesystem>
@@ -22,7 +23,8 @@ namespace aerotri::cli {
 namespace {
 
 const char* kUsage =
-    "run PROJECT [--matcher flann|homography|dem|reconstructing] [--scene plane|dem] [--out DIR]"
+    "run PROJECT [--matcher auto|flann|homography|dem|reconstructing] [--scene auto|plane|dem] "
+    "[--out DIR]"
     " [--settings FILE.json] [--label TEXT] [--stored-matches] [--scene-term] [--rounds N] "
     "[--tau-px PX] [--tau-m M] [--loss NAME] "
     "[--no-precision]"
@@ -49,10 +51,9 @@ int RunRun(const Argv& argv, Progress& progress) {
   if (const auto v = args.Get("matcher")) o.matcher = *v;
   if (args.Has("stored-matches")) o.run_matching = false;
   if (const auto scene = args.Get("scene")) {
-    const auto kind = pipeline::SceneKindFromName(*scene);
-    if (!kind)
-      throw InputError("aerotri-cli run: --scene must be plane or dem (got '" + *scene + "')");
-    o.scene = *kind;
+    if (!pipeline::SceneSettingFromName(*scene, &o.scene))
+      throw InputError("aerotri-cli run: --scene must be auto, plane or dem (got '" + *scene +
+                       "')");
   }
   if (args.Has("scene-term")) o.scene_term = true;
   if (const auto v = args.GetInt("rounds")) o.adjustment.outliers.rounds = int(*v);

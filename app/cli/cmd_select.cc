@@ -10,6 +10,8 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "core/pipeline/run_store.h"
+#include "core/pipeline/scene.h"
+#include "core/pipeline/settings.h"
 #include "core/project/project.h"
 #include "core/selection/project_selection.h"
 #include "core/store/workspace.h"
@@ -32,22 +34,20 @@ void WriteJson(const std::filesystem::path& path, const nlohmann::ordered_json& 
 }
 
 int RunSelect(const Argv& argv, Progress& progress) {
-  const char* usage = "select PROJECT [--scene plane|dem] [--out FILE]";
+  const char* usage = "select PROJECT [--scene auto|plane|dem] [--out FILE]";
   Args args("select", argv, {"scene", "out"});
   args.RequirePositional(1, usage);
-  const std::string scene_name = args.GetOr("scene", "plane");
-  selection::SceneKind scene;
-  if (scene_name == "plane")
-    scene = selection::SceneKind::kPlane;
-  else if (scene_name == "dem")
-    scene = selection::SceneKind::kDem;
-  else
-    throw InputError("aerotri-cli select: --scene must be 'plane' or 'dem' (got '" + scene_name +
+  std::optional<selection::SceneKind> kind;
+  if (const auto v = args.Get("scene"); v && !pipeline::SceneSettingFromName(*v, &kind))
+    throw InputError("aerotri-cli select: --scene must be 'auto', 'plane' or 'dem' (got '" + *v +
                      "')");
   const Project project = LoadProject(args.positional()[0]);
   const auto options = selection::ProjectSelectionOptions::FromProject(project);
+  auto p_scene = progress.Sub(0.0, 0.4, "scene: ");
+  const pipeline::ProjectScene scene = pipeline::BuildProjectScene(project, kind, *p_scene);
+  auto p_select = progress.Sub(0.4, 1.0, "view selection: ");
   const selection::ProjectSelection s =
-      selection::SelectViewsForProject(project, scene, options, progress);
+      selection::SelectViewsForProject(project, scene.ForSelection(), options, *p_select);
   const nlohmann::ordered_json j = selection::SelectionToJson(s, options.selection);
   WriteJson(project.dir() / "workspace" / "selection.json", j);
   {
@@ -61,7 +61,7 @@ int RunSelect(const Argv& argv, Progress& progress) {
 }
 
 const CommandRegistration kRegistration(
-    {"select", "select PROJECT [--scene plane|dem] [--out FILE]",
+    {"select", "select PROJECT [--scene auto|plane|dem] [--out FILE]",
      "pose-based view selection; writes the pairs as JSON and prints their count", &RunSelect});
 }  // namespace
 

@@ -41,20 +41,21 @@ QString Q(const std::string& s) {
 }
 
 // The stage ranges of the root progress, as RunPipeline (core/pipeline/run.cc) and run_matching
-// (matching_stage.cc) split it: matching 0..0.6 of which features 0..0.4, prepare + view
-// selection 0.4..0.5, matching 0.5..1; triangulation 0.6..0.65, scene 0.65..0.7, adjustment
-// 0.7..0.98, the report up to 1. A matching-only run (no adjustment) maps run_matching's own
-// [0, 1] onto [0, 0.6] the same way (see the worker), so the bars mean the same in both.
+// (matching_stage.cc) split it: the scene 0..0.05 (first: selection, matching and the
+// adjustment share it), matching 0.05..0.65 of which features 0..0.4, prepare + view selection
+// 0.4..0.5, matching 0.5..1; triangulation 0.65..0.7, adjustment 0.7..0.98, the report up to 1.
+// A matching-only run (no adjustment) maps the scene and run_matching's own [0, 1] onto the
+// same ranges (see the worker), so the bars mean the same in both.
 struct StageRange {
   const char* name;
   double begin, end;
 };
 constexpr StageRange kStageRanges[] = {
-    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Features"), 0.0, 0.24},
-    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "View selection"), 0.24, 0.30},
-    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Matching"), 0.30, 0.60},
-    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Triangulation"), 0.60, 0.65},
-    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Scene"), 0.65, 0.70},
+    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Scene"), 0.0, 0.05},
+    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Features"), 0.05, 0.29},
+    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "View selection"), 0.29, 0.35},
+    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Matching"), 0.35, 0.65},
+    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Triangulation"), 0.65, 0.70},
     {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Adjustment"), 0.70, 1.0},
 };
 
@@ -558,12 +559,12 @@ bool RunPanel::StartRun() {
     s.bar->setEnabled(true);
   }
   if (!options.run_matching)
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 1; i < 4; ++i) {
       stages_[i].bar->setEnabled(false);
       stages_[i].eta->setText(tr("stored"));
     }
   if (!adjust)
-    for (size_t i = 3; i < stages_.size(); ++i) {
+    for (size_t i = 4; i < stages_.size(); ++i) {
       stages_[i].bar->setEnabled(false);
       stages_[i].eta->setText(tr("off"));
     }
@@ -576,11 +577,13 @@ bool RunPanel::StartRun() {
     try {
       Workspace ws(db);
       if (!adjust) {
+        auto p_scene = SubOf(*progress, 0.0, 0.05);
+        const pipeline::ProjectScene scene =
+            pipeline::BuildProjectScene(project, options.scene, *p_scene);
         pipeline::MatchingStageOptions mo;
-        mo.method = options.matcher;
-        mo.dem_scene = options.scene == pipeline::SceneKind::kDem;
-        auto sub = SubOf(*progress, 0.0, 0.6);
-        const auto m = pipeline::run_matching(project, ws, mo, *sub);
+        mo.method = pipeline::ResolveMatcher(options.matcher, scene.kind);
+        auto sub = SubOf(*progress, 0.05, 0.65);
+        const auto m = pipeline::run_matching(project, ws, scene, mo, *sub);
         o.summary = m.method + ": " + std::to_string(m.pairs) + " pairs, " +
                     std::to_string(m.correspondences_verified) + " verified correspondences";
       } else {

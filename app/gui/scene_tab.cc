@@ -16,6 +16,7 @@
 #include "core/dem/surface.h"
 #include "core/dem/view.h"
 #include "core/pipeline/run_store.h"
+#include "core/pipeline/scene.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
 
@@ -26,7 +27,6 @@ constexpr int kMaxMeshSide = 200;   // DEM nodes per side shown
 constexpr int kOutlineSamples = 8;  // footprint points per image edge (follow the terrain)
 // Grids up to this many nodes are triangulated without simplification (a 600 x 600 grid builds
 // in well under a second); larger ones are simplified to this many faces.
-constexpr size_t kMaxTinFaces = 720'000;
 
 // The outline of an image, clockwise from the top-left corner, kOutlineSamples per edge.
 std::vector<Eigen::Vector2d> ImageOutline(const Intrinsics& k) {
@@ -195,40 +195,11 @@ void SceneTab::StartDemLoad() {
   const std::string path = p.Resolve(p.dem->path).string();
   const auto o = g->frame().origin();
   const std::string key = path + "|" + std::to_string(o.lat_deg) + "," + std::to_string(o.lon_deg) +
-                          "," + std::to_string(o.h) + "|" + ToString(p.dem->vertical);
+                          "," + std::to_string(o.h) + "|" + ToString(p.dem->vertical) + "|" +
+                          std::to_string(p.images.size());
   if (key == dem_key_ || dem_watcher_) return;
-  // Region of interest: the camera centres, the control points and the image footprints on the
-  // ground plane (rays beyond 10 flying heights, oblique views, are cut there), plus a margin of
-  // 10% of the flying height for terrain above or below the plane. Without a ground plane: the
-  // centres grown by 500 m.
-  const std::optional<double> ground = GroundPlane(*doc_, nullptr);
-  dem::EnuBox roi;
-  double height = 0;
-  int n = 0;
-  for (const Image& img : p.images) {
-    auto pose = doc_->ImagePose(img.name);
-    const Intrinsics* k = doc_->ImageIntrinsics(img.name);
-    if (!pose || !k) continue;
-    roi.extend(pose->C.head<2>());
-    if (!ground) continue;
-    const double above = std::max(1.0, std::abs(pose->C.z() - *ground));
-    height += above;
-    ++n;
-    for (const Eigen::Vector2d& uv : ImageOutline(*k))
-      if (auto X = dem::BackProjectToPlane(*k, *pose, uv, *ground, 10.0 * above))
-        roi.extend(X->head<2>());
-  }
-  for (const ControlPoint& cp : p.control_points)
-    if (auto X = doc_->SurveyedEnu(cp)) roi.extend(X->head<2>());
-  if (roi.isEmpty()) return;
-  const dem::EnuBox block = roi;
-  const double grow = n ? std::max(50.0, 0.1 * height / n) : 500.0;
-  roi.extend(roi.min() - Eigen::Vector2d(grow, grow));
-  roi.extend(roi.max() + Eigen::Vector2d(grow, grow));
-  const dem::VerticalDatum vertical = p.dem->vertical == DemRef::Vertical::kEllipsoidal
-                                          ? dem::VerticalDatum::kEllipsoidal
-                                          : dem::VerticalDatum::kEgm96;
-  const geo::LocalFrame frame = g->frame();
+  // The run's scene (pipeline::BuildProjectScene): the DEM over the terrain the block sees,
+  // continued as a plane where a clipped DEM ends, shown with the TIN view selection uses.
   dem_watcher_ = std::make_unique<QFutureWatcher<DemResult>>();
   connect(dem_watcher_.get(), &QFutureWatcherBase::finished, this, [this] {
     DemResult r = dem_watcher_->result();
@@ -245,28 +216,14 @@ void SceneTab::StartDemLoad() {
     dem_arrived_ = true;
     Rebuild();
   });
-  dem_watcher_->setFuture(QtConcurrent::run([path, vertical, frame, roi, block, key] {
+  dem_watcher_->setFuture(QtConcurrent::run([project = p, key] {
     DemResult r;
     r.key = key;
     try {
-      dem::DemLoadOptions opt;
-      opt.margin_m = 100.0;
-      // The DEM may cover only part of the grown box (a DEM cut to the block): try the grown
-      // box, then the footprints' box itself.
-      std::shared_ptr<dem::DemGrid> grid;
-      try {
-        grid = std::make_shared<dem::DemGrid>(
-            dem::LoadDem(path, vertical, frame, roi, opt, Progress::Null()));
-      } catch (const InputError&) {
-        grid = std::make_shared<dem::DemGrid>(
-            dem::LoadDem(path, vertical, frame, block, opt, Progress::Null()));
-      }
-      dem::TinOptions tin;
-      if (static_cast<size_t>(grid->cols()) * grid->rows() * 2 > kMaxTinFaces)
-        tin.max_faces = kMaxTinFaces;
-      r.surface = std::make_shared<dem::DemSurface>(
-          dem::DemSurface::FromGrid(*grid, tin, Progress::Null()));
-      r.grid = std::move(grid);
+      const pipeline::ProjectScene scene =
+          pipeline::BuildProjectScene(project, selection::SceneKind::kDem, Progress::Null());
+      r.grid = scene.grid;
+      r.surface = scene.selection_surface;
     } catch (const std::exception& e) {
       r.error = e.what();
     }

@@ -19,6 +19,7 @@
 #include <set>
 
 #include "app/gui/document.h"
+#include "core/pipeline/scene.h"
 #include "core/selection/project_selection.h"
 #include "core/util/log.h"
 #include "widgets/plot_view.h"
@@ -457,7 +458,10 @@ void ViewGraphTab::Compute(const std::string& scene) {
     Computed c;
     try {
       const auto options = selection::ProjectSelectionOptions::FromProject(project);
-      const auto sel = selection::SelectViewsForProject(project, kind, options, Progress::Null());
+      const pipeline::ProjectScene run_scene =
+          pipeline::BuildProjectScene(project, kind, Progress::Null());
+      const auto sel = selection::SelectViewsForProject(project, run_scene.ForSelection(), options,
+                                                        Progress::Null());
       c.selection = pipeline::MakeStoredSelection(project, sel, options.selection);
       Workspace ws(db);
       pipeline::SaveSelection(ws, *c.selection);

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <map>
 
-#include "core/dem/raster.h"
 #include "core/dem/surface.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
@@ -102,7 +101,9 @@ std::optional<double> DemScene::Height(double x, double y) const {
 }
 
 MatchingInputs PrepareMatching(const Project& project, const Workspace& workspace,
+                               std::unique_ptr<SceneModel> scene, double plane_height,
                                Progress& progress, double camera_group_max_span_s) {
+  if (!scene) throw InternalError("PrepareMatching: no scene");
   MatchingInputs in;
   const geo::Georeference georef = MakeGeoreference(project);
   struct Cam {
@@ -116,7 +117,8 @@ MatchingInputs PrepareMatching(const Project& project, const Workspace& workspac
     const Sensor* sensor = project.FindSensor(im.sensor);
     const auto pose = MeasuredPose(project, im, georef);
     if (!sensor || !pose) {
-      LogWarning("matching: image '" + im.name + "' skipped (no sensor or no measured pose)");
+      LogWarning("matching: image '" + im.name + "' skipped (" +
+                 (sensor ? "no measured pose: GPS and attitude" : "no sensor") + ")");
       continue;
     }
     if (workspace.FeatureCount(im.name) == 0 && !workspace.FeatureSettingsHash(im.name)) {
@@ -125,48 +127,8 @@ MatchingInputs PrepareMatching(const Project& project, const Workspace& workspac
     }
     cams.push_back({static_cast<int>(i), sensor->intrinsics, *pose});
   }
-  // Ground plane in ENU z at the block centre.
-  std::optional<double> plane;
-  if (project.ground_plane_height) {
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    for (const Cam& c : cams) centre += c.pose.C;
-    if (!cams.empty()) centre /= static_cast<double>(cams.size());
-    Eigen::Vector3d map = georef.EnuToMap(Eigen::Vector3d(centre.x(), centre.y(), 0));
-    map.z() = *project.ground_plane_height;
-    plane = georef.MapToEnu(map).z();
-  }
-  std::shared_ptr<const dem::DemSurface> surface;
-  if (project.dem) {
-    // Region: footprints of all cameras on the plane (or 1.5 x flying height around the centres).
-    dem::EnuBox roi;
-    for (const Cam& c : cams) {
-      const double range = 1.5 * std::max(50.0, c.pose.C.z() - plane.value_or(0.0));
-      roi.extend(Eigen::Vector2d(c.pose.C.x() - range, c.pose.C.y() - range));
-      roi.extend(Eigen::Vector2d(c.pose.C.x() + range, c.pose.C.y() + range));
-    }
-    const auto vertical = project.dem->vertical == DemRef::Vertical::kEgm96
-                              ? dem::VerticalDatum::kEgm96
-                              : dem::VerticalDatum::kEllipsoidal;
-    auto sub = progress.Sub(0.0, 0.5, "DEM: ");
-    const dem::DemGrid grid = dem::LoadDem(project.Resolve(project.dem->path).string(), vertical,
-                                           georef.frame(), roi, dem::DemLoadOptions{}, *sub);
-    auto sub2 = progress.Sub(0.5, 0.7, "TIN: ");
-    surface = std::make_shared<dem::DemSurface>(
-        dem::DemSurface::FromGrid(grid, dem::TinOptions{}, *sub2));
-    if (!plane) {
-      double sum = 0;
-      for (double z : grid.values()) sum += z;
-      plane = grid.values().empty() ? 0.0 : sum / grid.values().size();
-    }
-  }
-  if (!plane)
-    throw InputError(Location{project.file.string(), 0, "ground_plane_height"},
-                     "matching needs a ground plane height or a DEM");
-  in.plane_height = *plane;
-  if (surface)
-    in.scene = std::make_unique<DemScene>(surface);
-  else
-    in.scene = std::make_unique<PlaneScene>(*plane);
+  in.plane_height = plane_height;
+  in.scene = std::move(scene);
   const std::vector<int> groups = CameraGroupIndices(project, camera_group_max_span_s);
   for (size_t k = 0; k < cams.size(); ++k) {
     progress.ThrowIfCancelled();
@@ -175,7 +137,7 @@ MatchingInputs PrepareMatching(const Project& project, const Workspace& workspac
         MatchImage::Make(im.name, cams[k].k, cams[k].pose, workspace.ReadFeatures(im.name)));
     in.images.back().group = groups[cams[k].index];
     in.project_index.push_back(cams[k].index);
-    progress.Report(0.7 + 0.3 * (k + 1) / cams.size(), "loading features");
+    progress.Report(double(k + 1) / cams.size(), "loading features");
   }
   return in;
 }

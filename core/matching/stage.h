@@ -53,16 +53,16 @@ struct MatchingInputs {
   std::vector<MatchImage> images;     // images with a measured pose and stored features
   std::vector<int> project_index;     // index of images[k] in project.images
   double plane_height = 0;            // ground plane, ENU z
-  std::unique_ptr<SceneModel> scene;  // DEM when the project has one, else the ground plane
+  std::unique_ptr<SceneModel> scene;  // the run's scene (DEM or ground plane)
 };
 
-// Loads everything the matchers need. Images without a measured pose or without stored
-// features are skipped with a warning. The ground plane: project.ground_plane_height (project
-// CRS heights, converted to ENU z at the block centre), else the DEM's mean height, else an
-// InputError. The DEM (if any) is loaded over the cameras' footprints and triangulated.
+// Loads everything the matchers need over the run's scene (pipeline::BuildProjectScene: the
+// DEM TIN or the ground plane, and the plane height in ENU z). Images without a measured pose
+// or without stored features are skipped with a warning.
 // MatchImage::group: the images of an Image::group whose exposure times all exist and span at
 // most camera_group_max_span_s (a rig or sweep camera; strips and flights span far more).
 MatchingInputs PrepareMatching(const Project& project, const Workspace& workspace,
+                               std::unique_ptr<SceneModel> scene, double plane_height,
                                Progress& progress, double camera_group_max_span_s = 2.0);
 
 // Fallback pair selection until core/selection provides O_ij: pairs (i < j) for which at least

@@ -28,7 +28,8 @@ std::vector<std::pair<int, int>> MatchingPairsFromSelection(
 }
 
 MatchingStageSummary run_matching(const Project& project, Workspace& workspace,
-                                  const MatchingStageOptions& options, Progress& progress) {
+                                  const ProjectScene& scene, const MatchingStageOptions& options,
+                                  Progress& progress) {
   const auto kind = matching::ParseMatcher(options.method);
   if (!kind)
     throw InputError(Location{"", 0, "matcher '" + options.method + "'"},
@@ -48,12 +49,12 @@ MatchingStageSummary run_matching(const Project& project, Workspace& workspace,
 
   t = clock::now();
   auto p_prepare = progress.Sub(0.4, 0.45, "prepare: ");
-  const matching::MatchingInputs in = matching::PrepareMatching(project, workspace, *p_prepare);
+  const matching::MatchingInputs in =
+      matching::PrepareMatching(project, workspace, scene.ForMatching(), scene.plane_z, *p_prepare);
   const auto selection_options = selection::ProjectSelectionOptions::FromProject(project);
   auto p_select = progress.Sub(0.45, 0.5, "view selection: ");
-  const selection::ProjectSelection sel = selection::SelectViewsForProject(
-      project, options.dem_scene ? selection::SceneKind::kDem : selection::SceneKind::kPlane,
-      selection_options, *p_select);
+  const selection::ProjectSelection sel =
+      selection::SelectViewsForProject(project, scene.ForSelection(), selection_options, *p_select);
   const std::vector<std::pair<int, int>> pairs = MatchingPairsFromSelection(project, in, sel);
   s.view_selection_s = since(t);
   s.pairs = pairs.size();

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/matching/stage.h"
+#include "core/pipeline/scene.h"
 #include "core/project/project.h"
 #include "core/selection/project_selection.h"
 #include "core/store/workspace.h"
@@ -16,8 +17,7 @@
 namespace aerotri::pipeline {
 
 struct MatchingStageOptions {
-  std::string method = "flann-kdtree";  // matching::ParseMatcher name
-  bool dem_scene = false;               // view selection and guided matching over the DEM
+  std::string method = "dem";  // matching::ParseMatcher name
 };
 
 struct MatchingStageSummary {
@@ -39,7 +39,9 @@ std::vector<std::pair<int, int>> MatchingPairsFromSelection(const Project& proje
                                                             const matching::MatchingInputs& in,
                                                             const selection::ProjectSelection& sel);
 
+// Features, view selection and matching over the run's scene (BuildProjectScene).
 MatchingStageSummary run_matching(const Project& project, Workspace& workspace,
-                                  const MatchingStageOptions& options, Progress& progress);
+                                  const ProjectScene& scene, const MatchingStageOptions& options,
+                                  Progress& progress);
 
 }  // namespace aerotri::pipeline

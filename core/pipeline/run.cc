@@ -1,6 +1,8 @@
 #include "core/pipeline/run.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -18,6 +20,15 @@ std::vector<std::string> RunOptions::Check() const {
   for (auto& s : triangulation.Check()) p.push_back(s);
   for (auto& s : adjustment.Check()) p.push_back(s);
   return p;
+}
+
+std::string ResolveMatcher(const std::string& matcher, SceneKind scene) {
+  if (matcher != "auto") return matcher;
+  return scene == SceneKind::kDem ? "dem" : "reconstructing";
+}
+
+SceneKind ResolveScene(const std::optional<SceneKind>& scene, const Project& project) {
+  return scene ? *scene : DefaultSceneKind(project);
 }
 
 Correspondences LoadCorrespondences(const Project& project, Workspace& workspace,
@@ -86,6 +97,40 @@ RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOpt
     r.gsd_m = state.truth->gsd_m;
   }
 
+  // The scene of the run, once: selection, matching and the adjustment share it.
+  const SceneKind scene_kind = ResolveScene(options.scene, project);
+  {
+    std::optional<double> estimated_z;
+    if (!project.dem && !project.ground_plane_height) {
+      if (options.correspondences_from_truth && state.truth && !state.truth->points.empty()) {
+        std::vector<double> zs;
+        for (const auto& p : state.truth->points) zs.push_back(p.X.z());
+        std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
+        estimated_z = zs[zs.size() / 2];
+        r.notes.push_back("Ground plane: the median height of the truth points (test only).");
+      } else {
+        auto sub = progress.Sub(0.0, 0.04, "ground height: ");
+        if (const auto g = EstimateGroundFromMatches(project, workspace, *state.georef, *sub)) {
+          estimated_z = g->plane_z;
+          char b[200];
+          std::snprintf(b, sizeof b,
+                        "Ground plane: neither a DEM nor a ground height is given; estimated "
+                        "from %zu points triangulated from the first matches of %zu image pairs "
+                        "(ENU z %.2f m).",
+                        g->points, g->pairs, g->plane_z);
+          r.notes.push_back(b);
+        }
+      }
+    }
+    SceneOptions so = options.scene_options;
+    so.selection_tin = selection::ProjectSelectionOptions::FromProject(project).tin;
+    auto sub = progress.Sub(0.04, 0.05, "scene: ");
+    result.scene = std::make_shared<const ProjectScene>(
+        BuildProjectScene(project, *state.georef, scene_kind, so, *sub, estimated_z));
+    for (const auto& w : result.scene->warnings) r.notes.push_back("Scene: " + w);
+  }
+  const ProjectScene& scene = *result.scene;
+
   // Correspondences.
   Correspondences corr;
   if (options.correspondences_from_truth) {
@@ -107,17 +152,16 @@ RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOpt
     r.notes.push_back("Correspondences: test-only, projected from truth.json with " +
                       std::to_string(options.truth_correspondences.noise_px) + " px noise.");
   } else {
-    std::string method = options.matcher;
+    std::string method = ResolveMatcher(options.matcher, scene_kind);
     if (const auto kind = matching::ParseMatcher(method)) method = matching::MatcherName(*kind);
     // Correspondences before verification: only the matching stage knows them (the workspace
     // stores verified matches), so stored matches report their own count.
     std::optional<size_t> matched_all;
     if (options.run_matching) {
       MatchingStageOptions mo;
-      mo.method = options.matcher;
-      mo.dem_scene = options.scene == SceneKind::kDem;
-      auto sub = progress.Sub(0.0, 0.6, "");
-      const MatchingStageSummary m = run_matching(project, workspace, mo, *sub);
+      mo.method = method;
+      auto sub = progress.Sub(0.05, 0.65, "");
+      const MatchingStageSummary m = run_matching(project, workspace, scene, mo, *sub);
       method = m.method;
       r.timings.features = m.features_s;
       r.timings.view_selection = m.view_selection_s;
@@ -160,16 +204,14 @@ RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOpt
 
   // Triangulation.
   {
-    auto sub = progress.Sub(0.6, 0.65, "triangulation: ");
+    auto sub = progress.Sub(0.65, 0.7, "triangulation: ");
     r.triangulation =
         run_triangulation(project, workspace, corr, options.triangulation, state, *sub);
     r.timings.triangulation = r.triangulation.time_s;
   }
-  {
-    auto sub = progress.Sub(0.65, 0.7, "scene: ");
-    PrepareScene(project, options.scene, state, *sub);
-    r.scene = state.scene_kind;
-  }
+  state.scene = scene.ForAdjustment();
+  state.scene_kind = scene.Name();
+  r.scene = state.scene_kind;
 
   // Adjustment.
   AdjustmentStageOptions ao = options.adjustment;

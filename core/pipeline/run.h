@@ -4,7 +4,8 @@
 //   correspondences  matches from the workspace (written by the matching stage), or — test
 //                    only — synthesized from truth.json (RunOptions::correspondences_from_truth)
 //   triangulation    tracks + DLT (run_triangulation)
-//   scene            ground plane or DEM (PrepareScene)
+//   scene            ground plane or DEM, built once (BuildProjectScene, scene.h) and shared by
+//                    view selection, matching and the adjustment
 //   adjustment       outlier loop, check points, precision, evaluation (run_adjustment)
 //   report           report.json / report.html / cameras.csv (WriteReport)
 // Features, view selection and matching come from their modules (matching_stage.h); with
@@ -27,9 +28,13 @@ namespace aerotri::pipeline {
 // Every option as JSON (project "settings" sections, stored with each run): settings.h.
 // A finished run is stored in the workspace with SaveRun (run_store.h).
 struct RunOptions {
-  std::string matcher = "flann-kdtree";  // matching method (matching::ParseMatcher names)
+  // Matching method (matching::ParseMatcher names), or "auto": the guided matcher that fits
+  // the scene (ResolveMatcher).
+  std::string matcher = "auto";
   bool run_matching = true;  // extract features + select views + match (else: stored matches)
-  SceneKind scene = SceneKind::kPlane;      // scene approximation (scene term, report)
+  // Scene approximation of the whole run; nullopt ("auto"): the DEM when the project has one.
+  std::optional<SceneKind> scene;
+  SceneOptions scene_options;
   bool scene_term = false;                  // add the scene-error term to the adjustment
   bool correspondences_from_truth = false;  // TEST ONLY: correspondences from truth.json
   TruthCorrespondenceOptions truth_correspondences;
@@ -46,11 +51,19 @@ struct RunOptions {
 struct RunResult {
   RunReport report;
   PipelineState state;
+  std::shared_ptr<const ProjectScene> scene;  // the run's scene
   // The view selection the matching ran on (nullopt: matching not run, e.g. stored matches or
   // test-only correspondences), with the thresholds it used.
   std::optional<selection::ProjectSelection> selection;
   selection::SelectionOptions selection_options;
 };
+
+// "auto" -> the guided matcher that fits the scene: the DEM matcher over a DEM, else the
+// reconstructing matcher (on a real eBee block it verified 3,321 correspondences against
+// FLANN's 2,052 and the homography matcher's 476). Any other name is returned unchanged.
+std::string ResolveMatcher(const std::string& matcher, SceneKind scene);
+// nullopt -> the DEM when the project has one, else the plane.
+SceneKind ResolveScene(const std::optional<SceneKind>& scene, const Project& project);
 
 // Reads the matches of one method and the keypoints they index from the workspace. Throws
 // InputError when there are none (naming the method and what to run first).

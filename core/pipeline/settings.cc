@@ -186,11 +186,10 @@ void ReadTerm(Reader r, bool* enabled, adjust::LossOptions* loss) {
 void ReadRun(Reader r, RunOptions* o) {
   r.String("matcher", &o->matcher);
   r.Bool("run_matching", &o->run_matching);
-  std::string scene = SceneKindName(o->scene);
+  std::string scene = SceneSettingName(o->scene);
   r.String("scene", &scene);
-  const auto kind = SceneKindFromName(scene);
-  if (!kind) r.Fail(r.Key("scene"), "must be \"plane\" or \"dem\" (got '" + scene + "')");
-  o->scene = *kind;
+  if (!SceneSettingFromName(scene, &o->scene))
+    r.Fail(r.Key("scene"), "must be \"auto\", \"plane\" or \"dem\" (got '" + scene + "')");
   r.Bool("auto_systematics", &o->auto_systematics);
   r.Bool("correspondences_from_truth", &o->correspondences_from_truth);
   if (auto t = r.Object("truth_correspondences")) {
@@ -216,6 +215,7 @@ void ReadBlock(Reader r, BlockOptions* b) {
   r.Bool("estimate_focal", &b->estimate_focal);
   r.Bool("estimate_principal_point", &b->estimate_principal_point);
   r.Bool("estimate_distortion", &b->estimate_distortion);
+  r.String("distortion_terms", &b->distortion_terms);
   r.Done();
   if (const auto p = b->Check(); !p.empty()) r.Fail(r.Key(""), p.front());
 }
@@ -318,8 +318,18 @@ void ReadAdjustment(Reader r, RunOptions* o) {
 
 }  // namespace
 
-const char* SceneKindName(SceneKind kind) {
-  return kind == SceneKind::kDem ? "dem" : "plane";
+const char* SceneSettingName(const std::optional<SceneKind>& scene) {
+  return scene ? selection::SceneKindName(*scene) : "auto";
+}
+
+bool SceneSettingFromName(const std::string& name, std::optional<SceneKind>* scene) {
+  if (name == "auto") {
+    scene->reset();
+    return true;
+  }
+  const auto kind = SceneKindFromName(name);
+  if (kind) *scene = *kind;
+  return kind.has_value();
 }
 
 std::optional<SceneKind> SceneKindFromName(const std::string& name) {
@@ -332,7 +342,7 @@ nlohmann::ordered_json RunOptionsToJson(const RunOptions& o) {
   const TruthCorrespondenceOptions& tc = o.truth_correspondences;
   ojson run = {{"matcher", o.matcher},
                {"run_matching", o.run_matching},
-               {"scene", SceneKindName(o.scene)},
+               {"scene", SceneSettingName(o.scene)},
                {"auto_systematics", o.auto_systematics},
                {"correspondences_from_truth", o.correspondences_from_truth},
                {"truth_correspondences",
@@ -351,7 +361,8 @@ nlohmann::ordered_json RunOptionsToJson(const RunOptions& o) {
       {"drift_per_group", b.drift_per_group},
       {"estimate_focal", b.estimate_focal},
       {"estimate_principal_point", b.estimate_principal_point},
-      {"estimate_distortion", b.estimate_distortion}};
+      {"estimate_distortion", b.estimate_distortion},
+      {"distortion_terms", b.distortion_terms}};
   const TriangulationStageOptions& t = o.triangulation;
   ojson tri = {{"tie_sigma_px", t.tie_sigma_px},
                {"min_track_length", t.tracks.min_track_length},

@@ -4,13 +4,14 @@
 // The layout uses the same section names as the project file's "settings" object (DESIGN.md
 // §4), so one parser serves both the project defaults and a stored run's settings:
 //
-//   {"run": {"matcher": "flann-kdtree", "run_matching": true, "scene": "plane" | "dem",
+//   {"run": {"matcher": "auto" | matcher name, "run_matching": true, "scene": "auto" | "plane" | "dem",
 //            "auto_systematics": true, "correspondences_from_truth": false,
 //            "truth_correspondences": {"noise_px", "points_per_image", "margin_px",
 //                                      "outlier_fraction", "seed"}},
 //    "block": {"use_gps", "use_attitude", "gps_sigma_m": [e, n, u] | null,
 //              "attitude_sigma_deg": [r, p, h] | null, "gps_bias_per_group", "drift_per_group",
-//              "estimate_focal", "estimate_principal_point", "estimate_distortion"},
+//              "estimate_focal", "estimate_principal_point", "estimate_distortion",
+//              "distortion_terms": "k1,k2,k3,p1,p2"},
 //    "triangulation": {"tie_sigma_px", "min_track_length", "conflicts": "split" | "drop",
 //                      "min_angle_deg", "refine", "max_refine_iterations",
 //                      "max_reprojection_px"},
@@ -73,9 +74,12 @@ RunOptions RunOptionsFromJson(const nlohmann::json& settings, const RunOptions& 
 // "settings.", true). `aerotri-cli run` starts from these and applies its flags on top.
 RunOptions RunOptionsFromProject(const Project& project);
 
-// Names used in the JSON (and by the CLI / GUI combo boxes).
-const char* SceneKindName(SceneKind kind);  // "plane" | "dem"
-// nullopt for an unknown name.
+// Names used in the JSON (and by the CLI / GUI combo boxes); the kind's own name is
+// selection::SceneKindName. "plane" | "dem"; nullopt for an unknown name.
 std::optional<SceneKind> SceneKindFromName(const std::string& name);
+// The run's scene setting: "auto" (nullopt: the DEM when the project has one) | "plane" | "dem".
+const char* SceneSettingName(const std::optional<SceneKind>& scene);
+// False for an unknown name.
+bool SceneSettingFromName(const std::string& name, std::optional<SceneKind>* scene);
 
 }  // namespace aerotri::pipeline

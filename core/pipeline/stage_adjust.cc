@@ -1,73 +1,15 @@
-// Scene preparation, the adjustment stage and the ground-truth comparison.
+// The adjustment stage and the ground-truth comparison.
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "core/dem/raster.h"
 #include "core/pipeline/stages.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
 
 namespace aerotri::pipeline {
-namespace {
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
-
-void PrepareScene(const Project& project, SceneKind kind, PipelineState& state,
-                  Progress& progress) {
-  const adjust::Block& b = state.block;
-  if (kind == SceneKind::kDem) {
-    if (!project.dem)
-      throw InputError(Location{project.file.string(), 0, "dem"},
-                       "--scene dem needs a DEM in the project");
-    dem::EnuBox roi;
-    for (size_t c = 0; c < b.cameras.size(); ++c)
-      if (state.has_pose[c]) roi.extend(b.cameras[c].C.head<2>());
-    for (const auto& p : b.points) roi.extend(p.X.head<2>());
-    const auto vertical = project.dem->vertical == DemRef::Vertical::kEgm96
-                              ? dem::VerticalDatum::kEgm96
-                              : dem::VerticalDatum::kEllipsoidal;
-    dem::DemLoadOptions lo;
-    lo.margin_m = 300;
-    auto sub = progress.Sub(0.0, 0.5, "DEM: ");
-    const dem::DemGrid grid = dem::LoadDem(project.Resolve(project.dem->path).string(), vertical,
-                                           state.georef->frame(), roi, lo, *sub);
-    auto sub2 = progress.Sub(0.5, 1.0, "TIN: ");
-    state.scene = std::make_unique<DemSceneSurface>(dem::DemSurface::FromGrid(grid, {}, *sub2));
-    state.scene_kind = "dem";
-    return;
-  }
-  double z = 0;
-  if (project.ground_plane_height) {
-    // The plane height is a project-CRS height; its ENU z at the block centre.
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    int n = 0;
-    for (size_t c = 0; c < b.cameras.size(); ++c)
-      if (state.has_pose[c]) {
-        centre += b.cameras[c].C;
-        ++n;
-      }
-    if (n) centre /= n;
-    Eigen::Vector3d map = state.georef->EnuToMap(centre);
-    map.z() = *project.ground_plane_height;
-    z = state.georef->MapToEnu(map).z();
-  } else {
-    std::vector<double> zs;
-    for (const auto& p : b.points)
-      if (p.active) zs.push_back(p.kind == adjust::PointKind::kTie ? p.X.z() : p.known.z());
-    z = Median(zs);
-  }
-  state.scene = std::make_unique<adjust::PlaneSurface>(z);
-  state.scene_kind = "plane";
-}
 
 AdjustmentSummary run_adjustment(const Project& project, Workspace& workspace,
                                  const AdjustmentStageOptions& options, PipelineState& state,

@@ -10,6 +10,7 @@
 #include "core/dem/raster.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
+#include "core/util/strings.h"
 
 namespace aerotri::pipeline {
 namespace {
@@ -20,21 +21,28 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 }  // namespace
 
-double DemSceneSurface::SignedDistance(const Eigen::Vector3d& X, Eigen::Vector3d* gradient) const {
-  const double d = surface_.SignedDistance(X);
-  if (gradient) {
-    const Eigen::Vector3d v = X - surface_.ClosestPoint(X);
-    const double n = v.norm();
-    // Gradient of the signed distance: the unit vector from the closest point, oriented so that
-    // moving along it increases the signed distance.
-    *gradient =
-        n > 1e-9 ? Eigen::Vector3d((d >= 0 ? 1.0 : -1.0) * v / n) : Eigen::Vector3d::UnitZ();
+std::optional<std::vector<int>> BlockOptions::DistortionIndices() const {
+  std::vector<int> out;
+  for (const std::string& t : Split(distortion_terms, ",")) {
+    const std::string n = Trim(t);
+    if (n.empty()) continue;
+    const int i = n == "k1"   ? kK1
+                  : n == "k2" ? kK2
+                  : n == "k3" ? kK3
+                  : n == "p1" ? kP1
+                  : n == "p2" ? kP2
+                              : -1;
+    if (i < 0) return std::nullopt;
+    out.push_back(i);
   }
-  return d;
+  return out;
 }
 
 std::vector<std::string> BlockOptions::Check() const {
   std::vector<std::string> p;
+  if (!DistortionIndices())
+    p.push_back("distortion_terms must list names from k1, k2, k3, p1, p2 (got '" +
+                distortion_terms + "')");
   if (gps_sigma_m && !(gps_sigma_m->minCoeff() > 0 && gps_sigma_m->allFinite()))
     p.push_back("gps_sigma_m must be positive");
   if (attitude_sigma_deg &&
@@ -69,7 +77,11 @@ void InitialiseBlock(const Project& project, const BlockOptions& options, Pipeli
     adjust::Sensor as = adjust::Sensor::FromIntrinsics(s.id, s.intrinsics);
     as.fixed[kF] = !options.estimate_focal;
     as.fixed[kCx] = as.fixed[kCy] = !options.estimate_principal_point;
-    for (int i : {kK1, kK2, kK3, kP1, kP2}) as.fixed[i] = !options.estimate_distortion;
+    for (int i : {kK1, kK2, kK3, kP1, kP2}) as.fixed[i] = true;
+    if (options.estimate_distortion) {
+      const std::vector<int> free = options.DistortionIndices().value_or(std::vector<int>{});
+      for (int i : free) as.fixed[i] = false;
+    }
     b.sensors.push_back(as);
   }
   b.mounting = project.mounting;

@@ -20,6 +20,7 @@
 #include "core/dem/surface.h"
 #include "core/geo/georeference.h"
 #include "core/pipeline/evaluation.h"
+#include "core/pipeline/scene.h"
 #include "core/pipeline/truth.h"
 #include "core/project/project.h"
 #include "core/sfm/tracks.h"
@@ -29,23 +30,15 @@
 
 namespace aerotri::pipeline {
 
-// The DEM as a scene surface for the adjustment (Euclidean signed distance via CGAL AABB tree).
-class DemSceneSurface : public adjust::SceneSurface {
- public:
-  explicit DemSceneSurface(dem::DemSurface surface) : surface_(std::move(surface)) {}
-  double SignedDistance(const Eigen::Vector3d& X, Eigen::Vector3d* gradient) const override;
-  const dem::DemSurface& surface() const { return surface_; }
-
- private:
-  dem::DemSurface surface_;
-};
+// The scene kind of a run: the ground plane or the DEM (one enum for selection and pipeline).
+using SceneKind = selection::SceneKind;
 
 struct PipelineState {
   std::shared_ptr<const geo::Georeference> georef;  // shared: not copyable (PROJ handle)
   adjust::Block block;                              // cameras = project images (same order)
   std::vector<char> has_pose;                       // per image: a measured pose exists
-  std::unique_ptr<adjust::SceneSurface> scene;
-  std::string scene_kind;  // "plane" | "dem"
+  std::unique_ptr<adjust::SceneSurface> scene;  // the run's ProjectScene (ForAdjustment)
+  std::string scene_kind;                       // "plane" | "dem"
   std::optional<Truth> truth;
 };
 
@@ -60,8 +53,13 @@ struct BlockOptions {
   bool estimate_focal = false;      // intrinsics to estimate (all others fixed)
   bool estimate_principal_point = false;
   bool estimate_distortion = false;
+  // Which distortion coefficients estimate_distortion frees, comma-separated from k1, k2, k3,
+  // p1, p2 (a small block determines k1, k2 but not k3 or the tangential terms).
+  std::string distortion_terms = "k1,k2,k3,p1,p2";
 
   std::vector<std::string> Check() const;
+  // The intrinsics indices (kK1..kP2) of distortion_terms; nullopt for an unknown name.
+  std::optional<std::vector<int>> DistortionIndices() const;
 };
 
 // Cameras (measured poses and priors), sensors, mounting and control points of a project.
@@ -91,12 +89,6 @@ TriangulationSummary run_triangulation(const Project& project, Workspace& worksp
                                        const Correspondences& correspondences,
                                        const TriangulationStageOptions& options,
                                        PipelineState& state, Progress& progress);
-
-enum class SceneKind { kPlane, kDem };
-
-// Builds state.scene: the ground plane (project.ground_plane_height, else the median tie/control
-// point height) or the project DEM as a TIN. Throws InputError for kDem without a DEM.
-void PrepareScene(const Project& project, SceneKind kind, PipelineState& state, Progress& progress);
 
 struct AdjustmentStageOptions {
   adjust::AdjustOptions adjust;

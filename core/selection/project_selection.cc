@@ -19,11 +19,6 @@ void ReadSetting(const nlohmann::json& s, const std::string& key, T* value,
   *value = v.get<T>();
 }
 
-dem::VerticalDatum ToDemVertical(DemRef::Vertical v) {
-  return v == DemRef::Vertical::kEgm96 ? dem::VerticalDatum::kEgm96
-                                       : dem::VerticalDatum::kEllipsoidal;
-}
-
 }  // namespace
 
 ProjectCameras CamerasOf(const Project& project, const geo::Georeference& georef) {
@@ -71,12 +66,11 @@ ProjectSelectionOptions ProjectSelectionOptions::FromProject(const Project& proj
 
 std::vector<std::string> ProjectSelectionOptions::Check() const {
   std::vector<std::string> p = selection.Check();
-  for (auto& s : dem.Check()) p.push_back(s);
   for (auto& s : tin.Check()) p.push_back(s);
   return p;
 }
 
-ProjectSelection SelectViewsForProject(const Project& project, SceneKind scene,
+ProjectSelection SelectViewsForProject(const Project& project, const Scene& scene,
                                        const ProjectSelectionOptions& options, Progress& progress) {
   if (const auto problems = options.Check(); !problems.empty())
     throw InputError(Location{project.file.string(), 0, "settings.selection"}, problems.front());
@@ -91,59 +85,9 @@ ProjectSelection SelectViewsForProject(const Project& project, SceneKind scene,
   out.skipped = pc.skipped;
   out.image_index = pc.image_index;
   for (int k : pc.image_index) out.image_names.push_back(project.images[k].name);
-
-  // The ground plane: the project's height at the block centre, in ENU.
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const auto& c : pc.cameras) centre += c.pose.C;
-  centre /= static_cast<double>(pc.cameras.size());
-  auto PlaneZ = [&](double map_height) {
-    Eigen::Vector3d map = georef.EnuToMap({centre.x(), centre.y(), 0.0});
-    map.z() = map_height;
-    return georef.MapToEnu(map).z();
-  };
-  if (project.ground_plane_height) {
-    out.plane_z = PlaneZ(*project.ground_plane_height);
-  } else if (scene == SceneKind::kPlane) {
-    LogWarning("view selection: the project has no ground_plane_height; using height 0");
-    out.plane_z = PlaneZ(0.0);
-  }
-
-  Scene sc = Scene::Plane(out.plane_z);
-  std::optional<dem::DemSurface> surface;
-  auto sub_sel = progress.Sub(scene == SceneKind::kDem ? 0.4 : 0.0, 1.0, "view selection");
-  if (scene == SceneKind::kDem) {
-    if (!project.dem)
-      throw InputError(Location{project.file.string(), 0, "dem"},
-                       "scene 'dem' needs a DEM in the project (\"dem\": {\"path\": ..})");
-    const std::string path = project.Resolve(project.dem->path).string();
-    const dem::VerticalDatum vertical = ToDemVertical(project.dem->vertical);
-    // Without a ground-plane height, the terrain height at the block centre stands in for it.
-    if (!project.ground_plane_height) {
-      const dem::EnuBox small(centre.head<2>().array() - 50.0, centre.head<2>().array() + 50.0);
-      dem::DemLoadOptions lo;
-      lo.margin_m = 0;
-      const dem::DemGrid g =
-          dem::LoadDem(path, vertical, georef.frame(), small, lo, Progress::Null());
-      out.plane_z = *g.HeightAt(centre.x(), centre.y());
-    }
-    // Region of interest: the cameras' views of the ground plane with a short horizon cut.
-    dem::ViewOptions roi_view = options.selection.view;
-    roi_view.horizon_range_factor = std::min(roi_view.horizon_range_factor, 3.0);
-    dem::EnuBox roi;
-    for (const auto& c : pc.cameras) {
-      roi.extend(c.pose.C.head<2>().eval());
-      const dem::SceneView v = dem::ViewPlane(c.intrinsics, c.pose, out.plane_z, roi_view);
-      if (v.valid) roi.extend(v.box);
-    }
-    auto sub_dem = progress.Sub(0.0, 0.3, "DEM");
-    const dem::DemGrid grid =
-        dem::LoadDem(path, vertical, georef.frame(), roi, options.dem, *sub_dem);
-    auto sub_tin = progress.Sub(0.3, 0.4, "TIN");
-    surface = dem::DemSurface::FromGrid(grid, options.tin, *sub_tin);
-    out.dem_faces = surface->num_faces();
-    sc = Scene::Dem(*surface);
-  }
-  out.result = SelectViews(pc.cameras, sc, options.selection, *sub_sel);
+  out.plane_z = scene.plane_z;
+  if (scene.kind == SceneKind::kDem && scene.dem) out.dem_faces = scene.dem->num_faces();
+  out.result = SelectViews(pc.cameras, scene, options.selection, progress);
   return out;
 }
 

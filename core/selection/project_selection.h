@@ -24,8 +24,7 @@ ProjectCameras CamerasOf(const Project& project, const geo::Georeference& georef
 
 struct ProjectSelectionOptions {
   SelectionOptions selection;        // O_ij / angle thresholds, threads, view options
-  dem::DemLoadOptions dem;           // crop margin, spacing
-  dem::TinOptions tin{200000, 0.0};  // TIN simplification for the DEM scene
+  dem::TinOptions tin{200000, 0.0};  // TIN simplification of the run's scene for selection
 
   // Reads "selection" settings of the project (min_overlap, max_angle_deg, threads) over the
   // defaults. Throws InputError naming the key when a value has the wrong type.
@@ -42,9 +41,10 @@ struct ProjectSelection {
   std::vector<std::string> skipped;  // images without a usable pose
 };
 
-// Throws InputError when the project has no usable cameras, the DEM scene is requested without
-// a DEM, or the DEM does not cover the block. Reports progress; honours cancellation.
-ProjectSelection SelectViewsForProject(const Project& project, SceneKind scene,
+// Selects the views over the run's scene (pipeline::ProjectScene::ForSelection: the DEM TIN or
+// the ground plane). Throws InputError when the project has no usable cameras. Reports
+// progress; honours cancellation.
+ProjectSelection SelectViewsForProject(const Project& project, const Scene& scene,
                                        const ProjectSelectionOptions& options, Progress& progress);
 
 // {"scene":..,"min_overlap":..,"max_angle_deg":..,"cameras":..,"candidates":..,

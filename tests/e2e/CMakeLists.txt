@@ -5,3 +5,7 @@ foreach(module project store dem selection features matching sfm adjust pipeline
     include(${CMAKE_CURRENT_SOURCE_DIR}/${module}.cmake)
   endif()
 endforeach()
+# The real DJI oblique block of ../shared/data/real through aerotri-cli new + run.
+aerotri_add_gtest(test_e2e_real_block SOURCES test_e2e_real_block.cc
+                  LINK aerotri_camera nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 900)
+add_dependencies(test_e2e_real_block aerotri-cli)

@@ -122,8 +122,8 @@ class GuiReviewTest : public QObject {
     QVERIFY(panel()->runButton()->isEnabled());
     QTest::mouseClick(panel()->runButton(), Qt::LeftButton);
     QVERIFY(panel()->IsRunning());
-    // Matching is [0.30, 0.60) of the run's progress (run_panel.cc).
-    QVERIFY(WaitFor([&] { return !panel()->IsRunning() || panel()->CurrentFraction() > 0.305; },
+    // Matching is [0.35, 0.65) of the run's progress (run_panel.cc).
+    QVERIFY(WaitFor([&] { return !panel()->IsRunning() || panel()->CurrentFraction() > 0.355; },
                     120000));
     QVERIFY2(panel()->IsRunning(), "the run finished before matching could be cancelled");
     QCOMPARE(panel()->CurrentStage(), gui::RunPanel::tr("Matching"));

@@ -9,6 +9,7 @@
 #include "core/geo/geodesy.h"
 #include "core/pipeline/report.h"
 #include "core/pipeline/run_store.h"
+#include "core/pipeline/scene.h"
 #include "core/pipeline/settings.h"
 #include "core/util/error.h"
 #include "tests/unit/test_run_support.h"
@@ -429,7 +430,10 @@ TEST(RunStore, ViewSelectionIsStoredPerSceneWithProjectImageIndices) {
   const test::DemoRun& demo = test::SharedDemoRun();
   const auto opts = selection::ProjectSelectionOptions::FromProject(demo.project);
   const selection::ProjectSelection plane = selection::SelectViewsForProject(
-      demo.project, selection::SceneKind::kPlane, opts, Progress::Null());
+      demo.project,
+      BuildProjectScene(demo.project, selection::SceneKind::kPlane, Progress::Null())
+          .ForSelection(),
+      opts, Progress::Null());
   ASSERT_GT(plane.result.pairs.size(), 20u);
   const StoredSelection s = MakeStoredSelection(demo.project, plane, opts.selection);
   EXPECT_EQ(s.scene, "plane");
@@ -470,7 +474,9 @@ TEST(RunStore, ViewSelectionIsStoredPerSceneWithProjectImageIndices) {
   }
   // Both scenes side by side: the DEM result is a separate entry.
   const selection::ProjectSelection dem = selection::SelectViewsForProject(
-      demo.project, selection::SceneKind::kDem, opts, Progress::Null());
+      demo.project,
+      BuildProjectScene(demo.project, selection::SceneKind::kDem, Progress::Null()).ForSelection(),
+      opts, Progress::Null());
   SaveSelection(ws, MakeStoredSelection(demo.project, dem, opts.selection));
   ASSERT_TRUE(LoadSelection(ws, SceneKind::kDem));
   EXPECT_EQ(LoadSelection(ws, SceneKind::kDem)->scene, "dem");

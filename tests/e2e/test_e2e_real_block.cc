@@ -1,0 +1,181 @@
+// The real DJI oblique block (../shared/data/real/uav_oblique_miaoli) through the real CLI, as
+// an operator would run it: `aerotri-cli new` from the images, OpenDroneMap's priors CSV and the
+// DSM (which covers only the centre of the oblique footprints), then `aerotri-cli run` with the
+// default (guided) matcher and self-calibration of f, k1, k2. The result is compared with
+// OpenDroneMap's own orientation of the block (odm_xyz_opk.csv), without any alignment: both
+// are georeferenced by the same GPS.
+//
+// Vertical convention: ODM takes the EXIF GPSAltitude as it is (no geoid applied) and its DSM
+// and camera heights share that convention. The test labels both the priors (wgs84 = EPSG:4979)
+// and the DSM (--dem-vertical ellipsoidal) as ellipsoidal, so the project's heights (UTM 51N,
+// ellipsoidal) are ODM's heights, compared without any offset.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/camera/attitude.h"
+#include "tests/support/run_cli.h"
+
+namespace aerotri {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kBlock = fs::path(AEROTRI_SHARED_DIR) / "data/real/uav_oblique_miaoli";
+
+struct Orientation {
+  Eigen::Vector3d C;
+  Eigen::Matrix3d R_grid_from_photo;
+};
+
+// name -> orientation from a file "name x y z omega phi kappa ..." (commas or spaces, quotes).
+std::map<std::string, Orientation> ReadOpk(const fs::path& file) {
+  std::ifstream in(file);
+  std::map<std::string, Orientation> out;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (header) {
+      header = false;
+      continue;
+    }
+    for (char& c : line)
+      if (c == ',' || c == '\'' || c == '"') c = ' ';
+    std::istringstream ss(line);
+    std::string name;
+    double v[6];
+    if (!(ss >> name >> v[0] >> v[1] >> v[2] >> v[3] >> v[4] >> v[5])) continue;
+    name = fs::path(name).stem().string();
+    out[name] = {{v[0], v[1], v[2]}, R_grid_from_photo(OmegaPhiKappa{v[3], v[4], v[5]})};
+  }
+  return out;
+}
+
+double AngleDeg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  const double c = std::clamp(((a.transpose() * b).trace() - 1.0) / 2.0, -1.0, 1.0);
+  return std::acos(c) * 180.0 / M_PI;
+}
+
+struct BlockRun {
+  nlohmann::json report;
+  std::map<std::string, Orientation> cameras;
+  std::vector<double> camera;  // fx fy cx cy k1 k2 p1 p2
+  std::string log;
+};
+
+BlockRun RunBlock(const fs::path& dir, const std::string& matcher) {
+  const fs::path project = dir / "project.json";
+  const fs::path settings = dir / "settings.json";
+  {
+    // Self-calibration of f, k1, k2 (the 1" lens has k1 about -0.26). The attitude priors are
+    // the gimbal's (2-3 deg); the positions come from the Phantom 4 RTK's receiver, whose
+    // precision the operator states: OpenSfM used a GPS DOP of 0.045 m for these frames
+    // (reconstruction.json), so 5 cm horizontally, 10 cm vertically.
+    std::ofstream(settings) << R"({"block": {"gps_sigma_m": [0.05, 0.05, 0.10],
+                                             "estimate_focal": true, "estimate_distortion": true,
+                                             "distortion_terms": "k1,k2"}})";
+  }
+  BlockRun r;
+  const auto made = test::RunCli(
+      "new " + project.string() + " --images " + (kBlock / "images").string() + " --poses " +
+      (kBlock / "odm_lla_rpy.csv").string() + " --poses-crs wgs84 --attitude ypr-camera --dem " +
+      (kBlock / "dsm.tif").string() + " --dem-vertical ellipsoidal --force");
+  r.log += made.out;
+  EXPECT_EQ(made.status, 0) << made.out;
+  const auto run =
+      test::RunCli("run " + project.string() + " --matcher " + matcher + " --settings " +
+                   settings.string() + " --out " + (dir / "out").string());
+  r.log += run.out;
+  EXPECT_EQ(run.status, 0) << run.out;
+  std::ifstream rep(dir / "out" / "report.json");
+  if (rep) r.report = nlohmann::json::parse(rep, nullptr, false);
+  r.cameras = ReadOpk(dir / "out" / "cameras.csv");
+  // The self-calibrated camera, from the COLMAP export (OPENCV: fx fy cx cy k1 k2 p1 p2).
+  const auto exported = test::RunCli("export " + project.string() + " --format colmap --out " +
+                                     (dir / "colmap").string());
+  EXPECT_EQ(exported.status, 0) << exported.out;
+  std::ifstream cams(dir / "colmap" / "cameras.txt");
+  std::string line;
+  while (std::getline(cams, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    std::string id, model;
+    int w = 0, h = 0;
+    ss >> id >> model >> w >> h;
+    for (double v; ss >> v;) r.camera.push_back(v);
+  }
+  return r;
+}
+
+TEST(RealBlock, DjiObliqueCrossMatchesOpenDroneMapsOrientation) {
+  ASSERT_TRUE(fs::exists(kBlock / "images")) << kBlock;
+  const fs::path dir = fs::temp_directory_path() / "aerotri_real_block";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "auto");
+  fs::create_directories(dir / "flann");
+  const std::map<std::string, Orientation> odm = ReadOpk(kBlock / "odm_xyz_opk.csv");
+  ASSERT_EQ(odm.size(), 4u);
+
+  const BlockRun guided = RunBlock(dir / "auto", "auto");
+  ASSERT_TRUE(guided.report.is_object()) << guided.log;
+  std::printf("%s\n", guided.log.c_str());
+  const auto& adj = guided.report["adjustment"];
+  // The DSM covers only part of the oblique footprints: the run warns per image and goes on.
+  EXPECT_NE(guided.log.find("outside the DEM"), std::string::npos) << guided.log;
+  // All four frames oriented, sub-pixel.
+  ASSERT_EQ(guided.cameras.size(), 4u) << guided.log;
+  EXPECT_LT(adj["reprojection_px"]["rms"].get<double>(), 1.0);
+  EXPECT_GT(adj["points"].get<int>(), 300);
+  // Self-calibration against OpenSfM's (reconstruction.json: focal 0.66646 x 1368 = 911.7 px,
+  // k1 -0.264 with k2 0.102 and k3 -0.026; without k3 our k1 absorbs part of it).
+  ASSERT_EQ(guided.camera.size(), 8u);
+  std::printf("self-calibration: f %.2f px, k1 %.4f, k2 %.4f\n", guided.camera[0],
+              guided.camera[4], guided.camera[5]);
+  EXPECT_NEAR(guided.camera[0], 0.6664614 * 1368, 0.01 * 911.7);
+  EXPECT_LT(guided.camera[4], -0.20);
+  EXPECT_GT(guided.camera[4], -0.32);
+
+  double worst_c = 0, worst_r = 0;
+  for (const auto& [name, o] : odm) {
+    ASSERT_TRUE(guided.cameras.count(name)) << name;
+    const Orientation& a = guided.cameras.at(name);
+    const double dc = (a.C - o.C).norm();
+    const double dr = AngleDeg(a.R_grid_from_photo, o.R_grid_from_photo);
+    std::printf("%s: centre %.3f m (dz %.3f m), rotation %.3f deg from ODM\n", name.c_str(), dc,
+                a.C.z() - o.C.z(), dr);
+    worst_c = std::max(worst_c, dc);
+    worst_r = std::max(worst_r, dr);
+  }
+  EXPECT_LT(worst_c, 2.0);
+  EXPECT_LT(worst_r, 1.0);
+
+  // The default guided matcher does at least as well as the FLANN baseline here.
+  const BlockRun flann = RunBlock(dir / "flann", "flann");
+  ASSERT_TRUE(flann.report.is_object()) << flann.log;
+  const int guided_verified = guided.report["matching"]["correspondences_verified"].get<int>();
+  const int flann_verified = flann.report["matching"]["correspondences_verified"].get<int>();
+  std::printf("verified correspondences: %s %d, flann %d\n",
+              guided.report["matching"]["method"].get<std::string>().c_str(), guided_verified,
+              flann_verified);
+  EXPECT_GE(guided_verified, flann_verified);
+  double flann_worst_c = 0;
+  for (const auto& [name, o] : odm)
+    if (flann.cameras.count(name))
+      flann_worst_c = std::max(flann_worst_c, (flann.cameras.at(name).C - o.C).norm());
+  std::printf("worst centre difference from ODM: guided %.3f m, flann %.3f m\n", worst_c,
+              flann_worst_c);
+  EXPECT_LE(worst_c, flann_worst_c + 0.25);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace aerotri
