@@ -2276,6 +2276,14 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <translation>Geführt: Homographie</translation>
     </message>
     <message>
+        <source>Project&apos;s scene (DEM when there is one)</source>
+        <translation>Szene des Projekts (DGM, wenn vorhanden)</translation>
+    </message>
+    <message>
+        <source>Guided for the scene (DEM or reconstructing)</source>
+        <translation>Geführt passend zur Szene (DGM oder rekonstruierend)</translation>
+    </message>
+    <message>
         <location filename="../app/gui/run_panel.cc" line="241"/>
         <source>Guided: DEM</source>
         <translation>Geführt: DGM</translation>

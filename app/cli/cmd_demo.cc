@@ -20,7 +20,7 @@ namespace aerotri::cli {
 namespace {
 
 const char* kUsage =
-    "demo [--out DIR] [--matcher flann|homography|dem|reconstructing] [--scale S] [--seed N]"
+    "demo [--out DIR] [--matcher auto|flann|homography|dem|reconstructing] [--scale S] [--seed N]"
     " [--correspondences-from-truth]";
 
 int RunDemo(const Argv& argv, Progress& progress) {
@@ -39,12 +39,9 @@ int RunDemo(const Argv& argv, Progress& progress) {
   synth::GenerateSurvey(so, out / "survey", *p_synth);
   const Project project = LoadProject(out / "survey" / "project.json");
   pipeline::RunOptions o = pipeline::RunOptionsFromProject(project);
-  o.matcher = args.GetOr("matcher", "dem");
-  // The demo survey has a DEM: select views over it (as the DEM matcher predicts over it) unless
-  // the project's settings chose the scene explicitly.
-  const bool scene_set = project.settings.contains("run") && project.settings["run"].is_object() &&
-                         project.settings["run"].contains("scene");
-  if (project.dem && !scene_set) o.scene = pipeline::SceneKind::kDem;
+  // The demo survey has a DEM: the defaults (scene and matcher "auto") run it over the DEM with
+  // the DEM-guided matcher, as `run` does for any project with a DEM.
+  if (const auto m = args.Get("matcher")) o.matcher = *m;
   o.correspondences_from_truth = from_truth;
   if (from_truth) o.triangulation.tie_sigma_px = o.truth_correspondences.noise_px;
   Workspace workspace(Workspace::PathForProject(project.file));

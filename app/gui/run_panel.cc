@@ -228,6 +228,8 @@ void RunPanel::BuildForm() {
   wf->addRow(stage_matching_);
   wf->addRow(stage_adjustment_);
   scene_ = new QComboBox;
+  // "auto" (the default of RunOptions) follows the project: the DEM when it has one.
+  scene_->addItem(tr("Project's scene (DEM when there is one)"), QStringLiteral("auto"));
   scene_->addItem(tr("Ground plane"), QStringLiteral("plane"));
   scene_->addItem(tr("DEM"), QStringLiteral("dem"));
   bind_combo(scene_, "/run/scene");
@@ -235,6 +237,8 @@ void RunPanel::BuildForm() {
   matcher_ = new QComboBox;
   matcher_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   matcher_->setMinimumContentsLength(12);
+  // "auto" (the default): the guided matcher for the scene (pipeline::ResolveMatcher).
+  matcher_->addItem(tr("Guided for the scene (DEM or reconstructing)"), QStringLiteral("auto"));
   matcher_->addItem(tr("FLANN k-d tree (baseline)"), QStringLiteral("flann-kdtree"));
   matcher_->addItem(tr("FLANN k-means"), QStringLiteral("flann-kmeans"));
   matcher_->addItem(tr("FLANN auto-tuned"), QStringLiteral("flann-auto"));

@@ -97,6 +97,26 @@ RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOpt
     r.gsd_m = state.truth->gsd_m;
   }
 
+  // Where the attitude priors came from (drone blocks: XMP gimbal angles, strip headings).
+  {
+    std::map<std::string, int> sources;
+    int without = 0;
+    for (const Image& im : project.images) {
+      if (!im.attitude) {
+        ++without;
+        continue;
+      }
+      sources[im.attitude->source.empty() ? "project" : im.attitude->source]++;
+    }
+    std::string note = "Attitude priors:";
+    for (const auto& [source, n] : sources)
+      note += " " + std::to_string(n) + " from " + source + ";";
+    if (without) note += " " + std::to_string(without) + " images without (not oriented);";
+    note.pop_back();
+    note += ".";
+    if (!sources.empty() || without) r.notes.push_back(note);
+  }
+
   // The scene of the run, once: selection, matching and the adjustment share it.
   const SceneKind scene_kind = ResolveScene(options.scene, project);
   {

@@ -174,7 +174,7 @@ TEST(RealBlock, DjiObliqueCrossMatchesOpenDroneMapsOrientation) {
   std::printf("worst centre difference from ODM: guided %.3f m, flann %.3f m\n", worst_c,
               flann_worst_c);
   EXPECT_LE(worst_c, flann_worst_c + 0.25);
-  fs::remove_all(dir);
+  if (!HasFailure()) fs::remove_all(dir);  // kept for a look when the test fails
 }
 
 }  // namespace

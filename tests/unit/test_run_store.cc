@@ -38,6 +38,7 @@ RunOptions NonDefaultOptions() {
   o.block.estimate_focal = true;
   o.block.estimate_principal_point = true;
   o.block.estimate_distortion = true;
+  o.block.distortion_terms = "k1,k2";
   o.triangulation.tie_sigma_px = 0.8;
   o.triangulation.tracks.min_track_length = 3;
   o.triangulation.tracks.conflicts = sfm::ConflictPolicy::kDrop;

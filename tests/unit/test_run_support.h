@@ -41,6 +41,7 @@ inline const DemoRun& SharedDemoRun() {
     synth::GenerateSurvey(so, r->dir, Progress::Null());
     r->project = LoadProject(r->dir / "project.json");
     r->options.correspondences_from_truth = true;
+    r->options.scene = pipeline::SceneKind::kPlane;  // the stored-run tests expect a plane run
     r->options.truth_correspondences.noise_px = 0.3;
     r->options.triangulation.tie_sigma_px = 0.3;
     // A scratch workspace: the run writes its stage log there; the tests use their own.
