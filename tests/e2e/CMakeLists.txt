@@ -9,3 +9,10 @@ endforeach()
 aerotri_add_gtest(test_e2e_real_block SOURCES test_e2e_real_block.cc
                   LINK aerotri_camera nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 900)
 add_dependencies(test_e2e_real_block aerotri-cli)
+# EXIF-only drone JPEGs (rendered by the generator) through aerotri-cli new + check + run.
+if(TARGET aerotri_synth)
+  aerotri_add_gtest(test_e2e_exif_block SOURCES test_e2e_exif_block.cc
+                    LINK aerotri_synth aerotri_project aerotri_geo aerotri::opencv aerotri::exiv2
+                         nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 900)
+  add_dependencies(test_e2e_exif_block aerotri-cli)
+endif()

@@ -138,8 +138,8 @@ TEST(RealBlock, DjiObliqueCrossMatchesOpenDroneMapsOrientation) {
   // Self-calibration against OpenSfM's (reconstruction.json: focal 0.66646 x 1368 = 911.7 px,
   // k1 -0.264 with k2 0.102 and k3 -0.026; without k3 our k1 absorbs part of it).
   ASSERT_EQ(guided.camera.size(), 8u);
-  std::printf("self-calibration: f %.2f px, k1 %.4f, k2 %.4f\n", guided.camera[0],
-              guided.camera[4], guided.camera[5]);
+  std::printf("self-calibration: f %.2f px, k1 %.4f, k2 %.4f\n", guided.camera[0], guided.camera[4],
+              guided.camera[5]);
   EXPECT_NEAR(guided.camera[0], 0.6664614 * 1368, 0.01 * 911.7);
   EXPECT_LT(guided.camera[4], -0.20);
   EXPECT_GT(guided.camera[4], -0.32);
