@@ -1,8 +1,5 @@
 // Camera attitude from the XMP of drone images (exiv2); conventions in derive_attitude.h.
 
-#include <cpl_error.h>
-#include <gdal.h>
-
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -11,6 +8,7 @@
 #include <mutex>
 
 #include "core/project/derive_attitude.h"
+#include "core/project/importers.h"
 #include "core/util/error.h"
 #include "core/util/strings.h"
 
@@ -122,41 +120,10 @@ std::optional<XmpAttitude> ReadXmpAttitude(const fs::path& file) {
 }
 
 std::optional<double> ReadExifExposureTime(const fs::path& file) {
-  if (!fs::exists(file)) throw InputError(Location{file.string(), 0, ""}, "image file not found");
-  std::string stamp, subsec;
-  try {
-    Exiv2::Image::AutoPtr image = Exiv2::ImageFactory::open(file.string());
-    if (!image.get()) throw InputError(Location{file.string(), 0, ""}, "cannot read EXIF");
-    image->readMetadata();
-    const Exiv2::ExifData& exif = image->exifData();
-    for (const char* key : {"Exif.Photo.DateTimeOriginal", "Exif.Image.DateTime"})
-      if (auto it = exif.findKey(Exiv2::ExifKey(key)); it != exif.end() && stamp.empty())
-        stamp = Trim(it->toString());
-    if (auto it = exif.findKey(Exiv2::ExifKey("Exif.Photo.SubSecTimeOriginal")); it != exif.end())
-      subsec = Trim(it->toString());
-  } catch (const Exiv2::AnyError& e) {
-    throw InputError(Location{file.string(), 0, ""}, std::string("cannot read EXIF: ") + e.what());
-  }
-  if (stamp.empty()) {
-    // EXIF kept only as GDAL metadata (JPEG-in-TIFF written by GDAL: "EXIF_DateTimeOriginal").
-    static std::once_flag once;
-    std::call_once(once, [] { GDALAllRegister(); });
-    CPLPushErrorHandler(CPLQuietErrorHandler);
-    GDALDatasetH ds =
-        GDALOpenEx(file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
-    CPLPopErrorHandler();
-    if (ds) {
-      for (const char* domain : {"", "EXIF"}) {
-        if (const char* v = GDALGetMetadataItem(ds, "EXIF_DateTimeOriginal", domain);
-            v && stamp.empty())
-          stamp = Trim(v);
-        if (const char* v = GDALGetMetadataItem(ds, "EXIF_SubSecTimeOriginal", domain);
-            v && subsec.empty())
-          subsec = Trim(v);
-      }
-      GDALClose(ds);
-    }
-  }
+  // exiv2, else GDAL's EXIF_* metadata (the JPEG-in-TIFF frames GDAL wrote).
+  const std::string stamp = ReadExifTagText(file, "DateTimeOriginal")
+                                .value_or(ReadExifTagText(file, "DateTime").value_or(""));
+  const std::string subsec = ReadExifTagText(file, "SubSecTimeOriginal").value_or("");
   // "YYYY:MM:DD HH:MM:SS"
   std::tm tm{};
   if (stamp.size() < 19 ||

@@ -33,19 +33,7 @@ namespace {
 
 const fs::path kMiaoli = fs::path(AEROTRI_SHARED_DIR) / "data/real/uav_oblique_miaoli";
 
-template <typename F>
-std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return "";
-}
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << (haystack)
+using aerotri::test::ErrorOf;
 
 // OpenDroneMap's adjusted orientation, by image stem (the independent reference).
 std::map<std::string, OmegaPhiKappa> OdmAdjustedOpk() {

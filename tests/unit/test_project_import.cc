@@ -27,20 +27,7 @@ using aerotri::test::WriteText;
 
 namespace {
 
-// Runs f and returns the InputError message ("" + test failure if nothing was thrown).
-template <typename F>
-std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return "";
-}
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << (haystack)
+using aerotri::test::ErrorOf;
 
 Project ProjectWithImages(const std::vector<std::string>& names, const std::string& crs) {
   Project p;

@@ -1,11 +1,14 @@
 #pragma once
 // Helpers shared by the core/project tests: a self-deleting temporary folder, small files.
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "core/util/error.h"
 
 namespace aerotri::test {
 
@@ -35,4 +38,19 @@ inline void WriteText(const std::filesystem::path& file, const std::string& text
   out << text;
 }
 
+// Runs f and returns the InputError message ("" + test failure if nothing was thrown).
+template <typename F>
+std::string ErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError thrown";
+  return "";
+}
+
 }  // namespace aerotri::test
+
+#define EXPECT_CONTAINS(haystack, needle) \
+  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << (haystack)
