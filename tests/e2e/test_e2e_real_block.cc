@@ -8,7 +8,9 @@
 // Vertical convention: ODM takes the EXIF GPSAltitude as it is (no geoid applied) and its DSM
 // and camera heights share that convention. The test labels both the priors (wgs84 = EPSG:4979)
 // and the DSM (--dem-vertical ellipsoidal) as ellipsoidal, so the project's heights (UTM 51N,
-// ellipsoidal) are ODM's heights, compared without any offset.
+// ellipsoidal) are ODM's heights, compared without any offset. A second project is built from the
+// frames alone (EXIF GPS read as above sea level, DJI XMP gimbal attitude, EXIF focal), with the
+// DSM labelled egm96 to match: its heights are ODM's plus the EGM96 undulation (about 19.6 m).
 
 #include <gtest/gtest.h>
 
@@ -23,6 +25,8 @@
 #include <vector>
 
 #include "core/camera/attitude.h"
+#include "core/geo/crs.h"
+#include "core/geo/georeference.h"
 #include "tests/support/run_cli.h"
 
 namespace aerotri {
@@ -72,7 +76,15 @@ struct BlockRun {
   std::string log;
 };
 
-BlockRun RunBlock(const fs::path& dir, const std::string& matcher) {
+// The priors as ODM read them (odm_lla_rpy.csv), heights taken as they are (see the top).
+std::string OdmPriorsArgs() {
+  return " --poses " + (kBlock / "odm_lla_rpy.csv").string() +
+         " --poses-crs wgs84 --attitude ypr-camera --dem " + (kBlock / "dsm.tif").string() +
+         " --dem-vertical ellipsoidal";
+}
+
+BlockRun RunBlock(const fs::path& dir, const std::string& matcher,
+                  const std::string& new_args = OdmPriorsArgs()) {
   const fs::path project = dir / "project.json";
   const fs::path settings = dir / "settings.json";
   {
@@ -85,10 +97,8 @@ BlockRun RunBlock(const fs::path& dir, const std::string& matcher) {
                                              "distortion_terms": "k1,k2"}})";
   }
   BlockRun r;
-  const auto made = test::RunCli(
-      "new " + project.string() + " --images " + (kBlock / "images").string() + " --poses " +
-      (kBlock / "odm_lla_rpy.csv").string() + " --poses-crs wgs84 --attitude ypr-camera --dem " +
-      (kBlock / "dsm.tif").string() + " --dem-vertical ellipsoidal --force");
+  const auto made = test::RunCli("new " + project.string() + " --images " +
+                                 (kBlock / "images").string() + new_args + " --force");
   r.log += made.out;
   EXPECT_EQ(made.status, 0) << made.out;
   const auto run =
@@ -159,6 +169,34 @@ TEST(RealBlock, DjiObliqueCrossMatchesOpenDroneMapsOrientation) {
   EXPECT_LT(worst_r, 1.0);
 
   // The default guided matcher does at least as well as the FLANN baseline here.
+  // The frames alone, as the drone wrote them: EXIF GPS (kept by GDAL in the JPEG-in-TIFF's
+  // metadata), EXIF focal length and the DJI XMP gimbal angles. EXIF altitudes are above sea
+  // level, so the DSM (same convention, see the top) is labelled egm96 too; the project's heights
+  // are then ellipsoidal, ODM's plus the EGM96 undulation N.
+  fs::create_directories(dir / "exif");
+  const BlockRun exif = RunBlock(
+      dir / "exif", "auto", " --dem " + (kBlock / "dsm.tif").string() + " --dem-vertical egm96");
+  ASSERT_TRUE(exif.report.is_object()) << exif.log;
+  EXPECT_NE(exif.log.find("xmp-dji"), std::string::npos) << exif.log;
+  ASSERT_EQ(exif.cameras.size(), 4u) << exif.log;
+  EXPECT_LT(exif.report["adjustment"]["reprojection_px"]["rms"].get<double>(), 1.0);
+  {
+    const geo::Georeference utm("EPSG:32651", geo::Geodetic{24.68, 120.9515, 0});
+    for (const auto& [name, o] : odm) {
+      ASSERT_TRUE(exif.cameras.count(name)) << name;
+      const geo::Geodetic g = utm.MapToGeodetic(o.C);
+      const Eigen::Vector3d odm_ellipsoidal =
+          o.C + Eigen::Vector3d(0, 0, geo::Egm96Undulation(g.lat_deg, g.lon_deg));
+      const Orientation& a = exif.cameras.at(name);
+      const double dc = (a.C - odm_ellipsoidal).norm();
+      const double dr = AngleDeg(a.R_grid_from_photo, o.R_grid_from_photo);
+      std::printf("EXIF/XMP only, %s: centre %.3f m, rotation %.3f deg from ODM (N applied)\n",
+                  name.c_str(), dc, dr);
+      EXPECT_LT(dc, 2.0);
+      EXPECT_LT(dr, 1.0);
+    }
+  }
+
   const BlockRun flann = RunBlock(dir / "flann", "flann");
   ASSERT_TRUE(flann.report.is_object()) << flann.log;
   const int guided_verified = guided.report["matching"]["correspondences_verified"].get<int>();
