@@ -86,7 +86,8 @@ int RunBenchMatching(const Argv& argv, Progress& progress) {
   const ExtractionSummary extraction =
       ExtractFeatures(matching::ImagesToExtract(project), workspace, sift, *p_features);
   auto p_scene = progress.Sub(0.3, 0.33, "scene: ");
-  const pipeline::ProjectScene scene = pipeline::BuildProjectScene(project, scene_kind, *p_scene);
+  const pipeline::ProjectScene scene =
+      pipeline::BuildProjectScene(project, scene_kind, *p_scene, &workspace);
   auto p_prepare = progress.Sub(0.33, 0.35, "prepare: ");
   const matching::MatchingInputs in =
       matching::PrepareMatching(project, workspace, scene.ForMatching(), scene.plane_z, *p_prepare);

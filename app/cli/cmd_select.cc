@@ -44,7 +44,9 @@ int RunSelect(const Argv& argv, Progress& progress) {
   const Project project = LoadProject(args.positional()[0]);
   const auto options = selection::ProjectSelectionOptions::FromProject(project);
   auto p_scene = progress.Sub(0.0, 0.4, "scene: ");
-  const pipeline::ProjectScene scene = pipeline::BuildProjectScene(project, kind, *p_scene);
+  Workspace scene_workspace(Workspace::PathForProject(project.file));
+  const pipeline::ProjectScene scene =
+      pipeline::BuildProjectScene(project, kind, *p_scene, &scene_workspace);
   auto p_select = progress.Sub(0.4, 1.0, "view selection: ");
   const selection::ProjectSelection s =
       selection::SelectViewsForProject(project, scene.ForSelection(), options, *p_select);

@@ -458,6 +458,8 @@ void ViewGraphTab::Compute(const std::string& scene) {
     Computed c;
     try {
       const auto options = selection::ProjectSelectionOptions::FromProject(project);
+      // No workspace: estimating a missing ground height extracts features, which is the run's
+      // (cancellable) work; a project without DEM or height gets the message naming the fix.
       const pipeline::ProjectScene run_scene =
           pipeline::BuildProjectScene(project, kind, Progress::Null());
       const auto sel = selection::SelectViewsForProject(project, run_scene.ForSelection(), options,

@@ -324,11 +324,19 @@ ProjectScene BuildProjectScene(const Project& project, const geo::Georeference& 
 }
 
 ProjectScene BuildProjectScene(const Project& project, std::optional<selection::SceneKind> kind,
-                               Progress& progress) {
+                               Progress& progress, Workspace* workspace) {
   const geo::Georeference georef = MakeGeoreference(project);
   SceneOptions o;
   o.selection_tin = selection::ProjectSelectionOptions::FromProject(project).tin;
-  return BuildProjectScene(project, georef, kind.value_or(DefaultSceneKind(project)), o, progress);
+  std::optional<double> estimated;
+  if (workspace && !project.dem && !project.ground_plane_height) {
+    auto sub = progress.Sub(0.0, 0.9, "ground height: ");
+    if (const auto g = EstimateGroundFromMatches(project, *workspace, georef, *sub))
+      estimated = g->plane_z;
+  }
+  auto sub = progress.Sub(estimated ? 0.9 : 0.0, 1.0, "scene: ");
+  return BuildProjectScene(project, georef, kind.value_or(DefaultSceneKind(project)), o, *sub,
+                           estimated);
 }
 
 std::optional<GroundEstimate> EstimateGroundFromMatches(const Project& project,

@@ -90,9 +90,11 @@ ProjectScene BuildProjectScene(const Project& project, const geo::Georeference& 
 
 // The same with the project's own georeference and settings (selection.dem_max_faces,
 // dem_max_error_m), the kind defaulting to DefaultSceneKind: for the commands and GUI views that
-// run one stage (select, bench-matching, the view graph, Scene 3D).
+// run one stage (select, bench-matching, the view graph, Scene 3D). With a workspace, a project
+// with neither DEM nor ground height gets the height from EstimateGroundFromMatches (features
+// are extracted into the workspace if missing), as `run` does.
 ProjectScene BuildProjectScene(const Project& project, std::optional<selection::SceneKind> kind,
-                               Progress& progress);
+                               Progress& progress, Workspace* workspace = nullptr);
 
 // A ground height for a block with neither a DEM nor a stated height (EXIF-only UAV blocks):
 // SIFT features (extracted into the workspace if missing), an unguided FLANN pass on the

@@ -312,28 +312,29 @@ class GuiReviewTest : public QObject {
     QVERIFY(pt->VerifiedCount() > 20);
   }
 
-  // Toggling to the DEM: its selection is computed on demand, stored in the workspace, and the
-  // matrix then marks the pairs only one of the scenes selected.
+  // The runs selected their views over the project's DEM (scene "auto"); toggling to the plane
+  // computes its selection on demand, stores it in the workspace, and the matrix then marks the
+  // pairs only one of the scenes selected.
   void viewGraphTogglesPlaneAndDem() {
     window_->ShowView(QStringLiteral("graph"));
     gui::ViewGraphTab* graph = window_->viewGraphTab();
-    QVERIFY(graph->SetScene("plane"));
-    const size_t plane_pairs = graph->current()->pairs.size();
-    if (!graph->SetScene("dem")) {
+    QVERIFY(graph->SetScene("dem"));
+    const size_t dem_pairs = graph->current()->pairs.size();
+    QVERIFY(Shot(QStringLiteral("view_graph_dem.png")));
+    if (!graph->SetScene("plane")) {
       QVERIFY(graph->computeButton()->isEnabled());
       QTest::mouseClick(graph->computeButton(), Qt::LeftButton);
       QVERIFY(WaitFor([&] { return !graph->IsComputing(); }, 120000));
       QTest::qWait(50);
     }
     QVERIFY(graph->current());
-    QCOMPARE(graph->current()->scene, std::string("dem"));
+    QCOMPARE(graph->current()->scene, std::string("plane"));
     Workspace ws = OpenWorkspace();
-    const auto stored = pipeline::LoadSelection(ws, pipeline::SceneKind::kDem);
+    const auto stored = pipeline::LoadSelection(ws, pipeline::SceneKind::kPlane);
     QVERIFY(stored);
     QCOMPARE(stored->pairs.size(), graph->current()->pairs.size());
-    QVERIFY(Shot(QStringLiteral("view_graph_dem.png")));
-    QVERIFY(graph->SetScene("plane"));
-    QCOMPARE(graph->current()->pairs.size(), plane_pairs);
+    QVERIFY(graph->SetScene("dem"));
+    QCOMPARE(graph->current()->pairs.size(), dem_pairs);
   }
 
   // The partner of a hovered matched feature lies on its epipolar line (verified matches pass
