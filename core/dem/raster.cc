@@ -1073,7 +1073,7 @@ DemGrid LoadDem(const std::string& path, std::optional<VerticalDatum> vertical,
                   100.0 * rep.roi_fraction_outside, rep.margin_nodes_outside, rep.plane->samples,
                   rep.plane->height, ll.x(), ll.y(), 100.0 * rep.plane->slope,
                   rep.plane->aspect_deg, rep.plane->rms_m);
-    LogWarning("DEM '" + path + "': " + buf);
+    if (options.log_plane) LogWarning("DEM '" + path + "': " + buf);
   }
   progress.Report(1.0, "DEM loaded");
   return DemGrid(want.min().x(), want.min().y(), spacing, cols, rows, std::move(z),

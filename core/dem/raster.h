@@ -100,6 +100,9 @@ struct DemLoadOptions {
   double max_void_fraction = 0.5;
   // Upper bound on the number of ENU grid nodes (memory guard: 8 bytes per node).
   size_t max_nodes = 50'000'000;
+  // Log the plane continuation (fraction outside, the fitted plane). Off for the coarse looks
+  // at the terrain that precede the real load (the scene's and check's); DemLoadReport has it.
+  bool log_plane = true;
 
   std::vector<std::string> Check() const;
 };

@@ -1,5 +1,6 @@
 #include "core/pipeline/checks.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -7,6 +8,7 @@
 #include "core/dem/raster.h"
 #include "core/dem/view.h"
 #include "core/geo/georeference.h"
+#include "core/pipeline/scene.h"
 #include "core/util/error.h"
 
 namespace aerotri::pipeline {
@@ -60,14 +62,19 @@ std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageC
   } catch (const InputError&) {
     return out;  // the CRS problem is reported by ValidateProject
   }
-  const double plane_z = GroundPlaneZ(project, *georef);
+  const auto vertical = project.dem->vertical == DemRef::Vertical::kEgm96
+                            ? dem::VerticalDatum::kEgm96
+                            : dem::VerticalDatum::kEllipsoidal;
+  const std::string dem_path = project.Resolve(project.dem->path).string();
 
-  // Per image: its four corners and centre (named in the "not covered" error), then a 9 x 9
-  // lattice over the image (the fraction of the footprint outside the DEM).
-  constexpr int kLattice = 9;
-  std::vector<Eigen::Vector3d> points;
-  std::vector<size_t> image_of_point;
-  std::vector<bool> is_corner;
+  // The posed images first: without a stated ground height or control points, the plane is the
+  // DEM's terrain under the cameras (as the run's scene finds it), not the ENU origin's height,
+  // which would put an oblique footprint twice as far out.
+  struct Posed {
+    size_t image;
+    CoverageCamera cam;
+  };
+  std::vector<Posed> posed;
   for (size_t i = 0; i < project.images.size(); ++i) {
     const Image& im = project.images[i];
     CoverageCamera cam;
@@ -84,6 +91,46 @@ std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageC
       }
     }
     if (!cam.pose || !cam.intrinsics) continue;
+    posed.push_back({i, cam});
+  }
+  double plane_z = GroundPlaneZ(project, *georef);
+  if (!project.ground_plane_height && !posed.empty() &&
+      std::none_of(project.control_points.begin(), project.control_points.end(),
+                   [](const ControlPoint& cp) { return cp.xyz.allFinite(); })) {
+    dem::EnuBox box;
+    for (const Posed& p : posed) box.extend(p.cam.pose->C.head<2>().eval());
+    box.extend(box.min() - Eigen::Vector2d(100, 100));
+    box.extend(box.max() + Eigen::Vector2d(100, 100));
+    dem::DemLoadOptions lo;
+    lo.margin_m = 0;
+    lo.spacing_m = std::max(5.0, box.sizes().maxCoeff() / 100.0);
+    lo.log_plane = false;  // the coverage problems below say it per image
+    try {
+      const dem::DemGrid g =
+          dem::LoadDem(dem_path, vertical, georef->frame(), box, lo, Progress::Null());
+      std::vector<double> nadir;
+      for (const Posed& p : posed)
+        if (auto z = g.HeightAt(p.cam.pose->C.x(), p.cam.pose->C.y())) nadir.push_back(*z);
+      if (!nadir.empty()) {
+        std::nth_element(nadir.begin(), nadir.begin() + nadir.size() / 2, nadir.end());
+        plane_z = nadir[nadir.size() / 2];
+      }
+    } catch (const InputError&) {
+      // Not under the block: the coverage check below names the images.
+    }
+  }
+  // The run's horizon cut (pipeline::SceneOptions).
+  const double horizon = SceneOptions{}.horizon_range_factor;
+
+  // Per image: its four corners and centre (named in the "not covered" error), then a 9 x 9
+  // lattice over the image (the fraction of the footprint outside the DEM).
+  constexpr int kLattice = 9;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<size_t> image_of_point;
+  std::vector<bool> is_corner;
+  for (const Posed& posed_image : posed) {
+    const size_t i = posed_image.image;
+    const CoverageCamera& cam = posed_image.cam;
     const Intrinsics& k = *cam.intrinsics;
     const double height = std::max(1.0, cam.pose->C.z() - plane_z);
     std::vector<std::pair<Eigen::Vector2d, bool>> px = {
@@ -99,7 +146,7 @@ std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageC
              false});
     for (const auto& [p, corner] : px)
       // Oblique corners above the horizon or very far away are not part of the footprint.
-      if (auto g = dem::BackProjectToPlane(k, *cam.pose, p, plane_z, 10.0 * height)) {
+      if (auto g = dem::BackProjectToPlane(k, *cam.pose, p, plane_z, horizon * height)) {
         points.push_back(*g);
         image_of_point.push_back(i);
         is_corner.push_back(corner);
@@ -108,11 +155,7 @@ std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageC
   if (points.empty()) return out;
   dem::DemCoverage cov;
   try {
-    const auto vertical = project.dem->vertical == DemRef::Vertical::kEgm96
-                              ? dem::VerticalDatum::kEgm96
-                              : dem::VerticalDatum::kEllipsoidal;
-    cov = dem::CheckDemCoverage(project.Resolve(project.dem->path).string(), georef->frame(),
-                                points, vertical);
+    cov = dem::CheckDemCoverage(dem_path, georef->frame(), points, vertical);
   } catch (const std::exception& e) {
     out.push_back(
         MakeProblem(Problem::Severity::kError, "dem", project.dem->path, kUnreadable, {e.what()}));

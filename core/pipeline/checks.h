@@ -25,11 +25,12 @@ using CoverageCameraFn = std::function<CoverageCamera(const Image&)>;
 
 // The footprint of every posed image (its four corners, its centre and a 9 x 9 lattice, cut
 // with the ground plane: ground_plane_height, else the mean surveyed control point height, else
-// the ENU origin height) is checked against the project DEM: an error per image whose footprint
-// does not touch the DEM, a warning naming the fraction outside for one partly outside it (the
-// terrain continues as a plane there, dem::LoadDem), a warning per image touching voids (they
-// are filled). No DEM: no problems. An unreadable DEM is one error
-// of kind "dem". `camera` defaults to the measured GPS/INS pose and the sensor's intrinsics.
+// the DEM's median height under the cameras, else the ENU origin height; rays end at the run's
+// horizon cut, SceneOptions::horizon_range_factor heights) is checked against the project DEM: an
+// error per image whose footprint does not touch the DEM, a warning naming the fraction outside for
+// one partly outside it (the terrain continues as a plane there, dem::LoadDem), a warning per image
+// touching voids (they are filled). No DEM: no problems. An unreadable DEM is one error of kind
+// "dem". `camera` defaults to the measured GPS/INS pose and the sensor's intrinsics.
 std::vector<Problem> DemCoverageProblems(const Project& project,
                                          const CoverageCameraFn& camera = {});
 

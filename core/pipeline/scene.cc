@@ -212,6 +212,7 @@ ProjectScene BuildProjectScene(const Project& project, const geo::Georeference& 
       near_box.extend(near_box.max() + Eigen::Vector2d(100, 100));
       dem::DemLoadOptions lo;
       lo.margin_m = 0;
+      lo.log_plane = false;  // a coarse look; the real load below logs it
       lo.spacing_m = std::max(5.0, near_box.sizes().maxCoeff() / 100.0);
       auto sub = progress.Sub(0.0, 0.05, "DEM (block): ");
       const dem::DemGrid g = dem::LoadDem(s.dem_path, vertical, georef.frame(), near_box, lo, *sub);
@@ -226,6 +227,7 @@ ProjectScene BuildProjectScene(const Project& project, const geo::Georeference& 
     {
       dem::DemLoadOptions lo;
       lo.margin_m = 0;
+      lo.log_plane = false;  // a coarse look; the real load below logs it
       lo.spacing_m = std::max(5.0, first.sizes().maxCoeff() / 150.0);
       auto sub = progress.Sub(0.05, 0.1, "DEM (footprints): ");
       const dem::DemGrid g = dem::LoadDem(s.dem_path, vertical, georef.frame(), first, lo, *sub);

@@ -331,9 +331,12 @@ TEST(CliCheck, StageSettingsAreValidated) {
       << r.out;
 }
 
-TEST(CliCheck, DemCoverageOfFootprints) {
-  // A 1 km x 1 km DEM around IMG_1 (UTM 33N); IMG_2 flies 5 km away. Nadir images 300 m above
-  // the ground, f = 50 px: footprints ~ 384 m x 288 m.
+// A 1 km x 1 km DEM at 180 m around IMG_1 (UTM 33N); IMG_2 flies 5 km away. Nadir images 300 m
+// above the ground, f = 50 px: footprints ~ 384 m x 288 m. `ground` is the project's
+// ground_plane_height entry (or none); IMG_3 flies at easting e0 + img3_e and has `outside` of
+// its footprint outside the DEM.
+void ExpectDemCoverageOfFootprints(const std::string& ground, double img3_e,
+                                   const std::string& outside) {
   TempDir tmp;
   GDALAllRegister();
   const double e0 = 600500.0, n0 = 5340500.0;
@@ -366,9 +369,8 @@ TEST(CliCheck, DemCoverageOfFootprints) {
   "images": [)") +
                 image("IMG_1.tif", e0 + 500, n0 + 500) + ", " +
                 image("IMG_2.tif", e0 + 5500, n0 + 500) + ", " +
-                image("IMG_3.tif", e0 + 1000, n0 + 500) +
-                R"(], "dem": {"path": "dem.tif", "vertical": "ellipsoidal"},
-  "ground_plane_height": 180})");
+                image("IMG_3.tif", e0 + img3_e, n0 + 500) +
+                R"(], "dem": {"path": "dem.tif", "vertical": "ellipsoidal"})" + ground + "}");
   const auto r = RunCli("check " + Q(tmp.path() / "project.json"));
   EXPECT_EQ(r.status, 1) << r.out;
   const auto errors = LinesStartingWith(r.out, "error: ");
@@ -382,7 +384,21 @@ TEST(CliCheck, DemCoverageOfFootprints) {
   const auto warnings = LinesStartingWith(r.out, "warning: ");
   ASSERT_EQ(warnings.size(), 1u) << r.out;
   EXPECT_EQ(warnings[0],
-            "warning: image 'IMG_3.tif': 56 % of the footprint lies outside the DEM dem.tif (the "
-            "terrain there continues as a plane)")
+            "warning: image 'IMG_3.tif': " + outside +
+                " of the footprint lies outside the DEM dem.tif (the terrain there continues as a "
+                "plane)")
       << r.out;
+}
+
+TEST(CliCheck, DemCoverageOfFootprints) {
+  ExpectDemCoverageOfFootprints(R"(, "ground_plane_height": 180)", 1000, "56 %");
+}
+
+// Without a ground height the footprints are cut with the DEM's terrain under the cameras (as
+// the run's scene does), not with the ENU origin's height 180 m lower. IMG_3 at e0 + 900 spans
+// 708 .. 1092 m at 300 m above the terrain: 2 of its 9 lattice columns and its 2 east corners lie
+// beyond the DEM's last sample (e0 + 995), 20 of 86 samples = 23 %; cut 480 m below the camera it
+// would span 593 .. 1207 m, 3 columns, 34 %.
+TEST(CliCheck, DemCoverageWithoutGroundHeightUsesTheTerrainUnderTheBlock) {
+  ExpectDemCoverageOfFootprints("", 900, "23 %");
 }
