@@ -97,24 +97,12 @@ std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageC
   if (!project.ground_plane_height && !posed.empty() &&
       std::none_of(project.control_points.begin(), project.control_points.end(),
                    [](const ControlPoint& cp) { return cp.xyz.allFinite(); })) {
-    dem::EnuBox box;
-    for (const Posed& p : posed) box.extend(p.cam.pose->C.head<2>().eval());
-    box.extend(box.min() - Eigen::Vector2d(100, 100));
-    box.extend(box.max() + Eigen::Vector2d(100, 100));
-    dem::DemLoadOptions lo;
-    lo.margin_m = 0;
-    lo.spacing_m = std::max(5.0, box.sizes().maxCoeff() / 100.0);
-    lo.log_plane = false;  // the coverage problems below say it per image
+    std::vector<Eigen::Vector3d> centres;
+    for (const Posed& p : posed) centres.push_back(p.cam.pose->C);
     try {
-      const dem::DemGrid g =
-          dem::LoadDem(dem_path, vertical, georef->frame(), box, lo, Progress::Null());
-      std::vector<double> nadir;
-      for (const Posed& p : posed)
-        if (auto z = g.HeightAt(p.cam.pose->C.x(), p.cam.pose->C.y())) nadir.push_back(*z);
-      if (!nadir.empty()) {
-        std::nth_element(nadir.begin(), nadir.begin() + nadir.size() / 2, nadir.end());
-        plane_z = nadir[nadir.size() / 2];
-      }
+      if (const auto z =
+              TerrainUnderCameras(dem_path, vertical, georef->frame(), centres, Progress::Null()))
+        plane_z = *z;
     } catch (const InputError&) {
       // Not under the block: the coverage check below names the images.
     }

@@ -110,6 +110,17 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// The DEM over a box at about 1/100 of its size (at least 5 m), quietly: a first look at the
+// terrain before the real load.
+dem::DemGrid CoarseLook(const std::string& path, dem::VerticalDatum vertical,
+                        const geo::LocalFrame& frame, const dem::EnuBox& box, Progress& progress) {
+  dem::DemLoadOptions lo;
+  lo.margin_m = 0;
+  lo.log_plane = false;  // the real load logs the plane continuation
+  lo.spacing_m = std::max(5.0, box.sizes().maxCoeff() / 100.0);
+  return dem::LoadDem(path, vertical, frame, box, lo, progress);
+}
+
 std::string Fmt(const char* f, double v) {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
@@ -173,6 +184,23 @@ double DemSceneSurface::SignedDistance(const Eigen::Vector3d& X, Eigen::Vector3d
   return d;
 }
 
+std::optional<double> TerrainUnderCameras(const std::string& dem_path, dem::VerticalDatum vertical,
+                                          const geo::LocalFrame& frame,
+                                          const std::vector<Eigen::Vector3d>& centres,
+                                          Progress& progress) {
+  if (centres.empty()) return std::nullopt;
+  dem::EnuBox box;
+  for (const auto& c : centres) box.extend(c.head<2>().eval());
+  box.extend(box.min() - Eigen::Vector2d(100, 100));
+  box.extend(box.max() + Eigen::Vector2d(100, 100));
+  const dem::DemGrid g = CoarseLook(dem_path, vertical, frame, box, progress);
+  std::vector<double> nadir;
+  for (const auto& c : centres)
+    if (auto z = g.HeightAt(c.x(), c.y())) nadir.push_back(*z);
+  if (nadir.empty()) return std::nullopt;
+  return Median(nadir);
+}
+
 ProjectScene BuildProjectScene(const Project& project, const geo::Georeference& georef,
                                selection::SceneKind kind, const SceneOptions& options,
                                Progress& progress, std::optional<double> estimated_plane_z) {
@@ -204,35 +232,16 @@ ProjectScene BuildProjectScene(const Project& project, const geo::Georeference& 
     s.dem_path = project.Resolve(project.dem->path).string();
     const dem::VerticalDatum vertical = VerticalOf(*project.dem);
     // 1. Coarse: the terrain under the block, for the lowest height the cameras can see.
-    double z0 = 0;
-    {
-      dem::EnuBox near_box;
-      for (const auto& c : cams) near_box.extend(c.pose.C.head<2>().eval());
-      near_box.extend(near_box.min() - Eigen::Vector2d(100, 100));
-      near_box.extend(near_box.max() + Eigen::Vector2d(100, 100));
-      dem::DemLoadOptions lo;
-      lo.margin_m = 0;
-      lo.log_plane = false;  // a coarse look; the real load below logs it
-      lo.spacing_m = std::max(5.0, near_box.sizes().maxCoeff() / 100.0);
-      auto sub = progress.Sub(0.0, 0.05, "DEM (block): ");
-      const dem::DemGrid g = dem::LoadDem(s.dem_path, vertical, georef.frame(), near_box, lo, *sub);
-      std::vector<double> nadir;
-      for (const auto& c : cams)
-        if (auto z = g.HeightAt(c.pose.C.x(), c.pose.C.y())) nadir.push_back(*z);
-      z0 = plane.value_or(Median(nadir));
-    }
+    std::vector<Eigen::Vector3d> centres;
+    for (const auto& c : cams) centres.push_back(c.pose.C);
+    auto sub_block = progress.Sub(0.0, 0.05, "DEM (block): ");
+    const double z0 = plane.value_or(
+        TerrainUnderCameras(s.dem_path, vertical, georef.frame(), centres, *sub_block).value_or(0));
     dem::EnuBox first;
     for (const auto& c : cams) first.extend(FootprintBox(c, z0, options));
-    double z_low = z0;
-    {
-      dem::DemLoadOptions lo;
-      lo.margin_m = 0;
-      lo.log_plane = false;  // a coarse look; the real load below logs it
-      lo.spacing_m = std::max(5.0, first.sizes().maxCoeff() / 150.0);
-      auto sub = progress.Sub(0.05, 0.1, "DEM (footprints): ");
-      const dem::DemGrid g = dem::LoadDem(s.dem_path, vertical, georef.frame(), first, lo, *sub);
-      z_low = std::min(z0, g.min_z());
-    }
+    auto sub_feet = progress.Sub(0.05, 0.1, "DEM (footprints): ");
+    const double z_low =
+        std::min(z0, CoarseLook(s.dem_path, vertical, georef.frame(), first, *sub_feet).min_z());
     // 2. The region: every frustum cut with the lowest terrain it can meet.
     for (const auto& c : cams) s.region.extend(FootprintBox(c, z_low, options));
     dem::DemLoadOptions lo;

@@ -113,6 +113,14 @@ std::optional<GroundEstimate> EstimateGroundFromMatches(const Project& project,
                                                         Progress& progress, int max_pairs = 12,
                                                         size_t min_points = 20);
 
+// The median DEM height (ENU z) under camera centres, from a coarse look at the DEM over their
+// box (+ 100 m): the plane the scene and `check` cut footprints with when the project states no
+// ground height. nullopt without centres. Throws InputError when the box does not touch the DEM.
+std::optional<double> TerrainUnderCameras(const std::string& dem_path, dem::VerticalDatum vertical,
+                                          const geo::LocalFrame& frame,
+                                          const std::vector<Eigen::Vector3d>& centres,
+                                          Progress& progress);
+
 // The scene kind a project suggests: the DEM when it has one.
 selection::SceneKind DefaultSceneKind(const Project& project);
 

@@ -7,7 +7,8 @@ foreach(module project store dem selection features matching sfm adjust pipeline
 endforeach()
 # The real DJI oblique block of ../shared/data/real through aerotri-cli new + run.
 aerotri_add_gtest(test_e2e_real_block SOURCES test_e2e_real_block.cc
-                  LINK aerotri_camera aerotri_geo nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 900)
+                  LINK aerotri_camera aerotri_geo GDAL::GDAL nlohmann_json::nlohmann_json LABELS e2e
+                       TIMEOUT 900)
 add_dependencies(test_e2e_real_block aerotri-cli)
 # EXIF-only drone JPEGs (rendered by the generator) through aerotri-cli new + check + run.
 if(TARGET aerotri_synth)

@@ -12,7 +12,9 @@
 // frames alone (EXIF GPS read as above sea level, DJI XMP gimbal attitude, EXIF focal), with the
 // DSM labelled egm96 to match: its heights are ODM's plus the EGM96 undulation (about 19.6 m).
 
+#include <gdal.h>
 #include <gtest/gtest.h>
+#include <ogr_srs_api.h>
 
 #include <algorithm>
 #include <cmath>
@@ -76,15 +78,33 @@ struct BlockRun {
   std::string log;
 };
 
-// The priors as ODM read them (odm_lla_rpy.csv), heights taken as they are (see the top).
-std::string OdmPriorsArgs() {
-  return " --poses " + (kBlock / "odm_lla_rpy.csv").string() +
-         " --poses-crs wgs84 --attitude ypr-camera --dem " + (kBlock / "dsm.tif").string() +
+// The priors as ODM read them (odm_lla_rpy.csv), heights taken as they are (see the top); their
+// CRS is given as the .prj an ArcGIS user has next to such a file (2D WGS 84: heights pass
+// through as ellipsoidal).
+std::string OdmPriorsArgs(const fs::path& prj) {
+  return " --poses " + (kBlock / "odm_lla_rpy.csv").string() + " --poses-crs " + prj.string() +
+         " --attitude ypr-camera --dem " + (kBlock / "dsm.tif").string() +
          " --dem-vertical ellipsoidal";
 }
 
-BlockRun RunBlock(const fs::path& dir, const std::string& matcher,
-                  const std::string& new_args = OdmPriorsArgs()) {
+// The DSM as a GeoTIFF whose CRS is compound, UTM 51N + EGM2008 height (EPSG:32651+3855): PROJ
+// has no EGM2008 grid here, so only an operator's statement of the vertical datum can read it.
+void WriteCompoundDsm(const fs::path& out) {
+  GDALAllRegister();
+  GDALDatasetH src = GDALOpen((kBlock / "dsm.tif").c_str(), GA_ReadOnly);
+  ASSERT_NE(src, nullptr);
+  GDALDatasetH dst = GDALCreateCopy(GDALGetDriverByName("GTiff"), out.c_str(), src, FALSE, nullptr,
+                                    nullptr, nullptr);
+  GDALClose(src);
+  ASSERT_NE(dst, nullptr);
+  OGRSpatialReferenceH srs = OSRNewSpatialReference(nullptr);
+  ASSERT_EQ(OSRSetFromUserInput(srs, "EPSG:32651+3855"), OGRERR_NONE);
+  EXPECT_EQ(GDALSetSpatialRef(dst, srs), CE_None);
+  OSRDestroySpatialReference(srs);
+  GDALClose(dst);
+}
+
+BlockRun RunBlock(const fs::path& dir, const std::string& matcher, const std::string& new_args) {
   const fs::path project = dir / "project.json";
   const fs::path settings = dir / "settings.json";
   {
@@ -135,7 +155,11 @@ TEST(RealBlock, DjiObliqueCrossMatchesOpenDroneMapsOrientation) {
   const std::map<std::string, Orientation> odm = ReadOpk(kBlock / "odm_xyz_opk.csv");
   ASSERT_EQ(odm.size(), 4u);
 
-  const BlockRun guided = RunBlock(dir / "auto", "auto");
+  const fs::path prj = dir / "wgs84.prj";
+  std::ofstream(prj) << "GEOGCS[\"GCS_WGS_1984\",DATUM[\"D_WGS_1984\",SPHEROID[\"WGS_1984\","
+                        "6378137.0,298.257223563]],PRIMEM[\"Greenwich\",0.0],UNIT[\"Degree\","
+                        "0.0174532925199433]]";
+  const BlockRun guided = RunBlock(dir / "auto", "auto", OdmPriorsArgs(prj));
   ASSERT_TRUE(guided.report.is_object()) << guided.log;
   std::printf("%s\n", guided.log.c_str());
   const auto& adj = guided.report["adjustment"];
@@ -174,8 +198,13 @@ TEST(RealBlock, DjiObliqueCrossMatchesOpenDroneMapsOrientation) {
   // level, so the DSM (same convention, see the top) is labelled egm96 too; the project's heights
   // are then ellipsoidal, ODM's plus the EGM96 undulation N.
   fs::create_directories(dir / "exif");
-  const BlockRun exif = RunBlock(
-      dir / "exif", "auto", " --dem " + (kBlock / "dsm.tif").string() + " --dem-vertical egm96");
+  // The DSM comes with a compound CRS PROJ cannot transform exactly (UTM 51N + EGM2008); the
+  // operator's --dem-vertical egm96 is used with its horizontal part, and the log says so.
+  WriteCompoundDsm(dir / "exif" / "dsm_egm2008.tif");
+  const BlockRun exif =
+      RunBlock(dir / "exif", "auto",
+               " --dem " + (dir / "exif" / "dsm_egm2008.tif").string() + " --dem-vertical egm96");
+  EXPECT_NE(exif.log.find("EGM2008"), std::string::npos) << exif.log;
   ASSERT_TRUE(exif.report.is_object()) << exif.log;
   EXPECT_NE(exif.log.find("xmp-dji"), std::string::npos) << exif.log;
   ASSERT_EQ(exif.cameras.size(), 4u) << exif.log;
@@ -197,7 +226,7 @@ TEST(RealBlock, DjiObliqueCrossMatchesOpenDroneMapsOrientation) {
     }
   }
 
-  const BlockRun flann = RunBlock(dir / "flann", "flann");
+  const BlockRun flann = RunBlock(dir / "flann", "flann", OdmPriorsArgs(prj));
   ASSERT_TRUE(flann.report.is_object()) << flann.log;
   const int guided_verified = guided.report["matching"]["correspondences_verified"].get<int>();
   const int flann_verified = flann.report["matching"]["correspondences_verified"].get<int>();
