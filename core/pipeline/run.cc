@@ -130,7 +130,7 @@ RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOpt
         r.notes.push_back("Ground plane: the median height of the truth points (test only).");
       } else {
         auto sub = progress.Sub(0.0, 0.04, "ground height: ");
-        if (const auto g = EstimateGroundFromMatches(project, workspace, *state.georef, *sub)) {
+        if (const auto g = EstimateGroundFromMatches(project, workspace, *sub)) {
           estimated_z = g->plane_z;
           char b[200];
           std::snprintf(b, sizeof b,

@@ -23,19 +23,17 @@ struct SceneCamera {
   double sigma_att_rad = 0;
 };
 
+// The cameras view selection uses (selection::CamerasOf), with their pose sigmas.
 std::vector<SceneCamera> CamerasOf(const Project& project, const geo::Georeference& georef,
                                    const SceneOptions& o) {
+  const selection::ProjectCameras pc = selection::CamerasOf(project, georef);
   std::vector<SceneCamera> out;
-  for (size_t i = 0; i < project.images.size(); ++i) {
-    const Image& im = project.images[i];
-    const Sensor* sensor = project.FindSensor(im.sensor);
-    if (!sensor) continue;
-    const auto pose = MeasuredPose(project, im, georef);
-    if (!pose) continue;
+  for (size_t k = 0; k < pc.cameras.size(); ++k) {
+    const Image& im = project.images[pc.image_index[k]];
     SceneCamera c;
-    c.image = int(i);
-    c.k = sensor->intrinsics;
-    c.pose = *pose;
+    c.image = pc.image_index[k];
+    c.k = pc.cameras[k].intrinsics;
+    c.pose = pc.cameras[k].pose;
     c.sigma_xy_m = im.gps ? im.gps->sigma.head<2>().maxCoeff() : o.default_position_sigma_m;
     c.sigma_att_rad =
         (im.attitude ? im.attitude->sigma_deg.maxCoeff() : o.default_attitude_sigma_deg) * M_PI /
@@ -144,10 +142,9 @@ selection::SceneKind DefaultSceneKind(const Project& project) {
   return project.dem ? selection::SceneKind::kDem : selection::SceneKind::kPlane;
 }
 
-double PlaneZFromProjectHeight(const Project& project, const geo::Georeference& georef,
-                               double map_height) {
-  std::vector<SceneCamera> cams = CamerasOf(project, georef, SceneOptions{});
-  const Eigen::Vector3d centre = Centre(cams);
+// The ENU z of a project-CRS height at the block centre.
+static double PlaneZFromProjectHeight(const geo::Georeference& georef,
+                                      const Eigen::Vector3d& centre, double map_height) {
   Eigen::Vector3d map = georef.EnuToMap(Eigen::Vector3d(centre.x(), centre.y(), 0));
   map.z() = map_height;
   return georef.MapToEnu(map).z();
@@ -216,7 +213,7 @@ ProjectScene BuildProjectScene(const Project& project, const geo::Georeference& 
   s.outside_fraction.assign(project.images.size(), -1.0);
   std::optional<double> plane;
   if (project.ground_plane_height) {
-    plane = PlaneZFromProjectHeight(project, georef, *project.ground_plane_height);
+    plane = PlaneZFromProjectHeight(georef, Centre(cams), *project.ground_plane_height);
     s.plane_source =
         "the project's ground_plane_height (" + Fmt("%.2f", *project.ground_plane_height) + " m)";
   }
@@ -342,8 +339,7 @@ ProjectScene BuildProjectScene(const Project& project, std::optional<selection::
   std::optional<double> estimated;
   if (workspace && !project.dem && !project.ground_plane_height) {
     auto sub = progress.Sub(0.0, 0.9, "ground height: ");
-    if (const auto g = EstimateGroundFromMatches(project, *workspace, georef, *sub))
-      estimated = g->plane_z;
+    if (const auto g = EstimateGroundFromMatches(project, *workspace, *sub)) estimated = g->plane_z;
   }
   auto sub = progress.Sub(estimated ? 0.9 : 0.0, 1.0, "scene: ");
   return BuildProjectScene(project, georef, kind.value_or(DefaultSceneKind(project)), o, *sub,
@@ -351,10 +347,8 @@ ProjectScene BuildProjectScene(const Project& project, std::optional<selection::
 }
 
 std::optional<GroundEstimate> EstimateGroundFromMatches(const Project& project,
-                                                        Workspace& workspace,
-                                                        const geo::Georeference& georef,
-                                                        Progress& progress, int max_pairs,
-                                                        size_t min_points) {
+                                                        Workspace& workspace, Progress& progress,
+                                                        int max_pairs, size_t min_points) {
   auto p_features = progress.Sub(0.0, 0.7, "features: ");
   ExtractFeatures(matching::ImagesToExtract(project), workspace,
                   matching::SiftOptionsFromProject(project), *p_features);
@@ -362,7 +356,6 @@ std::optional<GroundEstimate> EstimateGroundFromMatches(const Project& project,
   auto p_prepare = progress.Sub(0.7, 0.75, "prepare: ");
   const matching::MatchingInputs in = matching::PrepareMatching(
       project, workspace, std::make_unique<matching::PlaneScene>(0.0), 0.0, *p_prepare);
-  (void)georef;
   const int n = int(in.images.size());
   std::vector<std::tuple<double, int, int>> by_distance;
   for (int i = 0; i < n; ++i)

@@ -6,7 +6,7 @@
 //  - the kind: the DEM when the project has one and the caller asks for it, else the plane;
 //  - the plane height (ENU z at the block centre): the project's ground_plane_height, else the
 //    mean of the DEM's real samples under the block, else a height estimated by the caller
-//    (from the first matches, see EstimateGroundFromMatches in run.cc), else an InputError
+//    (from the first matches, EstimateGroundFromMatches below), else an InputError
 //    that names the fixes;
 //  - the region of the DEM to load: the terrain the block can see. Each camera's view frustum is
 //    cut with the lowest terrain under the block (a first coarse load of the DEM gives it), the
@@ -108,10 +108,8 @@ struct GroundEstimate {
   size_t points = 0, pairs = 0;
 };
 std::optional<GroundEstimate> EstimateGroundFromMatches(const Project& project,
-                                                        Workspace& workspace,
-                                                        const geo::Georeference& georef,
-                                                        Progress& progress, int max_pairs = 12,
-                                                        size_t min_points = 20);
+                                                        Workspace& workspace, Progress& progress,
+                                                        int max_pairs = 12, size_t min_points = 20);
 
 // The median DEM height (ENU z) under camera centres, from a coarse look at the DEM over their
 // box (+ 100 m): the plane the scene and `check` cut footprints with when the project states no
@@ -123,10 +121,6 @@ std::optional<double> TerrainUnderCameras(const std::string& dem_path, dem::Vert
 
 // The scene kind a project suggests: the DEM when it has one.
 selection::SceneKind DefaultSceneKind(const Project& project);
-
-// The ENU z of a project-CRS height at the centre of the measured cameras.
-double PlaneZFromProjectHeight(const Project& project, const geo::Georeference& georef,
-                               double map_height);
 
 // The DEM (TIN) as a scene surface for the adjustment (Euclidean signed distance via the CGAL
 // AABB tree).
