@@ -212,7 +212,8 @@ SurveyOptions SurveyPreset(const std::string& name) {
     o.scene.layout.urban_radius_m = 500.0;
     o.nav = NavErrorOptions::Preset(NavGrade::kPostProcessed);
     o.gcps = 5;
-    o.cps = 6;
+    // 12 check points: fewer cannot tell a bias of a few centimetres from noise.
+    o.cps = 12;
     o.target_size_m = 2.0;
     return o;
   }
@@ -232,7 +233,7 @@ SurveyOptions SurveyPreset(const std::string& name) {
     o.scene.layout.forest_fraction = 0.45;
     o.nav = NavErrorOptions::Preset(NavGrade::kRtk);
     o.gcps = 6;
-    o.cps = 8;
+    o.cps = 12;
     o.target_size_m = 3.0;
     o.truth_dem_cell_m = 4.0;
     return o;
@@ -255,7 +256,7 @@ SurveyOptions SurveyPreset(const std::string& name) {
     o.mounting.lever_arm_ins_cam = {0.15, 0.0, 0.0};
     o.nav = NavErrorOptions::Preset(NavGrade::kPostProcessed);
     o.gcps = 6;
-    o.cps = 6;
+    o.cps = 12;
     o.target_size_m = 3.0;
     o.truth_dem_cell_m = 4.0;
     return o;
@@ -296,7 +297,8 @@ std::vector<ControlSite> PlaceControl(const SurveyOptions& o, const Box2& region
                                    {0.5, 0.95},  {0.05, 0.5},  {0.95, 0.5}};
   static const double kCp[][2] = {{0.27, 0.27}, {0.73, 0.73}, {0.73, 0.27}, {0.27, 0.73},
                                   {0.5, 0.27},  {0.5, 0.73},  {0.27, 0.5},  {0.73, 0.5},
-                                  {0.38, 0.62}, {0.62, 0.38}};
+                                  {0.38, 0.62}, {0.62, 0.38}, {0.38, 0.38}, {0.62, 0.62},
+                                  {0.17, 0.38}, {0.83, 0.62}, {0.38, 0.83}, {0.62, 0.17}};
   Rng rng(seed, 0xc0);
   std::vector<ControlSite> sites;
   auto add = [&](bool gcp, int index, double fx, double fy) {
@@ -317,7 +319,7 @@ std::vector<ControlSite> PlaceControl(const SurveyOptions& o, const Box2& region
       add(true, i, rng.Uniform(), rng.Uniform());
   }
   for (int i = 0; i < o.cps; ++i) {
-    if (i < 10)
+    if (i < 16)
       add(false, i, kCp[i][0], kCp[i][1]);
     else
       add(false, i, rng.Uniform(0.1, 0.9), rng.Uniform(0.1, 0.9));
