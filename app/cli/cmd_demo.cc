@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
@@ -68,6 +69,8 @@ int RunDemo(const Argv& argv, Progress& progress) {
                 r.report.ground_truth->camera_rotation_rmse_deg);
   if (r.report.matching_from_truth)
     std::printf("NOTE: test-only correspondences synthesized from truth.json\n");
+  for (const std::string& w : pipeline::ReportWarnings(r.report))
+    std::printf("WARNING: %s\n", w.c_str());
   std::printf(
       "wrote %s/report.json, report.html, cameras.csv (survey in %s/survey); stored as run %lld "
       "in %s\n",

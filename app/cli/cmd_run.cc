@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
@@ -104,6 +105,8 @@ int RunRun(const Argv& argv, Progress& progress) {
         r.report.ground_truth->camera_rotation_rmse_deg, r.report.ground_truth->point_rmse_m);
   if (r.report.matching_from_truth)
     std::printf("NOTE: test-only correspondences synthesized from truth.json\n");
+  for (const std::string& w : pipeline::ReportWarnings(r.report))
+    std::printf("WARNING: %s\n", w.c_str());
   std::printf("wrote %s/report.json, report.html, cameras.csv; stored as run %lld in %s\n",
               out.string().c_str(), static_cast<long long>(run_id),
               workspace.path().string().c_str());

@@ -24,12 +24,25 @@ Stats ComputeStats(std::vector<double> v) {
   }
   s.std = std::sqrt(ss / n);
   s.rms = std::sqrt(sq / n);
+  if (v.size() >= 2) s.mean_standard_error = std::sqrt(ss / (n - 1)) / std::sqrt(n);
   std::sort(v.begin(), v.end());
   s.min = v.front();
   s.max = v.back();
   const size_t m = v.size() / 2;
   s.median = v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
   return s;
+}
+
+std::vector<MeanBias> SignificantMeanBiases(const Stats& x, const Stats& y, const Stats& z) {
+  std::vector<MeanBias> out;
+  const Stats* axes[] = {&x, &y, &z};
+  for (int a = 0; a < 3; ++a) {
+    const Stats& s = *axes[a];
+    if (s.count < kMeanBiasMinPoints || !std::isfinite(s.mean_standard_error)) continue;
+    if (!(std::abs(s.mean) > kMeanBiasStandardErrors * s.mean_standard_error)) continue;
+    out.push_back({a, s.mean, s.mean_standard_error, s.count});
+  }
+  return out;
 }
 
 namespace {
@@ -206,6 +219,7 @@ ControlEvaluation EvaluateControl(const adjust::Block& block, adjust::PointKind 
   for (const auto& c : block.cameras) poses.push_back(c.pose());
   std::vector<double> ex, ey, ez, en;
   double h2 = 0, v2 = 0, ph2 = 0, pv2 = 0;
+  Eigen::Vector3d p2 = Eigen::Vector3d::Zero();
   size_t npred = 0;
   for (size_t p = 0; p < block.points.size(); ++p) {
     const adjust::Point& pt = block.points[p];
@@ -241,7 +255,18 @@ ControlEvaluation EvaluateControl(const adjust::Block& block, adjust::PointKind 
     if (precision)
       for (const auto& pp : precision->check_points)
         if (pp.point == int(p)) pe.sigma = pp.sigma;
+    // The error is the triangulated point minus the SURVEYED coordinate, and the survey has its
+    // own error (pt.sigma, the project's ControlPoint::sigma), so the predicted sigma of the
+    // difference is sqrt(sigma_point^2 + sigma_survey^2) per axis; comparing the error with the
+    // point's sigma alone would call a block with a 3 cm survey optimistic where it is honest.
+    // For a check point the two are independent (it takes no part in the adjustment): exact.
+    // For a GCP the adjustment pulled the cameras towards its surveyed coordinate, which
+    // correlates them and makes this sum an overstatement, while its intersection sigma (cameras
+    // held fixed) understates: an approximation either way. The survey sigma is an a-priori
+    // value and is not scaled by sigma0 as the covariance is.
+    if (pe.sigma) pe.sigma = (pe.sigma->cwiseAbs2() + pt.sigma.cwiseAbs2()).cwiseSqrt();
     if (pe.sigma) {
+      p2 += pe.sigma->cwiseAbs2();
       ph2 += pe.sigma->head<2>().squaredNorm();
       pv2 += pe.sigma->z() * pe.sigma->z();
       ++npred;
@@ -266,6 +291,7 @@ ControlEvaluation EvaluateControl(const adjust::Block& block, adjust::PointKind 
   if (npred) {
     e.predicted_horizontal = std::sqrt(ph2 / double(npred));
     e.predicted_vertical = std::sqrt(pv2 / double(npred));
+    e.predicted_sigma = (p2 / double(npred)).cwiseSqrt();
   }
   return e;
 }

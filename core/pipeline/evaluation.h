@@ -8,6 +8,8 @@
 // (projection of the adjusted point minus the measured pixel) and adjusted - known for points.
 
 #include <Eigen/Core>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,8 +25,26 @@ struct Stats {
   double min = 0, max = 0;
   double max_abs = 0;  // max |value|: the "max" of the report
   double rms = 0;
+  // The sample standard error of the mean: the sample (n - 1) standard deviation / sqrt(n).
+  // NaN for fewer than 2 values.
+  double mean_standard_error = std::numeric_limits<double>::quiet_NaN();
 };
 Stats ComputeStats(std::vector<double> values);
+
+// A mean error too far from zero to be noise: |mean| > kMeanBiasStandardErrors standard errors,
+// on at least kMeanBiasMinPoints values (with fewer the standard error itself is too uncertain
+// to test against). At 3 standard errors a zero-mean normal sample of 5 trips it in 4 % of the
+// cases per axis (Student t, 4 degrees of freedom), of 12 in 1.2 %.
+inline constexpr size_t kMeanBiasMinPoints = 5;
+inline constexpr double kMeanBiasStandardErrors = 3.0;
+struct MeanBias {
+  int axis = 0;  // 0 x (east), 1 y (north), 2 z (up)
+  double mean = 0, standard_error = 0;
+  size_t count = 0;
+  double Ratio() const { return std::abs(mean) / standard_error; }  // inf for a zero SE
+};
+// The axes (in x, y, z order) whose mean is significantly off zero.
+std::vector<MeanBias> SignificantMeanBiases(const Stats& x, const Stats& y, const Stats& z);
 
 // Histogram with the maximum-likelihood Gauss (mean, ML sigma) and Laplace (median, mean
 // absolute deviation from the median) fits and their mean log-likelihoods per sample.
@@ -70,16 +90,20 @@ struct PointError {
   std::string id;
   int observations = 0;
   Eigen::Vector3d error = Eigen::Vector3d::Zero();  // triangulated - known, metres
-  // Predicted, metres: check points from the adjustment's covariance; GCPs (re-intersected
-  // from the images) from the intersection with the cameras fixed (a lower bound).
+  // Predicted sigma of `error`, metres per axis: the point's own sigma (check points: from the
+  // adjustment's covariance; GCPs, re-intersected from the images: from the intersection with
+  // the cameras fixed) combined with the survey sigma of the known coordinate
+  // (adjust::Point::sigma), see EvaluateControl. nullopt when the point's own sigma is unknown.
   std::optional<Eigen::Vector3d> sigma;
 };
 struct ControlEvaluation {
   size_t count = 0;
   Stats x, y, z, norm;
   double rmse_horizontal = 0, rmse_vertical = 0;
-  // RMS of the predicted sigmas over the points that have them (horizontal: sqrt(sx^2+sy^2)).
+  // RMS of the predicted sigmas over the points that have them (horizontal: sqrt(sx^2+sy^2)),
+  // and per axis (x, y, z).
   std::optional<double> predicted_horizontal, predicted_vertical;
+  std::optional<Eigen::Vector3d> predicted_sigma;
   std::vector<PointError> points;
 };
 // Errors of the control points of one kind. Check points must have been triangulated

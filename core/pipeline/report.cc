@@ -1,5 +1,7 @@
 #include "core/pipeline/report.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -20,11 +22,25 @@ ojson Vec(const Eigen::Vector3d& v) {
   return ojson::array({v.x(), v.y(), v.z()});
 }
 
+ojson Finite(double v) {
+  return std::isfinite(v) ? ojson(v) : ojson(nullptr);
+}
+
 ojson Component(const Stats& s) {
-  return {{"mean", s.mean}, {"median", s.median}, {"std", s.std}, {"max", s.max_abs}};
+  return {{"mean", s.mean},
+          {"median", s.median},
+          {"std", s.std},
+          {"max", s.max_abs},
+          {"mean_standard_error", Finite(s.mean_standard_error)}};  // null below 2 points
 }
 
 ojson Control(const ControlEvaluation& e) {
+  ojson points = ojson::array();
+  for (const PointError& p : e.points)
+    points.push_back({{"id", p.id},
+                      {"observations", p.observations},
+                      {"error_m", Vec(p.error)},
+                      {"predicted_sigma_m", p.sigma ? Vec(*p.sigma) : ojson(nullptr)}});
   return {{"count", e.count},
           {"x", Component(e.x)},
           {"y", Component(e.y)},
@@ -33,7 +49,14 @@ ojson Control(const ControlEvaluation& e) {
            {{"mean", e.norm.mean},
             {"median", e.norm.median},
             {"max", e.norm.max},
-            {"rms", e.norm.rms}}}};
+            {"rms", e.norm.rms}}},
+          {"predicted_sigma_m", e.predicted_sigma ? Vec(*e.predicted_sigma) : ojson(nullptr)},
+          {"points", points}};
+}
+
+const char* AxisName(int axis) {
+  static const char* names[] = {"X (east)", "Y (north)", "Z (up)"};
+  return names[std::clamp(axis, 0, 2)];
 }
 
 void WriteFile(const std::filesystem::path& path, const std::string& text) {
@@ -44,6 +67,26 @@ void WriteFile(const std::filesystem::path& path, const std::string& text) {
 }
 
 }  // namespace
+
+std::string MeanBiasWarning(const std::string& what, const MeanBias& b) {
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "%s: the mean %s error %+.4f m lies %.1f standard errors from zero (standard "
+                "error %.4f m over %zu points): a systematic offset rather than noise.",
+                what.c_str(), AxisName(b.axis), b.mean, b.Ratio(), b.standard_error, b.count);
+  return text;
+}
+
+std::vector<std::string> ReportWarnings(const RunReport& report) {
+  std::vector<std::string> out;
+  const AdjustmentSummary& a = report.adjustment;
+  for (const auto& [what, e] :
+       {std::pair<const char*, const ControlEvaluation*>{"Check points", &a.check_points},
+        {"GCPs (re-intersected)", &a.gcps}})
+    for (const MeanBias& b : SignificantMeanBiases(e->x, e->y, e->z))
+      out.push_back(MeanBiasWarning(what, b));
+  return out;
+}
 
 nlohmann::ordered_json ReportToJson(const RunReport& r) {
   const AdjustmentSummary& a = r.adjustment;

@@ -1,6 +1,6 @@
 #pragma once
-// The run report: report.json (DESIGN.md §6, exactly those keys), report.html (self-contained,
-// tables + inline SVG plots) and cameras.csv (DESIGN.md §5).
+// The run report: report.json (DESIGN.md §6: those keys, plus added ones listed in ReportToJson),
+// report.html (self-contained, tables + inline SVG plots) and cameras.csv (DESIGN.md §5).
 
 #include <Eigen/Core>
 #include <filesystem>
@@ -44,7 +44,20 @@ struct RunReport {
   std::vector<std::string> notes;  // free text shown in the HTML (e.g. what did not run)
 };
 
-// The report.json document.
+// A significant mean error (evaluation.h: SignificantMeanBiases) as one sentence naming `what`
+// ("Check points"), the axis, the mean, how many standard errors it lies from zero, the
+// standard error and the count.
+std::string MeanBiasWarning(const std::string& what, const MeanBias& bias);
+// Warnings computed from the report's numbers (not stored in `notes`): the significant mean
+// errors of the check points and the re-intersected GCPs. report.html shows them beside the
+// notes; the CLI prints them.
+std::vector<std::string> ReportWarnings(const RunReport& report);
+
+// The report.json document. Keys beyond DESIGN.md §6 (added, none renamed):
+// view_selection.pairs_added_for_connectivity; in adjustment.check_points and adjustment.gcps:
+// x/y/z.mean_standard_error (sample std / sqrt(n), null below 2 points), predicted_sigma_m
+// ([x, y, z] RMS over the points, null without predictions) and points (per point: id,
+// observations, error_m [x, y, z], predicted_sigma_m [x, y, z] or null).
 nlohmann::ordered_json ReportToJson(const RunReport& report);
 // The self-contained HTML page.
 std::string ReportToHtml(const RunReport& report, const adjust::Block& block);

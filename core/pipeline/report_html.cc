@@ -180,22 +180,45 @@ std::string StatsRow(const std::string& name, const Stats& st, int d = 4) {
          F(st.max_abs, d) + "</td><td>" + F(st.rms, d) + "</td></tr>";
 }
 
+// A row of a control table: count, mean, standard error of the mean, median, std, max |.|,
+// RMS and the predicted sigma (RMS over the points) of this axis.
+std::string ControlRow(const std::string& name, const Stats& st, std::optional<double> predicted) {
+  const int d = 4;
+  return "<tr><td>" + name + "</td><td>" + std::to_string(st.count) + "</td><td>" + F(st.mean, d) +
+         "</td><td>" + F(st.mean_standard_error, d) + "</td><td>" + F(st.median, d) + "</td><td>" +
+         F(st.std, d) + "</td><td>" + F(st.max_abs, d) + "</td><td>" + F(st.rms, d) + "</td><td>" +
+         (predicted ? F(*predicted, d) : "&ndash;") + "</td></tr>";
+}
+
 // predicted: what the sigmas are ("covariance-predicted", or for GCPs re-intersected from the
 // images "intersection-predicted ...").
 std::string ControlTable(const ControlEvaluation& e, const std::optional<double>& gsd,
                          const std::string& predicted) {
   std::ostringstream s;
-  s << "<table><tr><th></th><th>n</th><th>mean</th><th>median</th><th>std</th><th>max "
-       "|.|</th><th>RMS</th></tr>"
-    << StatsRow("X (m)", e.x) << StatsRow("Y (m)", e.y) << StatsRow("Z (m)", e.z)
-    << StatsRow("norm (m)", e.norm) << "</table>";
+  auto axis = [&](int i) -> std::optional<double> {
+    if (!e.predicted_sigma) return std::nullopt;
+    return (*e.predicted_sigma)[i];
+  };
+  s << "<table><tr><th></th><th>n</th><th>mean</th><th>SE of mean</th><th>median</th><th>std</th>"
+       "<th>max |.|</th><th>RMS</th><th>predicted &#963; (RMS)</th></tr>"
+    << ControlRow("X (m)", e.x, axis(0)) << ControlRow("Y (m)", e.y, axis(1))
+    << ControlRow("Z (m)", e.z, axis(2)) << ControlRow("norm (m)", e.norm, std::nullopt)
+    << "</table>";
+  s << "<p>Mean &plusmn; standard error (sample std / &#8730;n): X " << F(e.x.mean, 4)
+    << " &plusmn; " << F(e.x.mean_standard_error, 4) << ", Y " << F(e.y.mean, 4) << " &plusmn; "
+    << F(e.y.mean_standard_error, 4) << ", Z " << F(e.z.mean, 4) << " &plusmn; "
+    << F(e.z.mean_standard_error, 4) << " m";
+  if (e.count < kMeanBiasMinPoints)
+    s << " (fewer than " << kMeanBiasMinPoints << " points: too few to tell an offset from noise)";
+  s << ".</p>";
   s << "<p>RMSE horizontal " << F(e.rmse_horizontal, 4) << " m, vertical " << F(e.rmse_vertical, 4)
     << " m";
   if (gsd && *gsd > 0)
     s << " (" << F(e.rmse_horizontal / *gsd, 2) << " / " << F(e.rmse_vertical / *gsd, 2) << " GSD)";
   if (e.predicted_horizontal)
     s << "; " << predicted << " RMS sigma horizontal " << F(*e.predicted_horizontal, 4)
-      << " m, vertical " << F(*e.predicted_vertical, 4) << " m";
+      << " m, vertical " << F(*e.predicted_vertical, 4)
+      << " m (with the survey sigma of the known coordinates)";
   s << ".</p><table><tr><th>id</th><th>obs</th><th>dX</th><th>dY</th><th>dZ</th><th>&#963;X</"
        "th><th>&#963;Y</th><th>&#963;Z</th></tr>";
   for (const auto& p : e.points) {
@@ -225,6 +248,9 @@ std::string ReportToHtml(const RunReport& r, const adjust::Block& block) {
     s << "<p class='warn'><b>Test-only correspondences:</b> the image correspondences of this run "
          "were synthesized from the ground truth (truth.json), not measured by a matcher.</p>";
   for (const auto& n : r.notes) s << "<p class='warn'>" << Esc(n) << "</p>";
+  for (const auto& w : ReportWarnings(r))  // (unless a caller copied them into the notes)
+    if (std::find(r.notes.begin(), r.notes.end(), w) == r.notes.end())
+      s << "<p class='warn'>" << Esc(w) << "</p>";
 
   s << "<h2>Summary</h2><table>"
     << "<tr><td>matching method</td><td>" << Esc(r.matching_method) << "</td></tr>"

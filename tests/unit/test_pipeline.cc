@@ -24,6 +24,155 @@ TEST(Evaluation, StatsOfAKnownSample) {
   EXPECT_DOUBLE_EQ(s.max_abs, 4.0);
   EXPECT_DOUBLE_EQ(s.min, -2.0);
   EXPECT_EQ(ComputeStats({}).count, 0u);
+  // Sample standard error of the mean: sum of squared deviations 21 over n - 1 = 3, / sqrt(4).
+  EXPECT_NEAR(s.mean_standard_error, std::sqrt(21.0 / 3) / 2, 1e-12);
+  EXPECT_TRUE(std::isnan(ComputeStats({5.0}).mean_standard_error));
+}
+
+namespace {
+// A block of check points whose errors are the given vectors (triangulated = known + error),
+// each with the covariance-predicted sigma `point_sigma` and the survey sigma `survey_sigma`.
+struct ControlBlock {
+  adjust::Block block;
+  adjust::Precision precision;
+};
+ControlBlock CheckPointsWithErrors(const std::vector<Eigen::Vector3d>& errors,
+                                   const Eigen::Vector3d& point_sigma = Eigen::Vector3d::Zero(),
+                                   const Eigen::Vector3d& survey_sigma = Eigen::Vector3d::Zero()) {
+  ControlBlock c;
+  for (size_t i = 0; i < errors.size(); ++i) {
+    adjust::Point p;
+    p.kind = adjust::PointKind::kCheck;
+    p.id = "CP" + std::to_string(i + 1);
+    p.known = Eigen::Vector3d(100.0 * double(i), -50.0, 20.0);
+    p.X = p.known + errors[i];
+    p.sigma = survey_sigma;
+    c.block.points.push_back(p);
+    adjust::PointPrecision pp;
+    pp.point = int(i);
+    pp.sigma = point_sigma;
+    pp.cov = point_sigma.cwiseAbs2().asDiagonal();
+    c.precision.check_points.push_back(pp);
+  }
+  c.precision.available = true;
+  return c;
+}
+// n errors on one axis: mean m plus the alternating pattern +s, -s, ... (n even: sample std
+// s sqrt(n / (n - 1)), so the standard error of the mean is s / sqrt(n - 1)).
+std::vector<Eigen::Vector3d> AlternatingErrors(int n, int axis, double m, double s) {
+  std::vector<Eigen::Vector3d> e(size_t(n), Eigen::Vector3d::Zero());
+  for (int i = 0; i < n; ++i) e[size_t(i)][axis] = m + (i % 2 ? -s : s);
+  return e;
+}
+}  // namespace
+
+// Mean and standard error per axis from constructed CP errors, and the 3-standard-error rule:
+// 8 points with the north errors 0.05 +- 0.01 m (SE 0.01 / sqrt(7)) carry an offset of 13.2
+// SE; a mean at 2.9 SE passes, one at 3.1 SE is reported, and with 4 points nothing is said.
+TEST(Evaluation, ControlMeanErrorStandardErrorAndBiasWarning) {
+  const double s = 0.01, se = s / std::sqrt(7.0);
+  {
+    auto errors = AlternatingErrors(8, 1, 0.05, s);
+    for (size_t i = 0; i < errors.size(); ++i) errors[i].x() = i % 2 ? 0.02 : -0.02;  // mean 0
+    const ControlBlock c = CheckPointsWithErrors(errors);
+    const ControlEvaluation e = EvaluateControl(c.block, adjust::PointKind::kCheck, &c.precision);
+    ASSERT_EQ(e.count, 8u);
+    EXPECT_NEAR(e.y.mean, 0.05, 1e-12);
+    EXPECT_NEAR(e.y.mean_standard_error, se, 1e-12);
+    EXPECT_NEAR(e.x.mean, 0.0, 1e-12);
+    EXPECT_NEAR(e.x.mean_standard_error, 0.02 / std::sqrt(7.0), 1e-12);
+    EXPECT_NEAR(e.z.mean_standard_error, 0.0, 1e-12);  // all zero: mean 0, no warning either
+    const auto biases = SignificantMeanBiases(e.x, e.y, e.z);
+    ASSERT_EQ(biases.size(), 1u);
+    EXPECT_EQ(biases[0].axis, 1);
+    EXPECT_EQ(biases[0].count, 8u);
+    EXPECT_NEAR(biases[0].Ratio(), 0.05 / se, 1e-9);
+    // The warning names the axis, the mean, the ratio, the SE and the count.
+    RunReport r;
+    r.adjustment.check_points = e;
+    const auto w = ReportWarnings(r);
+    ASSERT_EQ(w.size(), 1u);
+    char want[200];
+    std::snprintf(want, sizeof want, "mean Y (north) error +0.0500 m lies %.1f standard errors",
+                  0.05 / se);
+    EXPECT_NE(w[0].find("Check points"), std::string::npos) << w[0];
+    EXPECT_NE(w[0].find(want), std::string::npos) << w[0];
+    char se_text[100];
+    std::snprintf(se_text, sizeof se_text, "standard error %.4f m over 8 points", se);
+    EXPECT_NE(w[0].find(se_text), std::string::npos) << w[0];
+    // report.html shows it with the notes, once (also when a caller copied it into them).
+    auto count = [](const std::string& html, const std::string& text) {
+      int n = 0;
+      for (size_t at = html.find(text); at != std::string::npos; at = html.find(text, at + 1)) ++n;
+      return n;
+    };
+    EXPECT_EQ(count(ReportToHtml(r, c.block), w[0]), 1);
+    r.notes.push_back(w[0]);
+    EXPECT_EQ(count(ReportToHtml(r, c.block), w[0]), 1);
+  }
+  // The threshold, on the vertical axis: 2.9 SE passes, 3.1 SE (negative) is reported.
+  for (const double k : {2.9, -3.1}) {
+    const ControlBlock c = CheckPointsWithErrors(AlternatingErrors(8, 2, k * se, s));
+    const ControlEvaluation e = EvaluateControl(c.block, adjust::PointKind::kCheck, &c.precision);
+    EXPECT_NEAR(e.z.mean / e.z.mean_standard_error, k, 1e-9);
+    const auto biases = SignificantMeanBiases(e.x, e.y, e.z);
+    EXPECT_EQ(biases.size(), k > 0 ? 0u : 1u) << k;
+    if (!biases.empty()) {
+      EXPECT_EQ(biases[0].axis, 2);
+      EXPECT_NEAR(biases[0].mean, k * se, 1e-12);
+    }
+  }
+  // Too few points for the standard error to mean anything: 4 say nothing, 5 do.
+  for (const int n : {4, 5}) {
+    auto errors = AlternatingErrors(n, 0, 0.5, s);
+    const ControlBlock c = CheckPointsWithErrors(errors);
+    const ControlEvaluation e = EvaluateControl(c.block, adjust::PointKind::kCheck, &c.precision);
+    EXPECT_EQ(SignificantMeanBiases(e.x, e.y, e.z).size(), n >= 5 ? 1u : 0u) << n;
+  }
+}
+
+// The CP error is triangulated minus SURVEYED: its predicted sigma adds the survey sigma to the
+// covariance-predicted sigma in quadrature, per point (report.json points) and as the RMS per
+// axis (predicted_sigma_m).
+TEST(Evaluation, CheckPointPredictedSigmaIncludesTheSurveySigma) {
+  const Eigen::Vector3d point(0.03, 0.04, 0.08), survey(0.04, 0.03, 0.06);
+  ControlBlock c = CheckPointsWithErrors(
+      {Eigen::Vector3d(0.01, -0.02, 0.03), Eigen::Vector3d(-0.01, 0.0, -0.05)}, point, survey);
+  c.precision.check_points[1].sigma = Eigen::Vector3d(0.0, 0.0, 0.0);  // survey sigma alone
+  const ControlEvaluation e = EvaluateControl(c.block, adjust::PointKind::kCheck, &c.precision);
+  ASSERT_EQ(e.points.size(), 2u);
+  ASSERT_TRUE(e.points[0].sigma && e.points[1].sigma);
+  EXPECT_NEAR(e.points[0].sigma->x(), 0.05, 1e-12);  // 3-4-5
+  EXPECT_NEAR(e.points[0].sigma->y(), 0.05, 1e-12);
+  EXPECT_NEAR(e.points[0].sigma->z(), 0.10, 1e-12);
+  EXPECT_NEAR((*e.points[1].sigma - survey).norm(), 0, 1e-12);
+  ASSERT_TRUE(e.predicted_sigma);
+  const Eigen::Vector3d rms(std::sqrt((0.05 * 0.05 + 0.04 * 0.04) / 2),
+                            std::sqrt((0.05 * 0.05 + 0.03 * 0.03) / 2),
+                            std::sqrt((0.10 * 0.10 + 0.06 * 0.06) / 2));
+  EXPECT_NEAR((*e.predicted_sigma - rms).norm(), 0, 1e-12);
+  EXPECT_NEAR(*e.predicted_horizontal, rms.head<2>().norm(), 1e-12);
+  EXPECT_NEAR(*e.predicted_vertical, rms.z(), 1e-12);
+  // Without a covariance there is no prediction: the survey sigma alone is not one.
+  const ControlEvaluation none = EvaluateControl(c.block, adjust::PointKind::kCheck, nullptr);
+  EXPECT_FALSE(none.points[0].sigma);
+  EXPECT_FALSE(none.predicted_sigma);
+  // report.json: per point and per axis.
+  RunReport r;
+  r.adjustment.check_points = e;
+  r.adjustment.gcps = none;
+  const auto j = ReportToJson(r);
+  const auto& cp = j["adjustment"]["check_points"];
+  ASSERT_EQ(cp["points"].size(), 2u);
+  EXPECT_EQ(cp["points"][0]["id"], "CP1");
+  EXPECT_EQ(cp["points"][0]["observations"], 0);
+  EXPECT_NEAR(cp["points"][0]["error_m"][1].get<double>(), -0.02, 1e-12);
+  EXPECT_NEAR(cp["points"][0]["predicted_sigma_m"][2].get<double>(), 0.10, 1e-12);
+  EXPECT_NEAR(cp["predicted_sigma_m"][0].get<double>(), rms.x(), 1e-12);
+  EXPECT_NEAR(cp["x"]["mean_standard_error"].get<double>(), e.x.mean_standard_error, 1e-15);
+  const auto& gcps = j["adjustment"]["gcps"];  // (the CPs again, without predictions)
+  EXPECT_TRUE(gcps["predicted_sigma_m"].is_null());
+  EXPECT_TRUE(gcps["points"][1]["predicted_sigma_m"].is_null());
 }
 
 TEST(Evaluation, HistogramFitsRecoverTheGeneratingDistribution) {
@@ -109,9 +258,31 @@ TEST(Report, JsonHasExactlyTheDesignKeys) {
   EXPECT_EQ(keys(a["reprojection_px"]), (std::set<std::string>{"x", "y", "rms"}));
   EXPECT_EQ(keys(a["reprojection_px"]["x"]), (std::set<std::string>{"mean", "std", "max"}));
   for (const char* cp : {"check_points", "gcps"}) {
-    EXPECT_EQ(keys(a[cp]), (std::set<std::string>{"count", "x", "y", "z", "norm"}));
-    EXPECT_EQ(keys(a[cp]["z"]), (std::set<std::string>{"mean", "median", "std", "max"}));
+    // DESIGN.md §6 plus (issue 14) the predicted sigma per axis and the per-point list.
+    EXPECT_EQ(keys(a[cp]), (std::set<std::string>{"count", "x", "y", "z", "norm",
+                                                  "predicted_sigma_m", "points"}));
+    for (const char* axis : {"x", "y", "z"})  // plus the standard error of the mean
+      EXPECT_EQ(keys(a[cp][axis]),
+                (std::set<std::string>{"mean", "median", "std", "max", "mean_standard_error"}));
     EXPECT_EQ(keys(a[cp]["norm"]), (std::set<std::string>{"mean", "median", "max", "rms"}));
+    EXPECT_TRUE(a[cp]["points"].is_array());
+    EXPECT_TRUE(a[cp]["predicted_sigma_m"].is_null());  // no points, no prediction
+    EXPECT_TRUE(a[cp]["z"]["mean_standard_error"].is_null());
+  }
+  {
+    // The per-point object.
+    RunReport rp;
+    PointError pe;
+    pe.id = "CP7";
+    pe.observations = 3;
+    pe.error = Eigen::Vector3d(0.1, 0.2, 0.3);
+    rp.adjustment.check_points.points = {pe};
+    const auto pj = ReportToJson(rp)["adjustment"]["check_points"]["points"];
+    ASSERT_EQ(pj.size(), 1u);
+    EXPECT_EQ(keys(pj[0]),
+              (std::set<std::string>{"id", "observations", "error_m", "predicted_sigma_m"}));
+    EXPECT_EQ(pj[0]["error_m"], nlohmann::ordered_json::array({0.1, 0.2, 0.3}));
+    EXPECT_TRUE(pj[0]["predicted_sigma_m"].is_null());
   }
   EXPECT_EQ(a["gps_bias_m"], nlohmann::ordered_json::array({1.0, 2.0, 3.0}));
   EXPECT_EQ(keys(j["ground_truth"]),
@@ -190,4 +361,10 @@ TEST(Evaluation, GcpSigmaIsTheNormalCaseIntersectionPrecision) {
   EXPECT_LT(e.points[0].error.norm(), 1e-6);
   ASSERT_TRUE(e.predicted_vertical);
   EXPECT_NEAR(*e.predicted_vertical, sigma.z(), 1e-9);
+  // The error is measured against the surveyed coordinate: its survey sigma adds in quadrature.
+  b.points[0].sigma = Eigen::Vector3d(0.02, 0.02, 0.03);
+  const ControlEvaluation surveyed = EvaluateControl(b, adjust::PointKind::kGcp, nullptr);
+  ASSERT_TRUE(surveyed.points[0].sigma);
+  for (int a = 0; a < 3; ++a)
+    EXPECT_NEAR((*surveyed.points[0].sigma)[a], std::hypot(sigma[a], b.points[0].sigma[a]), 1e-12);
 }
