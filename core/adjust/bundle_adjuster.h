@@ -171,6 +171,42 @@ struct OutlierLoopResult {
 OutlierLoopResult AdjustWithOutlierRemoval(Block& block, const AdjustOptions& options,
                                            const OutlierOptions& outliers, Progress& progress);
 
+// ---- variance components ------------------------------------------------------------------
+//
+// The tie points' sigma is a guess (a matcher's keypoints are good to 0.1-1 px depending on the
+// images); the GPS/INS and GCP sigmas are stated by the operator and the equipment. A single
+// a-posteriori factor sigma0 would rescale all of them by the ties' misfit: with ties four
+// times better than stated (sigma0 ~0.4 on the demo) the GPS and GCP contributions to the
+// precision would be claimed 2.5x better than they are. Instead the tie sigma is estimated
+// as its own variance component (Foerstner/Koch): sigma_tie^2 = Omega_tie / r_tie, with
+// Omega_tie the tie observations' squared whitened residuals and r_tie their redundancy, and the
+// block is re-adjusted with it until the factor settles. r_tie = n_tie - u + 7: the ties
+// determine every parameter but the 7 of the datum. What the other groups determine beyond that
+// (a share of the camera centres and the systematic blocks, at most the others' residual count)
+// is below 1 % of r_tie on any block with a few hundred tie points.
+
+struct VarianceComponentOptions {
+  bool tie_points = true;   // estimate the tie-point sigma (false: the stated tie sigma stays)
+  int max_iterations = 4;   // re-adjustments at most
+  double tolerance = 0.02;  // stop when the factor is within 1 +- tolerance
+  std::vector<std::string> Check() const;
+};
+
+struct VarianceComponentResult {
+  bool estimated = false;
+  double stated_tie_sigma_px = 0;     // the median tie sigma before, pixels
+  double estimated_tie_sigma_px = 0;  // after, pixels
+  double tie_redundancy = 0;          // r_tie of the last estimate
+  int iterations = 0;                 // re-adjustments done
+};
+
+// After the outlier loop (final = its last adjustment, replaced by the last re-adjustment):
+// scales every active tie observation's sigma_px by sqrt(Omega_tie / r_tie) and re-adjusts,
+// until the factor is within the tolerance. Throws Cancelled (block unchanged) when asked to.
+VarianceComponentResult EstimateTieVariance(Block& block, const AdjustOptions& options,
+                                            const VarianceComponentOptions& vc,
+                                            AdjustSummary* final, Progress& progress);
+
 // ---- precision --------------------------------------------------------------------------
 
 struct Ellipsoid {
@@ -205,6 +241,11 @@ struct Precision {
   double sigma0 = 1.0;                                  // variance factor used
   std::vector<std::optional<CameraPrecision>> cameras;  // per Block camera (nullopt: not in BA)
   std::vector<PointPrecision> check_points;
+  // Covariance of the mean of the check points' errors (m^2): (1/n^2) sum_ij Cov(X_i, X_j).
+  // The points share cameras, so their errors share the cameras' (datum) error and the mean
+  // does not shrink as 1/sqrt(n); this is what a mean error must be judged against. nullopt
+  // with fewer than two check points or more than kMaxMeanBlocks parameter blocks behind them.
+  std::optional<Eigen::Matrix3d> cov_check_point_mean;
   std::optional<Eigen::Vector3d> sigma_lever_arm_m, sigma_boresight_deg;
   std::vector<Eigen::Vector3d> sigma_gps_bias_m;  // per estimated bias
 };

@@ -117,6 +117,19 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
       cps.push_back(std::move(info));
     }
   }
+  // The mean error needs the covariance between the parameters of different check points too
+  // (every pair of blocks behind any CP): n^2 / 2 small blocks, bounded.
+  constexpr size_t kMaxMeanBlocks = 600;
+  std::vector<const double*> cp_blocks;
+  {
+    std::set<const double*> all;
+    for (const CpInfo& info : cps) all.insert(info.params.begin(), info.params.end());
+    cp_blocks.assign(all.begin(), all.end());
+  }
+  const bool mean_wanted = cps.size() >= 2 && cp_blocks.size() <= kMaxMeanBlocks;
+  if (mean_wanted)
+    for (size_t i = 0; i < cp_blocks.size(); ++i)
+      for (size_t j = i; j < cp_blocks.size(); ++j) request(cp_blocks[i], cp_blocks[j]);
   // Constant blocks have no covariance; drop them from the request.
   std::vector<std::pair<const double*, const double*>> live;
   for (const auto& [a, b] : pairs)
@@ -174,6 +187,18 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
 
   // Check points: X = f(observations, theta). Linearised at the triangulated X:
   //   H = sum J_X^T J_X,  A = -H^-1 sum J_X^T J_theta,  Sigma_X = H^-1 + A Sigma_theta A^T.
+  // Two check points correlate through the parameters they share: Cov(X_i, X_j) =
+  // A_i Sigma_theta_ij A_j^T (their image measurements are independent).
+  auto cov_between = [&](const double* a, const double* b) {
+    return a > b ? Eigen::MatrixXd(get(b, a, size_of(b), size_of(a)).transpose())
+                 : get(a, b, size_of(a), size_of(b));
+  };
+  struct Propagation {
+    const CpInfo* info;
+    Eigen::MatrixXd A;  // 3 x n_theta
+    std::map<const double*, int> offset;
+  };
+  std::vector<Propagation> propagated;
   for (const CpInfo& info : cps) {
     const Point& pt = block.points[info.point];
     std::map<const double*, int> offset;
@@ -215,10 +240,7 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
       for (size_t j = i; j < info.params.size(); ++j) {
         const double* a = info.params[i];
         const double* b = info.params[j];
-        const bool swapped = a > b;
-        Eigen::MatrixXd blk = swapped
-                                  ? Eigen::MatrixXd(get(b, a, size_of(b), size_of(a)).transpose())
-                                  : get(a, b, size_of(a), size_of(b));
+        const Eigen::MatrixXd blk = cov_between(a, b);
         S.block(offset[a], offset[b], size_of(a), size_of(b)) = blk;
         S.block(offset[b], offset[a], size_of(b), size_of(a)) = blk.transpose();
       }
@@ -233,6 +255,25 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
     pp.sigma = SqrtDiag(pp.cov);
     pp.ellipsoid = ErrorEllipsoid(pp.cov);
     out.check_points.push_back(pp);
+    propagated.push_back({&info, A, offset});
+  }
+  if (mean_wanted && propagated.size() >= 2) {
+    Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+    for (size_t i = 0; i < propagated.size(); ++i) {
+      sum += out.check_points[i].cov;
+      for (size_t j = i + 1; j < propagated.size(); ++j) {
+        const Propagation& pi = propagated[i];
+        const Propagation& pj = propagated[j];
+        Eigen::MatrixXd S(pi.A.cols(), pj.A.cols());
+        for (const auto& [a, oa] : pi.offset)
+          for (const auto& [b, ob] : pj.offset)
+            S.block(oa, ob, size_of(a), size_of(b)) = cov_between(a, b);
+        const Eigen::Matrix3d c = pi.A * S * pj.A.transpose();
+        sum += c + c.transpose();
+      }
+    }
+    const double n = double(propagated.size());
+    out.cov_check_point_mean = sum / (n * n);
   }
   out.available = true;
   out.message = "datum: " + datum;

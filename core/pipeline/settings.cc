@@ -312,6 +312,13 @@ void ReadAdjustment(Reader r, RunOptions* o) {
     pr->Bool("scale_by_sigma0", &o->adjustment.precision.scale_by_sigma0);
     pr->Done();
   }
+  if (auto vc = r.Object("variance_components")) {
+    adjust::VarianceComponentOptions& v = o->adjustment.variance_components;
+    vc->Bool("tie_points", &v.tie_points);
+    vc->Integer("max_iterations", &v.max_iterations);
+    vc->Double("tolerance", &v.tolerance);
+    vc->Done();
+  }
   r.Done();
   if (const auto p = o->adjustment.Check(); !p.empty()) r.Fail(r.Key(""), p.front());
 }
@@ -413,7 +420,11 @@ nlohmann::ordered_json RunOptionsToJson(const RunOptions& o) {
                 {{"compute", o.adjustment.compute_precision},
                  {"cameras", o.adjustment.precision.cameras},
                  {"check_points", o.adjustment.precision.check_points},
-                 {"scale_by_sigma0", o.adjustment.precision.scale_by_sigma0}}}};
+                 {"scale_by_sigma0", o.adjustment.precision.scale_by_sigma0}}},
+               {"variance_components",
+                {{"tie_points", o.adjustment.variance_components.tie_points},
+                 {"max_iterations", o.adjustment.variance_components.max_iterations},
+                 {"tolerance", o.adjustment.variance_components.tolerance}}}};
   return {{"run", run}, {"block", block}, {"triangulation", tri}, {"adjustment", adj}};
 }
 

@@ -36,7 +36,8 @@
 //      "iterative_min_cameras",
 //      "outliers": {"rounds", "max_reprojection_px", "max_scene_distance_m",
 //                   "min_observations", "removal_function_tolerance"},
-//      "precision": {"compute", "cameras", "check_points", "scale_by_sigma0"}}}
+//      "precision": {"compute", "cameras", "check_points", "scale_by_sigma0"},
+//      "variance_components": {"tie_points", "max_iterations", "tolerance"}}}
 //
 // Free parameters (what the adjustment estimates): gps bias (adjustment.gps_bias, per group
 // needs block.gps_bias_per_group), drift (adjustment.estimate_gps_drift + block.drift_per_group),

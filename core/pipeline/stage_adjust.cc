@@ -29,8 +29,11 @@ AdjustmentSummary run_adjustment(const Project& project, Workspace& workspace,
 
   // Work on a copy: a cancelled adjustment leaves the state as it was.
   adjust::Block block = state.block;
-  auto sub = progress.Sub(0.0, 0.85, "adjustment ");
+  auto sub = progress.Sub(0.0, 0.75, "adjustment ");
   out.loop = adjust::AdjustWithOutlierRemoval(block, ao, oo, *sub);
+  auto vsub = progress.Sub(0.75, 0.85, "variance components ");
+  out.variance =
+      adjust::EstimateTieVariance(block, ao, checked.variance_components, &out.loop.final, *vsub);
   progress.ThrowIfCancelled();
   adjust::TriangulateCheckPoints(block);
   if (options.compute_precision) {

@@ -61,6 +61,7 @@ std::vector<std::string> TriangulationStageOptions::Check() const {
 std::vector<std::string> AdjustmentStageOptions::Check() const {
   auto p = adjust.Check();
   for (auto& s : outliers.Check()) p.push_back(s);
+  for (auto& s : variance_components.Check()) p.push_back(s);
   return p;
 }
 

@@ -95,11 +95,13 @@ struct AdjustmentStageOptions {
   adjust::OutlierOptions outliers;
   adjust::PrecisionOptions precision;
   bool compute_precision = true;
+  adjust::VarianceComponentOptions variance_components;  // the tie sigma, estimated
   std::vector<std::string> Check() const;
 };
 
 struct AdjustmentSummary {
   adjust::OutlierLoopResult loop;
+  adjust::VarianceComponentResult variance;
   adjust::Precision precision;
   ReprojectionEvaluation reprojection;
   ControlEvaluation check_points, gcps;

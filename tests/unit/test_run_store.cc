@@ -77,6 +77,7 @@ RunOptions NonDefaultOptions() {
   o.adjustment.outliers = {5, 2.5, 3.5, 3, 1e-5};
   o.adjustment.compute_precision = false;
   o.adjustment.precision = {false, false, false};
+  o.adjustment.variance_components = {false, 2, 0.05};
   return o;
 }
 
