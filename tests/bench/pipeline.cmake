@@ -1,2 +1,6 @@
 aerotri_add_gtest(test_bench_run_store SOURCES test_bench_run_store.cc LINK aerotri_pipeline LABELS bench
                   TIMEOUT 1800)
+if(TARGET aerotri_synth)
+  aerotri_add_gtest(test_bench_covariance SOURCES test_bench_covariance.cc
+                    LINK aerotri_pipeline aerotri_synth LABELS bench TIMEOUT 3600)
+endif()

@@ -3,3 +3,11 @@ if(TARGET aerotri_synth)
                     LINK aerotri_pipeline aerotri_synth LABELS e2e TIMEOUT 900)
   add_dependencies(test_e2e_pipeline aerotri-cli)
 endif()
+# Accuracy on the real pipeline (rendered images, SIFT, guided matching) for every preset the
+# tests use, the covariance over 5 seeds, and `aerotri-cli demo` itself.
+if(TARGET aerotri_synth)
+  aerotri_add_gtest(test_e2e_accuracy SOURCES test_e2e_accuracy.cc
+                    LINK aerotri_pipeline aerotri_synth nlohmann_json::nlohmann_json LABELS e2e
+                         TIMEOUT 1500)
+  add_dependencies(test_e2e_accuracy aerotri-cli)
+endif()

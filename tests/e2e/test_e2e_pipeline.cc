@@ -1,6 +1,9 @@
-// e2e (label e2e): the adjustment pipeline on synthetic surveys of core/synth (poses, control
-// and DEM only: no rendered images), with test-only correspondences projected from the truth.
-// Acceptance of issue 5: DGPS-class priors, 9 GCPs, 0.3 px correspondence noise ->
+// e2e (label e2e), unit-level checks of the adjustment: the pipeline after matching on
+// synthetic surveys of core/synth (poses, control and DEM only: no rendered images), with
+// test-only correspondences projected from the truth, so that the adjustment's own behaviour
+// is seen without the matcher's. The suites say so in their names. Accuracy on the real
+// pipeline (rendered images, real matching) is tests/e2e/test_e2e_accuracy.cc.
+// DGPS-class priors, 9 GCPs, 0.3 px correspondence noise ->
 //   CP RMSE within 1.5x of the covariance-predicted sigma,
 //   horizontal CP RMSE <= 0.5 GSD, vertical <= 1.5 GSD.
 
@@ -79,13 +82,15 @@ Project DgpsNineGcpSurvey(const fs::path& dir, pipeline::RunOptions* options) {
   synth::GenerateSurvey(so, dir, Progress::Null());
   options->correspondences_from_truth = true;
   options->truth_correspondences.noise_px = 0.3;
-  options->triangulation.tie_sigma_px = 0.3;
+  // Stated too pessimistic, as the default 0.5 px is for good images: the variance components
+  // must find the 0.3 px (bundle_adjuster.h).
+  options->triangulation.tie_sigma_px = 1.0;
   return LoadProject(dir / "project.json");
 }
 
 }  // namespace
 
-TEST(DemoSurvey, DgpsNineGcpsAccuracyMatchesPrecisionAndGsdTargets) {
+TEST(AdjustmentUnitWithTruthCorrespondences, DemoDgpsNineGcpsMatchesPrecisionAndGsdTargets) {
   const fs::path dir = TempDir("demo9");
   pipeline::RunOptions o;
   const Project project = DgpsNineGcpSurvey(dir, &o);
@@ -115,6 +120,8 @@ TEST(DemoSurvey, DgpsNineGcpsAccuracyMatchesPrecisionAndGsdTargets) {
   EXPECT_LT(v, 1.5);
   EXPECT_GT(v, 1 / 1.5);
   EXPECT_NEAR(a.loop.final.sigma0, 1.0, 0.15);
+  ASSERT_TRUE(a.variance.estimated);
+  EXPECT_NEAR(a.variance.estimated_tie_sigma_px, 0.3, 0.015) << "stated 1.0 px, truth 0.3 px";
 
   // Systematic parameters against the truth, within 3 sigma.
   const pipeline::Truth& truth = *r.state.truth;
@@ -135,7 +142,7 @@ TEST(DemoSurvey, DgpsNineGcpsAccuracyMatchesPrecisionAndGsdTargets) {
 // The DEM term with the survey's SRTM-like user DEM (metres of bias and correlated error, no
 // buildings) on a GCP-controlled block: the run estimates the DEM's offsets, removes points far
 // from the offset DEM, and the check points still meet the GSD targets against the truth.
-TEST(DemoSurvey, SceneTermWithTheUserDemKeepsTheGcpAccuracy) {
+TEST(AdjustmentUnitWithTruthCorrespondences, SceneTermWithTheUserDemKeepsTheGcpAccuracy) {
   const fs::path dir = TempDir("demo_scene");
   pipeline::RunOptions o;
   const Project project = DgpsNineGcpSurvey(dir, &o);
@@ -173,7 +180,7 @@ TEST(DemoSurvey, SceneTermWithTheUserDemKeepsTheGcpAccuracy) {
 // the images — sigma0 stays ~1 — and, by adding what the mechanism knows, bring the cameras
 // closer to the truth than the same run without it. Strips (the frame camera's groups) are no
 // camera groups.
-TEST(ObliqueSurvey, CameraGroupTermIsConsistentAndImprovesThePoses) {
+TEST(AdjustmentUnitWithTruthCorrespondences, ObliqueCameraGroupTermImprovesThePoses) {
   const fs::path dir = TempDir("oblique");
   synth::SurveyOptions so = synth::SurveyPreset("oblique");
   so.render_images = false;
@@ -197,10 +204,15 @@ TEST(ObliqueSurvey, CameraGroupTermIsConsistentAndImprovesThePoses) {
   const auto& gr = *rigid.report.ground_truth;
   std::printf(
       "oblique: camera position RMSE %.3f -> %.3f m, rotation %.4f -> %.4f deg with the "
-      "group term, sigma0 %.3f -> %.3f\n",
+      "group term, sigma0 %.3f -> %.3f, tie sigma %.3f -> %.3f px\n",
       gf.camera_position_rmse_m, gr.camera_position_rmse_m, gf.camera_rotation_rmse_deg,
       gr.camera_rotation_rmse_deg, free.report.adjustment.loop.final.sigma0,
-      rigid.report.adjustment.loop.final.sigma0);
+      rigid.report.adjustment.loop.final.sigma0,
+      free.report.adjustment.variance.estimated_tie_sigma_px,
+      rigid.report.adjustment.variance.estimated_tie_sigma_px);
+  // The tie sigma the variance components estimate with the group term stays the true 0.3 px:
+  // a group term at odds with the images would show in the ties' residuals.
+  EXPECT_NEAR(rigid.report.adjustment.variance.estimated_tie_sigma_px, 0.3, 0.03);
   EXPECT_NEAR(rigid.report.adjustment.loop.final.sigma0, 1.0, 0.1);
   EXPECT_LT(gr.camera_position_rmse_m, gf.camera_position_rmse_m);
   EXPECT_LT(gr.camera_rotation_rmse_deg, gf.camera_rotation_rmse_deg);
@@ -214,7 +226,7 @@ TEST(ObliqueSurvey, CameraGroupTermIsConsistentAndImprovesThePoses) {
   fs::remove_all(demo_dir);
 }
 
-TEST(DemoSurvey, CliRunWritesReportHtmlAndCameras) {
+TEST(CliWithTruthCorrespondences, RunWritesReportHtmlAndCameras) {
   const fs::path dir = TempDir("cli");
   const auto s = test::RunCli("synth --preset demo --no-images --out " + dir.string());
   ASSERT_EQ(s.status, 0) << s.out;
@@ -294,7 +306,7 @@ double Number(const std::string& text, const std::string& label) {
 // `run` stores the run in the workspace, `export` writes it for other tools, and COLMAP 3.8
 // (packaging/install-deps.sh) reads the model and re-projects it with its own camera models to
 // the reprojection error the run reported.
-TEST(DemoSurvey, CliRunIsStoredAndExportsReadByColmap) {
+TEST(CliWithTruthCorrespondences, RunIsStoredAndExportsReadByColmap) {
   const fs::path dir = TempDir("export");
   ASSERT_EQ(test::RunCli("synth --preset demo --no-images --out " + dir.string()).status, 0);
   const std::string project = (dir / "project.json").string();
