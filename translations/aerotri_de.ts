@@ -624,6 +624,74 @@ für den Zusammenhang hinzugefügt: verbindet zwei sonst getrennte Teile des Blo
         <source>Plots</source>
         <translation>Diagramme</translation>
     </message>
+    <message>
+        <source>X (east)</source>
+        <translation>X (Ost)</translation>
+    </message>
+    <message>
+        <source>Y (north)</source>
+        <translation>Y (Nord)</translation>
+    </message>
+    <message>
+        <source>Z (up)</source>
+        <translation>Z (Höhe)</translation>
+    </message>
+    <message>
+        <source>%1: the mean %2 error %3 m lies %4 standard errors from zero (standard error %5 m over %6 points): a systematic offset rather than noise.</source>
+        <translation>%1: der mittlere %2-Fehler %3 m liegt %4 Standardfehler von null entfernt (Standardfehler %5 m aus %6 Punkten): eher ein systematischer Versatz als Rauschen.</translation>
+    </message>
+    <message>
+        <source>± SE</source>
+        <translation>± SF</translation>
+    </message>
+    <message>
+        <source>σ pred.</source>
+        <translation>σ präd.</translation>
+    </message>
+    <message>
+        <source>Standard error of the mean: sample standard deviation / √n</source>
+        <translation>Standardfehler des Mittels: empirische Standardabweichung / √n</translation>
+    </message>
+    <message>
+        <source>Predicted sigma of the error (RMS over the points), including the survey sigma of the known coordinates</source>
+        <translation>Prädizierte Standardabweichung des Fehlers (RMS über die Punkte), einschließlich der Standardabweichung der vermessenen Koordinaten</translation>
+    </message>
+    <message>
+        <source>Control points</source>
+        <translation>Pass- und Kontrollpunkte</translation>
+    </message>
+    <message>
+        <source>Check points</source>
+        <translation>Kontrollpunkte</translation>
+    </message>
+    <message>
+        <source>GCPs (re-intersected)</source>
+        <translation>Passpunkte (neu geschnitten)</translation>
+    </message>
+    <message>
+        <source>dX [m]</source>
+        <translation>dX [m]</translation>
+    </message>
+    <message>
+        <source>dY [m]</source>
+        <translation>dY [m]</translation>
+    </message>
+    <message>
+        <source>dZ [m]</source>
+        <translation>dZ [m]</translation>
+    </message>
+    <message>
+        <source>σX pred. [m]</source>
+        <translation>σX präd. [m]</translation>
+    </message>
+    <message>
+        <source>σY pred. [m]</source>
+        <translation>σY präd. [m]</translation>
+    </message>
+    <message>
+        <source>σZ pred. [m]</source>
+        <translation>σZ präd. [m]</translation>
+    </message>
 </context>
 <context>
     <name>aerotri::gui::CompareRunsDialog</name>

@@ -121,6 +121,32 @@ widgets::Plot HistogramPlot(const std::vector<double>& values, const QString& ti
   return plot;
 }
 
+// The significant mean errors of one kind of control point (pipeline::SignificantMeanBiases
+// on the stored errors: the numbers of the report), one sentence each.
+QStringList BiasWarnings(const std::vector<pipeline::StoredControlError>& list,
+                         const QString& what) {
+  std::vector<double> v[3];
+  for (const auto& e : list)
+    for (int a = 0; a < 3; ++a) v[a].push_back(e.error[a]);
+  const QString axes[] = {AdjustmentTab::tr("X (east)"), AdjustmentTab::tr("Y (north)"),
+                          AdjustmentTab::tr("Z (up)")};
+  QStringList out;
+  for (const pipeline::MeanBias& b :
+       pipeline::SignificantMeanBiases(pipeline::ComputeStats(v[0]), pipeline::ComputeStats(v[1]),
+                                       pipeline::ComputeStats(v[2])))
+    out << AdjustmentTab::tr(
+               "%1: the mean %2 error %3 m lies %4 standard errors from zero "
+               "(standard error %5 m over %6 points): a systematic offset rather "
+               "than noise.")
+               .arg(
+                   what, axes[std::clamp(b.axis, 0, 2)],
+                   (b.mean > 0 ? QStringLiteral("+") : QString()) + QString::number(b.mean, 'f', 4))
+               .arg(b.Ratio(), 0, 'f', 1)
+               .arg(b.standard_error, 0, 'f', 4)
+               .arg(b.count);
+  return out;
+}
+
 // Every k-th element so that at most `max` remain (plots of 10^5 points stay interactive).
 template <class F>
 void Subsampled(size_t n, size_t max, F f) {
@@ -217,23 +243,34 @@ class ObservationModel : public QAbstractTableModel {
 // ---- tables --------------------------------------------------------------------------------
 
 void FillControlTable(QTableWidget* t, const json& report, const std::string& object) {
+  // One column per axis, one row per statistic: seven statistics side by side would not fit
+  // beside the other two tables.
   PrepareTable(t,
+               {AdjustmentTab::tr("mean"), AdjustmentTab::tr("± SE"), AdjustmentTab::tr("median"),
+                AdjustmentTab::tr("std"), AdjustmentTab::tr("max"), AdjustmentTab::tr("RMS"),
+                AdjustmentTab::tr("σ pred.")},
                {AdjustmentTab::tr("X"), AdjustmentTab::tr("Y"), AdjustmentTab::tr("Z"),
-                AdjustmentTab::tr("norm")},
-               {AdjustmentTab::tr("mean"), AdjustmentTab::tr("median"), AdjustmentTab::tr("std"),
-                AdjustmentTab::tr("max"), AdjustmentTab::tr("RMS")});
-  const char* rows[] = {"x", "y", "z", "norm"};
-  const char* cols[] = {"mean", "median", "std", "max", "rms"};
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 5; ++c) {
-      const bool exists = r == 3 ? c != 2 : c != 4;  // report.json: norm has no std, xyz no rms
+                AdjustmentTab::tr("norm")});
+  t->verticalHeaderItem(1)->setToolTip(
+      AdjustmentTab::tr("Standard error of the mean: sample standard deviation / √n"));
+  t->verticalHeaderItem(6)->setToolTip(
+      AdjustmentTab::tr("Predicted sigma of the error (RMS over the points), including the "
+                        "survey sigma of the known coordinates"));
+  const char* axes[] = {"x", "y", "z", "norm"};
+  const char* stats[] = {"mean", "mean_standard_error", "median", "std", "max", "rms"};
+  for (int r = 0; r < 7; ++r)
+    for (int c = 0; c < 4; ++c) {
+      // report.json: norm has no std, standard error or prediction, xyz no rms.
+      const bool exists = c == 3 ? (r != 1 && r != 3 && r != 6) : r != 5;
       if (!exists) {
         auto* it = new QTableWidgetItem;
         it->setFlags(Qt::NoItemFlags);
         t->setItem(r, c, it);
         continue;
       }
-      t->setItem(r, c, NumberItem(report, object + "/" + rows[r] + "/" + cols[c], 3));  // mm
+      const std::string pointer = r == 6 ? object + "/predicted_sigma_m/" + std::to_string(c)
+                                         : object + "/" + axes[c] + "/" + stats[r];
+      t->setItem(r, c, NumberItem(report, pointer, 3));  // mm
     }
   FitTableHeight(t);
 }
@@ -272,7 +309,7 @@ AdjustmentTab::AdjustmentTab(QWidget* parent) : QWidget(parent) {
     auto* t = new QTableWidget(this);
     t->setObjectName(title);
     t->setMinimumWidth(200);
-    // A slightly smaller font: three 5-column tables share the tab's width.
+    // A slightly smaller font: three tables share the tab's width.
     QFont f = t->font();
     f.setPointSizeF(f.pointSizeF() * 0.88);
     t->setFont(f);
@@ -288,6 +325,12 @@ AdjustmentTab::AdjustmentTab(QWidget* parent) : QWidget(parent) {
   check_points_ = add_table(tr("Check points [m]"), 1);
   gcps_ = add_table(tr("GCPs [m]"), 1);
   v->addLayout(tables);
+  bias_warning_ = new QLabel(this);
+  bias_warning_->setWordWrap(true);
+  bias_warning_->setStyleSheet(
+      QStringLiteral("QLabel { background: #ffeecc; border: 1px solid #cc9900; padding: 3px; }"));
+  bias_warning_->hide();
+  v->addWidget(bias_warning_);
   auto* pages = new QTabWidget(this);
   v->addWidget(pages, 1);
   // Plots 3 x 2.
@@ -314,6 +357,11 @@ AdjustmentTab::AdjustmentTab(QWidget* parent) : QWidget(parent) {
   observations_->verticalHeader()->hide();
   observations_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   pages->addTab(observations_, tr("Per observation (worst first)"));
+  control_points_ = new QTableWidget(pages);
+  control_points_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  control_points_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  control_points_->verticalHeader()->hide();
+  pages->addTab(control_points_, tr("Control points"));
 
   connect(observations_, &QTableView::doubleClicked, this, [this](const QModelIndex& index) {
     const pipeline::StoredResidual* r = model_->At(index.row());
@@ -365,6 +413,50 @@ void AdjustmentTab::Refresh() {
   FillControlTable(gcps_, report, "/adjustment/gcps");
   model_->SetRun(run_.get());
   images_->clear();
+  {
+    QStringList warnings;
+    if (run_) {
+      warnings << BiasWarnings(run_->check_points, tr("Check points"));
+      warnings << BiasWarnings(run_->gcps, tr("GCPs (re-intersected)"));
+    }
+    bias_warning_->setText(warnings.join(QLatin1Char('\n')));
+    bias_warning_->setVisible(!warnings.isEmpty());
+  }
+  control_points_->clear();
+  control_points_->setColumnCount(9);
+  control_points_->setHorizontalHeaderLabels(
+      {tr("Kind"), tr("Point"), tr("Observations"), tr("dX [m]"), tr("dY [m]"), tr("dZ [m]"),
+       tr("σX pred. [m]"), tr("σY pred. [m]"), tr("σZ pred. [m]")});
+  control_points_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  control_points_->setRowCount(0);
+  if (run_) {
+    control_points_->setRowCount(int(run_->check_points.size() + run_->gcps.size()));
+    int row = 0;
+    auto num = [](double v) {
+      auto* it = new QTableWidgetItem(QString::number(v, 'f', 4));
+      it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      it->setData(Qt::UserRole, v);
+      return it;
+    };
+    for (const auto* list : {&run_->check_points, &run_->gcps})
+      for (const pipeline::StoredControlError& e : *list) {
+        control_points_->setItem(row, 0, new QTableWidgetItem(KindName(e.kind)));
+        control_points_->setItem(row, 1, new QTableWidgetItem(Q(e.id)));
+        control_points_->setItem(row, 2, num(e.observations));
+        control_points_->item(row, 2)->setText(QString::number(e.observations));
+        for (int a = 0; a < 3; ++a) {
+          control_points_->setItem(row, 3 + a, num(e.error[a]));
+          if (e.sigma) {
+            control_points_->setItem(row, 6 + a, num((*e.sigma)[a]));
+          } else {
+            auto* it = new QTableWidgetItem(QStringLiteral("–"));
+            it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            control_points_->setItem(row, 6 + a, it);
+          }
+        }
+        ++row;
+      }
+  }
   if (!run_) {
     header_->setText(
         tr("Adjustment: not yet run. Run the pipeline (Run panel) or open a project "

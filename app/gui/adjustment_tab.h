@@ -3,14 +3,18 @@
 //
 //  - Summary tables in the shape of report.json: reprojection x/y (mean, std, max) and RMS;
 //    check points and GCPs as mean, median, std, max in X/Y/Z and mean, median, max, RMS of the
-//    norm. Every cell shows the report value itself (Qt::UserRole: the number, UserRole + 1:
-//    its JSON pointer in report.json), so the tables equal report.json by construction and the
-//    tests can check that.
+//    norm, with the standard error of each mean and the predicted sigma (RMS over the points,
+//    including the survey sigma) per axis (one column per axis). Every cell shows the report value
+//    itself (Qt::UserRole: the number, UserRole + 1: its JSON pointer in report.json), so the
+//    tables equal report.json by construction and the tests can check that.
 //  - Plots (widgets::PlotView, right-click saves PNG/SVG): histograms of the x and y residuals
 //    with the maximum-likelihood Gauss and Laplace fits, a dx/dy scatter plot, the mean residual
 //    vector per image tile, dr against r, and a plan view of the CP (and GCP) error vectors.
 //    They are computed with core/pipeline/evaluation.h from the stored residuals (the same
 //    functions the report uses).
+//  - A warning line under the tables when a CP or GCP mean error lies more than 3 standard
+//    errors from zero (pipeline::SignificantMeanBiases on the stored errors, 5 points or more).
+//  - The control points one by one (kind, id, observations, error, predicted sigma).
 //  - Per-image and per-observation residual lists, worst first. Double-clicking an observation
 //    emits openObservation (the main window opens the image view there).
 //
@@ -49,6 +53,11 @@ class AdjustmentTab : public QWidget {
   // The summary tables (reprojection, check points, GCPs).
   std::vector<QTableWidget*> tables() const { return {reprojection_, check_points_, gcps_}; }
   QTableWidget* imageList() const { return images_; }
+  // Per control point: kind, id, observations, dX dY dZ, predicted sigma X Y Z (metres; numeric
+  // cells carry the number in Qt::UserRole).
+  QTableWidget* controlPointList() const { return control_points_; }
+  // The mean-error warnings (hidden when there are none).
+  QLabel* biasWarning() const { return bias_warning_; }
   QTableView* observationList() const { return observations_; }
   // The plots, in display order: histogram x, histogram y, scatter, tiles, radial, CP errors.
   const std::vector<widgets::PlotView*>& plots() const { return plots_; }
@@ -67,6 +76,8 @@ class AdjustmentTab : public QWidget {
   QTableWidget* reprojection_;
   QTableWidget* check_points_;
   QTableWidget* gcps_;
+  QLabel* bias_warning_;
+  QTableWidget* control_points_;
   QTableWidget* images_;
   QTableView* observations_;
   class ObservationModel* model_;

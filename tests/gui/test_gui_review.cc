@@ -11,6 +11,7 @@
 #include <QCheckBox>
 #include <QDir>
 #include <QFile>
+#include <QLabel>
 #include <QProcess>
 #include <QPushButton>
 #include <QTabWidget>
@@ -214,9 +215,50 @@ class GuiReviewTest : public QObject {
                    qPrintable(it->text() + QStringLiteral(" vs %1").arg(want)));
           ++numbers;
         }
-    // reprojection 2x3 + rms, CP and GCP 4x4 each.
-    QCOMPARE(checked, 7 + 16 + 16);
-    QVERIFY(numbers >= 7 + 16);  // the demo has check points; GCP stats exist too
+    // reprojection 2x3 + rms; CP and GCP 4x4 each, plus the standard errors of the means and
+    // the predicted sigmas per axis (3 + 3).
+    QCOMPARE(checked, 7 + 22 + 22);
+    QVERIFY(numbers >= 7 + 22);  // the demo has check points; GCP stats exist too
+    // The control points one by one equal report.json's points lists (CPs, then GCPs).
+    {
+      QTableWidget* list = window_->adjustmentTab()->controlPointList();
+      const auto& cps = report.at("adjustment").at("check_points").at("points");
+      const auto& gcps = report.at("adjustment").at("gcps").at("points");
+      QCOMPARE(size_t(list->rowCount()), cps.size() + gcps.size());
+      QVERIFY(cps.size() >= 2);
+      int row = 0;
+      for (const auto* points : {&cps, &gcps})
+        for (const auto& p : *points) {
+          QCOMPARE(list->item(row, 1)->text().toStdString(), p.at("id").get<std::string>());
+          QCOMPARE(list->item(row, 2)->text().toInt(), p.at("observations").get<int>());
+          for (int a = 0; a < 3; ++a) {
+            QCOMPARE(list->item(row, 3 + a)->data(Qt::UserRole).toDouble(),
+                     p.at("error_m").at(a).get<double>());
+            const auto& sigma = p.at("predicted_sigma_m");
+            if (sigma.is_null())
+              QVERIFY(!list->item(row, 6 + a)->data(Qt::UserRole).isValid());
+            else
+              QCOMPARE(list->item(row, 6 + a)->data(Qt::UserRole).toDouble(),
+                       sigma.at(a).get<double>());
+          }
+          ++row;
+        }
+      // The mean-error warning: one line per axis whose report.json mean lies more than 3
+      // standard errors from zero on 5 points or more.
+      int expected = 0;
+      for (const char* kind : {"check_points", "gcps"})
+        for (const char* axis : {"x", "y", "z"}) {
+          const auto& c = report.at("adjustment").at(kind);
+          const auto& st = c.at(axis);
+          if (c.at("count").get<int>() >= 5 && st.at("mean_standard_error").is_number() &&
+              std::abs(st.at("mean").get<double>()) >
+                  3 * st.at("mean_standard_error").get<double>())
+            ++expected;
+        }
+      QLabel* warning = window_->adjustmentTab()->biasWarning();
+      QCOMPARE(warning->isVisibleTo(window_->adjustmentTab()), expected > 0);
+      QCOMPARE(int(warning->text().count(QStringLiteral("standard errors from zero"))), expected);
+    }
     // The residual lists are worst first.
     QTableView* obs = window_->adjustmentTab()->observationList();
     QVERIFY(obs->model()->rowCount() > 100);
