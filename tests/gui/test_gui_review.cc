@@ -255,6 +255,28 @@ class GuiReviewTest : public QObject {
                   3 * st.at("mean_standard_error").get<double>())
             ++expected;
         }
+      // A run stored before these keys existed: their cells are empty, the others as before.
+      nlohmann::ordered_json old = nlohmann::ordered_json::parse(report.dump());
+      auto& oc = old["adjustment"]["check_points"];
+      oc.erase("predicted_sigma_m");
+      oc.erase("points");
+      for (const char* axis : {"x", "y", "z"}) oc[axis].erase("mean_standard_error");
+      QTableWidget table;
+      gui::FillControlTable(&table, old, "/adjustment/check_points");
+      int empty = 0, shown = 0;
+      for (int r = 0; r < table.rowCount(); ++r)
+        for (int c = 0; c < table.columnCount(); ++c) {
+          const QTableWidgetItem* it = table.item(r, c);
+          if (!it || it->data(Qt::UserRole + 1).isNull()) continue;
+          if (it->data(Qt::UserRole).isValid()) {
+            ++shown;
+          } else {
+            QCOMPARE(it->text(), QStringLiteral("–"));
+            ++empty;
+          }
+        }
+      QCOMPARE(empty, 6);
+      QCOMPARE(shown, 16);
       QLabel* warning = window_->adjustmentTab()->biasWarning();
       QCOMPARE(warning->isVisibleTo(window_->adjustmentTab()), expected > 0);
       QCOMPARE(int(warning->text().count(QStringLiteral("standard errors from zero"))), expected);
