@@ -82,6 +82,15 @@ FeatureSet ExtractTiled(int width, int height, const TileReader& read, const Sif
     const int cv_cap = cap ? static_cast<int>(std::ceil(
                                  cap * static_cast<double>(tile.read.area()) / tile.core.area()))
                            : 0;
+    // OpenCV doubles the image with pixel-centre aligned bilinear interpolation and then
+    // decimates (even pixels), so every keypoint it returns lies a quarter pixel right of and
+    // below the feature (opencv/opencv#23123): measured +0.25 px on both axes for Gaussian
+    // blobs at known positions in octaves -1 and 0, +0.24 in octave 1. Left in, the offset is
+    // the same in every image, looks like a principal-point shift of the ties against the
+    // control points' clicks, and turns into camera tilts of opposite sign in strips flown in
+    // opposite directions: on the demo at scale 0.08, 0.01 deg per strip and a vertical CP
+    // RMSE 1.5x the predicted one. (test_features: KeypointsHaveNoPositionBias.)
+    constexpr float kPyramidOffsetPx = 0.25f;
     auto sift = cv::SIFT::create(cv_cap, o.n_octave_layers, o.contrast_threshold, o.edge_threshold,
                                  o.sigma, CV_32F);
     const cv::Mat pixels = read(tile.read);
@@ -92,8 +101,8 @@ FeatureSet ExtractTiled(int width, int height, const TileReader& read, const Sif
     kept.reserve(kps.size());
     for (size_t k = 0; k < kps.size(); ++k) {
       cv::KeyPoint kp = kps[k];
-      kp.pt.x += static_cast<float>(tile.read.x);
-      kp.pt.y += static_cast<float>(tile.read.y);
+      kp.pt.x += static_cast<float>(tile.read.x) - kPyramidOffsetPx;
+      kp.pt.y += static_cast<float>(tile.read.y) - kPyramidOffsetPx;
       // Core ownership: pixel centres of the core span [x0 - 0.5, x1 - 0.5).
       if (kp.pt.x < tile.core.x - 0.5f || kp.pt.x >= tile.core.x + tile.core.width - 0.5f ||
           kp.pt.y < tile.core.y - 0.5f || kp.pt.y >= tile.core.y + tile.core.height - 0.5f)
@@ -249,7 +258,9 @@ std::vector<std::string> SiftOptions::Check() const {
 std::string SiftOptions::Hash() const {
   std::ostringstream s;
   s.precision(17);
-  s << "sift-v1 opencv " << CV_VERSION << ' ' << contrast_threshold << ' ' << edge_threshold << ' '
+  // v2: keypoints without OpenCV's quarter-pixel pyramid offset (features stored by v1 are
+  // extracted again).
+  s << "sift-v2 opencv " << CV_VERSION << ' ' << contrast_threshold << ' ' << edge_threshold << ' '
     << n_octave_layers << ' ' << sigma << ' ' << max_features << ' ' << tile_cap_factor << ' '
     << min_scale_px << ' ' << max_scale_px << ' ' << tile_size << ' ' << tile_overlap << ' '
     << static_cast<int>(normalization);

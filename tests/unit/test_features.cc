@@ -96,6 +96,48 @@ TEST(Features, MatchesFollowKnownHomography) {
   EXPECT_GT(static_cast<double>(good) / m.size(), 0.9) << good << " of " << m.size();
 }
 
+// Gaussian blobs at known sub-pixel centres (pixel (0,0) is the centre of the first pixel,
+// DESIGN.md frames): the keypoints lie on the centres without a systematic offset. OpenCV's
+// own keypoints lie a quarter pixel off (sift.cc); a constant offset in every image is what a
+// bundle adjustment with a fixed calibration cannot absorb.
+TEST(Features, KeypointsHaveNoPositionBias) {
+  for (const double blob_sigma : {1.6, 3.0, 6.0}) {
+    const int spacing = 48, n = 10, size = spacing * n;
+    cv::Mat img(size, size, CV_8U);
+    std::vector<cv::Point2d> centres;
+    for (int by = 0; by < n; ++by)
+      for (int bx = 0; bx < n; ++bx)
+        centres.push_back(
+            {spacing * (bx + 0.5) + 0.13 * bx - 0.6, spacing * (by + 0.5) + 0.09 * by});
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x) {
+        const cv::Point2d& c = centres[(y / spacing) * n + x / spacing];
+        const double d2 = (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y);
+        img.at<uint8_t>(y, x) =
+            cv::saturate_cast<uint8_t>(30 + 200 * std::exp(-d2 / (2 * blob_sigma * blob_sigma)));
+      }
+    const FeatureSet f = ExtractSift(View(img), SiftOptions{});
+    double sx = 0, sy = 0;
+    int found = 0;
+    for (const auto& c : centres) {
+      double best = 1.5;
+      const Keypoint* nearest = nullptr;
+      for (const auto& k : f.keypoints)
+        if (const double d = std::hypot(k.x - c.x, k.y - c.y); d < best) {
+          best = d;
+          nearest = &k;
+        }
+      if (!nearest) continue;
+      sx += nearest->x - c.x;
+      sy += nearest->y - c.y;
+      ++found;
+    }
+    ASSERT_GE(found, 90) << "blob sigma " << blob_sigma;
+    EXPECT_NEAR(sx / found, 0.0, 0.03) << "blob sigma " << blob_sigma;
+    EXPECT_NEAR(sy / found, 0.0, 0.03) << "blob sigma " << blob_sigma;
+  }
+}
+
 TEST(Features, TiledExtractionAgreesWithWholeImage) {
   const cv::Mat a = testing::MakeTexture(1100, 800, 2);
   SiftOptions whole;
