@@ -641,6 +641,10 @@ für den Zusammenhang hinzugefügt: verbindet zwei sonst getrennte Teile des Blo
         <translation>%1: der mittlere %2-Fehler %3 m liegt %4 Standardfehler von null entfernt (Standardfehler %5 m aus %6 Punkten): eher ein systematischer Versatz als Rauschen.</translation>
     </message>
     <message>
+        <source>%1: the mean %2 error %3 m lies %4 standard errors from zero (standard error %5 m over %6 points; predicted sigma of the mean %7 m, with the error the points share through their cameras): a systematic offset rather than noise.</source>
+        <translation>%1: der mittlere %2-Fehler %3 m liegt %4 Standardfehler von null entfernt (Standardfehler %5 m aus %6 Punkten; vorhergesagtes Sigma des Mittels %7 m, einschließlich des Fehlers, den die Punkte über ihre Kameras teilen): eher ein systematischer Versatz als Rauschen.</translation>
+    </message>
+    <message>
         <source>± SE</source>
         <translation>± SF</translation>
     </message>

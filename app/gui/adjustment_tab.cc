@@ -16,6 +16,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 
 #include "core/adjust/block.h"
 #include "core/pipeline/evaluation.h"
@@ -122,9 +123,15 @@ widgets::Plot HistogramPlot(const std::vector<double>& values, const QString& ti
 }
 
 // The significant mean errors of one kind of control point (pipeline::SignificantMeanBiases
-// on the stored errors: the numbers of the report), one sentence each.
-QStringList BiasWarnings(const std::vector<pipeline::StoredControlError>& list,
-                         const QString& what) {
+// on the stored errors and the report's predicted sigma of the mean: the numbers of the
+// report), one sentence each.
+QStringList BiasWarnings(const std::vector<pipeline::StoredControlError>& list, const QString& what,
+                         const nlohmann::ordered_json& table) {
+  std::optional<Eigen::Vector3d> predicted;
+  if (const auto it = table.find("mean_predicted_sigma_m");
+      it != table.end() && it->is_array() && it->size() == 3)
+    predicted =
+        Eigen::Vector3d((*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>());
   std::vector<double> v[3];
   for (const auto& e : list)
     for (int a = 0; a < 3; ++a) v[a].push_back(e.error[a]);
@@ -133,17 +140,27 @@ QStringList BiasWarnings(const std::vector<pipeline::StoredControlError>& list,
   QStringList out;
   for (const pipeline::MeanBias& b :
        pipeline::SignificantMeanBiases(pipeline::ComputeStats(v[0]), pipeline::ComputeStats(v[1]),
-                                       pipeline::ComputeStats(v[2])))
-    out << AdjustmentTab::tr(
-               "%1: the mean %2 error %3 m lies %4 standard errors from zero "
-               "(standard error %5 m over %6 points): a systematic offset rather "
-               "than noise.")
-               .arg(
-                   what, axes[std::clamp(b.axis, 0, 2)],
-                   (b.mean > 0 ? QStringLiteral("+") : QString()) + QString::number(b.mean, 'f', 4))
-               .arg(b.Ratio(), 0, 'f', 1)
-               .arg(b.standard_error, 0, 'f', 4)
-               .arg(b.count);
+                                       pipeline::ComputeStats(v[2]), predicted)) {
+    const QString text =
+        std::isfinite(b.predicted_sigma)
+            ? AdjustmentTab::tr(
+                  "%1: the mean %2 error %3 m lies %4 standard errors from zero "
+                  "(standard error %5 m over %6 points; predicted sigma of the mean %7 m, with "
+                  "the error the points share through their cameras): a systematic offset "
+                  "rather than noise.")
+            : AdjustmentTab::tr(
+                  "%1: the mean %2 error %3 m lies %4 standard errors from zero "
+                  "(standard error %5 m over %6 points): a systematic offset rather "
+                  "than noise.");
+    QString line =
+        text.arg(what, axes[std::clamp(b.axis, 0, 2)],
+                 (b.mean > 0 ? QStringLiteral("+") : QString()) + QString::number(b.mean, 'f', 4))
+            .arg(b.Ratio(), 0, 'f', 1)
+            .arg(b.standard_error, 0, 'f', 4)
+            .arg(b.count);
+    if (std::isfinite(b.predicted_sigma)) line = line.arg(b.predicted_sigma, 0, 'f', 4);
+    out << line;
+  }
   return out;
 }
 
@@ -416,8 +433,13 @@ void AdjustmentTab::Refresh() {
   {
     QStringList warnings;
     if (run_) {
-      warnings << BiasWarnings(run_->check_points, tr("Check points"));
-      warnings << BiasWarnings(run_->gcps, tr("GCPs (re-intersected)"));
+      const auto& adj = run_->report.contains("adjustment") ? run_->report["adjustment"]
+                                                            : nlohmann::ordered_json::object();
+      auto table = [&](const char* key) {
+        return adj.contains(key) ? adj[key] : nlohmann::ordered_json::object();
+      };
+      warnings << BiasWarnings(run_->check_points, tr("Check points"), table("check_points"));
+      warnings << BiasWarnings(run_->gcps, tr("GCPs (re-intersected)"), table("gcps"));
     }
     bias_warning_->setText(warnings.join(QLatin1Char('\n')));
     bias_warning_->setVisible(!warnings.isEmpty());

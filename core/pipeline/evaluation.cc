@@ -33,14 +33,22 @@ Stats ComputeStats(std::vector<double> v) {
   return s;
 }
 
-std::vector<MeanBias> SignificantMeanBiases(const Stats& x, const Stats& y, const Stats& z) {
+std::vector<MeanBias> SignificantMeanBiases(
+    const Stats& x, const Stats& y, const Stats& z,
+    const std::optional<Eigen::Vector3d>& mean_predicted_sigma) {
   std::vector<MeanBias> out;
   const Stats* axes[] = {&x, &y, &z};
   for (int a = 0; a < 3; ++a) {
     const Stats& s = *axes[a];
     if (s.count < kMeanBiasMinPoints || !std::isfinite(s.mean_standard_error)) continue;
-    if (!(std::abs(s.mean) > kMeanBiasStandardErrors * s.mean_standard_error)) continue;
-    out.push_back({a, s.mean, s.mean_standard_error, s.count});
+    MeanBias b;
+    b.axis = a;
+    b.mean = s.mean;
+    b.standard_error = s.mean_standard_error;
+    if (mean_predicted_sigma) b.predicted_sigma = (*mean_predicted_sigma)[a];
+    b.count = s.count;
+    if (!(std::abs(s.mean) > kMeanBiasStandardErrors * b.Yardstick())) continue;
+    out.push_back(b);
   }
   return out;
 }
@@ -292,6 +300,17 @@ ControlEvaluation EvaluateControl(const adjust::Block& block, adjust::PointKind 
     e.predicted_horizontal = std::sqrt(ph2 / double(npred));
     e.predicted_vertical = std::sqrt(pv2 / double(npred));
     e.predicted_sigma = (p2 / double(npred)).cwiseSqrt();
+  }
+  // The mean's covariance covers the propagated check points; it applies when those are the
+  // points evaluated here. The survey errors are independent: + sum sigma_survey^2 / n^2.
+  if (kind == adjust::PointKind::kCheck && precision && precision->cov_check_point_mean &&
+      precision->check_points.size() == e.count && e.count >= 2) {
+    Eigen::Vector3d survey2 = Eigen::Vector3d::Zero();
+    for (const auto& pp : precision->check_points)
+      survey2 += block.points[pp.point].sigma.cwiseAbs2();
+    const double n = double(e.count);
+    e.mean_predicted_sigma =
+        (precision->cov_check_point_mean->diagonal() + survey2 / (n * n)).cwiseMax(0).cwiseSqrt();
   }
   return e;
 }

@@ -8,6 +8,7 @@
 // (projection of the adjusted point minus the measured pixel) and adjusted - known for points.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -37,14 +38,28 @@ Stats ComputeStats(std::vector<double> values);
 // cases per axis (Student t, 4 degrees of freedom), of 12 in 1.2 %.
 inline constexpr size_t kMeanBiasMinPoints = 5;
 inline constexpr double kMeanBiasStandardErrors = 3.0;
+//
+// The sample standard error assumes independent errors. Check points share their cameras'
+// errors (a block a few centimetres too high puts every CP too high), so their mean scatters
+// more than that: when the adjustment's covariance gives the predicted sigma of the mean
+// (adjust::Precision::cov_check_point_mean, with the survey errors), the yardstick is the
+// larger of the two. A mean beyond it is more than the precision the report claims can explain.
 struct MeanBias {
   int axis = 0;  // 0 x (east), 1 y (north), 2 z (up)
   double mean = 0, standard_error = 0;
+  double predicted_sigma = std::numeric_limits<double>::quiet_NaN();  // of the mean; NaN: none
   size_t count = 0;
-  double Ratio() const { return std::abs(mean) / standard_error; }  // inf for a zero SE
+  double Yardstick() const {
+    return std::isfinite(predicted_sigma) ? std::max(standard_error, predicted_sigma)
+                                          : standard_error;
+  }
+  double Ratio() const { return std::abs(mean) / Yardstick(); }  // inf for a zero yardstick
 };
-// The axes (in x, y, z order) whose mean is significantly off zero.
-std::vector<MeanBias> SignificantMeanBiases(const Stats& x, const Stats& y, const Stats& z);
+// The axes (in x, y, z order) whose mean is significantly off zero; mean_predicted_sigma per
+// axis when known (ControlEvaluation::mean_predicted_sigma).
+std::vector<MeanBias> SignificantMeanBiases(
+    const Stats& x, const Stats& y, const Stats& z,
+    const std::optional<Eigen::Vector3d>& mean_predicted_sigma = std::nullopt);
 
 // Histogram with the maximum-likelihood Gauss (mean, ML sigma) and Laplace (median, mean
 // absolute deviation from the median) fits and their mean log-likelihoods per sample.
@@ -104,6 +119,9 @@ struct ControlEvaluation {
   // and per axis (x, y, z).
   std::optional<double> predicted_horizontal, predicted_vertical;
   std::optional<Eigen::Vector3d> predicted_sigma;
+  // Predicted sigma of the mean error per axis (check points with a covariance): the errors the
+  // points share through their cameras included, and the survey sigmas / n.
+  std::optional<Eigen::Vector3d> mean_predicted_sigma;
   std::vector<PointError> points;
 };
 // Errors of the control points of one kind. Check points must have been triangulated

@@ -51,6 +51,8 @@ ojson Control(const ControlEvaluation& e) {
             {"max", e.norm.max},
             {"rms", e.norm.rms}}},
           {"predicted_sigma_m", e.predicted_sigma ? Vec(*e.predicted_sigma) : ojson(nullptr)},
+          {"mean_predicted_sigma_m",
+           e.mean_predicted_sigma ? Vec(*e.mean_predicted_sigma) : ojson(nullptr)},
           {"points", points}};
 }
 
@@ -69,11 +71,20 @@ void WriteFile(const std::filesystem::path& path, const std::string& text) {
 }  // namespace
 
 std::string MeanBiasWarning(const std::string& what, const MeanBias& b) {
-  char text[400];
-  std::snprintf(text, sizeof text,
-                "%s: the mean %s error %+.4f m lies %.1f standard errors from zero (standard "
-                "error %.4f m over %zu points): a systematic offset rather than noise.",
-                what.c_str(), AxisName(b.axis), b.mean, b.Ratio(), b.standard_error, b.count);
+  char text[520];
+  if (std::isfinite(b.predicted_sigma))
+    std::snprintf(text, sizeof text,
+                  "%s: the mean %s error %+.4f m lies %.1f standard errors from zero (standard "
+                  "error %.4f m over %zu points; predicted sigma of the mean %.4f m, with the "
+                  "error the points share through their cameras): a systematic offset rather "
+                  "than noise.",
+                  what.c_str(), AxisName(b.axis), b.mean, b.Ratio(), b.standard_error, b.count,
+                  b.predicted_sigma);
+  else
+    std::snprintf(text, sizeof text,
+                  "%s: the mean %s error %+.4f m lies %.1f standard errors from zero (standard "
+                  "error %.4f m over %zu points): a systematic offset rather than noise.",
+                  what.c_str(), AxisName(b.axis), b.mean, b.Ratio(), b.standard_error, b.count);
   return text;
 }
 
@@ -83,7 +94,7 @@ std::vector<std::string> ReportWarnings(const RunReport& report) {
   for (const auto& [what, e] :
        {std::pair<const char*, const ControlEvaluation*>{"Check points", &a.check_points},
         {"GCPs (re-intersected)", &a.gcps}})
-    for (const MeanBias& b : SignificantMeanBiases(e->x, e->y, e->z))
+    for (const MeanBias& b : SignificantMeanBiases(e->x, e->y, e->z, e->mean_predicted_sigma))
       out.push_back(MeanBiasWarning(what, b));
   return out;
 }

@@ -56,8 +56,10 @@ std::vector<std::string> ReportWarnings(const RunReport& report);
 // The report.json document. Keys beyond DESIGN.md §6 (added, none renamed):
 // view_selection.pairs_added_for_connectivity; in adjustment.check_points and adjustment.gcps:
 // x/y/z.mean_standard_error (sample std / sqrt(n), null below 2 points), predicted_sigma_m
-// ([x, y, z] RMS over the points, null without predictions) and points (per point: id,
-// observations, error_m [x, y, z], predicted_sigma_m [x, y, z] or null).
+// ([x, y, z] RMS over the points, null without predictions), mean_predicted_sigma_m (the
+// predicted sigma of the mean error per axis, shared camera errors included; check points with
+// a covariance, else null) and points (per point: id, observations, error_m [x, y, z],
+// predicted_sigma_m [x, y, z] or null).
 nlohmann::ordered_json ReportToJson(const RunReport& report);
 // The self-contained HTML page.
 std::string ReportToHtml(const RunReport& report, const adjust::Block& block);

@@ -116,8 +116,9 @@ struct StoredControlError {
   int observations = 0;
   Eigen::Vector3d known = Eigen::Vector3d::Zero();  // surveyed, ENU
   Eigen::Vector3d error = Eigen::Vector3d::Zero();  // triangulated - known, metres ENU
-  std::optional<Eigen::Vector3d> sigma;             // predicted (covariance), metres
-  std::optional<Eigen::Matrix3d> covariance;        // m^2 (check points, when computed)
+  // Predicted sigma of `error`, metres: the point's own (covariance) with the survey sigma.
+  std::optional<Eigen::Vector3d> sigma;
+  std::optional<Eigen::Matrix3d> covariance;  // of the triangulated point, m^2 (check points)
 };
 
 struct StoredViewPair {

@@ -122,6 +122,22 @@ TEST(Evaluation, ControlMeanErrorStandardErrorAndBiasWarning) {
       EXPECT_NEAR(biases[0].mean, k * se, 1e-12);
     }
   }
+  // The check points share their cameras' errors: a mean of 3.1 standard errors is still
+  // within 3 predicted sigmas of the mean when that is larger (1.1 SE), and the warning names
+  // it; a predicted sigma below the standard error leaves the standard error the yardstick.
+  {
+    const ControlBlock c = CheckPointsWithErrors(AlternatingErrors(8, 2, -3.1 * se, s));
+    const ControlEvaluation e = EvaluateControl(c.block, adjust::PointKind::kCheck, &c.precision);
+    EXPECT_TRUE(SignificantMeanBiases(e.x, e.y, e.z, Eigen::Vector3d::Constant(1.1 * se)).empty());
+    const auto biases = SignificantMeanBiases(e.x, e.y, e.z, Eigen::Vector3d::Constant(0.5 * se));
+    ASSERT_EQ(biases.size(), 1u);
+    EXPECT_NEAR(biases[0].Ratio(), 3.1, 1e-9);
+    const auto near = SignificantMeanBiases(e.x, e.y, e.z, Eigen::Vector3d::Constant(1.02 * se));
+    ASSERT_EQ(near.size(), 1u);
+    EXPECT_NEAR(near[0].Ratio(), 3.1 / 1.02, 1e-9);
+    EXPECT_NE(MeanBiasWarning("Check points", near[0]).find("predicted sigma of the mean"),
+              std::string::npos);
+  }
   // Too few points for the standard error to mean anything: 4 say nothing, 5 do.
   for (const int n : {4, 5}) {
     auto errors = AlternatingErrors(n, 0, 0.5, s);
@@ -259,8 +275,10 @@ TEST(Report, JsonHasExactlyTheDesignKeys) {
   EXPECT_EQ(keys(a["reprojection_px"]["x"]), (std::set<std::string>{"mean", "std", "max"}));
   for (const char* cp : {"check_points", "gcps"}) {
     // DESIGN.md §6 plus (issue 14) the predicted sigma per axis and the per-point list.
-    EXPECT_EQ(keys(a[cp]), (std::set<std::string>{"count", "x", "y", "z", "norm",
-                                                  "predicted_sigma_m", "points"}));
+    EXPECT_EQ(keys(a[cp]),
+              (std::set<std::string>{"count", "x", "y", "z", "norm", "predicted_sigma_m",
+                                     "mean_predicted_sigma_m", "points"}));
+    EXPECT_TRUE(a[cp]["mean_predicted_sigma_m"].is_null());
     for (const char* axis : {"x", "y", "z"})  // plus the standard error of the mean
       EXPECT_EQ(keys(a[cp][axis]),
                 (std::set<std::string>{"mean", "median", "std", "max", "mean_standard_error"}));

@@ -301,7 +301,11 @@ TEST(RunStore, RoundTripOnASyntheticBlock) {
     EXPECT_EQ(run.points[e.point].kind, adjust::PointKind::kCheck);
     EXPECT_LT((run.points[e.point].X - e.known - e.error).norm(), 1e-9) << e.id;
     ASSERT_TRUE(e.sigma && e.covariance) << e.id;
-    EXPECT_NEAR(std::sqrt((*e.covariance)(2, 2)), e.sigma->z(), 1e-9) << e.id;
+    // The stored sigma is that of the error (triangulated - surveyed): the point's own
+    // covariance combined with the survey sigma of the known coordinate.
+    EXPECT_NEAR(std::hypot(std::sqrt((*e.covariance)(2, 2)), block.points[e.point].sigma.z()),
+                e.sigma->z(), 1e-9)
+        << e.id;
   }
   // The adjustment details.
   ASSERT_EQ(run.adjustment.rounds.size(), a.loop.rounds.size());
