@@ -3,6 +3,7 @@
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -156,6 +157,7 @@ std::vector<std::string> NavErrorOptions::Check() const {
                          {"nav.bias_sigma_m", bias_sigma_m},
                          {"nav.drift_sigma_mps", drift_sigma_mps}})
     if (!(v >= 0 && std::isfinite(v))) p.push_back(Problem(name, v, "must be finite and >= 0"));
+  if (flights < 1) p.push_back(Problem("nav.flights", flights, "must be >= 1"));
   return p;
 }
 
@@ -531,6 +533,37 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
       Eigen::Vector3d(nav_rng.Normal(o.nav.drift_sigma_mps), nav_rng.Normal(o.nav.drift_sigma_mps),
                       nav_rng.Normal(o.nav.drift_sigma_mps));
   gps_truth.t0 = o.flight.start_time_s;
+  // Per strip: the flight it belongs to and its error model (the first flight's bias and the
+  // survey's drift come from nav_rng as before, so surveys with one flight and one drift keep
+  // their measurements; the other flights' biases and the strips' drifts from their own stream).
+  int strips = 0;
+  for (const Exposure& e : plan.exposures) strips = std::max(strips, e.strip + 1);
+  const int flights = std::min(o.nav.flights, std::max(strips, 1));
+  std::vector<Eigen::Vector3d> flight_bias(flights, gps_truth.bias);
+  std::vector<int> strip_flight(strips, 0);
+  std::vector<GpsErrorModel> strip_gps(strips, gps_truth);
+  std::vector<std::string> strip_group(strips);
+  {
+    Rng extra(o.seed, 0x9a6);
+    auto draw = [&](double sigma) {
+      const double x = extra.Normal(sigma), y = extra.Normal(sigma);
+      return Eigen::Vector3d(x, y, extra.Normal(sigma));
+    };
+    for (int f = 1; f < flights; ++f) flight_bias[f] = draw(o.nav.bias_sigma_m);
+    std::vector<char> seen(strips, 0);
+    for (const Exposure& e : plan.exposures) {
+      if (seen[e.strip]) continue;
+      seen[e.strip] = 1;
+      GpsErrorModel& g = strip_gps[e.strip];
+      strip_flight[e.strip] = e.strip * flights / strips;
+      strip_group[e.strip] = e.group;
+      g.bias = flight_bias[strip_flight[e.strip]];
+      if (o.nav.drift_per_strip) {
+        g.drift = draw(o.nav.drift_sigma_mps);
+        g.t0 = e.time;  // exposures are in flight order: the strip's first
+      }
+    }
+  }
   Eigen::Vector3d gm = Eigen::Vector3d::Zero();  // Gauss-Markov state (unit variance)
   double t_prev = 0;
   bool first = true;
@@ -558,12 +591,13 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
       t_prev = e.time;
     }
     first = false;
+    const GpsErrorModel& gps_error = strip_gps[e.strip];
     const Eigen::Vector3d antenna_true =
-        PredictNavMeasurement(e.pose, o.mounting, gps_truth, e.time, Eigen::Matrix3d::Identity())
+        PredictNavMeasurement(e.pose, o.mounting, gps_error, e.time, Eigen::Matrix3d::Identity())
             .antenna;
     const Eigen::Vector3d antenna = antenna_true + sig.cwiseProduct(gm);
     // INS attitude against NED at the (measured) antenna, as MeasuredPose evaluates it.
-    const NavMeasurement m = PredictNavMeasurement(e.pose, o.mounting, gps_truth, e.time,
+    const NavMeasurement m = PredictNavMeasurement(e.pose, o.mounting, gps_error, e.time,
                                                    georef.R_enu_from_local_ned(antenna));
     // The error acts on the body attitude; a sweep frame's virtual INS frame is the body
     // rotated by the sweep angle about body x, and carries the body's error.
@@ -609,6 +643,8 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
     cam["kappa"] = opk.kappa_deg;
     cam["time"] = e.time;
     cam["group"] = e.group;
+    cam["strip"] = e.strip;
+    cam["flight"] = strip_flight[e.strip];
     cam["sweep_deg"] = e.sweep_deg;
     cam["antenna"] = Vec(georef.EnuToMap(antenna_true));
     cam["roll"] = rph_true.roll_deg;
@@ -723,6 +759,24 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
   truth["gps_bias_m"] = Vec(gps_truth.bias);
   truth["gps_drift_mps"] = Vec(gps_truth.drift);
   truth["gps_t0"] = gps_truth.t0;
+  {
+    nlohmann::ordered_json fl = nlohmann::ordered_json::array();
+    for (int f = 0; f < flights; ++f) {
+      nlohmann::ordered_json members = nlohmann::ordered_json::array();
+      for (int s = 0; s < strips; ++s)
+        if (strip_flight[s] == f) members.push_back(s);
+      fl.push_back({{"flight", f}, {"strips", members}, {"bias_m", Vec(flight_bias[f])}});
+    }
+    truth["gps_flights"] = fl;
+    nlohmann::ordered_json st = nlohmann::ordered_json::array();
+    for (int s = 0; s < strips; ++s)
+      st.push_back({{"strip", s},
+                    {"group", strip_group[s]},
+                    {"flight", strip_flight[s]},
+                    {"t0", strip_gps[s].t0},
+                    {"drift_mps", Vec(strip_gps[s].drift)}});
+    truth["gps_strips"] = st;
+  }
   truth["gps_error_frame"] = "enu";
   truth["nav_grade"] = ToString(o.nav.grade);
   truth["dem"] = {

@@ -17,9 +17,12 @@
 // in the project CRS, omega/phi/kappa in degrees against the grid axes (core/camera/attitude.h).
 //
 // Measurements: the true antenna position and INS attitude are predicted from the true pose
-// with the true mounting and GPS bias/drift (PredictNavMeasurement), then noise of the chosen
-// GNSS/INS grade is added (time-correlated: first-order Gauss-Markov). The project carries the
-// lever arms but neither the boresight nor the GPS bias: estimating them is the adjustment's job.
+// with the true mounting and GPS bias/drift (PredictNavMeasurement; bias per flight, drift per
+// survey or per strip: NavErrorOptions), then noise of the chosen GNSS/INS grade is added
+// (time-correlated: first-order Gauss-Markov). truth.json lists the bias of every flight
+// ("gps_flights") and the drift of every strip ("gps_strips": index, first group, flight, t0,
+// drift), and each camera's "strip" and "flight". The project carries the lever arms but
+// neither the boresight nor the GPS bias: estimating them is the adjustment's job.
 // MeasuredPose() of core/project inverts the same model, so with zero noise it returns the true
 // pose up to the boresight and bias (tested).
 //
@@ -58,6 +61,14 @@ struct NavErrorOptions {
   double sigma_heading_deg = 0.03;      // degrees
   double bias_sigma_m = 0.1;            // sigma of the constant GPS bias per axis, metres
   double drift_sigma_mps = 0.0;         // sigma of a linear GPS drift per axis, metres/second
+  // The strips (cross strips last) are flown in this many flights of consecutive strips, as
+  // equal in count as possible; each flight has its own bias (drawn with bias_sigma_m): a new
+  // base station or ambiguity fix per take-off. 1: one bias for the survey.
+  int flights = 1;
+  // false: one drift for the survey, from its first exposure. true: each strip its own drift
+  // (drawn with drift_sigma_mps), zero at the strip's first exposure - the GNSS solution
+  // re-initialised in every turn; what the adjustment's drift per strip models.
+  bool drift_per_strip = false;
 
   static NavErrorOptions Preset(NavGrade grade);
   std::vector<std::string> Check() const;
