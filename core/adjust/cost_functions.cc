@@ -130,11 +130,21 @@ struct InsFunctor {
 // each of them into its camera. Comparing camera rotations directly would conjugate the known
 // relative rotation by the boresight error (0.1 deg over a 50 deg sweep: 0.08 deg, forty times
 // a typical group sigma).
+// The relative position is compared in the measured INS frame of camera j (a constant), not
+// the estimated one. The members' measured centres share the GNSS/INS error, so their world
+// difference is exact however far apart they are - a sweep's frames lie up to tens of metres
+// apart along track - while the measured frame carries the INS attitude error: rotating the
+// difference with the estimated frame (which the images correct) turned 0.03 deg of heading
+// error into 16 mm over a 31 m sweep, three times the group sigma (issue 14). What the measured
+// frame gets wrong instead is the attitude error times the body-fixed offset of a rig's heads
+// (0.15 mm for 0.3 m at 0.03 deg).
 struct RelativePoseFunctor {
   RelativePoseFunctor(const Eigen::Matrix3d& R_ij, const Eigen::Vector3d& t_ij,
-                      const Eigen::Matrix3d& R_nominal, double sigma_m, double sigma_deg)
+                      const Eigen::Matrix3d& W_j, const Eigen::Matrix3d& R_nominal, double sigma_m,
+                      double sigma_deg)
       : R_ij_T_(R_ij.transpose()),
         t_ij_(t_ij),
+        W_j_T_(W_j.transpose()),
         R_nominal_(R_nominal),
         inv_sigma_m_(1.0 / sigma_m),
         inv_sigma_rad_(1.0 / (sigma_deg * kDegToRad)) {}
@@ -151,7 +161,7 @@ struct RelativePoseFunctor {
     AngleAxisFromRotation(dR, d);
     Eigen::Matrix<T, 3, 1> b;
     for (int k = 0; k < 3; ++k) b[k] = C_i[k] - C_j[k];
-    const Eigen::Matrix<T, 3, 1> t = S.transpose() * (Q_j * b);  // in INS frame j
+    const Eigen::Matrix<T, 3, 1> t = W_j_T_.cast<T>() * b;  // in the measured INS frame j
     for (int k = 0; k < 3; ++k) {
       residual[k] = d[k] * inv_sigma_rad_;
       residual[3 + k] = (t[k] - t_ij_[k]) * inv_sigma_m_;
@@ -161,6 +171,7 @@ struct RelativePoseFunctor {
 
   Eigen::Matrix3d R_ij_T_;
   Eigen::Vector3d t_ij_;
+  Eigen::Matrix3d W_j_T_;
   Eigen::Matrix3d R_nominal_;
   double inv_sigma_m_, inv_sigma_rad_;
 };
@@ -278,11 +289,12 @@ ceres::CostFunction* CreateInsCost(const Eigen::Matrix3d& R_world_from_ins,
 
 ceres::CostFunction* CreateRelativePoseCost(const Eigen::Matrix3d& R_ij_measured,
                                             const Eigen::Vector3d& t_ij_measured,
+                                            const Eigen::Matrix3d& R_world_from_ins_j_measured,
                                             const Eigen::Matrix3d& R_cam_from_ins_nominal,
                                             double sigma_m, double sigma_deg) {
   return new ceres::AutoDiffCostFunction<RelativePoseFunctor, 6, 3, 3, 3, 3, 3>(
-      new RelativePoseFunctor(R_ij_measured, t_ij_measured, R_cam_from_ins_nominal, sigma_m,
-                              sigma_deg));
+      new RelativePoseFunctor(R_ij_measured, t_ij_measured, R_world_from_ins_j_measured,
+                              R_cam_from_ins_nominal, sigma_m, sigma_deg));
 }
 
 ceres::CostFunction* CreateRotationPrior(const Eigen::Matrix3d& R_cam_from_world_measured,

@@ -31,10 +31,13 @@ ceres::CostFunction* CreateInsCost(const Eigen::Matrix3d& R_world_from_ins,
 
 // Camera-group relative pose of the INS frames: blocks [C_i, aa_i, C_j, aa_j, boresight_deg],
 // residual 6: rotation vector of (W_i^T W_j) R_ij_meas^T / sigma_rad and
-// (W_j^T (C_i - C_j) - t_meas) / sigma_m, with W = R_world_from_ins = R_cam_from_world^T
-// R_cam_from_ins (boresight applied to the nominal mapping).
+// (W_j,meas^T (C_i - C_j) - t_meas) / sigma_m, with W = R_world_from_ins = R_cam_from_world^T
+// R_cam_from_ins (boresight applied to the nominal mapping) and W_j,meas the measured INS frame
+// of camera j (t_meas = W_j,meas^T (C_i,meas - C_j,meas): the relative position is the world
+// difference of the measured centres, which share the GNSS/INS error; see cost_functions.cc).
 ceres::CostFunction* CreateRelativePoseCost(const Eigen::Matrix3d& R_ij_measured,
                                             const Eigen::Vector3d& t_ij_measured,
+                                            const Eigen::Matrix3d& R_world_from_ins_j_measured,
                                             const Eigen::Matrix3d& R_cam_from_ins_nominal,
                                             double sigma_m, double sigma_deg);
 

@@ -172,7 +172,7 @@ void ProblemBuilder::AddGroups(const AdjustOptions& options) {
     const Eigen::Vector3d t_ij = W_j.transpose() * (cam.measured->C - ref.measured->C);
     Mounting& m = block_.mounting;
     problem_->AddResidualBlock(
-        CreateRelativePoseCost(R_ij, t_ij, m.R_cam_from_ins_nominal, options.group_sigma_m,
+        CreateRelativePoseCost(R_ij, t_ij, W_j, m.R_cam_from_ins_nominal, options.group_sigma_m,
                                options.group_sigma_deg),
         MakeLoss(options.camera_groups.loss), cam.C.data(), cam.angle_axis.data(), ref.C.data(),
         ref.angle_axis.data(), m.boresight_deg.data());

@@ -480,12 +480,16 @@ TEST(Adjust, CameraGroupTermKeepsRelativePoses) {
   o.group_sigma_m = 1e-4;
   o.group_sigma_deg = 1e-5;
   Adjust(b, o, Progress::Null());
+  // What the term holds: the members' relative rotation and the difference of their centres
+  // (compared in the measured INS frame, a constant rotation of the world difference).
   for (size_t c = 1; c < b.cameras.size(); c += 2) {
     const Pose pi = b.cameras[c].pose(), pj = b.cameras[c - 1].pose();
-    const Eigen::Vector3d t = pj.R_cam_from_world * (pi.C - pj.C);
-    const Eigen::Vector3d t_true =
-        s.true_poses[c - 1].R_cam_from_world * (s.true_poses[c].C - s.true_poses[c - 1].C);
-    EXPECT_LT((t - t_true).norm(), 1e-3);
+    const Pose& ti = s.true_poses[c];
+    const Pose& tj = s.true_poses[c - 1];
+    EXPECT_LT(((pi.C - pj.C) - (ti.C - tj.C)).norm(), 1e-3);
+    const Eigen::Matrix3d dR = pi.R_cam_from_world * pj.R_cam_from_world.transpose() *
+                               (ti.R_cam_from_world * tj.R_cam_from_world.transpose()).transpose();
+    EXPECT_LT(RotationVectorDeg(dR).norm(), 1e-3);
   }
 }
 
