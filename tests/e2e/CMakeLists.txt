@@ -17,3 +17,9 @@ if(TARGET aerotri_synth)
                          nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 900)
   add_dependencies(test_e2e_exif_block aerotri-cli)
 endif()
+# Issue 14: every free parameter of the adjustment recovered on rendered, really matched surveys.
+if(TARGET aerotri_synth)
+  aerotri_add_gtest(test_e2e_recovery SOURCES test_e2e_recovery.cc
+                    LINK aerotri_pipeline aerotri_synth nlohmann_json::nlohmann_json LABELS e2e
+                         TIMEOUT 900)
+endif()
