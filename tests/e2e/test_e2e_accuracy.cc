@@ -51,7 +51,7 @@ void ExpectGsdTargets(const char* what, const test::SurveyAccuracy& r, double ma
 
 TEST(RealPipelineAccuracy, MountainPresetMeetsTheGsdTargets) {
   synth::SurveyOptions so = synth::SurveyPreset("mountain");
-  so.scale = 0.1;
+  so.scale = 0.08;
   const fs::path dir = test::AccuracyTempDir("mountain");
   ExpectGsdTargets("mountain", test::RunRealPipeline(so, dir));
   fs::remove_all(dir);
