@@ -26,6 +26,7 @@
 #include "core/store/workspace.h"
 #include "core/synth/survey.h"
 #include "tests/support/run_cli.h"
+#include "tests/support/temp_files.h"
 
 using namespace aerotri;
 namespace fs = std::filesystem;
@@ -33,17 +34,9 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path TempDir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("aerotri_e2e_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return test::FreshTempDir("aerotri_e2e_" + name);
 }
-
-nlohmann::json ReadJson(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
+using test::ReadJson;
 
 // A poses CSV (cameras.csv or an export): its header line, then per row the name and the six
 // numbers after it.

@@ -46,6 +46,7 @@
 #include "core/project/project.h"
 #include "core/store/workspace.h"
 #include "core/synth/survey.h"
+#include "tests/support/temp_files.h"
 
 using namespace aerotri;
 namespace fs = std::filesystem;
@@ -58,17 +59,9 @@ double Since(Clock::time_point t) {
 }
 
 fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("aerotri_e2e_recovery_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return test::FreshTempDir("aerotri_e2e_recovery_" + name);
 }
-
-nlohmann::json ReadJson(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
+using test::ReadJson;
 
 Eigen::Vector3d Vec3(const nlohmann::json& j) {
   return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};

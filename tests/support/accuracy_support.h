@@ -25,6 +25,7 @@
 #include "core/project/project.h"
 #include "core/store/workspace.h"
 #include "core/synth/survey.h"
+#include "tests/support/temp_files.h"
 
 namespace aerotri::test {
 
@@ -51,11 +52,7 @@ struct SurveyAccuracy {
 };
 
 inline std::filesystem::path AccuracyTempDir(const std::string& name) {
-  const std::filesystem::path d = std::filesystem::temp_directory_path() /
-                                  ("aerotri_acc_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
+  return FreshTempDir("aerotri_acc_" + name);
 }
 
 // Renders the survey into dir and runs the whole pipeline with the project's settings.
