@@ -1,5 +1,5 @@
 // aerotri-cli export PROJECT [--run ID] --format csv-opk|csv-rpy|ply|colmap --out PATH
-//                    [--ply-ascii] [--colour track|error] [--enu] [--include-removed]
+//                    [--ply-ascii] [--colour track|error] [--enu] [--include-removed] [--force]
 // Exports a run stored in the project's workspace (core/pipeline/run_store.h; default: the
 // latest) with core/pipeline/export.h: adjusted poses as CSV in the project CRS (omega/phi/kappa
 // or roll/pitch/heading), the sparse cloud as PLY, or a COLMAP text model (--out is a folder).
@@ -9,6 +9,7 @@
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/overwrite.h"
 #include "core/pipeline/export.h"
 #include "core/pipeline/run_store.h"
 #include "core/project/project.h"
@@ -20,11 +21,11 @@ namespace {
 
 const char* kUsage =
     "export PROJECT [--run ID] --format csv-opk|csv-rpy|ply|colmap --out PATH [--ply-ascii]"
-    " [--colour track|error] [--enu] [--include-removed]";
+    " [--colour track|error] [--enu] [--include-removed] [--force]";
 
 int RunExport(const Argv& argv, Progress& progress) {
   Args args("export", argv, {"run", "format", "out", "colour"},
-            {"ply-ascii", "enu", "include-removed"});
+            {"ply-ascii", "enu", "include-removed", "force"});
   args.RequirePositional(1, kUsage);
   const auto format = args.Get("format");
   const auto out = args.Get("out");
@@ -32,6 +33,12 @@ int RunExport(const Argv& argv, Progress& progress) {
     throw InputError(std::string("aerotri-cli export: --format and --out are required\nusage: ") +
                      kUsage);
   const Project project = LoadProject(args.positional()[0]);
+  // Before anything is read: never the project's own files, other files only with --force.
+  if (*format == "colmap")
+    CheckOverwriteInFolder(*out, {"cameras.txt", "images.txt", "points3D.txt"}, project.file,
+                           args.Has("force"));
+  else
+    CheckOverwrite(*out, project.file, args.Has("force"));
   const std::filesystem::path db = Workspace::PathForProject(project.file);
   if (!std::filesystem::exists(db))
     throw InputError(Location{db.string(), 0, "workspace"},

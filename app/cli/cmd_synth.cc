@@ -5,6 +5,7 @@
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "core/store/workspace.h"
 #include "core/synth/survey.h"
 #include "core/util/error.h"
 
@@ -15,9 +16,9 @@ int RunSynth(const Argv& argv, Progress& progress) {
   const char* usage =
       "synth --preset NAME --out DIR [--seed N] [--scale S] [--dem FILE] [--dem-vertical "
       "egm96|ellipsoidal]"
-      " [--nav ca|dgps|rtk|ppk] [--no-images]";
+      " [--nav ca|dgps|rtk|ppk] [--no-images] [--force]";
   Args args("synth", argv, {"preset", "out", "seed", "scale", "dem", "dem-vertical", "nav"},
-            {"no-images"});
+            {"no-images", "force"});
   args.RequirePositional(0, usage);
   const auto out = args.Get("out");
   if (!out) throw InputError(std::string("aerotri-cli ") + usage + ": --out is required");
@@ -35,6 +36,16 @@ int RunSynth(const Argv& argv, Progress& progress) {
     options.nav = synth::NavErrorOptions::Preset(synth::ParseNavGrade(*nav));
   if (args.Has("no-images")) options.render_images = false;
 
+  // A folder that already holds a project: replacing it needs --force, and then its workspace
+  // goes too (its runs belong to the old survey and would attach themselves to the new one).
+  const std::filesystem::path dir = *out;
+  if (std::filesystem::exists(dir / "project.json")) {
+    if (!args.Has("force"))
+      throw InputError(Location{(dir / "project.json").string(), 0, "--out"},
+                       "holds a project already; pass --force to replace it (its workspace with "
+                       "the stored runs is removed)");
+    std::filesystem::remove_all(Workspace::PathForProject(dir / "project.json").parent_path());
+  }
   const synth::SurveyReport r = synth::GenerateSurvey(options, *out, progress);
   std::printf(
       "synth %s: %d images (%d rendered, %dx%d px, GSD %.3f m, flying height %.0f m), "

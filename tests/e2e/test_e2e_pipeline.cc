@@ -405,8 +405,61 @@ TEST(CliWithTruthCorrespondences, RunIsStoredAndExportsReadByColmap) {
   EXPECT_NE(head.find("element vertex " + std::to_string(points) + "\n"), std::string::npos);
   // A run that does not exist: exit code 1 naming it.
   const auto bad =
-      test::RunCli("export " + project + " --run 99 --format ply --out " + ply.string());
+      test::RunCli("export " + project + " --run 99 --format ply --force --out " + ply.string());
   EXPECT_EQ(bad.status, 1) << bad.out;
   EXPECT_NE(bad.out.find("run 99"), std::string::npos) << bad.out;
+  fs::remove_all(dir);
+}
+
+// Writers never cost the operator the project or its stored runs (issue 15): export refuses the
+// project file and the workspace database even with --force and any other existing file
+// without it; synth refuses a folder that holds a project unless --force, and then removes the
+// old workspace, whose runs belong to the old survey.
+TEST(CliWithTruthCorrespondences, WritersNeverOverwriteTheProjectOrItsRuns) {
+  const fs::path dir = TempDir("overwrite");
+  ASSERT_EQ(
+      test::RunCli("synth --preset demo --scale 0.05 --no-images --out " + dir.string()).status, 0);
+  const std::string project = (dir / "project.json").string();
+  ASSERT_EQ(test::RunCli("run " + project + " --correspondences-from-truth --out " +
+                         (dir / "run").string())
+                .status,
+            0);
+  auto read = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string project_bytes = read(project);
+  const fs::path db = Workspace::PathForProject(project);
+  const std::string db_bytes = read(db);
+  for (const std::string& args :
+       {"--format ply --out " + db.string(), "--format ply --force --out " + db.string(),
+        "--format csv-opk --out " + project, "--format csv-opk --force --out " + project,
+        "--format csv-opk --force --out " + (dir / "workspace" / ".." / "project.json").string()}) {
+    const auto r = test::RunCli("export " + project + " " + args);
+    EXPECT_EQ(r.status, 1) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find("refused even with --force"), std::string::npos) << r.out;
+  }
+  EXPECT_EQ(read(project), project_bytes);
+  EXPECT_EQ(read(db), db_bytes);
+  EXPECT_EQ(pipeline::ListRuns(*std::make_unique<Workspace>(db)).size(), 1u);
+  // An existing file needs --force.
+  const fs::path csv = dir / "run" / "cameras.csv";
+  const auto exists = test::RunCli("export " + project + " --format csv-opk --out " + csv.string());
+  EXPECT_EQ(exists.status, 1) << exists.out;
+  EXPECT_NE(exists.out.find("pass --force"), std::string::npos) << exists.out;
+  EXPECT_EQ(
+      test::RunCli("export " + project + " --format csv-opk --force --out " + csv.string()).status,
+      0);
+  // synth over the project: refused, then replaced with --force and without the old runs.
+  const auto again =
+      test::RunCli("synth --preset demo --scale 0.05 --no-images --out " + dir.string());
+  EXPECT_EQ(again.status, 1) << again.out;
+  EXPECT_EQ(read(project), project_bytes);
+  EXPECT_TRUE(fs::exists(db));
+  EXPECT_EQ(
+      test::RunCli("synth --preset demo --scale 0.05 --no-images --force --out " + dir.string())
+          .status,
+      0);
+  EXPECT_FALSE(fs::exists(db));
   fs::remove_all(dir);
 }
