@@ -5,6 +5,7 @@
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QTranslator>
+#include <cstdio>
 
 #include "app/gui/automation.h"
 #include "app/gui/docks.h"
@@ -12,7 +13,32 @@
 #include "core/util/log.h"
 #include "widgets/scene_view.h"
 
+namespace {
+
+// Qt's X11 and Wayland platforms abort inside QApplication (qFatal, SIGABRT) when there is no
+// display to connect to. Say what to do instead and exit 1. The offscreen platform cannot host
+// the 3D view (QOpenGLWidget), so xvfb-run is the headless way. English only: no translator can
+// be installed before the application exists.
+bool NoDisplay() {
+  const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
+  const bool needs_display =
+      platform.isEmpty() || platform.startsWith("xcb") || platform.startsWith("wayland");
+  return needs_display && qEnvironmentVariableIsEmpty("DISPLAY") &&
+         qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (NoDisplay()) {
+    std::fprintf(stderr,
+                 "aerotri: no display to open the workstation on (DISPLAY and WAYLAND_DISPLAY are "
+                 "not set).\nRun it in a desktop session, or headless under an X server of its "
+                 "own:\n  xvfb-run -a aerotri --project P.json --view scene --screenshot F.png\n"
+                 "(QT_QPA_PLATFORM=offscreen cannot show the 3D view.) The command-line tool "
+                 "aerotri-cli needs no display.\n");
+    return 1;
+  }
   aerotri::widgets::SetDefaultSurfaceFormatForVtk();  // before QApplication
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("Aerotri"));

@@ -50,3 +50,10 @@ add_test(NAME gui_screenshot_cli
           -DXVFB_RUN=${XVFB_RUN} -DOUT=${AEROTRI_GUI_TEST_OUTPUT}/cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_cli.cmake)
 set_tests_properties(gui_screenshot_cli PROPERTIES LABELS gui TIMEOUT 600)
+
+# Without a display `aerotri` explains how to run it and exits 1 instead of aborting in Qt's
+# platform plugin (issue 15: `env -u DISPLAY aerotri --help` was SIGABRT).
+add_test(NAME gui_without_display
+  COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM $<TARGET_FILE:aerotri> --help)
+set_tests_properties(gui_without_display PROPERTIES LABELS gui TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "no display to open the workstation on.*xvfb-run -a aerotri")
