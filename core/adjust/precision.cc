@@ -193,12 +193,10 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
     return a > b ? Eigen::MatrixXd(get(b, a, size_of(b), size_of(a)).transpose())
                  : get(a, b, size_of(a), size_of(b));
   };
-  struct Propagation {
-    const CpInfo* info;
-    Eigen::MatrixXd A;  // 3 x n_theta
-    std::map<const double*, int> offset;
-  };
-  std::vector<Propagation> propagated;
+  // The mean error is (1/n) sum_i X_i, so its propagation matrix is the sum of the points' A_i
+  // per parameter block: Var(mean) = (sum_i H_i^-1 + sum_ab Abar_a Sigma_ab Abar_b^T) / n^2.
+  std::map<const double*, Eigen::MatrixXd> a_sum;     // per block: sum_i A_i's columns, 3 x size
+  Eigen::Matrix3d own_sum = Eigen::Matrix3d::Zero();  // sum_i H_i^-1
   for (const CpInfo& info : cps) {
     const Point& pt = block.points[info.point];
     std::map<const double*, int> offset;
@@ -255,24 +253,19 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
     pp.sigma = SqrtDiag(pp.cov);
     pp.ellipsoid = ErrorEllipsoid(pp.cov);
     out.check_points.push_back(pp);
-    propagated.push_back({&info, A, offset});
-  }
-  if (mean_wanted && propagated.size() >= 2) {
-    Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
-    for (size_t i = 0; i < propagated.size(); ++i) {
-      sum += out.check_points[i].cov;
-      for (size_t j = i + 1; j < propagated.size(); ++j) {
-        const Propagation& pi = propagated[i];
-        const Propagation& pj = propagated[j];
-        Eigen::MatrixXd S(pi.A.cols(), pj.A.cols());
-        for (const auto& [a, oa] : pi.offset)
-          for (const auto& [b, ob] : pj.offset)
-            S.block(oa, ob, size_of(a), size_of(b)) = cov_between(a, b);
-        const Eigen::Matrix3d c = pi.A * S * pj.A.transpose();
-        sum += c + c.transpose();
+    if (mean_wanted) {
+      own_sum += Hinv;
+      for (const auto& [q, o] : offset) {
+        a_sum.try_emplace(q, Eigen::MatrixXd::Zero(3, size_of(q))).first->second +=
+            A.middleCols(o, size_of(q));
       }
     }
-    const double n = double(propagated.size());
+  }
+  if (mean_wanted && out.check_points.size() >= 2) {
+    Eigen::Matrix3d sum = own_sum;
+    for (const auto& [a, Aa] : a_sum)
+      for (const auto& [b, Ab] : a_sum) sum += Aa * cov_between(a, b) * Ab.transpose();
+    const double n = double(out.check_points.size());
     out.cov_check_point_mean = sum / (n * n);
   }
   out.available = true;

@@ -226,8 +226,8 @@ ControlEvaluation EvaluateControl(const adjust::Block& block, adjust::PointKind 
   std::vector<Pose> poses;
   for (const auto& c : block.cameras) poses.push_back(c.pose());
   std::vector<double> ex, ey, ez, en;
-  double h2 = 0, v2 = 0, ph2 = 0, pv2 = 0;
-  Eigen::Vector3d p2 = Eigen::Vector3d::Zero();
+  double h2 = 0, v2 = 0;
+  Eigen::Vector3d p2 = Eigen::Vector3d::Zero();  // sum of predicted variances per axis
   size_t npred = 0;
   for (size_t p = 0; p < block.points.size(); ++p) {
     const adjust::Point& pt = block.points[p];
@@ -275,8 +275,6 @@ ControlEvaluation EvaluateControl(const adjust::Block& block, adjust::PointKind 
     if (pe.sigma) pe.sigma = (pe.sigma->cwiseAbs2() + pt.sigma.cwiseAbs2()).cwiseSqrt();
     if (pe.sigma) {
       p2 += pe.sigma->cwiseAbs2();
-      ph2 += pe.sigma->head<2>().squaredNorm();
-      pv2 += pe.sigma->z() * pe.sigma->z();
       ++npred;
     }
     ex.push_back(pe.error.x());
@@ -297,8 +295,8 @@ ControlEvaluation EvaluateControl(const adjust::Block& block, adjust::PointKind 
     e.rmse_vertical = std::sqrt(v2 / double(e.count));
   }
   if (npred) {
-    e.predicted_horizontal = std::sqrt(ph2 / double(npred));
-    e.predicted_vertical = std::sqrt(pv2 / double(npred));
+    e.predicted_horizontal = std::sqrt((p2.x() + p2.y()) / double(npred));
+    e.predicted_vertical = std::sqrt(p2.z() / double(npred));
     e.predicted_sigma = (p2 / double(npred)).cwiseSqrt();
   }
   // The mean's covariance covers the propagated check points; it applies when those are the

@@ -71,20 +71,18 @@ void WriteFile(const std::filesystem::path& path, const std::string& text) {
 }  // namespace
 
 std::string MeanBiasWarning(const std::string& what, const MeanBias& b) {
-  char text[520];
+  char shared[160] = "";
   if (std::isfinite(b.predicted_sigma))
-    std::snprintf(text, sizeof text,
-                  "%s: the mean %s error %+.4f m lies %.1f standard errors from zero (standard "
-                  "error %.4f m over %zu points; predicted sigma of the mean %.4f m, with the "
-                  "error the points share through their cameras): a systematic offset rather "
-                  "than noise.",
-                  what.c_str(), AxisName(b.axis), b.mean, b.Ratio(), b.standard_error, b.count,
+    std::snprintf(shared, sizeof shared,
+                  "; predicted sigma of the mean %.4f m, with the error the points share through "
+                  "their cameras",
                   b.predicted_sigma);
-  else
-    std::snprintf(text, sizeof text,
-                  "%s: the mean %s error %+.4f m lies %.1f standard errors from zero (standard "
-                  "error %.4f m over %zu points): a systematic offset rather than noise.",
-                  what.c_str(), AxisName(b.axis), b.mean, b.Ratio(), b.standard_error, b.count);
+  char text[520];
+  std::snprintf(text, sizeof text,
+                "%s: the mean %s error %+.4f m lies %.1f standard errors from zero (standard "
+                "error %.4f m over %zu points%s): a systematic offset rather than noise.",
+                what.c_str(), AxisName(b.axis), b.mean, b.Ratio(), b.standard_error, b.count,
+                shared);
   return text;
 }
 
