@@ -1001,6 +1001,11 @@ für den Zusammenhang hinzugefügt: verbindet zwei sonst getrennte Teile des Blo
         <translation>Bild %1 kann nicht geöffnet werden: %2</translation>
     </message>
     <message>
+        <location filename="../app/gui/image_tab.cc"/>
+        <source>Cannot read %1</source>
+        <translation>%1 kann nicht gelesen werden</translation>
+    </message>
+    <message>
         <location filename="../app/gui/image_tab.cc" line="311"/>
         <source>Image %1</source>
         <translation>Bild %1</translation>
@@ -1745,6 +1750,11 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <location filename="../app/gui/pair_tab.cc" line="114"/>
         <source>No pair: click a cell of the adjacency matrix (View graph).</source>
         <translation>Kein Paar: Klicken Sie auf eine Zelle der Adjazenzmatrix (Bildgraph).</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/pair_tab.cc"/>
+        <source>Cannot read %1</source>
+        <translation>%1 kann nicht gelesen werden</translation>
     </message>
     <message>
         <location filename="../app/gui/pair_tab.cc" line="116"/>

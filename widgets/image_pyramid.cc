@@ -138,10 +138,22 @@ std::shared_ptr<ImagePyramid> ImagePyramid::Open(const fs::path& source, const f
   const fs::path abs_source = fs::absolute(source, ec);
   pyr->source_ = abs_source;
   {
+    // GDAL's reason (thread-local) says what is wrong: truncated directory, bad header, ...
+    CPLErrorReset();
     DatasetPtr src = OpenDataset(abs_source);
-    if (!src || src->GetRasterCount() < 1)
-      throw InputError(Location{source.string(), 0, {}},
-                       "cannot read image (not a raster GDAL understands)");
+    if (!src || src->GetRasterCount() < 1) {
+      const auto bytes = fs::file_size(abs_source, ec);
+      std::string why;
+      if (ec)
+        why = "cannot read the file: " + ec.message();
+      else if (bytes == 0)
+        why = "the file is empty (0 bytes)";
+      else
+        why = "not a raster GDAL understands";
+      const std::string gdal = CPLGetLastErrorMsg();
+      if (!ec && bytes > 0 && !gdal.empty()) why += ": " + gdal;
+      throw InputError(Location{source.string(), 0, {}}, "cannot read image (" + why + ")");
+    }
   }
   fs::create_directories(cache_dir, ec);
   if (ec)
@@ -212,7 +224,7 @@ std::shared_ptr<ImagePyramid> ImagePyramid::Open(const fs::path& source, const f
           RemoveQuietly(tmp.string() + ".ovr");
           progress.ThrowIfCancelled();
           throw InputError(Location{source.string(), 0, {}},
-                           std::string("cannot build overviews: ") + CPLGetLastErrorMsg());
+                           std::string("cannot read the pixels: ") + CPLGetLastErrorMsg());
         }
       }
     }

@@ -178,8 +178,19 @@ void ImageView::SetPyramid(std::shared_ptr<ImagePyramid> pyramid, bool keep_view
   const bool same_size = pyramid_ && pyramid && pyramid_->width() == pyramid->width() &&
                          pyramid_->height() == pyramid->height();
   pyramid_ = std::move(pyramid);
+  error_.clear();
   tiles_->Reset(pyramid_);
   if (!(keep_view && same_size)) FitToWindow();
+  update();
+  emit viewChanged();
+}
+
+void ImageView::SetError(const QString& message) {
+  if (!message.isEmpty() && pyramid_) {
+    pyramid_.reset();
+    tiles_->Reset(nullptr);
+  }
+  error_ = message;
   update();
   emit viewChanged();
 }
@@ -468,6 +479,42 @@ void ImageView::DrawLoupe(QPainter& p) {
   p.drawRect(r);
 }
 
+void ImageView::DrawError(QPainter& p) {
+  // A tile-like box, at most 2/3 of the view, with a red frame, a warning sign and the message.
+  const QRectF area = QRectF(rect()).adjusted(12, 12, -12, -12);
+  const double w = std::min(area.width(), std::max(320.0, area.width() * 2.0 / 3.0));
+  const QRectF text_area(0, 0, w - 32, area.height());
+  QFont font = p.font();
+  QRectF needed = p.boundingRect(text_area, Qt::AlignHCenter | Qt::TextWordWrap, error_);
+  const double h = std::min(area.height(), needed.height() + 80.0);
+  const QRectF box(area.center().x() - w / 2, area.center().y() - h / 2, w, h);
+  p.save();
+  p.setRenderHint(QPainter::Antialiasing, true);
+  p.setPen(QPen(QColor(220, 60, 60), 2));
+  p.setBrush(QColor(60, 24, 24));
+  p.drawRoundedRect(box, 6, 6);
+  // Warning sign: a triangle with "!".
+  const QPointF top(box.center().x(), box.top() + 12);
+  QPainterPath sign;
+  sign.moveTo(top);
+  sign.lineTo(top + QPointF(18, 32));
+  sign.lineTo(top + QPointF(-18, 32));
+  sign.closeSubpath();
+  p.setBrush(QColor(230, 70, 60));
+  p.setPen(Qt::NoPen);
+  p.drawPath(sign);
+  font.setBold(true);
+  p.setFont(font);
+  p.setPen(QColor(255, 255, 255));
+  p.drawText(QRectF(top.x() - 18, top.y() + 8, 36, 24), Qt::AlignCenter, QStringLiteral("!"));
+  font.setBold(false);
+  p.setFont(font);
+  p.setPen(QColor(245, 225, 225));
+  p.drawText(QRectF(box.left() + 16, box.top() + 56, box.width() - 32, box.height() - 64),
+             Qt::AlignHCenter | Qt::AlignTop | Qt::TextWordWrap, error_);
+  p.restore();
+}
+
 void ImageView::paintEvent(QPaintEvent*) {
   QElapsedTimer timer;
   timer.start();
@@ -479,6 +526,8 @@ void ImageView::paintEvent(QPaintEvent*) {
     DrawMarkers(p);
     if (loupe_ && cursor_inside_) DrawLoupe(p);
     tiles_->Request(this);
+  } else if (!error_.isEmpty()) {
+    DrawError(p);
   } else {
     p.setPen(QColor(160, 160, 160));
     p.drawText(rect(), Qt::AlignCenter, tr("No image"));

@@ -44,10 +44,15 @@ class ImageView : public QWidget {
   explicit ImageView(QWidget* parent = nullptr);
   ~ImageView() override;
 
-  // Shows an image (nullptr clears). Keeps the view centre/scale if keep_view and the new
-  // image has the same size, else fits the image into the widget.
+  // Shows an image (nullptr clears, also an error). Keeps the view centre/scale if keep_view and
+  // the new image has the same size, else fits the image into the widget.
   void SetPyramid(std::shared_ptr<ImagePyramid> pyramid, bool keep_view = false);
   const std::shared_ptr<ImagePyramid>& pyramid() const { return pyramid_; }
+  // Shows an error tile instead of an image: a framed box in the middle of the view with the
+  // message (already translated by the caller, e.g. "Cannot read IMG_3.tif: <GDAL's reason>").
+  // Clears the image; SetPyramid() clears the error. Empty: no error.
+  void SetError(const QString& message);
+  const QString& error() const { return error_; }
 
   // View state. scale: widget pixels per image pixel, clamped to [min fit/4, 64].
   void SetView(QPointF centre_px, double scale);
@@ -112,11 +117,13 @@ class ImageView : public QWidget {
                  int priority);
   void DrawMarkers(class QPainter& p);
   void DrawLoupe(class QPainter& p);
+  void DrawError(class QPainter& p);
   void OnTileLoaded();
   double MinScale() const;
   int LevelForScale(double scale) const;
 
   std::shared_ptr<ImagePyramid> pyramid_;
+  QString error_;
   std::unique_ptr<Tiles> tiles_;
   QPointF centre_{0, 0};  // edge coordinates
   double scale_ = 1.0;

@@ -30,6 +30,7 @@ bool Drawn(MainWindow* w) {
     ImageTab* t = w->imageTab();
     if (t->currentImage().empty()) return true;
     widgets::ImageView* v = t->view();
+    if (!t->imageError().isEmpty()) return t->IsImageSettled();  // the error tile is drawn
     return t->IsImageReady() && v->PendingTiles() == 0 && v->LastFrameComplete();
   }
   if (current == w->sceneTab()) return !w->sceneTab()->DemLoading();
@@ -38,11 +39,23 @@ bool Drawn(MainWindow* w) {
     if (t->image1().empty()) return true;
     for (widgets::ImageView* v : {static_cast<widgets::ImageView*>(t->view1()),
                                   static_cast<widgets::ImageView*>(t->view2())})
-      if (v->PendingTiles() != 0 || !v->LastFrameComplete()) return false;
+      if (v->error().isEmpty() && (v->PendingTiles() != 0 || !v->LastFrameComplete())) return false;
     return t->IsReady();
   }
   if (current == w->viewGraphTab()) return !w->viewGraphTab()->IsComputing();
   return true;
+}
+
+// The error tile's message of the view on screen, if it shows one instead of an image.
+QString ShownImageError(MainWindow* w) {
+  QWidget* current = w->tabs()->currentWidget();
+  if (current == w->imageTab()) return w->imageTab()->imageError();
+  if (current == w->pairTab()) {
+    for (const widgets::ImageView* v : {static_cast<widgets::ImageView*>(w->pairTab()->view1()),
+                                        static_cast<widgets::ImageView*>(w->pairTab()->view2())})
+      if (!v->error().isEmpty()) return v->error();
+  }
+  return {};
 }
 
 }  // namespace
@@ -108,7 +121,9 @@ void StartAutomation(MainWindow* w, const AutomationOptions& o) {
     // Wait for the image pyramid, then centre on the point and wait for the tiles.
     QElapsedTimer timer;
     timer.start();
-    while (!image.empty() && !tab->IsImageReady() && timer.elapsed() < o.timeout_ms) {
+    // An unreadable image settles with an error tile instead (issue 15: this loop waited for a
+    // pyramid that never came, until the timeout, in every view).
+    while (!image.empty() && !tab->IsImageSettled() && timer.elapsed() < o.timeout_ms) {
       QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
       QThread::msleep(5);
     }
@@ -132,6 +147,13 @@ void StartAutomation(MainWindow* w, const AutomationOptions& o) {
     }
     std::fprintf(stderr, "aerotri: wrote %s (%dx%d)\n", o.screenshot.toLocal8Bit().constData(),
                  shot.width(), shot.height());
+    // The view shows an error tile instead of an image: bad input, exit 1 (the screenshot is
+    // written all the same, so the review shows what the operator would see).
+    const QString error = ShownImageError(w);
+    if (!error.isEmpty()) {
+      Fail(1, QString(error).replace(QLatin1Char('\n'), QStringLiteral(": ")));
+      return;
+    }
     QCoreApplication::exit(0);
   });
 }

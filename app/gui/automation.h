@@ -22,7 +22,8 @@ struct AutomationOptions {
 };
 
 // Starts the automation on the event loop; it calls QCoreApplication::exit(code) when done:
-// 0 written, 1 user-input problem (project cannot be opened, unknown view/image/point),
+// 0 written, 1 user-input problem (project cannot be opened, unknown view/image/point; or the
+// view shows an error tile for an unreadable image: then the screenshot is written first),
 // 2 internal problem (timeout, cannot write the file). Messages go to stderr.
 void StartAutomation(MainWindow* window, const AutomationOptions& options);
 

@@ -142,6 +142,16 @@ ProblemsList::ProblemsList(Document* doc, QWidget* parent) : QTreeWidget(parent)
     if (i >= 0 && i < static_cast<int>(problems_.size()))
       emit navigate({problems_[i].kind, problems_[i].id});
   });
+  connect(doc_, &Document::imageReadResult, this,
+          [this](const QString& image, const QString& reason) {
+            if (unreadable_project_ != doc_->filePath()) unreadable_.clear();
+            unreadable_project_ = doc_->filePath();
+            const std::string name = image.toStdString();
+            const bool changed = reason.isEmpty() ? unreadable_.erase(name) > 0
+                                                  : unreadable_[name] != reason.toStdString();
+            if (!reason.isEmpty()) unreadable_[name] = reason.toStdString();
+            if (changed) Refresh();
+          });
   connect(doc_, &Document::fileChanged, this, [this] {
     // A new or reopened file: its image files have not been checked yet.
     if (!doc_->isModified()) CheckFiles();
@@ -182,6 +192,23 @@ void ProblemsList::Refresh() {
     // Keep file problems only for items that still exist.
     if (p.kind == "image" && !doc_->project().FindImage(p.id)) continue;
     problems_.push_back(p);
+  }
+  if (unreadable_project_ == doc_->filePath()) {
+    for (const auto& [image, reason] : unreadable_) {
+      if (!doc_->project().FindImage(image)) continue;
+      // The file check may have found it already (an unreadable header).
+      const bool known = std::any_of(problems_.begin(), problems_.end(), [&](const Problem& q) {
+        return q.kind == "image" && q.id == image && q.text == "unreadable: %1";
+      });
+      if (known) continue;
+      Problem p;
+      p.kind = "image";
+      p.id = image;
+      p.text = "unreadable: %1";
+      p.args = {reason};
+      p.message = "unreadable: " + reason;
+      problems_.push_back(p);
+    }
   }
   clear();
   int errors = 0, warnings = 0;

@@ -6,6 +6,7 @@
 #include <QPlainTextEdit>
 #include <QTreeWidget>
 #include <QWidget>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,10 @@ class ProblemsList : public QTreeWidget {
   Document* doc_;
   std::vector<Problem> problems_;
   std::vector<Problem> file_problems_;  // found only by the file checks
+  // Images a viewer could not read (Document::ReportImageRead), with GDAL's reason; kept until
+  // another project is opened or the image is read after all.
+  std::map<std::string, std::string> unreadable_;
+  QString unreadable_project_;  // the project they belong to
 };
 
 class LogView : public QPlainTextEdit {

@@ -114,6 +114,13 @@ class Document : public QObject {
   // Number of images whose pose comes from the run.
   int AdjustedImageCount() const;
 
+  // A viewer found an image file it cannot read (empty, truncated, corrupt, not an image):
+  // `reason` says why; an empty reason means the file has been read after all. The problems
+  // dock lists the unreadable ones.
+  void ReportImageRead(const std::string& image, const std::string& reason) {
+    emit imageReadResult(QString::fromStdString(image), QString::fromStdString(reason));
+  }
+
   // ---- edits (each pushes one undoable command)
   void SetObservation(const std::string& point_id, const std::string& image, Eigen::Vector2d px);
   void RemoveObservation(const std::string& point_id, const std::string& image);
@@ -132,6 +139,7 @@ class Document : public QObject {
   void changed();
   void fileChanged();  // path or modified state changed (window title)
   void runChanged();   // SetRun()
+  void imageReadResult(const QString& image, const QString& reason);  // ReportImageRead()
 
  private:
   void Reset(Project project, const QString& path);

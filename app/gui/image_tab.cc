@@ -148,6 +148,11 @@ bool ImageTab::IsImageReady() const {
   return view_->pyramid() != nullptr && !image_.empty() && loading_.count(image_) == 0;
 }
 
+bool ImageTab::IsImageSettled() const {
+  if (image_.empty()) return true;
+  return loading_.count(image_) == 0 && (IsImageReady() || !image_error_.isEmpty());
+}
+
 void ImageTab::Refresh() {
   const Project& p = doc_->project();
   if (!image_.empty() && !p.FindImage(image_)) {
@@ -244,6 +249,7 @@ bool ImageTab::OpenImage(const std::string& name) {
   const Image* img = doc_->project().FindImage(name);
   if (!img) return false;
   image_ = name;
+  image_error_.clear();
   view_->SetPlacementEnabled(!point_.empty());
   RefreshList();
   for (auto& [n, pyr] : open_) {
@@ -280,7 +286,18 @@ void ImageTab::StartLoad(const std::string& name, bool report) {
     if (!pyr && (report || name == image_)) {
       LogError("image '" + name + "': " + r.error);
       emit status(tr("Cannot open image %1: %2").arg(Q(name), QString::fromStdString(r.error)));
+      doc_->ReportImageRead(name, r.error);
     }
+    if (!pyr && name == image_) {
+      // An error tile instead of the previous image, which would look like this one.
+      const Image* entry = doc_->project().FindImage(name);
+      const QString file =
+          entry ? Q(std::filesystem::path(entry->path).filename().string()) : Q(name);
+      image_error_ = tr("Cannot read %1").arg(file) + QStringLiteral("\n") + Q(r.error);
+      view_->SetError(image_error_);
+      view_->SetMarkers({});
+    }
+    if (pyr) doc_->ReportImageRead(name, {});
     auto node = loading_.extract(name);
     progress_->setVisible(!loading_.empty());
     if (pyr) {

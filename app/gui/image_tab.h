@@ -65,6 +65,11 @@ class ImageTab : public QWidget {
   bool JumpToSuggestion();
   // The image currently shown has its pyramid loaded.
   bool IsImageReady() const;
+  // Why the current image cannot be shown (the view shows this as an error tile); empty if it
+  // can, or while it is still loading.
+  const QString& imageError() const { return image_error_; }
+  // Nothing more will arrive for the current image: it is shown, or it failed (imageError()).
+  bool IsImageSettled() const;
 
  signals:
   void imageShown(const QString& name);
@@ -94,6 +99,7 @@ class ImageTab : public QWidget {
   QSlider* contrast_;
   QAction* loupe_action_;
   std::string image_, point_;
+  QString image_error_;
   bool jump_on_show_ = false;
 
   // Open pyramids, most recent last (a handful are kept for quick next/previous).

@@ -179,7 +179,9 @@ void PairTab::SetRun(std::shared_ptr<const pipeline::StoredRun> run) {
 }
 
 bool PairTab::IsReady() const {
-  return pending_ == 0 && !data_loading_ && data_ && view1_->pyramid() && view2_->pyramid();
+  // A side that cannot be read shows its error tile: nothing more will arrive for it.
+  auto settled = [](const PairImageView* v) { return v->pyramid() || !v->error().isEmpty(); };
+  return pending_ == 0 && !data_loading_ && data_ && settled(view1_) && settled(view2_);
 }
 
 size_t PairTab::VerifiedCount() const {
@@ -232,7 +234,16 @@ void PairTab::LoadPyramid(int side, const std::string& name) {
     const PyramidLoad r = w->result();
     if (!r.pyramid) {
       LogError("image '" + name + "': " + r.error);
+      doc_->ReportImageRead(name, r.error);
+      if ((side == 0 ? name1_ : name2_) == name) {
+        const Image* entry = doc_->project().FindImage(name);
+        const QString file =
+            entry ? Q(std::filesystem::path(entry->path).filename().string()) : Q(name);
+        (side == 0 ? view1_ : view2_)
+            ->SetError(tr("Cannot read %1").arg(file) + QStringLiteral("\n") + Q(r.error));
+      }
     } else {
+      doc_->ReportImageRead(name, {});
       pyramids_.emplace_back(name, r.pyramid);
       if (pyramids_.size() > 6) pyramids_.erase(pyramids_.begin());
       if ((side == 0 ? name1_ : name2_) == name)
@@ -298,7 +309,7 @@ void PairTab::LoadData(bool with_rejected) {
     d->image2 = b;
     d->method = method;
     try {
-      Workspace ws(db);
+      const Workspace ws(db, Workspace::Mode::kReadOnly);
       if (previous && previous->image1 == a && previous->image2 == b) {
         d->features1 = previous->features1;
         d->features2 = previous->features2;
