@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <map>
@@ -134,6 +135,7 @@ void FeatureSet::Add(const Keypoint& kp, const uint8_t* descriptor) {
 struct Workspace::Impl {
   std::filesystem::path path;
   sqlite3* db = nullptr;
+  bool read_only = false;
   mutable std::recursive_mutex mutex;
   int savepoint_counter = 0;
 
@@ -168,8 +170,99 @@ std::filesystem::path Workspace::PathForProject(const std::filesystem::path& pro
   return (dir.empty() ? std::filesystem::path(".") : dir) / "workspace" / "aerotri.db";
 }
 
-Workspace::Workspace(const std::filesystem::path& db_file) : impl_(std::make_unique<Impl>()) {
+namespace {
+
+// "file:" URI of a path (SQLite URI rules: '%', '?' and '#' percent-encoded).
+std::string FileUri(const std::filesystem::path& p) {
+  std::string out = "file:";
+  for (const char c : std::filesystem::absolute(p).string()) {
+    if (c == '%' || c == '?' || c == '#') {
+      char b[4];
+      std::snprintf(b, sizeof b, "%%%02X", static_cast<unsigned char>(c));
+      out += b;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// Opens a read-only connection and reads the schema version (the first read maps the WAL
+// index). Returns the SQLite result code; on success *db is open and *version holds the value
+// (empty when the meta row is missing).
+int OpenReadOnlyProbe(const std::string& uri, sqlite3** db, std::string* version,
+                      std::string* message) {
+  const int flags = SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_FULLMUTEX;
+  int rc = sqlite3_open_v2(uri.c_str(), db, flags, nullptr);
+  if (rc == SQLITE_OK) {
+    sqlite3_busy_timeout(*db, 10000);
+    sqlite3_stmt* stmt = nullptr;
+    rc = sqlite3_prepare_v2(*db, "SELECT value FROM meta WHERE key = 'schema_version'", -1, &stmt,
+                            nullptr);
+    if (rc == SQLITE_OK) {
+      rc = sqlite3_step(stmt);
+      if (rc == SQLITE_ROW) {
+        const auto* t = sqlite3_column_text(stmt, 0);
+        *version = t ? reinterpret_cast<const char*>(t) : "";
+        rc = SQLITE_OK;
+      } else if (rc == SQLITE_DONE) {
+        version->clear();
+        rc = SQLITE_OK;
+      }
+    }
+    if (rc != SQLITE_OK) rc = sqlite3_extended_errcode(*db);
+    sqlite3_finalize(stmt);
+  }
+  if (rc != SQLITE_OK) {
+    *message = *db ? sqlite3_errmsg(*db) : "out of memory";
+    sqlite3_close(*db);
+    *db = nullptr;
+  }
+  return rc;
+}
+
+}  // namespace
+
+Workspace::Workspace(const std::filesystem::path& db_file, Mode mode)
+    : impl_(std::make_unique<Impl>()) {
   impl_->path = db_file;
+  impl_->read_only = mode == Mode::kReadOnly;
+  if (impl_->read_only) {
+    const Location where{db_file.string(), 0, "workspace database"};
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(db_file, ec))
+      throw InputError(where, "does not exist (no stage has written to this workspace yet)");
+    std::string version, message;
+    int rc = OpenReadOnlyProbe(FileUri(db_file) + "?mode=ro", &impl_->db, &version, &message);
+    const int primary = rc & 0xff;
+    if (primary == SQLITE_READONLY || primary == SQLITE_CANTOPEN) {
+      // A WAL database in a folder we cannot write: SQLite cannot create the -shm file. Without
+      // uncheckpointed content in a -wal file (no writer active) the database file alone is the
+      // whole state: read it as immutable.
+      std::filesystem::path wal = db_file;
+      wal += "-wal";
+      const bool wal_exists = std::filesystem::exists(wal, ec);
+      const auto wal_size = wal_exists ? std::filesystem::file_size(wal, ec) : 0;
+      if (wal_exists && (ec || wal_size > 0))
+        throw InputError(where, "cannot read: " + message + "; the folder is not writable and " +
+                                    wal.string() +
+                                    " holds changes not yet merged into the database (open the "
+                                    "workspace once with write access)");
+      rc = OpenReadOnlyProbe(FileUri(db_file) + "?mode=ro&immutable=1", &impl_->db, &version,
+                             &message);
+    }
+    if (rc != SQLITE_OK) throw InputError(where, "cannot read: " + message);
+    if (version != std::to_string(kSchemaVersion)) {
+      sqlite3_close(impl_->db);
+      impl_->db = nullptr;
+      throw InputError(Location{db_file.string(), 0, "schema_version"},
+                       version.empty() ? std::string("not a workspace database (no schema version)")
+                                       : "workspace schema version " + version +
+                                             " is not supported (expected " +
+                                             std::to_string(kSchemaVersion) + ")");
+    }
+    return;
+  }
   std::error_code ec;
   if (db_file.has_parent_path()) std::filesystem::create_directories(db_file.parent_path(), ec);
   const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX;
@@ -214,6 +307,10 @@ Workspace::~Workspace() {
 
 const std::filesystem::path& Workspace::path() const {
   return impl_->path;
+}
+
+bool Workspace::read_only() const {
+  return impl_->read_only;
 }
 
 int64_t Workspace::EnsureImage(const std::string& name, int width, int height) {

@@ -46,6 +46,16 @@
 // other Workspace objects on the same file may read concurrently (WAL); a second writer waits up to
 // busy_timeout (10 s) and then fails. Errors: an unreadable/corrupt database throws InputError
 // naming the file; SQL failures on an open database throw InternalError with SQLite's message.
+//
+// Read-only mode (Workspace::Mode::kReadOnly, for commands that only read: runs, export, the
+// GUI's views): SQLITE_OPEN_READONLY, no schema creation, no journal_mode pragma, so the
+// database file is never written and a workspace in a read-only folder (or on read-only media)
+// still opens. SQLite needs the -shm file of a WAL database; when the folder is not writable and
+// no -wal holds uncheckpointed content (no writer is active), the file is opened as immutable
+// (URI parameter immutable=1) instead. A missing file is an InputError. Writes throw
+// InternalError ("attempt to write a readonly database").
+//
+// Writers (run, demo, the GUI's Run) hold a WorkspaceLock (workspace_lock.h) for the whole run.
 
 #include <array>
 #include <cstdint>
@@ -124,13 +134,17 @@ class Workspace {
   // when given a directory.
   static std::filesystem::path PathForProject(const std::filesystem::path& project);
 
-  // Opens (creating the file, its directory and the schema if needed) the database.
-  explicit Workspace(const std::filesystem::path& db_file);
+  enum class Mode { kReadWrite, kReadOnly };
+
+  // kReadWrite opens (creating the file, its directory and the schema if needed) the database;
+  // kReadOnly opens an existing one without writing anything (see above).
+  explicit Workspace(const std::filesystem::path& db_file, Mode mode = Mode::kReadWrite);
   ~Workspace();
   Workspace(const Workspace&) = delete;
   Workspace& operator=(const Workspace&) = delete;
 
   const std::filesystem::path& path() const;
+  bool read_only() const;
 
   // Images. EnsureImage inserts or updates the size and returns the id.
   int64_t EnsureImage(const std::string& name, int width, int height);
