@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 
 #include "core/camera/attitude.h"
 #include "core/geo/georeference.h"
+#include "core/util/atomic_file.h"
 #include "core/util/error.h"
 
 namespace aerotri::pipeline {
@@ -268,11 +268,7 @@ ColmapModel MakeColmapModel(const StoredRun& run) {
 }
 
 void WriteTextFile(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(Location{path.string(), 0, ""}, "cannot write the file");
-  out << text;
-  out.close();
-  if (!out) throw InputError(Location{path.string(), 0, ""}, "write failed");
+  WriteFileAtomically(path, text);
 }
 
 void WriteColmapModel(const StoredRun& run, const std::filesystem::path& dir) {

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 #include "core/camera/attitude.h"
+#include "core/util/atomic_file.h"
 #include "core/util/error.h"
 
 namespace aerotri::pipeline {
@@ -61,11 +61,9 @@ const char* AxisName(int axis) {
   return names[std::clamp(axis, 0, 2)];
 }
 
+// Atomic (temp, fsync, rename): an interrupted run never leaves a truncated report.
 void WriteFile(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(Location{path.string(), 0, ""}, "cannot write the file");
-  out << text;
-  if (!out) throw InputError(Location{path.string(), 0, ""}, "write failed");
+  WriteFileAtomically(path, text);
 }
 
 }  // namespace

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -18,6 +17,7 @@
 #include "core/project/project.h"
 #include "core/synth/noise.h"
 #include "core/synth/survey_io.h"
+#include "core/util/atomic_file.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
 #include "core/util/strings.h"
@@ -506,7 +506,9 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
       auto sub = progress.Sub(f0, f1, "image " + e.name + ": ");
       const RgbImage img =
           RenderImage(*scene, texturer, k, e.pose, o.render, Hash(o.seed, 0x1a6e, i), *sub);
-      WriteTiff(img, out_dir / "images" / (e.name + ".tif"));
+      AtomicFileReplacement file(out_dir / "images" / (e.name + ".tif"), ".tif");
+      WriteTiff(img, file.temp_path());
+      file.Commit();
       ++report.rendered;
     }
   }
@@ -784,13 +786,7 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
   if (scene) truth["dsm"] = {{"path", "truth/dsm.tif"}, {"vertical", "ellipsoidal"}};
   truth["sensor"] = {{"id", sensor.id}, {"f_px", k.f}, {"cx", k.cx}, {"cy", k.cy}, {"k1", k.k1},
                      {"k2", k.k2},      {"k3", k.k3},  {"p1", k.p1}, {"p2", k.p2}};
-  {
-    std::ofstream f(out_dir / "truth.json", std::ios::binary);
-    f << truth.dump(1) << "\n";
-    if (!f)
-      throw InputError(Location{(out_dir / "truth.json").string(), 0, ""},
-                       "cannot write the truth file");
-  }
+  WriteFileAtomically(out_dir / "truth.json", truth.dump(1) + "\n");
   project.file = out_dir / "project.json";
   SaveProject(project, out_dir / "project.json");
   report.seconds_total = Since(t_start);

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/geo/crs.h"
+#include "core/util/atomic_file.h"
 #include "core/util/error.h"
 
 namespace aerotri::synth {
@@ -21,8 +22,10 @@ void WriteGeoTiff(const GeoRaster& r, const std::filesystem::path& path) {
   opts = CSLSetNameValue(opts, "COMPRESS", "DEFLATE");
   opts = CSLSetNameValue(opts, "PREDICTOR", "3");
   opts = CSLSetNameValue(opts, "TILED", "YES");
+  // Written under a temporary name and renamed when complete (atomic_file.h).
+  AtomicFileReplacement file(path, ".tif");
   std::unique_ptr<GDALDataset> ds(
-      driver->Create(path.string().c_str(), r.cols, r.rows, 1, GDT_Float32, opts));
+      driver->Create(file.temp_path().string().c_str(), r.cols, r.rows, 1, GDT_Float32, opts));
   CSLDestroy(opts);
   if (!ds) throw InputError(where, "cannot create GeoTIFF: " + std::string(CPLGetLastErrorMsg()));
   double gt[6] = {r.x0, r.dx, 0.0, r.y0, 0.0, -r.dy};
@@ -38,7 +41,11 @@ void WriteGeoTiff(const GeoRaster& r, const std::filesystem::path& path) {
   if (band->RasterIO(GF_Write, 0, 0, r.cols, r.rows, buf.data(), r.cols, r.rows, GDT_Float32, 0,
                      0) != CE_None)
     throw InputError(where, "writing GeoTIFF failed: " + std::string(CPLGetLastErrorMsg()));
+  CPLErrorReset();
   ds.reset();  // flush and close
+  if (CPLGetLastErrorType() >= CE_Failure)
+    throw InputError(where, "writing GeoTIFF failed: " + std::string(CPLGetLastErrorMsg()));
+  file.Commit();
 }
 
 GeoRaster SampleSurfaceInMapCrs(const geo::Georeference& georef, double xmin, double ymin,
