@@ -14,6 +14,7 @@
 #include "core/pipeline/settings.h"
 #include "core/project/project.h"
 #include "core/store/workspace.h"
+#include "core/store/workspace_lock.h"
 #include "core/synth/survey.h"
 #include "core/util/error.h"
 
@@ -45,6 +46,7 @@ int RunDemo(const Argv& argv, Progress& progress) {
   if (const auto m = args.Get("matcher")) o.matcher = *m;
   o.correspondences_from_truth = from_truth;
   if (from_truth) o.triangulation.tie_sigma_px = o.truth_correspondences.noise_px;
+  const WorkspaceLock lock(Workspace::PathForProject(project.file));  // one writer per workspace
   Workspace workspace(Workspace::PathForProject(project.file));
   auto p_run = progress.Sub(0.3, 1.0, "");
   const pipeline::RunResult r = pipeline::RunPipeline(project, workspace, o, *p_run);

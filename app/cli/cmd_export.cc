@@ -43,7 +43,7 @@ int RunExport(const Argv& argv, Progress& progress) {
   if (!std::filesystem::exists(db))
     throw InputError(Location{db.string(), 0, "workspace"},
                      "no workspace yet; run `aerotri-cli run` first");
-  Workspace workspace(db);
+  const Workspace workspace(db, Workspace::Mode::kReadOnly);  // never writes (read-only media)
   int64_t id = 0;
   if (const auto v = args.GetInt("run")) {
     id = *v;

@@ -18,6 +18,7 @@
 #include "core/pipeline/settings.h"
 #include "core/project/project.h"
 #include "core/store/workspace.h"
+#include "core/store/workspace_lock.h"
 #include "core/util/error.h"
 
 namespace aerotri::cli {
@@ -81,6 +82,8 @@ int RunRun(const Argv& argv, Progress& progress) {
     o.triangulation.tie_sigma_px = std::max(0.05, o.truth_correspondences.noise_px);
 
   const std::filesystem::path out = args.GetOr("out", (project.dir() / "run").string());
+  // One writer per workspace for the whole run ("workspace in use by PID n" otherwise).
+  const WorkspaceLock lock(Workspace::PathForProject(project.file));
   Workspace workspace(Workspace::PathForProject(project.file));
   const pipeline::RunResult r = pipeline::RunPipeline(project, workspace, o, progress);
   pipeline::WriteReport(r.report, r.state, out);

@@ -27,7 +27,7 @@ int RunRuns(const Argv& argv, Progress&) {
     std::printf("no runs (no workspace yet)\n");
     return 0;
   }
-  Workspace workspace(db);
+  const Workspace workspace(db, Workspace::Mode::kReadOnly);  // never writes (read-only media)
   const auto runs = pipeline::ListRuns(workspace);
   // Column width of the matcher from the longest name (test-only sources have long ones).
   int w = 7;

@@ -1,6 +1,8 @@
 // aerotri-cli entry point: dispatches to the subcommands of DESIGN.md §5 and maps errors to exit
-// codes (0 ok, 1 user-input problem, 2 internal error). Ctrl-C requests cancellation; the
-// running stage stops at its next check and leaves the workspace as it was.
+// codes (0 ok, 1 user-input problem, 2 internal error). Ctrl-C (SIGINT), SIGTERM and SIGHUP
+// request cancellation: the running stage stops at its next check, leaves the workspace as it
+// was, and the command exits 1 saying what the completed stages kept (pipeline::RunCancelled).
+// A second signal while the first is pending ends the process at once (default action).
 
 #include <csignal>
 #include <cstdio>
@@ -10,15 +12,21 @@
 #include <string>
 
 #include "app/cli/commands.h"
+#include "core/pipeline/run.h"
 #include "core/util/error.h"
 
 namespace {
 
 aerotri::Progress* g_progress = nullptr;
 
-void OnSigint(int) {
-  // Only an atomic store: safe in a signal handler.
-  if (g_progress) g_progress->RequestCancel();
+void OnSignal(int sig) {
+  // Only atomics and async-signal-safe calls here.
+  if (g_progress && !g_progress->IsCancelled()) {
+    g_progress->RequestCancel();
+    return;
+  }
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
 }
 
 void PrintUsage() {
@@ -64,9 +72,15 @@ int main(int argc, char** argv) {
   const bool quiet = std::getenv("AEROTRI_QUIET") != nullptr;
   aerotri::ConsoleProgress progress(!quiet);
   g_progress = &progress;
-  std::signal(SIGINT, OnSigint);
+  struct sigaction sa {};
+  sa.sa_handler = OnSignal;
+  sigemptyset(&sa.sa_mask);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
   try {
     return command->run(args, progress);
+  } catch (const aerotri::pipeline::RunCancelled& e) {
+    std::fprintf(stderr, "aerotri-cli %s: %s\n", name.c_str(), e.what());
+    return 1;
   } catch (const aerotri::Cancelled&) {
     std::fprintf(stderr, "aerotri-cli %s: cancelled; the workspace is unchanged\n", name.c_str());
     return 1;

@@ -75,10 +75,65 @@ std::optional<nlohmann::json> LatestMatchingStatistics(const Workspace& workspac
   }
   return std::nullopt;
 }
+
+// What the workspace held before the run, to say after a cancel what the completed stages
+// committed: per project image the hash of its stored features, and the newest stage log id.
+struct WorkspaceMark {
+  std::vector<std::optional<std::string>> feature_hashes;
+  int64_t last_log_id = 0;
+};
+
+WorkspaceMark MarkWorkspace(const Project& project, const Workspace& workspace) {
+  WorkspaceMark m;
+  for (const Image& im : project.images)
+    m.feature_hashes.push_back(workspace.FeatureSettingsHash(im.name));
+  const auto runs = workspace.Runs();
+  if (!runs.empty()) m.last_log_id = runs.back().id;
+  return m;
+}
+
+std::string KeptSince(const WorkspaceMark& m, const Project& project, const Workspace& workspace) {
+  std::vector<std::string> kept;
+  size_t features = 0;
+  for (size_t i = 0; i < project.images.size() && i < m.feature_hashes.size(); ++i) {
+    const auto now = workspace.FeatureSettingsHash(project.images[i].name);
+    if (now && now != m.feature_hashes[i]) ++features;
+  }
+  if (features)
+    kept.push_back("features of " + std::to_string(features) +
+                   (features == 1 ? " image" : " images"));
+  for (const RunRecord& r : workspace.Runs()) {
+    if (r.id <= m.last_log_id || r.stage != "matching") continue;
+    const auto j = nlohmann::json::parse(r.json, nullptr, /*allow_exceptions=*/false);
+    const std::string method = j.is_object() ? j.value("method", std::string("?")) : "?";
+    kept.push_back("matches (method " + method + ")");
+  }
+  if (kept.empty()) return "the workspace is unchanged";
+  std::string text = "kept: ";
+  for (size_t i = 0; i < kept.size(); ++i) text += (i ? ", " : "") + kept[i];
+  return text + "; no run stored";
+}
+
 }  // namespace
+
+RunCancelled::RunCancelled(std::string kept)
+    : kept_(std::move(kept)), what_("cancelled; " + kept_) {}
+
+static RunResult RunStages(const Project& project, Workspace& workspace, const RunOptions& options,
+                           Progress& progress);
 
 RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOptions& options,
                       Progress& progress) {
+  const WorkspaceMark mark = MarkWorkspace(project, workspace);
+  try {
+    return RunStages(project, workspace, options, progress);
+  } catch (const Cancelled&) {
+    throw RunCancelled(KeptSince(mark, project, workspace));
+  }
+}
+
+static RunResult RunStages(const Project& project, Workspace& workspace, const RunOptions& options,
+                           Progress& progress) {
   if (auto p = options.Check(); !p.empty())
     throw InputError(Location{"", 0, "run options"}, p.front());
   const auto t_start = std::chrono::steady_clock::now();

@@ -21,6 +21,7 @@
 #include "core/project/project.h"
 #include "core/selection/project_selection.h"
 #include "core/store/workspace.h"
+#include "core/util/error.h"
 #include "core/util/progress.h"
 
 namespace aerotri::pipeline {
@@ -70,7 +71,23 @@ SceneKind ResolveScene(const std::optional<SceneKind>& scene, const Project& pro
 Correspondences LoadCorrespondences(const Project& project, Workspace& workspace,
                                     const std::string& method);
 
-// Runs the chain and fills the report (does not write files: see WriteReport).
+// Thrown by RunPipeline when the run is cancelled. The stages after matching write nothing
+// (SaveRun stores their rows with the run), so what stays in the workspace are the caches the
+// completed stages committed: kept() says which, e.g. "kept: features of 21 images, matches
+// (method dem); no run stored", or "the workspace is unchanged". what(): "cancelled; " + kept().
+class RunCancelled : public Cancelled {
+ public:
+  explicit RunCancelled(std::string kept);
+  const std::string& kept() const { return kept_; }
+  const char* what() const noexcept override { return what_.c_str(); }
+
+ private:
+  std::string kept_, what_;
+};
+
+// Runs the chain and fills the report (does not write files: see WriteReport). Writes only the
+// caches of features and matching (each in its stage's transaction); everything else of the run
+// is stored by SaveRun. Cancelled: RunCancelled.
 RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOptions& options,
                       Progress& progress);
 

@@ -629,7 +629,14 @@ int64_t SaveRun(Workspace& workspace, const StoredRun& run) {
 
 int64_t SaveRun(Workspace& workspace, const Project& project, const RunOptions& options,
                 const RunResult& result, const std::string& label) {
-  return SaveRun(workspace, MakeStoredRun(project, options, result, label));
+  const StoredRun run = MakeStoredRun(project, options, result, label);
+  // The run's own rows, all or nothing: tracks, stage log, the run and its selection.
+  Workspace::Transaction tx(workspace);
+  if (result.state.tracks) workspace.WriteTracks(*result.state.tracks);
+  for (const auto& [stage, json] : result.state.stage_log) workspace.AddRun(stage, json);
+  const int64_t id = SaveRun(workspace, run);
+  tx.Commit();
+  return id;
 }
 
 std::vector<RunInfo> ListRuns(const Workspace& workspace) {

@@ -23,8 +23,11 @@
 // StoredRun::points; StoredControlError::point too. StoredViewPair::i/j index
 // StoredSelection::image_names (= the project's images at the time of the selection).
 //
-// Transactions: SaveRun writes the run in one savepoint; it is called only after RunPipeline
-// returned, so a cancelled run (RunPipeline throws Cancelled) stores nothing. Loading throws
+// Transactions: SaveRun writes the run in one savepoint, with the rows its stages produced
+// (tracks, stage log records: PipelineState::tracks / stage_log); it is called only after
+// RunPipeline returned, so a cancelled run (RunPipeline throws Cancelled) stores nothing of its
+// own. Only the caches of the stages that completed before the cancel stay (features, matches:
+// each committed at its stage's end; RunCancelled says which). Loading throws
 // InputError naming the workspace and the run id for a missing run or corrupt data.
 
 #include <Eigen/Core>
@@ -223,8 +226,9 @@ struct RunComparison {
 };
 RunComparison CompareRuns(const StoredRun& a, const StoredRun& b);
 
-// Stores the run (one savepoint) and the view selection it matched on (as the latest selection
-// of its scene, see SaveSelection); returns the new run id.
+// Stores the run, its stages' tracks and stage log records and the view selection it matched on
+// (as the latest selection of its scene, see SaveSelection) in one savepoint; returns the new run
+// id. The StoredRun overload stores the run and its selection only.
 int64_t SaveRun(Workspace& workspace, const Project& project, const RunOptions& options,
                 const RunResult& result, const std::string& label = {});
 int64_t SaveRun(Workspace& workspace, const StoredRun& run);

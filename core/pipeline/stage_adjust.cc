@@ -15,6 +15,7 @@ AdjustmentSummary run_adjustment(const Project& project, Workspace& workspace,
                                  const AdjustmentStageOptions& options, PipelineState& state,
                                  Progress& progress) {
   (void)project;
+  (void)workspace;
   // The scene term uses the run's scene approximation unless the caller gave a surface; attach
   // it before validating, or the check reports a missing surface the run is about to supply.
   // The outlier loop's distance test (tau_m) uses the surface too, with or without the term.
@@ -57,7 +58,7 @@ AdjustmentSummary run_adjustment(const Project& project, Workspace& workspace,
                         {"check_points", out.check_points.count},
                         {"precision", out.precision.message},
                         {"time_s", out.time_s}};
-  workspace.AddRun("adjustment", rec.dump());
+  state.stage_log.emplace_back("adjustment", rec.dump());
   progress.Report(1.0, "adjustment done");
   return out;
 }

@@ -177,6 +177,7 @@ TriangulationSummary run_triangulation(const Project& project, Workspace& worksp
                                        const Correspondences& corr,
                                        const TriangulationStageOptions& options,
                                        PipelineState& state, Progress& progress) {
+  (void)workspace;  // the tracks go into state.tracks; SaveRun stores them with the run
   if (auto p = options.Check(); !p.empty())
     throw InputError(Location{"", 0, "triangulation options"}, p.front());
   const auto t0 = std::chrono::steady_clock::now();
@@ -237,7 +238,6 @@ TriangulationSummary run_triangulation(const Project& project, Workspace& worksp
   }
   out.triangulated = points.size();
   out.mean_observations_per_point = points.empty() ? 0 : double(obs_total) / double(points.size());
-  if (!corr.from_truth) workspace.WriteTracks(stored);
   b.points.insert(b.points.end(), points.begin(), points.end());
   b.observations.insert(b.observations.end(), observations.begin(), observations.end());
   out.time_s = Seconds(t0);
@@ -247,7 +247,8 @@ TriangulationSummary run_triangulation(const Project& project, Workspace& worksp
                         {"rejected", out.rejected},
                         {"method", corr.method},
                         {"time_s", out.time_s}};
-  workspace.AddRun("triangulation", rec.dump());
+  if (!corr.from_truth) state.tracks = std::move(stored);
+  state.stage_log.emplace_back("triangulation", rec.dump());
   progress.Report(1.0, "triangulation done");
   return out;
 }

@@ -3,8 +3,11 @@
 //
 // Each stage is `Summary run_X(const Project&, Workspace&, const XOptions&, PipelineState&,
 // Progress&)`. PipelineState carries the in-memory results between the stages of one run (the
-// block being adjusted, the scene surface, the truth); the workspace keeps what other tools
-// read (tracks, run records). A cancelled stage throws Cancelled and leaves both unchanged.
+// block being adjusted, the scene surface, the truth) and what the run will store: these stages
+// do not write the workspace themselves; their rows (tracks, stage log records) wait in
+// PipelineState until SaveRun (run_store.h) writes them with the run in one transaction, so a
+// run cancelled or failed at any stage after matching leaves the workspace as it was. A
+// cancelled stage throws Cancelled and leaves the state unchanged.
 //
 // Frames: everything in the project's ENU computation frame (MakeGeoreference); the block's
 // camera index is the project's image index.
@@ -37,9 +40,14 @@ struct PipelineState {
   std::shared_ptr<const geo::Georeference> georef;  // shared: not copyable (PROJ handle)
   adjust::Block block;                              // cameras = project images (same order)
   std::vector<char> has_pose;                       // per image: a measured pose exists
-  std::unique_ptr<adjust::SceneSurface> scene;  // the run's ProjectScene (ForAdjustment)
-  std::string scene_kind;                       // "plane" | "dem"
+  std::unique_ptr<adjust::SceneSurface> scene;      // the run's ProjectScene (ForAdjustment)
+  std::string scene_kind;                           // "plane" | "dem"
   std::optional<Truth> truth;
+  // Stored by SaveRun with the run: the tracks (nullopt: the correspondences name no stored
+  // keypoints, e.g. test-only ones from truth; the workspace's tracks stay as they are) and the
+  // stage log records (stage name, JSON statistics) for Workspace::AddRun.
+  std::optional<std::vector<Workspace::Track>> tracks;
+  std::vector<std::pair<std::string, std::string>> stage_log;
 };
 
 struct BlockOptions {
@@ -83,8 +91,9 @@ struct TriangulationSummary {
 };
 
 // Tracks from the correspondences, triangulated with the measured poses; adds tie points and
-// their observations to state.block. Writes the tracks into the workspace unless the
-// correspondences come from truth (they name no stored keypoints).
+// their observations to state.block. Puts the tracks into state.tracks (unless the
+// correspondences come from truth: they name no stored keypoints) and its record into
+// state.stage_log; the workspace is only read.
 TriangulationSummary run_triangulation(const Project& project, Workspace& workspace,
                                        const Correspondences& correspondences,
                                        const TriangulationStageOptions& options,
@@ -109,6 +118,7 @@ struct AdjustmentSummary {
   double time_s = 0;
 };
 
+// Appends its record to state.stage_log; the workspace is only read.
 AdjustmentSummary run_adjustment(const Project& project, Workspace& workspace,
                                  const AdjustmentStageOptions& options, PipelineState& state,
                                  Progress& progress);

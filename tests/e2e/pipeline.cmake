@@ -11,3 +11,10 @@ if(TARGET aerotri_synth)
                          TIMEOUT 1500)
   add_dependencies(test_e2e_accuracy aerotri-cli)
 endif()
+# Issue 15: cancellation at every stage, SIGTERM/SIGHUP, the workspace lock and read-only
+# readers on a rendered, really matched survey.
+if(TARGET aerotri_synth)
+  aerotri_add_gtest(test_e2e_cancel SOURCES test_e2e_cancel.cc
+                    LINK aerotri_pipeline aerotri_synth SQLite::SQLite3 LABELS e2e TIMEOUT 900)
+  add_dependencies(test_e2e_cancel aerotri-cli)
+endif()
