@@ -65,7 +65,17 @@ std::vector<Track> BuildTracks(const std::vector<PairMatches>& pairs, const Trac
     if (inserted) nodes.push_back(f);
     return it->second;
   };
-  for (size_t p = 0; p < pairs.size(); ++p) {
+  // Canonical pair order (see tracks.h): node ids, component order and the greedy split follow
+  // the edge order, so the input order must not leak into the tracks.
+  std::vector<size_t> order(pairs.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  auto key = [&pairs](size_t p) {
+    return std::pair{std::min(pairs[p].image_a, pairs[p].image_b),
+                     std::max(pairs[p].image_a, pairs[p].image_b)};
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&key](size_t a, size_t b) { return key(a) < key(b); });
+  for (size_t p : order) {
     const PairMatches& pm = pairs[p];
     if (pm.image_a < 0 || pm.image_b < 0 || pm.image_a == pm.image_b)
       throw InputError(Location{"", 0, "match pair " + std::to_string(p)},

@@ -5,8 +5,14 @@
 // are the connected components of the match graph (union-find over all pairwise matches). A
 // component that holds two different features of one image is inconsistent (a wrong match
 // somewhere on the chain); it is either dropped or split into consistent sub-tracks by
-// re-uniting its matches greedily, strongest evidence (pair order) first, refusing any union
-// that would put two features of one image into one track.
+// re-uniting its matches greedily, refusing any union that would put two features of one image
+// into one track.
+//
+// The result depends only on the set of pairs, not on the order they are passed in: pairs are
+// processed by (smaller image index, larger image index), pairs of the same images in input
+// order, and matches within a pair in their own order. (The workspace returns pairs in
+// database-id order, which depends on the order images were first written; the greedy split
+// must not.)
 
 #include <cstdint>
 #include <string>
