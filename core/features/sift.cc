@@ -11,6 +11,7 @@
 #include <mutex>
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -61,6 +62,27 @@ struct RawFeature {
   cv::KeyPoint kp;
   uint8_t desc[kDescriptorDim];
 };
+
+// A total order on features: position, size, angle, response, octave, descriptor. OpenCV's
+// SIFT gathers its keypoints from per-thread lists, so their order (and the order of equal
+// keys) can change from run to run; every sort and cap below breaks ties with this order so
+// that the kept features and their indices depend only on the image.
+bool PositionLess(const RawFeature& a, const RawFeature& b) {
+  if (a.kp.pt.y != b.kp.pt.y) return a.kp.pt.y < b.kp.pt.y;
+  if (a.kp.pt.x != b.kp.pt.x) return a.kp.pt.x < b.kp.pt.x;
+  if (a.kp.size != b.kp.size) return a.kp.size < b.kp.size;
+  if (a.kp.angle != b.kp.angle) return a.kp.angle < b.kp.angle;
+  if (a.kp.response != b.kp.response) return a.kp.response > b.kp.response;
+  if (a.kp.octave != b.kp.octave) return a.kp.octave < b.kp.octave;
+  return std::lexicographical_compare(a.desc, a.desc + kDescriptorDim, b.desc,
+                                      b.desc + kDescriptorDim);
+}
+
+// Strongest first; equal responses in PositionLess order.
+bool StrongerFirst(const RawFeature& a, const RawFeature& b) {
+  if (a.kp.response != b.kp.response) return a.kp.response > b.kp.response;
+  return PositionLess(a, b);
+}
 
 FeatureSet ExtractTiled(int width, int height, const TileReader& read, const SiftOptions& o,
                         Progress& progress) {
@@ -115,9 +137,7 @@ FeatureSet ExtractTiled(int width, int height, const TileReader& read, const Sif
       kept.push_back(f);
     }
     if (cap > 0 && static_cast<int>(kept.size()) > cap) {
-      std::nth_element(
-          kept.begin(), kept.begin() + cap, kept.end(),
-          [](const RawFeature& a, const RawFeature& b) { return a.kp.response > b.kp.response; });
+      std::nth_element(kept.begin(), kept.begin() + cap, kept.end(), StrongerFirst);
       kept.resize(cap);
     }
     all.insert(all.end(), kept.begin(), kept.end());
@@ -125,12 +145,7 @@ FeatureSet ExtractTiled(int width, int height, const TileReader& read, const Sif
   }
   // De-duplicate exact repeats (OpenCV keeps one keypoint per orientation peak; repeats of the
   // same position, size and angle can come from tile seams with rounding).
-  std::sort(all.begin(), all.end(), [](const RawFeature& a, const RawFeature& b) {
-    if (a.kp.pt.y != b.kp.pt.y) return a.kp.pt.y < b.kp.pt.y;
-    if (a.kp.pt.x != b.kp.pt.x) return a.kp.pt.x < b.kp.pt.x;
-    if (a.kp.size != b.kp.size) return a.kp.size < b.kp.size;
-    return a.kp.angle < b.kp.angle;
-  });
+  std::sort(all.begin(), all.end(), PositionLess);
   all.erase(std::unique(all.begin(), all.end(),
                         [](const RawFeature& a, const RawFeature& b) {
                           return std::abs(a.kp.pt.x - b.kp.pt.x) < 1e-3f &&
@@ -324,6 +339,17 @@ ExtractionSummary ExtractFeatures(const std::vector<ImageToExtract>& images, Wor
   std::atomic<size_t> next{0}, done{0}, features{0};
   std::mutex error_mutex;
   std::exception_ptr error;
+  // Images are written in input order, whatever order the workers finish in: the workspace
+  // gives an image its id when it is first written, and later stages read matches in id order,
+  // so completion order would make the image ids (and through them the run) depend on thread
+  // timing. A finished image waits in `ready` until every image before it is written.
+  struct Extracted {
+    int width = 0, height = 0;
+    FeatureSet features;
+  };
+  std::mutex write_mutex;
+  std::vector<std::optional<Extracted>> ready(todo.size());
+  size_t next_write = 0;
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const size_t nthreads = std::min<size_t>(
       todo.size(), options.num_threads > 0 ? static_cast<size_t>(options.num_threads) : hw);
@@ -337,13 +363,23 @@ ExtractionSummary ExtractFeatures(const std::vector<ImageToExtract>& images, Wor
       }
       try {
         progress.ThrowIfCancelled();
-        int w = 0, h = 0;
-        const FeatureSet f = ExtractSiftFromFile(todo[i]->path, options, Progress::Null(), &w, &h);
-        workspace.WriteFeatures(todo[i]->name, w, h, hash, f);
-        features += f.size();
+        Extracted e;
+        e.features =
+            ExtractSiftFromFile(todo[i]->path, options, Progress::Null(), &e.width, &e.height);
+        const size_t count = e.features.size();
+        {
+          std::lock_guard lock(write_mutex);
+          ready[i] = std::move(e);
+          for (; next_write < todo.size() && ready[next_write]; ++next_write) {
+            const Extracted& w = *ready[next_write];
+            workspace.WriteFeatures(todo[next_write]->name, w.width, w.height, hash, w.features);
+            ready[next_write].reset();
+          }
+        }
+        features += count;
         const size_t n = ++done;
         progress.Report(static_cast<double>(n) / todo.size(),
-                        "features: " + todo[i]->name + " (" + std::to_string(f.size()) + ")");
+                        "features: " + todo[i]->name + " (" + std::to_string(count) + ")");
       } catch (...) {
         std::lock_guard lock(error_mutex);
         if (!error) error = std::current_exception();
