@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <mutex>
 #include <opencv2/core.hpp>
 #include <opencv2/flann.hpp>
 
@@ -50,7 +52,20 @@ FlannIndex::FlannIndex(const FeatureSet& features, MatcherKind kind, const Flann
     default:
       throw InternalError("FlannIndex: not a FLANN matcher");
   }
-  impl_->index = std::make_unique<cv::flann::Index>(impl_->data, *params, cvflann::FLANN_DIST_L2);
+  {
+    // The randomized builds draw from cv::theRNG() (per thread, so its state depends on which
+    // indices this thread built before) and from std::rand() (shared by all threads, through
+    // std::random_shuffle). Each build starts both from one fixed seed, one build at a time, so
+    // an index depends only on its descriptors, not on the thread count or the scheduling.
+    static std::mutex build_mutex;
+    std::lock_guard lock(build_mutex);
+    const cv::RNG saved = cv::theRNG();
+    constexpr unsigned kSeed = 20240611u;
+    cvflann::seed_random(kSeed);
+    std::srand(kSeed);
+    impl_->index = std::make_unique<cv::flann::Index>(impl_->data, *params, cvflann::FLANN_DIST_L2);
+    cv::theRNG() = saved;
+  }
   build_s_ = (ThreadCpuSeconds() - t);
 }
 
