@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "core/adjust/problem_builder.h"
 #include "core/sfm/triangulation.h"
@@ -103,7 +104,12 @@ AdjustSummary Adjust(Block& block, const AdjustOptions& options, Progress& progr
   so.function_tolerance = options.function_tolerance;
   so.parameter_tolerance = options.parameter_tolerance;
   so.gradient_tolerance = options.gradient_tolerance;
-  so.num_threads = options.num_threads;
+  // One thread: Ceres sums the cost, the gradient and the reduced camera system over its
+  // threads in scheduling order (per-thread partial sums of dynamically assigned work, cells
+  // updated under a lock), so with more threads two runs on the same input differ in the last
+  // bits, and after tens of iterations in the reported numbers. options.num_threads is used
+  // where the parallel result does not depend on the order (the covariance, precision.cc).
+  so.num_threads = 1;
   so.minimizer_progress_to_stdout = false;
   so.logging_type = ceres::SILENT;
 
@@ -129,17 +135,47 @@ AdjustSummary Adjust(Block& block, const AdjustOptions& options, Progress& progr
       break;
   }
   // Schur ordering: points first (eliminated), everything else in the reduced system.
+  //
+  // Ceres orders the blocks inside one group by their address, and the order of the blocks is
+  // the order of the sums in the elimination and the reduced system. Addresses inside one
+  // vector follow the index, but the relative position of separate allocations (cameras,
+  // sensors, biases, ...) depends on the allocation history of the whole run, i.e. on thread
+  // timing in the earlier stages: bit-different results from identical input. So every group
+  // holds blocks of one contiguous array only: points, cameras, sensors, mounting, GPS biases,
+  // drifts, DEM offsets; anything else gets a group of its own, in the problem's order.
   auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
   std::vector<double*> blocks;
   problem.GetParameterBlocks(&blocks);
-  for (double* b : blocks) ordering->AddElementToGroup(b, 1);
+  auto within = [](const double* b, const auto* first, size_t n) {
+    const std::less<const void*> less;
+    return !less(b, first) && less(b, first + n);
+  };
+  const auto& offsets = builder.scene_offsets();
+  int next_group = 7;
   bool any_point = false;
-  for (size_t p = 0; p < block.points.size(); ++p)
-    if (builder.point_in_problem(int(p)) &&
-        !problem.IsParameterBlockConstant(block.points[p].X.data())) {
-      ordering->AddElementToGroup(block.points[p].X.data(), 0);
+  for (double* b : blocks) {
+    int group = -1;
+    if (within(b, block.points.data(), block.points.size()) &&
+        !problem.IsParameterBlockConstant(b)) {
+      group = 0;
       any_point = true;
+    } else if (within(b, block.cameras.data(), block.cameras.size())) {
+      group = 1;
+    } else if (within(b, block.sensors.data(), block.sensors.size())) {
+      group = 2;
+    } else if (within(b, &block.mounting, 1)) {
+      group = 3;
+    } else if (within(b, block.gps_bias.data(), block.gps_bias.size())) {
+      group = 4;
+    } else if (within(b, block.gps_drift.data(), block.gps_drift.size())) {
+      group = 5;
+    } else if (within(b, offsets.data(), offsets.size())) {
+      group = 6;
+    } else {
+      group = next_group++;
     }
+    ordering->AddElementToGroup(b, group);
+  }
   if (any_point) so.linear_solver_ordering = ordering;
   if (!any_point) {
     so.linear_solver_type = ceres::DENSE_QR;
@@ -168,7 +204,7 @@ AdjustSummary Adjust(Block& block, const AdjustOptions& options, Progress& progr
   // Variance factor from the plain (non-robust) whitened residuals.
   ceres::Problem::EvaluateOptions eo;
   eo.apply_loss_function = false;
-  eo.num_threads = options.num_threads;
+  eo.num_threads = 1;  // the cost is a sum: one thread for a fixed order (see above)
   double cost = 0;
   problem.Evaluate(eo, &cost, nullptr, nullptr, nullptr);
   const int redundancy = out.residuals - out.parameters;

@@ -93,7 +93,10 @@ struct AdjustOptions {
   double function_tolerance = 1e-8;
   double parameter_tolerance = 1e-10;  // relative step size to stop
   double gradient_tolerance = 1e-12;   // max-norm of the projected gradient to stop
-  int num_threads = 2;                 // Jacobian evaluation and linear solver threads
+  // Threads of the covariance (precision). The solver itself runs on one thread: Ceres's
+  // parallel sums depend on the scheduling, and results must be bit-identical on every run
+  // and for every thread count (bundle_adjuster.cc).
+  int num_threads = 2;
   SolverChoice solver = SolverChoice::kAuto;
   int iterative_min_cameras = 1500;  // kAuto switches to iterative Schur from here
 

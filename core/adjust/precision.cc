@@ -62,6 +62,18 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
   internal::ProblemBuilder builder(block, options);
   ceres::Problem& problem = builder.problem();
 
+  // Sums and block lists below run in this fixed order (sensors, then cameras), never in
+  // address order: where the allocator put the copies' storage depends on the run's history.
+  std::map<const double*, int> rank;
+  for (const Sensor& s : block.sensors) rank.emplace(s.params.data(), int(rank.size()));
+  for (const Camera& cam : block.cameras) {
+    rank.emplace(cam.C.data(), int(rank.size()));
+    rank.emplace(cam.angle_axis.data(), int(rank.size()));
+  }
+  const auto by_rank = [&rank](const double* a, const double* b) {
+    return rank.at(a) < rank.at(b);
+  };
+
   // Requested blocks: camera poses, mounting, and every pair of parameters a CP depends on.
   std::vector<std::pair<const double*, const double*>> pairs;
   std::set<std::pair<const double*, const double*>> seen;
@@ -122,7 +134,7 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
   constexpr size_t kMaxMeanBlocks = 600;
   std::vector<const double*> cp_blocks;
   {
-    std::set<const double*> all;
+    std::set<const double*, decltype(by_rank)> all(by_rank);
     for (const CpInfo& info : cps) all.insert(info.params.begin(), info.params.end());
     cp_blocks.assign(all.begin(), all.end());
   }
@@ -195,7 +207,8 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
   };
   // The mean error is (1/n) sum_i X_i, so its propagation matrix is the sum of the points' A_i
   // per parameter block: Var(mean) = (sum_i H_i^-1 + sum_ab Abar_a Sigma_ab Abar_b^T) / n^2.
-  std::map<const double*, Eigen::MatrixXd> a_sum;     // per block: sum_i A_i's columns, 3 x size
+  // per block: sum_i A_i's columns, 3 x size
+  std::map<const double*, Eigen::MatrixXd, decltype(by_rank)> a_sum(by_rank);
   Eigen::Matrix3d own_sum = Eigen::Matrix3d::Zero();  // sum_i H_i^-1
   for (const CpInfo& info : cps) {
     const Point& pt = block.points[info.point];
