@@ -63,8 +63,20 @@ std::vector<std::string> AdjustOptions::Check() const {
   if (!(scene_cell_m >= 0)) p.push_back("scene_cell_m must be >= 0 (0 = no DEM offsets)");
   if (!(scene_cell_sigma_m > 0)) p.push_back("scene_cell_sigma_m must be positive");
   if (scene.enabled && !scene_surface) p.push_back("scene term enabled without a scene surface");
-  if (max_iterations < 1) p.push_back("max_iterations must be >= 1");
-  if (num_threads < 1) p.push_back("num_threads must be >= 1");
+  if (max_iterations < 1 || max_iterations > 100000)
+    p.push_back("max_iterations must be in [1, 100000] (got " + std::to_string(max_iterations) +
+                ")");
+  if (!(function_tolerance > 0 && function_tolerance < 1))
+    p.push_back("function_tolerance must be in (0, 1)");
+  if (!(parameter_tolerance > 0 && parameter_tolerance < 1))
+    p.push_back("parameter_tolerance must be in (0, 1)");
+  if (!(gradient_tolerance > 0 && gradient_tolerance < 1))
+    p.push_back("gradient_tolerance must be in (0, 1)");
+  // Each thread costs memory; beyond a few hundred nothing runs faster (a warning above the
+  // hardware's threads is the caller's, core/pipeline/checks.h).
+  if (num_threads < 1 || num_threads > 256)
+    p.push_back("num_threads must be in [1, 256] (got " + std::to_string(num_threads) + ")");
+  if (iterative_min_cameras < 1) p.push_back("iterative_min_cameras must be >= 1");
   if (!(lever_arm_sigma_m.minCoeff() >= 0) || !(boresight_sigma_deg.minCoeff() >= 0) ||
       !(gps_bias_sigma_m.minCoeff() >= 0) || !(gps_drift_sigma_m_s.minCoeff() >= 0))
     p.push_back("mounting prior sigmas must be >= 0 (0 = no prior)");
@@ -73,10 +85,13 @@ std::vector<std::string> AdjustOptions::Check() const {
 
 std::vector<std::string> OutlierOptions::Check() const {
   std::vector<std::string> p;
-  if (rounds < 0) p.push_back("outlier rounds must be >= 0");
+  if (rounds < 0 || rounds > 100)
+    p.push_back("outlier rounds must be in [0, 100] (got " + std::to_string(rounds) + ")");
   if (!(max_reprojection_px > 0)) p.push_back("max_reprojection_px must be positive");
   if (!(max_scene_distance_m >= 0)) p.push_back("max_scene_distance_m must be >= 0");
-  if (min_observations < 2) p.push_back("min_observations must be >= 2");
+  if (min_observations < 2 || min_observations > 10000)
+    p.push_back("min_observations must be in [2, 10000] (got " + std::to_string(min_observations) +
+                ")");
   if (!(removal_function_tolerance > 0 && removal_function_tolerance < 1))
     p.push_back("removal_function_tolerance must be in (0, 1)");
   return p;

@@ -32,7 +32,8 @@ std::optional<LossType> LossTypeFromString(const std::string& s) {
 
 std::vector<std::string> LossOptions::Check() const {
   std::vector<std::string> p;
-  if (!(scale > 0)) p.push_back("loss scale must be positive (got " + std::to_string(scale) + ")");
+  if (!(scale > 0) || !std::isfinite(scale))
+    p.push_back("loss scale must be a positive number (got " + std::to_string(scale) + ")");
   if (!(outlier_ratio > 0 && outlier_ratio < 1))
     p.push_back("loss outlier_ratio must be in (0, 1) (got " + std::to_string(outlier_ratio) + ")");
   if (!(outlier_width > 1))

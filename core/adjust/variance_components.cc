@@ -31,7 +31,9 @@ double MedianTieSigma(const Block& block) {
 
 std::vector<std::string> VarianceComponentOptions::Check() const {
   std::vector<std::string> p;
-  if (max_iterations < 1) p.push_back("variance_components.max_iterations must be >= 1");
+  if (max_iterations < 1 || max_iterations > 100)
+    p.push_back("variance_components.max_iterations must be in [1, 100] (got " +
+                std::to_string(max_iterations) + ")");
   if (!(tolerance > 0 && tolerance < 1))
     p.push_back("variance_components.tolerance must be in (0, 1)");
   return p;

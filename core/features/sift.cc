@@ -266,7 +266,7 @@ std::vector<std::string> SiftOptions::Check() const {
     add("max_scale_px", max_scale_px, ">= min_scale_px or 0");
   if (tile_overlap < 0) add("tile_overlap", tile_overlap, ">= 0");
   if (tile_size < 2 * tile_overlap + 64) add("tile_size", tile_size, ">= 2 * tile_overlap + 64");
-  if (num_threads < 0) add("num_threads", num_threads, ">= 0");
+  if (num_threads < 0 || num_threads > 256) add("num_threads", num_threads, "in [0, 256]");
   return p;
 }
 

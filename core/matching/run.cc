@@ -94,7 +94,8 @@ std::vector<std::string> MatchingOptions::Check() const {
   positive("flann.checks", flann.checks);
   positive("flann.kdtree_trees", flann.kdtree_trees);
   if (min_primary_matches < 8) p.push_back("min_primary_matches must be >= 8");
-  if (num_threads < 0) p.push_back("num_threads must be >= 0");
+  if (num_threads < 0 || num_threads > 256)
+    p.push_back("num_threads must be in [0, 256] (got " + std::to_string(num_threads) + ")");
   return p;
 }
 

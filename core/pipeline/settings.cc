@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <sstream>
 
 #include "core/adjust/losses.h"
 #include "core/util/error.h"
@@ -135,6 +136,16 @@ class Reader {
     return std::nullopt;
   }
 
+  // A value read before must lie in [lo, hi].
+  template <typename T>
+  void InRange(const std::string& key, T value, double lo, double hi) const {
+    if (!(double(value) >= lo && double(value) <= hi)) {
+      std::ostringstream s;
+      s << "must be in [" << lo << ", " << hi << "] (got " << value << ")";
+      Fail(Key(key), s.str());
+    }
+  }
+
   std::string Key(const std::string& key) const {
     if (key.empty()) return path_;
     return path_.empty() ? key : path_ + "." + key;
@@ -201,6 +212,10 @@ void ReadRun(Reader r, RunOptions* o) {
     t->Integer("seed", &c.seed);
     t->Done();
     if (const auto p = c.Check(); !p.empty()) t->Fail(r.Key("truth_correspondences"), p.front());
+    t->InRange("noise_px", c.noise_px, 0, 100);
+    t->InRange("points_per_image", c.points_per_image, 1, 100000);
+    t->InRange("margin_px", c.margin_px, 0, 1e5);
+    t->InRange("outlier_fraction", c.outlier_fraction, 0, 0.99);
   }
   r.Done();
 }
@@ -237,6 +252,12 @@ void ReadTriangulation(Reader r, TriangulationStageOptions* t) {
   r.Double("max_reprojection_px", &t->triangulation.max_reprojection_px);
   r.Done();
   if (const auto p = t->Check(); !p.empty()) r.Fail(r.Key(""), p.front());
+  // Ranges beyond the stage's own checks: values outside them are typos, not settings.
+  r.InRange("tie_sigma_px", t->tie_sigma_px, 0.001, 100);
+  r.InRange("min_track_length", t->tracks.min_track_length, 2, 10000);
+  r.InRange("min_angle_deg", t->triangulation.min_angle_deg, 0, 89.9);
+  r.InRange("max_refine_iterations", t->triangulation.max_refine_iterations, 0, 10000);
+  r.InRange("max_reprojection_px", t->triangulation.max_reprojection_px, 0.001, 1e9);
 }
 
 void ReadAdjustment(Reader r, RunOptions* o) {
