@@ -117,7 +117,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(run_panel_, &RunPanel::compareRuns, this, [this](qint64 a, qint64 b) {
     try {
-      Workspace ws(Workspace::PathForProject(doc_->project().file));
+      const Workspace ws(Workspace::PathForProject(doc_->project().file),
+                         Workspace::Mode::kReadOnly);
       auto ra = std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, a));
       auto rb = std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, b));
       auto* dlg = new CompareRunsDialog(ra, rb, this);
@@ -261,7 +262,7 @@ bool MainWindow::OpenProject(const QString& path, bool ask) {
   const auto db = Workspace::PathForProject(doc_->project().file);
   if (std::filesystem::exists(db)) {
     try {
-      Workspace ws(db);
+      const Workspace ws(db, Workspace::Mode::kReadOnly);
       if (const auto id = pipeline::LatestRunId(ws)) ReviewRun(*id);
     } catch (const std::exception& e) {
       LogWarning(std::string("runs of the workspace: ") + e.what());
@@ -317,7 +318,7 @@ void MainWindow::RefreshRunTree() {
   const auto db = Workspace::PathForProject(doc_->project().file);
   if (!doc_->project().file.empty() && std::filesystem::exists(db)) {
     try {
-      Workspace ws(db);
+      const Workspace ws(db, Workspace::Mode::kReadOnly);
       for (const pipeline::RunInfo& r : pipeline::ListRuns(ws))
         entries.push_back(
             {r.id, tr("%1, %2, %3 scene, %4 px RMS, CP %5 / %6 m")
@@ -335,7 +336,7 @@ void MainWindow::RefreshRunTree() {
 
 bool MainWindow::ReviewRun(qint64 id) {
   try {
-    Workspace ws(Workspace::PathForProject(doc_->project().file));
+    const Workspace ws(Workspace::PathForProject(doc_->project().file), Workspace::Mode::kReadOnly);
     SetCurrentRun(std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, id)));
     ShowStatus(tr("Reviewing run %1").arg(id));
     return true;

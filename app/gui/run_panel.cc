@@ -27,6 +27,7 @@
 #include "core/pipeline/run_store.h"
 #include "core/pipeline/settings.h"
 #include "core/store/workspace.h"
+#include "core/store/workspace_lock.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
 #include "core/util/progress.h"
@@ -464,7 +465,8 @@ void RunPanel::BuildForm() {
     const auto ids = selected_ids();
     if (ids.empty()) return;
     try {
-      Workspace ws(Workspace::PathForProject(doc_->project().file));
+      const Workspace ws(Workspace::PathForProject(doc_->project().file),
+                         Workspace::Mode::kReadOnly);
       SetSettings(pipeline::LoadRun(ws, ids.back()).settings);
     } catch (const std::exception& e) {
       LogError(e.what());
@@ -579,6 +581,7 @@ bool RunPanel::StartRun() {
   watcher_->setFuture(QtConcurrent::run([project, options, settings, adjust, db, progress] {
     RunOutcome o;
     try {
+      const WorkspaceLock lock(db);  // one writer per workspace ("in use by PID n")
       Workspace ws(db);
       if (!adjust) {
         auto p_scene = SubOf(*progress, 0.0, 0.05);
@@ -694,7 +697,7 @@ void RunPanel::RefreshRuns() {
   const std::filesystem::path db = Workspace::PathForProject(project.file);
   if (!std::filesystem::exists(db)) return;
   try {
-    Workspace ws(db);
+    const Workspace ws(db, Workspace::Mode::kReadOnly);
     for (const pipeline::RunInfo& r : pipeline::ListRuns(ws)) {
       auto* it = new QTreeWidgetItem(runs_);
       it->setData(0, Qt::UserRole, qint64(r.id));

@@ -322,7 +322,7 @@ void ViewGraphTab::Reload() {
     const auto db = Workspace::PathForProject(project.file);
     if (std::filesystem::exists(db)) {
       try {
-        Workspace ws(db);
+        const Workspace ws(db, Workspace::Mode::kReadOnly);
         plane_ = pipeline::LoadSelection(ws, pipeline::SceneKind::kPlane);
         dem_ = pipeline::LoadSelection(ws, pipeline::SceneKind::kDem);
       } catch (const std::exception& e) {

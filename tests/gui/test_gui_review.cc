@@ -37,6 +37,7 @@
 #include "app/gui/view_graph_tab.h"
 #include "core/pipeline/run_store.h"
 #include "core/store/workspace.h"
+#include "core/store/workspace_lock.h"
 #include "tests/gui/gui_test_main.h"
 #include "widgets/image_view.h"
 #include "widgets/plot_view.h"
@@ -112,6 +113,24 @@ class GuiReviewTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
     QVERIFY(window_->OpenProject(project_, false));
     QVERIFY(!window_->currentRun());  // a fresh survey has no run
+  }
+
+  // While another writer holds the workspace lock (here this test process, as a running
+  // `aerotri-cli run` would), the GUI's Run is refused naming the holder's PID and writes
+  // nothing (issue 15: two runs on one project both proceeded).
+  void runRefusedWhileTheWorkspaceIsLocked() {
+    {
+      const WorkspaceLock lock(Workspace::PathForProject(project_.toStdString()));
+      QTest::mouseClick(panel()->runButton(), Qt::LeftButton);
+      QVERIFY(WaitFor([&] { return !panel()->IsRunning(); }, 60000));
+      QTest::qWait(50);
+    }
+    QVERIFY(!panel()->lastOutcome().ok);
+    const std::string& error = panel()->lastOutcome().error;
+    QVERIFY2(error.find("workspace in use by PID " +
+                        std::to_string(QCoreApplication::applicationPid())) != std::string::npos,
+             error.c_str());
+    QCOMPARE(panel()->RunIds().size(), size_t(0));
   }
 
   // Run from the GUI, cancel mid-matching: no run is stored and the matching stage left no
