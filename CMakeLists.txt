@@ -17,6 +17,7 @@ option(AEROTRI_BUILD_TESTS "Build the test suite" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(AerotriWarnings)
+include(AerotriSanitize)
 include(AerotriDependencies)
 include(AerotriHelpers)
 
@@ -36,8 +37,14 @@ include(GNUInstallDirs)
 install(TARGETS aerotri-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET aerotri)
   install(TARGETS aerotri RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # The GUI's desktop integration, as the metainfo promises: its launchable is the desktop entry
+  # org.aerotri.Aerotri.desktop, which names the icon "aerotri" and runs "aerotri".
+  install(FILES packaging/org.aerotri.Aerotri.metainfo.xml
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+  install(FILES resources/aerotri.desktop.in DESTINATION ${CMAKE_INSTALL_DATADIR}/applications
+          RENAME org.aerotri.Aerotri.desktop)
+  install(FILES resources/aerotri.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 endif()
-install(FILES packaging/org.aerotri.Aerotri.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME aerotri)
 set(CPACK_PACKAGE_CONTACT "Aerotri developers <dev@aerotri.local>")
@@ -46,3 +53,4 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "proj-data")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 include(CPack)
+

@@ -33,3 +33,20 @@ function(aerotri_add_gtest name)
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
+
+# aerotri_sanitizer_set(TEST...): the tests the sanitizer build runs (README: ctest -L sanitize).
+# Adds the label "sanitize" and makes target aerotri_sanitize_tests build their executables
+# (a test of an aerotri_add_gtest executable has its target's name), so that build builds only
+# what it runs. Call in the folder that registered the tests.
+function(aerotri_sanitizer_set)
+  if(NOT TARGET aerotri_sanitize_tests)
+    add_custom_target(aerotri_sanitize_tests)
+    add_dependencies(aerotri_sanitize_tests aerotri-cli)
+  endif()
+  foreach(t ${ARGN})
+    set_property(TEST ${t} APPEND PROPERTY LABELS sanitize)
+    if(TARGET ${t})
+      add_dependencies(aerotri_sanitize_tests ${t})
+    endif()
+  endforeach()
+endfunction()

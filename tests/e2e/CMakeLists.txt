@@ -23,3 +23,10 @@ if(TARGET aerotri_synth)
                     LINK aerotri_pipeline aerotri_synth nlohmann_json::nlohmann_json LABELS e2e
                          TIMEOUT 900)
 endif()
+# The reduced e2e set of the sanitizer build (labels only; keep this last): the CLI pipeline on
+# small surveys. The accuracy, recovery and real-block tests take too long under ASan.
+foreach(t test_e2e_pipeline)
+  if(TEST ${t})
+    aerotri_sanitizer_set(${t})
+  endif()
+endforeach()

@@ -8,3 +8,6 @@ foreach(module project store dem selection features matching sfm adjust pipeline
     include(${CMAKE_CURRENT_SOURCE_DIR}/${module}.cmake)
   endif()
 endforeach()
+# The sanitizer build runs every unit test (labels only; keep this last).
+get_property(AEROTRI_UNIT_TESTS DIRECTORY PROPERTY TESTS)
+aerotri_sanitizer_set(${AEROTRI_UNIT_TESTS})
