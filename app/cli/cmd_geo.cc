@@ -4,6 +4,10 @@
 // CRS arguments are anything geo::NormalizeCrs reads (EPSG codes, PROJ strings with or without
 // +type=crs, WKT1/ESRI/WKT2, the path of a .prj/.wkt file, shorthands). Which CRS PROJ
 // understood goes to stderr ("geo: from ..."), so stdout stays the one line "A' B' C'".
+// Heights: a 2D CRS's heights are WGS 84 ellipsoidal (geo::CrsTransform), so "--from egm96
+// --to utm" adds the geoid undulation; stderr says which height each side has ("geo: height:
+// EGM96 height -> WGS 84 ellipsoidal height (2D CRS)"). A point far outside a CRS's area of use
+// (or its projection's domain) is an error (exit 1); a little outside, a warning on stderr.
 
 #include <cstdio>
 
@@ -54,7 +58,10 @@ int RunGeo(const Argv& argv, Progress&) {
   const geo::CrsInfo to = geo::DescribeCrs(to_def);
   LogInfo("geo: from " + from.summary);
   LogInfo("geo: to " + to.summary);
-  const Eigen::Vector3d r = geo::CrsTransform(from.definition, to.definition).Apply(p);
+  LogInfo("geo: height: " + from.heights + " -> " + to.heights);
+  std::string warning;
+  const Eigen::Vector3d r = geo::CrsTransform(from.definition, to.definition).Apply(p, &warning);
+  if (!warning.empty()) LogWarning("geo: " + warning);
   if (to.kind == geo::CrsKind::kGeographic)
     std::printf("%.9f %.9f %.4f\n", r.y(), r.x(), r.z());
   else

@@ -2,10 +2,13 @@
 
 #include <proj.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -117,6 +120,24 @@ std::string NameOf(PJ* obj) {
   return n ? n : "";
 }
 
+// The horizontal part of a CRS: the first member of a compound CRS, the base of a bound CRS.
+PjPtr HorizontalOf(PJ_CONTEXT* ctx, PJ* crs) {
+  PjPtr h(proj_get_type(crs) == PJ_TYPE_COMPOUND_CRS ? proj_crs_get_sub_crs(ctx, crs, 0)
+                                                     : proj_clone(ctx, crs));
+  if (h && proj_get_type(h.get()) == PJ_TYPE_BOUND_CRS) h.reset(proj_get_source_crs(ctx, h.get()));
+  return h;
+}
+
+// A 2D CRS (geographic 2D, projected 2D, or a bound CRS of one) has no height axis: Aerotri
+// reads its heights as WGS 84 ellipsoidal heights (DESIGN.md §3).
+bool Is2D(PJ_CONTEXT* ctx, PJ* crs) {
+  if (proj_get_type(crs) == PJ_TYPE_COMPOUND_CRS) return false;
+  PjPtr h = HorizontalOf(ctx, crs);
+  if (!h) return false;
+  PjPtr cs(proj_crs_get_coordinate_system(ctx, h.get()));
+  return cs && proj_cs_get_axis_count(ctx, cs.get()) == 2;
+}
+
 // Kind, projection method, datum and vertical CRS of a (compound, bound) CRS.
 std::string Summary(PJ_CONTEXT* ctx, PJ* crs, const CrsInfo& info) {
   std::vector<std::string> parts;
@@ -155,7 +176,11 @@ std::string Summary(PJ_CONTEXT* ctx, PJ* crs, const CrsInfo& info) {
   }
   PjPtr datum(proj_crs_get_datum_forced(ctx, h));
   if (datum && !NameOf(datum.get()).empty()) parts.push_back("datum " + NameOf(datum.get()));
-  if (vertical) parts.push_back("heights " + NameOf(vertical.get()));
+  if (vertical)
+    parts.push_back("heights " + NameOf(vertical.get()));
+  else if (info.kind == CrsKind::kGeographic || info.kind == CrsKind::kProjected)
+    parts.push_back(Is2D(ctx, crs) ? "2D: heights read as WGS 84 ellipsoidal"
+                                   : "ellipsoidal heights");
   std::string s = info.name.empty() || info.name == "unknown" ? "unnamed CRS" : info.name;
   std::string details;
   for (const auto& p : parts) details += (details.empty() ? "" : ", ") + p;
@@ -248,35 +273,192 @@ CrsInfo DescribeCrs(const std::string& definition) {
                       type == PJ_TYPE_GEOCENTRIC_CRS;
   info.id = IdOf(ctx.get(), crs.get());
   info.summary = Summary(ctx.get(), crs.get(), info);
+  if (type == PJ_TYPE_COMPOUND_CRS) {
+    PjPtr vertical(proj_crs_get_sub_crs(ctx.get(), crs.get(), 1));
+    info.heights = NameOf(vertical.get());
+  } else if (info.kind == CrsKind::kGeocentric) {
+    info.heights = "geocentric Z";
+  } else if (Is2D(ctx.get(), crs.get())) {
+    info.heights = "WGS 84 ellipsoidal height (2D CRS)";
+  } else {
+    info.heights = "ellipsoidal height";
+  }
   return info;
 }
+
+namespace {
+
+// How far outside its area of use a point may lie before the transformation is refused, in
+// degrees. Areas of use are administrative (a UTM zone is 6 degrees wide, a national grid ends
+// at the border); the projection formulas hold well beyond them, and blocks at a zone edge are
+// common, so a point a little outside is a warning. Far outside (the wrong zone, swapped
+// coordinates) PROJ returns numbers that mean nothing: an error.
+constexpr double kAreaMarginDeg = 3.0;
+
+// One side of a transformation: the CRS's area of use and the conversion of its coordinates to
+// longitude/latitude (for the area check).
+struct Side {
+  std::string definition;
+  std::string label;  // "EPSG:32632 (WGS 84 / UTM zone 32N)"
+  bool geographic = false;
+  bool geocentric = false;
+  bool has_area = false;
+  double west = -180, south = -90, east = 180, north = 90;
+  std::string area_name;
+  PjPtr to_lonlat;  // projected CRS -> its geographic CRS, lon/lat order (null otherwise)
+};
+
+std::string Deg(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string Coord(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+std::string PointText(const Eigen::Vector3d& p) {
+  return "point (" + Coord(p.x()) + ", " + Coord(p.y()) + ", " + Coord(p.z()) + ")";
+}
+
+// "6°E to 12°E, 0°N to 84°N"
+std::string AreaText(const Side& s) {
+  auto lon = [](double v) { return Deg(std::abs(v)) + (v < 0 ? "°W" : "°E"); };
+  auto lat = [](double v) { return Deg(std::abs(v)) + (v < 0 ? "°S" : "°N"); };
+  std::string name = s.area_name;
+  if (const size_t dot = name.find(". "); dot != std::string::npos) name.resize(dot);
+  if (name.size() > 100) name = name.substr(0, 97) + "...";
+  return lon(s.west) + " to " + lon(s.east) + ", " + lat(s.south) + " to " + lat(s.north) +
+         (name.empty() ? "" : ": " + name);
+}
+
+Side MakeSide(PJ_CONTEXT* ctx, PJ* crs, const std::string& definition) {
+  Side s;
+  s.definition = definition;
+  const std::string name = NameOf(crs);
+  s.label = "'" + definition + "'" +
+            (name.empty() || name == "unknown" || name == definition ? "" : " (" + name + ")");
+  const char* area_name = nullptr;
+  if (proj_get_area_of_use(ctx, crs, &s.west, &s.south, &s.east, &s.north, &area_name) &&
+      s.west > -1000 && s.south > -1000) {
+    s.area_name = area_name ? area_name : "";
+    // The whole world needs no check.
+    s.has_area = !(s.south <= -89.9 && s.north >= 89.9 &&
+                   ((s.west <= -179.9 && s.east >= 179.9) || s.east - s.west >= 359.9));
+  }
+  const CrsKind kind = KindOf(ctx, crs);
+  s.geographic = kind == CrsKind::kGeographic;
+  s.geocentric = kind == CrsKind::kGeocentric;
+  if (kind == CrsKind::kProjected) {
+    PjPtr h = HorizontalOf(ctx, crs);
+    PjPtr geog(h ? proj_crs_get_geodetic_crs(ctx, h.get()) : nullptr);
+    if (h && geog) {
+      PjPtr op(proj_create_crs_to_crs_from_pj(ctx, h.get(), geog.get(), nullptr, nullptr));
+      if (op) s.to_lonlat.reset(proj_normalize_for_visualization(ctx, op.get()));
+    }
+  }
+  return s;
+}
+
+// Degrees by which `v` lies outside [lo, hi] (0 inside).
+double Outside(double v, double lo, double hi) {
+  return v < lo ? lo - v : v > hi ? v - hi : 0.0;
+}
+
+// Degrees by which longitude `lon` lies outside [west, east] (which may cross the antimeridian).
+double OutsideLon(double lon, double west, double east) {
+  lon = std::remainder(lon, 360.0);
+  if (west > east) east += 360.0;  // crosses the antimeridian
+  double best = 1e9;
+  for (double l : {lon - 360.0, lon, lon + 360.0}) best = std::min(best, Outside(l, west, east));
+  return best;
+}
+
+}  // namespace
 
 struct CrsTransform::Impl {
   std::string from, to;
   CtxPtr ctx;
-  PjPtr op;
-  bool may_use_ballpark = true;  // some candidate operation is only a ballpark transformation
+  // The operation, or two of them through EPSG:4979 (see the constructor).
+  struct Step {
+    PjPtr op;
+    bool may_use_ballpark = true;  // some candidate operation is only a ballpark transformation
+  };
+  std::vector<Step> steps;
+  Side from_side, to_side;
 
-  Eigen::Vector3d Run(const Eigen::Vector3d& p, PJ_DIRECTION dir) const {
-    if (!p.allFinite()) throw InputError(Location{"", 0, "coordinate"}, "not a finite number");
-    PJ_COORD c = proj_coord(p.x(), p.y(), p.z(), HUGE_VAL);
-    proj_errno_reset(op.get());
-    PJ_COORD r = proj_trans(op.get(), dir, c);
+  // Longitude/latitude of `p` in the CRS of side `s`; throws InputError if `p` lies outside the
+  // domain of the CRS's projection (its inverse projection does not come back to `p`).
+  std::optional<Eigen::Vector2d> LonLat(const Side& s, const Eigen::Vector3d& p) const {
+    if (s.geographic) {
+      if (std::abs(p.y()) > 90.0 || std::abs(p.x()) > 540.0)
+        throw InputError(
+            Location{"", 0, PointText(p)},
+            "not a longitude/latitude of " + s.label + ": latitude " + Coord(p.y()) +
+                (std::abs(p.y()) > 90.0 ? " is beyond ±90°"
+                                        : ", longitude " + Coord(p.x()) + " is beyond ±540°"));
+      return Eigen::Vector2d(p.x(), p.y());
+    }
+    if (!s.to_lonlat) return std::nullopt;
+    PJ* op = s.to_lonlat.get();
+    proj_errno_reset(op);
+    const PJ_COORD ll = proj_trans(op, PJ_FWD, proj_coord(p.x(), p.y(), 0.0, HUGE_VAL));
+    bool ok = proj_errno(op) == 0 && std::isfinite(ll.xy.x) && std::isfinite(ll.xy.y);
+    if (ok) {
+      // A point outside the projection's domain comes back elsewhere: Web Mercator's
+      // y = 1e10 m is latitude 90°, x = 1e10 m wraps around the world 250 times.
+      const PJ_COORD back = proj_trans(op, PJ_INV, ll);
+      const double tolerance = 1e-2 + 1e-9 * p.head<2>().norm();
+      ok = proj_errno(op) == 0 && std::abs(back.xy.x - p.x()) <= tolerance &&
+           std::abs(back.xy.y - p.y()) <= tolerance;
+    }
+    if (!ok)
+      throw InputError(Location{"", 0, PointText(p)},
+                       "outside the domain of the map projection of " + s.label +
+                           " (it maps to no longitude/latitude or to one that does not map back "
+                           "to it); check the coordinates and the CRS");
+    return Eigen::Vector2d(ll.xy.x, ll.xy.y);
+  }
+
+  // Checks lon/lat against the area of use of `s`: an error far outside, a warning near.
+  static void CheckArea(const Side& s, const Eigen::Vector3d& p, const Eigen::Vector2d& ll,
+                        std::string* warning) {
+    if (!s.has_area) return;
+    const double off =
+        std::max(OutsideLon(ll.x(), s.west, s.east), Outside(ll.y(), s.south, s.north));
+    if (off <= 0.0) return;
+    const std::string what = "at longitude " + Deg(ll.x()) + "°, latitude " + Deg(ll.y()) + "°, " +
+                             Deg(off) + "° outside the area of use of " + s.label + " (" +
+                             AreaText(s) + ")";
+    if (off > kAreaMarginDeg)
+      throw InputError(Location{"", 0, PointText(p)},
+                       what +
+                           "; PROJ's numbers that far out mean nothing: check the CRS (UTM "
+                           "zone, hemisphere) and the order of the coordinates");
+    if (warning && warning->empty())
+      *warning = PointText(p) + ": " + what + "; within " + Deg(kAreaMarginDeg) +
+                 "°, the projection still holds, but check that this CRS is the intended one";
+  }
+
+  Eigen::Vector3d RunStep(const Step& step, const Eigen::Vector3d& p, PJ_DIRECTION dir) const {
     const auto& [from_crs, to_crs] = dir == PJ_FWD ? std::pair(from, to) : std::pair(to, from);
-    if (proj_errno(op.get()) != 0 || !std::isfinite(r.xyz.x) || !std::isfinite(r.xyz.y) ||
+    PJ_COORD c = proj_coord(p.x(), p.y(), p.z(), HUGE_VAL);
+    proj_errno_reset(step.op.get());
+    PJ_COORD r = proj_trans(step.op.get(), dir, c);
+    if (proj_errno(step.op.get()) != 0 || !std::isfinite(r.xyz.x) || !std::isfinite(r.xyz.y) ||
         !std::isfinite(r.xyz.z)) {
-      throw InputError(
-          Location{"", 0,
-                   "point (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " +
-                       std::to_string(p.z()) + ")"},
-          "cannot transform from " + from_crs + " to " + to_crs + ": " + LastError(ctx.get()));
+      throw InputError(Location{"", 0, PointText(p)}, "cannot transform from " + from_crs + " to " +
+                                                          to_crs + ": " + LastError(ctx.get()));
     }
     // Reject ballpark operations (e.g. a geoid grid is missing): PROJ would otherwise return a
     // result that silently ignores the vertical datum or the datum shift. Asking PROJ which
     // operation it used clones it (~100 us), so this is skipped when no candidate is ballpark.
-    if (!may_use_ballpark) return {r.xyz.x, r.xyz.y, r.xyz.z};
-    PjPtr used(proj_trans_get_last_used_operation(op.get()));
-    PJ* check = used ? used.get() : op.get();
+    if (!step.may_use_ballpark) return {r.xyz.x, r.xyz.y, r.xyz.z};
+    PjPtr used(proj_trans_get_last_used_operation(step.op.get()));
+    PJ* check = used ? used.get() : step.op.get();
     if (proj_coordoperation_has_ballpark_transformation(ctx.get(), check)) {
       throw InputError(Location{"", 0, "CRS '" + from_crs + "' -> '" + to_crs + "'"},
                        "PROJ has only an approximate (ballpark) transformation between these "
@@ -285,6 +467,39 @@ struct CrsTransform::Impl {
     }
     return {r.xyz.x, r.xyz.y, r.xyz.z};
   }
+
+  Eigen::Vector3d Run(const Eigen::Vector3d& p, PJ_DIRECTION dir, std::string* warning) const {
+    const Side& in = dir == PJ_FWD ? from_side : to_side;
+    const Side& out = dir == PJ_FWD ? to_side : from_side;
+    if (!p.allFinite())
+      throw InputError(Location{"", 0, PointText(p) + " in " + in.label}, "not a finite number");
+    // Area of use of both CRS, judged at the input's longitude/latitude (datum differences of
+    // a few hundred metres do not matter against a margin of degrees).
+    if (const auto ll = LonLat(in, p)) {
+      CheckArea(in, p, *ll, warning);
+      CheckArea(out, p, *ll, warning);
+    }
+    Eigen::Vector3d q = p;
+    if (dir == PJ_FWD)
+      for (const Step& s : steps) q = RunStep(s, q, dir);
+    else
+      for (auto s = steps.rbegin(); s != steps.rend(); ++s) q = RunStep(*s, q, dir);
+    return q;
+  }
+
+  Step MakeStep(PJ* src, PJ* dst, const std::string& src_def, const std::string& dst_def) {
+    Step step;
+    PjPtr op(proj_create_crs_to_crs_from_pj(ctx.get(), src, dst, nullptr, nullptr));
+    if (!op)
+      throw InputError(Location{"", 0, "CRS '" + src_def + "' -> '" + dst_def + "'"},
+                       "no coordinate transformation available: " + LastError(ctx.get()));
+    step.may_use_ballpark = AnyBallparkCandidate(ctx.get(), src, dst);
+    step.op.reset(proj_normalize_for_visualization(ctx.get(), op.get()));
+    if (!step.op)
+      throw InputError(Location{"", 0, "CRS '" + src_def + "' -> '" + dst_def + "'"},
+                       "cannot normalise axis order: " + LastError(ctx.get()));
+    return step;
+  }
 };
 
 CrsTransform::CrsTransform(const std::string& from, const std::string& to)
@@ -292,29 +507,36 @@ CrsTransform::CrsTransform(const std::string& from, const std::string& to)
   impl_->from = ExpandCrsShorthand(from);
   impl_->to = ExpandCrsShorthand(to);
   impl_->ctx = NewContext();
-  PjPtr src = CreateCrs(impl_->ctx.get(), impl_->from);
-  PjPtr dst = CreateCrs(impl_->ctx.get(), impl_->to);
-  PjPtr op(
-      proj_create_crs_to_crs_from_pj(impl_->ctx.get(), src.get(), dst.get(), nullptr, nullptr));
-  if (!op)
-    throw InputError(Location{"", 0, "CRS '" + impl_->from + "' -> '" + impl_->to + "'"},
-                     "no coordinate transformation available: " + LastError(impl_->ctx.get()));
-  impl_->may_use_ballpark = AnyBallparkCandidate(impl_->ctx.get(), src.get(), dst.get());
-  impl_->op.reset(proj_normalize_for_visualization(impl_->ctx.get(), op.get()));
-  if (!impl_->op)
-    throw InputError(Location{"", 0, "CRS '" + impl_->from + "' -> '" + impl_->to + "'"},
-                     "cannot normalise axis order: " + LastError(impl_->ctx.get()));
+  PJ_CONTEXT* ctx = impl_->ctx.get();
+  PjPtr src = CreateCrs(ctx, impl_->from);
+  PjPtr dst = CreateCrs(ctx, impl_->to);
+  impl_->from_side = MakeSide(ctx, src.get(), impl_->from);
+  impl_->to_side = MakeSide(ctx, dst.get(), impl_->to);
+  // PROJ drops the vertical part when one side is 2D: EPSG:4326+5773 -> EPSG:32632 returns the
+  // EGM96 height unchanged, and EPSG:32632 -> EPSG:4326+5773 returns the ellipsoidal height as
+  // EGM96. Aerotri reads the heights of a 2D CRS as WGS 84 ellipsoidal (DESIGN.md §3), so
+  // between a 2D and a 3D CRS the transformation goes through EPSG:4979: 2D <-> EPSG:4979 keeps
+  // the height, EPSG:4979 <-> 3D applies the vertical datum (geoid) or the 3D datum shift.
+  const bool hop =
+      Is2D(ctx, src.get()) != Is2D(ctx, dst.get()) && impl_->from != kWgs84 && impl_->to != kWgs84;
+  if (hop) {
+    PjPtr wgs84 = CreateCrs(ctx, kWgs84);
+    impl_->steps.push_back(impl_->MakeStep(src.get(), wgs84.get(), impl_->from, kWgs84));
+    impl_->steps.push_back(impl_->MakeStep(wgs84.get(), dst.get(), kWgs84, impl_->to));
+  } else {
+    impl_->steps.push_back(impl_->MakeStep(src.get(), dst.get(), impl_->from, impl_->to));
+  }
 }
 
 CrsTransform::~CrsTransform() = default;
 CrsTransform::CrsTransform(CrsTransform&&) noexcept = default;
 CrsTransform& CrsTransform::operator=(CrsTransform&&) noexcept = default;
 
-Eigen::Vector3d CrsTransform::Apply(const Eigen::Vector3d& p) const {
-  return impl_->Run(p, PJ_FWD);
+Eigen::Vector3d CrsTransform::Apply(const Eigen::Vector3d& p, std::string* warning) const {
+  return impl_->Run(p, PJ_FWD, warning);
 }
-Eigen::Vector3d CrsTransform::ApplyInverse(const Eigen::Vector3d& p) const {
-  return impl_->Run(p, PJ_INV);
+Eigen::Vector3d CrsTransform::ApplyInverse(const Eigen::Vector3d& p, std::string* warning) const {
+  return impl_->Run(p, PJ_INV, warning);
 }
 const std::string& CrsTransform::from() const {
   return impl_->from;

@@ -51,12 +51,30 @@ struct CrsInfo {
   std::string summary;
   CrsKind kind = CrsKind::kOther;
   bool has_vertical = false;  // compound CRS or 3D geographic/geocentric
+  // What the third coordinate is: "EGM96 height" (a compound CRS's vertical CRS), "ellipsoidal
+  // height" (3D geographic or projected), "WGS 84 ellipsoidal height (2D CRS)" or "geocentric Z".
+  std::string heights;
 };
 
 // Parses and describes a CRS. Throws InputError naming the definition if PROJ rejects it.
 CrsInfo DescribeCrs(const std::string& crs);
 
 // A transformation between two CRS. Not thread-safe (owns a PROJ context): use one per thread.
+//
+// Heights: a 2D CRS (EPSG:32633, EPSG:4326, a PROJ string) has no height axis; its heights are
+// WGS 84 ellipsoidal heights (DESIGN.md §3). Between a 2D and a 3D CRS (a compound CRS such as
+// EPSG:32633+5773 or egm96, or a 3D geographic/geocentric CRS) the transformation goes through
+// EPSG:4979, so the vertical datum is applied in both directions: egm96 -> EPSG:32632 at
+// 47°N 11°E adds the EGM96 undulation N = +49.61 m, EPSG:32632 -> egm96 subtracts it. (PROJ
+// alone keeps the height unchanged whenever one side is 2D.)
+//
+// Area of use: every point is checked against both CRS's areas of use (proj_get_area_of_use)
+// at its longitude/latitude, and a projected input must lie in the domain of its projection
+// (its inverse maps back to it). Farther than kAreaMarginDeg (3°) outside an area, or outside
+// the domain, Apply throws InputError naming the point, the CRS and its area; a point up to 3°
+// outside (a block a little over a UTM zone's edge) is transformed and, when `warning` is given
+// and empty, gets a message there. Costs two extra proj_trans calls per point for a projected
+// input (a few microseconds), none for a geographic one.
 class CrsTransform {
  public:
   // Throws InputError naming the CRS if either is unknown or no transformation exists.
@@ -65,11 +83,13 @@ class CrsTransform {
   CrsTransform(CrsTransform&&) noexcept;
   CrsTransform& operator=(CrsTransform&&) noexcept;
 
-  // Transforms one point (GIS order). Throws InputError if the point is outside the domain of
-  // the transformation or only a ballpark transformation is available.
-  Eigen::Vector3d Apply(const Eigen::Vector3d& p) const;
+  // Transforms one point (GIS order). Throws InputError if the point is not finite, outside
+  // the areas of use (see above) or the domain of the transformation, or only a ballpark
+  // transformation is available. The InputError's item is the point; callers add the file
+  // and the item it belongs to.
+  Eigen::Vector3d Apply(const Eigen::Vector3d& p, std::string* warning = nullptr) const;
   // Inverse direction (to -> from).
-  Eigen::Vector3d ApplyInverse(const Eigen::Vector3d& p) const;
+  Eigen::Vector3d ApplyInverse(const Eigen::Vector3d& p, std::string* warning = nullptr) const;
 
   const std::string& from() const;
   const std::string& to() const;

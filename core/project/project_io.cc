@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "core/project/project.h"
+#include "core/util/atomic_file.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
 
@@ -559,48 +560,8 @@ ordered_json ProjectToJson(const Project& p, const fs::path& dir) {
 void SaveProject(const Project& project, const fs::path& path) {
   const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   const std::string text = ProjectToJson(project, dir).dump(2) + "\n";
-  const Location where{path.string(), 0, ""};
-  auto fail = [&](const std::string& what) {
-    throw InputError(where, "cannot save project: " + what + ": " + std::strerror(errno));
-  };
-
-  // Temporary file in the same folder, so the rename is atomic (same file system).
-  std::string tmp = (dir / ("." + path.filename().string() + ".tmp-XXXXXX")).string();
-  const int fd = ::mkstemp(tmp.data());
-  if (fd < 0) fail("cannot create a temporary file in " + dir.string());
-  size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int saved = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      errno = saved;
-      fail("write failed");
-    }
-    written += static_cast<size_t>(n);
-  }
-  // mkstemp creates 0600; a project file is an ordinary document.
-  ::fchmod(fd, 0644);
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    const int saved = errno;
-    ::unlink(tmp.c_str());
-    errno = saved;
-    fail("fsync/close failed");
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int saved = errno;
-    ::unlink(tmp.c_str());
-    errno = saved;
-    fail("rename failed");
-  }
-  // Make the rename itself durable.
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  // Temporary file in the same folder, fsync, rename, fsync of the folder (atomic_file.h).
+  WriteFileAtomically(path, text);
 }
 
 }  // namespace aerotri
