@@ -54,3 +54,11 @@ set(CPACK_DEBIAN_PACKAGE_DEPENDS "proj-data")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 include(CPack)
 
+# ctest package_deb (label "package"): cpack, extract the .deb into an empty root, run the
+# installed aerotri-cli version and demo (packaging/test_package.sh). Not in sanitizer builds
+# (their binaries need the sanitizer runtime).
+if(AEROTRI_BUILD_TESTS AND NOT AEROTRI_SANITIZE)
+  add_test(NAME package_deb COMMAND ${PROJECT_SOURCE_DIR}/packaging/test_package.sh
+                                    ${PROJECT_BINARY_DIR} ${PROJECT_VERSION} 0.05)
+  set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 900)
+endif()

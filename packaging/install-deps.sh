@@ -12,6 +12,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev googletest
   xvfb xauth libgl1-mesa-dri
   colmap  # tests only: e2e checks that COLMAP reads and re-projects the exported model
+  dpkg-dev file appstream  # the .deb: cpack's dpkg-shlibdeps, ctest package_deb's checks
+  clang libclang-rt-14-dev  # the sanitizer/fuzz build (README): ASan, UBSan, libFuzzer
 )
 
 SUDO=""
