@@ -4,8 +4,10 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 
 #include "core/camera/attitude.h"
+#include "core/project/json_text.h"
 #include "core/util/error.h"
 
 namespace aerotri::pipeline {
@@ -45,14 +47,21 @@ Eigen::Vector3d Vec3(const nlohmann::json& j, const std::string& file, const std
 
 Truth LoadTruth(const std::filesystem::path& file, const geo::Georeference& georef) {
   const std::string f = file.string();
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(Location{f, 0, ""}, "cannot open the truth file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(Location{f, 0, ""}, std::string("not valid JSON: ") + e.what());
-  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(Location{f, 0, ""}, "cannot read the truth file");
+  // Bad syntax and numbers beyond a double (1e400) name the line, column and item.
+  const nlohmann::json j = json_text::ParseJsonText(text.str(), f);
+  // Map -> ENU; a point the CRS cannot take (outside its area of use) names the item.
+  auto to_enu = [&](const Eigen::Vector3d& map, const std::string& item) {
+    try {
+      return georef.MapToEnu(map);
+    } catch (const InputError& e) {
+      throw InputError(Location{f, 0, item}, e.what());
+    }
+  };
   Truth t;
   t.file = file;
   if (!j.is_object() || !j.contains("cameras") || !j["cameras"].is_array())
@@ -68,7 +77,7 @@ Truth LoadTruth(const std::filesystem::path& file, const geo::Georeference& geor
                             Number(c, "kappa", f, item)};
     TruthCamera tc;
     tc.name = c["name"].get<std::string>();
-    tc.pose.C = georef.MapToEnu(map);
+    tc.pose.C = to_enu(map, item);
     tc.pose.R_cam_from_world = CameraRotationFromOpk(opk, georef.R_enu_from_grid(map));
     t.cameras.push_back(tc);
   }
@@ -83,8 +92,8 @@ Truth LoadTruth(const std::filesystem::path& file, const geo::Georeference& geor
         tp.id = std::to_string(p["id"].get<long long>());
       else
         throw InputError(Location{f, 0, item + ".id"}, "missing");
-      tp.X = georef.MapToEnu(
-          {Number(p, "x", f, item), Number(p, "y", f, item), Number(p, "z", f, item)});
+      tp.X =
+          to_enu({Number(p, "x", f, item), Number(p, "y", f, item), Number(p, "z", f, item)}, item);
       t.points.push_back(tp);
     }
   if (j.contains("gsd_m") && j["gsd_m"].is_number()) t.gsd_m = j["gsd_m"].get<double>();

@@ -13,6 +13,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/project/json_text.h"
 #include "core/project/project.h"
 #include "core/util/atomic_file.h"
 #include "core/util/error.h"
@@ -361,11 +362,6 @@ int ReplaceNonFiniteTokens(std::string& text) {
   return replaced;
 }
 
-int LineOfByte(const std::string& text, size_t byte) {
-  byte = std::min(byte, text.size());
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + byte, '\n'));
-}
-
 // ---- writing ----
 
 ordered_json Num(double v) {
@@ -398,13 +394,8 @@ Project ParseProject(const std::string& original, const fs::path& file) {
   if (const int n = ReplaceNonFiniteTokens(text); n > 0)
     LogWarning(ctx.file + ": " + std::to_string(n) +
                " NaN/Infinity value(s), which JSON does not allow, read as null");
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(Location{ctx.file, LineOfByte(text, e.byte), ""},
-                     std::string("not valid JSON: ") + e.what());
-  }
+  // Bad syntax and numbers beyond a double (1e400) name the line, column and item.
+  const json root = json_text::ParseJsonText(text, ctx.file);
   if (!root.is_object())
     throw InputError(Location{ctx.file, 0, ""},
                      std::string("a project file is a JSON object, got ") + TypeName(root));

@@ -9,3 +9,7 @@ aerotri_add_gtest(test_project_validation SOURCES test_project_validation.cc
 aerotri_add_gtest(test_project_cli SOURCES test_project_cli.cc
   LINK aerotri_project aerotri::opencv aerotri::exiv2 GDAL::GDAL LABELS unit)
 add_dependencies(test_project_cli aerotri-cli)
+# JSON inputs (project.json, truth.json): errors with file, line, column and item; one case
+# through the real aerotri-cli binary.
+aerotri_add_gtest(test_json_inputs SOURCES test_json_inputs.cc LINK aerotri_pipeline LABELS unit)
+add_dependencies(test_json_inputs aerotri-cli)
