@@ -2747,6 +2747,11 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <translation>DGM</translation>
     </message>
     <message>
+        <location filename="../app/gui/scene_tab.cc"/>
+        <source>the 3D view cannot show the DEM: %1</source>
+        <translation>die 3D-Ansicht kann das DGM nicht zeigen: %1</translation>
+    </message>
+    <message>
         <location filename="../app/gui/scene_tab.cc" line="80"/>
         <source>Cameras</source>
         <translation>Kameras</translation>
@@ -3045,6 +3050,16 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <location filename="../app/gui/main.cc" line="58"/>
         <source>Window size for screenshots, WIDTHxHEIGHT.</source>
         <translation>Fenstergröße für Bildschirmfotos, BREITExHÖHE.</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cc"/>
+        <source>--size %1x%2 is larger than the maximum %3x%3; using %4x%5</source>
+        <translation>--size %1x%2 ist größer als das Maximum %3x%3; verwendet wird %4x%5</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cc"/>
+        <source>--size &apos;%1&apos; is not a window size: give WIDTHxHEIGHT in pixels, both at least 1, e.g. 1600x1000</source>
+        <translation>--size &apos;%1&apos; ist keine Fenstergröße: geben Sie BREITExHÖHE in Pixeln an, beide mindestens 1, z. B. 1600x1000</translation>
     </message>
 </context>
 </TS>

@@ -145,14 +145,14 @@ std::shared_ptr<ImagePyramid> ImagePyramid::Open(const fs::path& source, const f
       const auto bytes = fs::file_size(abs_source, ec);
       std::string why;
       if (ec)
-        why = "cannot read the file: " + ec.message();
+        why = ec.message();
       else if (bytes == 0)
         why = "the file is empty (0 bytes)";
       else
         why = "not a raster GDAL understands";
       const std::string gdal = CPLGetLastErrorMsg();
-      if (!ec && bytes > 0 && !gdal.empty()) why += ": " + gdal;
-      throw InputError(Location{source.string(), 0, {}}, "cannot read image (" + why + ")");
+      if (!ec && bytes > 0 && !gdal.empty()) why += " (GDAL: " + gdal + ")";
+      throw InputError(Location{source.string(), 0, {}}, "cannot read image: " + why);
     }
   }
   fs::create_directories(cache_dir, ec);

@@ -19,6 +19,12 @@
 namespace aerotri::gui {
 namespace {
 
+// A name from the command line in a message: at most 80 characters (a 100 kB --image argument
+// must not flood the terminal).
+QString Elide(const QString& name) {
+  return name.size() <= 80 ? name : name.left(77) + QStringLiteral("...");
+}
+
 void Fail(int code, const QString& message) {
   std::fprintf(stderr, "aerotri: %s\n", message.toLocal8Bit().constData());
   QCoreApplication::exit(code);
@@ -83,13 +89,13 @@ void StartAutomation(MainWindow* w, const AutomationOptions& o) {
   w->SetInteractive(false);
   QTimer::singleShot(0, w, [w, o] {
     if (!w->OpenProject(o.project, /*ask=*/false)) {
-      Fail(1, QStringLiteral("cannot open project %1").arg(o.project));
+      Fail(1, QStringLiteral("cannot open project %1").arg(Elide(o.project)));
       return;
     }
     if (!w->ShowView(o.view.isEmpty() ? QStringLiteral("image") : o.view)) {
       Fail(1, QStringLiteral("unknown view '%1' (image, scene, points, graph|adjacency, pair, "
                              "adjustment)")
-                  .arg(o.view));
+                  .arg(Elide(o.view)));
       return;
     }
     Document* doc = w->document();
@@ -97,7 +103,7 @@ void StartAutomation(MainWindow* w, const AutomationOptions& o) {
     const std::string point = o.point.toStdString();
     if (!point.empty()) {
       if (!doc->project().FindControlPoint(point)) {
-        Fail(1, QStringLiteral("unknown control point '%1'").arg(o.point));
+        Fail(1, QStringLiteral("unknown control point '%1'").arg(Elide(o.point)));
         return;
       }
       tab->SetCurrentPoint(point);
@@ -113,7 +119,7 @@ void StartAutomation(MainWindow* w, const AutomationOptions& o) {
     if (image.empty() && !doc->project().images.empty()) image = doc->project().images.front().name;
     if (!image.empty()) {
       if (!doc->project().FindImage(image)) {
-        Fail(1, QStringLiteral("unknown image '%1'").arg(QString::fromStdString(image)));
+        Fail(1, QStringLiteral("unknown image '%1'").arg(Elide(QString::fromStdString(image))));
         return;
       }
       tab->OpenImage(image);

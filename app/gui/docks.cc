@@ -142,15 +142,21 @@ ProblemsList::ProblemsList(Document* doc, QWidget* parent) : QTreeWidget(parent)
     if (i >= 0 && i < static_cast<int>(problems_.size()))
       emit navigate({problems_[i].kind, problems_[i].id});
   });
-  connect(doc_, &Document::imageReadResult, this,
-          [this](const QString& image, const QString& reason) {
-            if (unreadable_project_ != doc_->filePath()) unreadable_.clear();
-            unreadable_project_ = doc_->filePath();
-            const std::string name = image.toStdString();
-            const bool changed = reason.isEmpty() ? unreadable_.erase(name) > 0
-                                                  : unreadable_[name] != reason.toStdString();
-            if (!reason.isEmpty()) unreadable_[name] = reason.toStdString();
-            if (changed) Refresh();
+  auto same_project = [this] {
+    if (unreadable_project_ != doc_->filePath()) unreadable_.clear();
+    unreadable_project_ = doc_->filePath();
+  };
+  connect(doc_, &Document::fileUnreadable, this, [this, same_project](const Problem& p) {
+    same_project();
+    Problem& entry = unreadable_[{p.kind, p.id}];
+    if (entry.message == p.message) return;
+    entry = p;
+    Refresh();
+  });
+  connect(doc_, &Document::fileReadable, this,
+          [this, same_project](const std::string& kind, const std::string& id) {
+            same_project();
+            if (unreadable_.erase({kind, id})) Refresh();
           });
   connect(doc_, &Document::fileChanged, this, [this] {
     // A new or reopened file: its image files have not been checked yet.
@@ -194,20 +200,13 @@ void ProblemsList::Refresh() {
     problems_.push_back(p);
   }
   if (unreadable_project_ == doc_->filePath()) {
-    for (const auto& [image, reason] : unreadable_) {
-      if (!doc_->project().FindImage(image)) continue;
+    for (const auto& [key, problem] : unreadable_) {
+      if (key.first == "image" && !doc_->project().FindImage(key.second)) continue;
       // The file check may have found it already (an unreadable header).
       const bool known = std::any_of(problems_.begin(), problems_.end(), [&](const Problem& q) {
-        return q.kind == "image" && q.id == image && q.text == "unreadable: %1";
+        return q.kind == key.first && q.id == key.second && q.text == "unreadable: %1";
       });
-      if (known) continue;
-      Problem p;
-      p.kind = "image";
-      p.id = image;
-      p.text = "unreadable: %1";
-      p.args = {reason};
-      p.message = "unreadable: " + reason;
-      problems_.push_back(p);
+      if (!known) problems_.push_back(problem);
     }
   }
   clear();

@@ -8,6 +8,7 @@
 #include <QWidget>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/project/validation.h"
@@ -73,9 +74,9 @@ class ProblemsList : public QTreeWidget {
   Document* doc_;
   std::vector<Problem> problems_;
   std::vector<Problem> file_problems_;  // found only by the file checks
-  // Images a viewer could not read (Document::ReportImageRead), with GDAL's reason; kept until
-  // another project is opened or the image is read after all.
-  std::map<std::string, std::string> unreadable_;
+  // Files a viewer could not read (Document::ReportUnreadable) by (kind, id), with the reason;
+  // kept until another project is opened or the file is read after all.
+  std::map<std::pair<std::string, std::string>, Problem> unreadable_;
   QString unreadable_project_;  // the project they belong to
 };
 

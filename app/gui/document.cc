@@ -435,4 +435,18 @@ void Document::ReplaceProject(const Project& project, const QString& text) {
   undo_.push(new ProjectCommand(this, text, project_, project));
 }
 
+void Document::ReportImageRead(const std::string& image, const std::string& reason) {
+  if (reason.empty()) {
+    ReportReadable("image", image);
+    return;
+  }
+  Problem p;
+  p.kind = "image";
+  p.id = image;
+  p.text = "unreadable: %1";  // the template of ValidateProject's file check
+  p.args = {reason};
+  p.message = "unreadable: " + reason;
+  ReportUnreadable(p);
+}
+
 }  // namespace aerotri::gui

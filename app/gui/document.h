@@ -32,6 +32,7 @@
 #include "core/camera/pose.h"
 #include "core/geo/georeference.h"
 #include "core/project/project.h"
+#include "core/project/validation.h"
 
 namespace aerotri {
 namespace pipeline {
@@ -114,12 +115,16 @@ class Document : public QObject {
   // Number of images whose pose comes from the run.
   int AdjustedImageCount() const;
 
-  // A viewer found an image file it cannot read (empty, truncated, corrupt, not an image):
-  // `reason` says why; an empty reason means the file has been read after all. The problems
-  // dock lists the unreadable ones.
-  void ReportImageRead(const std::string& image, const std::string& reason) {
-    emit imageReadResult(QString::fromStdString(image), QString::fromStdString(reason));
+  // A viewer could not read a file of the project (an image: empty, truncated, corrupt, not an
+  // image; the DEM): the problems dock lists `problem` (kind "image" or "dem", its id, message
+  // and template) until another project is opened or ReportReadable() says the file has been
+  // read after all.
+  void ReportUnreadable(const Problem& problem) { emit fileUnreadable(problem); }
+  void ReportReadable(const std::string& kind, const std::string& id) {
+    emit fileReadable(kind, id);
   }
+  // ReportUnreadable() for an image, with the reason from ImagePyramid::Open.
+  void ReportImageRead(const std::string& image, const std::string& reason);
 
   // ---- edits (each pushes one undoable command)
   void SetObservation(const std::string& point_id, const std::string& image, Eigen::Vector2d px);
@@ -139,7 +144,8 @@ class Document : public QObject {
   void changed();
   void fileChanged();  // path or modified state changed (window title)
   void runChanged();   // SetRun()
-  void imageReadResult(const QString& image, const QString& reason);  // ReportImageRead()
+  void fileUnreadable(const aerotri::Problem& problem);               // ReportUnreadable()
+  void fileReadable(const std::string& kind, const std::string& id);  // ReportReadable()
 
  private:
   void Reset(Project project, const QString& path);

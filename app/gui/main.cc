@@ -4,7 +4,9 @@
 #include <QCommandLineParser>
 #include <QLibraryInfo>
 #include <QLocale>
+#include <QRegularExpression>
 #include <QTranslator>
+#include <algorithm>
 #include <cstdio>
 
 #include "app/gui/automation.h"
@@ -14,6 +16,45 @@
 #include "widgets/scene_view.h"
 
 namespace {
+
+// Largest window side for --size. With a 3D view in the window, Qt composites the whole
+// backing store through OpenGL on every flush: 4096 x 4096 takes ~20 s and ~600 MB with Mesa's
+// software renderer, 8192 x 8192 did not finish in a minute, and 20000 x 20000 (1.6 GB per copy)
+// exceeds the texture size limit (GL_MAX_TEXTURE_SIZE, 16384 in llvmpipe) anyway.
+constexpr int kMaxWindowSide = 4096;
+
+// --size WIDTHxHEIGHT: positive integers, each clamped to kMaxWindowSide (with a message).
+// Returns false (message printed) when the text is not a size.
+bool ParseWindowSize(const QString& text, QSize* size) {
+  static const QRegularExpression re(QStringLiteral("^\\s*(\\d{1,9})\\s*[xX]\\s*(\\d{1,9})\\s*$"));
+  const QRegularExpressionMatch m = re.match(text);
+  const int w = m.hasMatch() ? m.captured(1).toInt() : 0;
+  const int h = m.hasMatch() ? m.captured(2).toInt() : 0;
+  if (w <= 0 || h <= 0) {
+    std::fprintf(stderr, "aerotri: %s\n",
+                 QApplication::translate("main",
+                                         "--size '%1' is not a window size: give WIDTHxHEIGHT in "
+                                         "pixels, both at least 1, e.g. 1600x1000")
+                     .arg(text.left(40))
+                     .toLocal8Bit()
+                     .constData());
+    return false;
+  }
+  *size = QSize(std::min(w, kMaxWindowSide), std::min(h, kMaxWindowSide));
+  if (size->width() != w || size->height() != h)
+    std::fprintf(stderr, "aerotri: %s\n",
+                 QApplication::translate("main",
+                                         "--size %1x%2 is larger than the maximum %3x%3; using "
+                                         "%4x%5")
+                     .arg(w)
+                     .arg(h)
+                     .arg(kMaxWindowSide)
+                     .arg(size->width())
+                     .arg(size->height())
+                     .toLocal8Bit()
+                     .constData());
+  return true;
+}
 
 // Qt's X11 and Wayland platforms abort inside QApplication (qFatal, SIGABRT) when there is no
 // display to connect to. Say what to do instead and exit 1. The offscreen platform cannot host
@@ -116,8 +157,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "aerotri: --screenshot needs --project\n");
       return 1;
     }
-    const QStringList wh = parser.value(size_opt).split(QLatin1Char('x'));
-    if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());
+    QSize size;
+    if (!ParseWindowSize(parser.value(size_opt), &size)) return 1;
+    window.resize(size);
     window.show();
     aerotri::gui::AutomationOptions o;
     o.project = project;

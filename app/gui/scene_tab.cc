@@ -205,11 +205,24 @@ void SceneTab::StartDemLoad() {
     DemResult r = dem_watcher_->result();
     dem_watcher_.release()->deleteLater();
     dem_key_ = r.key;  // on failure: do not retry until the project changes
+    const Project& project = doc_->project();
     if (!r.error.empty()) {
       LogWarning("DEM not shown: " + r.error);
       dem_.reset();
       surface_.reset();
+      if (project.dem) {
+        // A problem entry as well (a truncated DEM has a readable header, so the file check of
+        // the problems dock does not see it).
+        Problem problem;
+        problem.kind = "dem";
+        problem.id = project.dem->path;
+        problem.message = tr("the 3D view cannot show the DEM: %1")
+                              .arg(QString::fromStdString(r.error))
+                              .toStdString();  // translated here: no template
+        doc_->ReportUnreadable(problem);
+      }
     } else {
+      if (project.dem) doc_->ReportReadable("dem", project.dem->path);
       dem_ = r.grid;
       surface_ = r.surface;
     }

@@ -57,3 +57,32 @@ add_test(NAME gui_without_display
   COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM $<TARGET_FILE:aerotri> --help)
 set_tests_properties(gui_without_display PROPERTIES LABELS gui TIMEOUT 60
   PASS_REGULAR_EXPRESSION "no display to open the workstation on.*xvfb-run -a aerotri")
+
+# The GUI never hangs on bad input (issue 15): damaged images, DEM and workspace database, and
+# huge or invalid --size, on a small synthetic survey made once by the fixture.
+add_executable(corrupt_file corrupt_file.cc)
+target_link_libraries(corrupt_file PRIVATE aerotri_warnings)
+set(robust_dir ${AEROTRI_GUI_TEST_OUTPUT}/robust)
+set(robust_args -DAEROTRI=$<TARGET_FILE:aerotri> -DCLI=$<TARGET_FILE:aerotri-cli>
+    -DCORRUPT=$<TARGET_FILE:corrupt_file> -DXVFB_RUN=${XVFB_RUN} -DSURVEY=${robust_dir}/survey)
+add_test(NAME gui_robust_survey
+  COMMAND ${CMAKE_COMMAND} ${robust_args} -DCASE=survey -P ${CMAKE_CURRENT_SOURCE_DIR}/robustness_cli.cmake)
+set_tests_properties(gui_robust_survey PROPERTIES LABELS gui TIMEOUT 300
+  FIXTURES_SETUP gui_robust_survey)
+foreach(case image-empty image-text image-truncate image-garbage views-garbage
+             size-huge size-invalid dem-truncate dem-text workspace-text workspace-garbage)
+  add_test(NAME gui_robust_${case}
+    COMMAND ${CMAKE_COMMAND} ${robust_args} -DCASE=${case} -DOUT=${robust_dir}/${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/robustness_cli.cmake)
+  # Each aerotri run has 55 s (execute_process TIMEOUT: a hang fails the case); cases with
+  # several runs get that per run.
+  set(timeout 60)
+  if(case MATCHES "^(views|size-invalid|workspace)")
+    set(timeout 240)
+  elseif(case STREQUAL "size-huge")
+    set(timeout 120)
+  endif()
+  set_tests_properties(gui_robust_${case} PROPERTIES LABELS gui TIMEOUT ${timeout}
+    FIXTURES_REQUIRED gui_robust_survey
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
+endforeach()
