@@ -59,17 +59,27 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
   }
   progress.Report(0.0, "covariance");
   Block block = block_in;  // the builder needs mutable storage; values are not changed
-  internal::ProblemBuilder builder(block, options);
+  // Packed: Ceres's covariance orders the parameter blocks by address (problem_builder.h).
+  // The code below names blocks by their pointers into `block`; builder.packed() translates
+  // them for every Ceres call.
+  internal::ProblemBuilder builder(block, options, /*packed=*/true);
   ceres::Problem& problem = builder.problem();
 
-  // Sums and block lists below run in this fixed order (sensors, then cameras), never in
-  // address order: where the allocator put the copies' storage depends on the run's history.
+  // Sums, block lists and the orientation of off-diagonal covariance blocks follow this fixed
+  // order (sensors, cameras, mounting, GPS biases and drifts), never the address order: where
+  // the allocator put the copies' storage depends on the run's history, and Ceres lifts a
+  // block (a, b) of a manifold parameter (the sensors' SubsetManifold) to the ambient space
+  // with products that are not bitwise symmetric to those of (b, a).
   std::map<const double*, int> rank;
   for (const Sensor& s : block.sensors) rank.emplace(s.params.data(), int(rank.size()));
   for (const Camera& cam : block.cameras) {
     rank.emplace(cam.C.data(), int(rank.size()));
     rank.emplace(cam.angle_axis.data(), int(rank.size()));
   }
+  rank.emplace(block.mounting.lever_arm_gps_ins.data(), int(rank.size()));
+  rank.emplace(block.mounting.boresight_deg.data(), int(rank.size()));
+  for (const Eigen::Vector3d& b : block.gps_bias) rank.emplace(b.data(), int(rank.size()));
+  for (const Eigen::Vector3d& d : block.gps_drift) rank.emplace(d.data(), int(rank.size()));
   const auto by_rank = [&rank](const double* a, const double* b) {
     return rank.at(a) < rank.at(b);
   };
@@ -78,10 +88,10 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
   std::vector<std::pair<const double*, const double*>> pairs;
   std::set<std::pair<const double*, const double*>> seen;
   auto request = [&](const double* a, const double* b) {
-    if (!problem.HasParameterBlock(const_cast<double*>(a)) ||
-        !problem.HasParameterBlock(const_cast<double*>(b)))
+    if (!problem.HasParameterBlock(builder.packed(a)) ||
+        !problem.HasParameterBlock(builder.packed(b)))
       return;
-    if (a > b) std::swap(a, b);
+    if (by_rank(b, a)) std::swap(a, b);
     if (seen.insert({a, b}).second) pairs.push_back({a, b});
   };
   if (popt.cameras)
@@ -119,8 +129,8 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
         const Camera& cam = block.cameras[ob.camera];
         for (const double* q : {static_cast<const double*>(block.sensors[cam.sensor].params.data()),
                                 cam.C.data(), cam.angle_axis.data()})
-          if (problem.HasParameterBlock(const_cast<double*>(q)) &&
-              !problem.IsParameterBlockConstant(const_cast<double*>(q)) && have.insert(q).second)
+          if (problem.HasParameterBlock(builder.packed(q)) &&
+              !problem.IsParameterBlockConstant(builder.packed(q)) && have.insert(q).second)
             info.params.push_back(q);
       }
       if (info.obs.size() < 2) continue;
@@ -145,9 +155,9 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
   // Constant blocks have no covariance; drop them from the request.
   std::vector<std::pair<const double*, const double*>> live;
   for (const auto& [a, b] : pairs)
-    if (!problem.IsParameterBlockConstant(const_cast<double*>(a)) &&
-        !problem.IsParameterBlockConstant(const_cast<double*>(b)))
-      live.push_back({a, b});
+    if (!problem.IsParameterBlockConstant(builder.packed(a)) &&
+        !problem.IsParameterBlockConstant(builder.packed(b)))
+      live.push_back({builder.packed(a), builder.packed(b)});
 
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::SPARSE_QR;
@@ -165,16 +175,14 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
 
   auto get = [&](const double* a, const double* b, int na, int nb) {
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> m(na, nb);
-    const bool a_const = problem.IsParameterBlockConstant(const_cast<double*>(a));
-    const bool b_const = problem.IsParameterBlockConstant(const_cast<double*>(b));
+    const bool a_const = problem.IsParameterBlockConstant(builder.packed(a));
+    const bool b_const = problem.IsParameterBlockConstant(builder.packed(b));
     if (a_const || b_const) return Eigen::MatrixXd(Eigen::MatrixXd::Zero(na, nb));
-    if (!covariance.GetCovarianceBlock(a, b, m.data()))
+    if (!covariance.GetCovarianceBlock(builder.packed(a), builder.packed(b), m.data()))
       return Eigen::MatrixXd(Eigen::MatrixXd::Zero(na, nb));
     return Eigen::MatrixXd(m * var);
   };
-  auto size_of = [&](const double* a) {
-    return problem.ParameterBlockSize(const_cast<double*>(a));
-  };
+  auto size_of = [&](const double* a) { return problem.ParameterBlockSize(builder.packed(a)); };
 
   out.cameras.resize(block.cameras.size());
   if (popt.cameras)
@@ -202,8 +210,8 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
   // Two check points correlate through the parameters they share: Cov(X_i, X_j) =
   // A_i Sigma_theta_ij A_j^T (their image measurements are independent).
   auto cov_between = [&](const double* a, const double* b) {
-    return a > b ? Eigen::MatrixXd(get(b, a, size_of(b), size_of(a)).transpose())
-                 : get(a, b, size_of(a), size_of(b));
+    return by_rank(b, a) ? Eigen::MatrixXd(get(b, a, size_of(b), size_of(a)).transpose())
+                         : get(a, b, size_of(a), size_of(b));
   };
   // The mean error is (1/n) sum_i X_i, so its propagation matrix is the sum of the points' A_i
   // per parameter block: Var(mean) = (sum_i H_i^-1 + sum_ab Abar_a Sigma_ab Abar_b^T) / n^2.

@@ -12,8 +12,16 @@
 
 namespace aerotri::adjust::internal {
 
-ProblemBuilder::ProblemBuilder(Block& block, const AdjustOptions& options) : block_(block) {
+ProblemBuilder::ProblemBuilder(Block& block, const AdjustOptions& options, bool packed)
+    : block_(block), packed_(packed) {
   block_.Validate();
+  if (packed_) {
+    // Every parameter a problem can hold; the buffer never grows (Ceres keeps the pointers).
+    const size_t n = block.points.size() * 4 + block.cameras.size() * 6 +
+                     block.sensors.size() * kIntrinsicsParams + 6 +
+                     3 * (block.gps_bias.size() + block.gps_drift.size() + 1);
+    storage_.reserve(n);
+  }
   ceres::Problem::Options po;
   po.enable_fast_removal = false;
   problem_ = std::make_unique<ceres::Problem>(po);
@@ -32,6 +40,24 @@ ProblemBuilder::ProblemBuilder(Block& block, const AdjustOptions& options) : blo
   AddNavigation(options);  // AddNavigation adds for every user of the block
   AddScene(options);
   SetVariability(options);
+}
+
+double* ProblemBuilder::P(double* x, int size) {
+  if (!packed_) return x;
+  if (auto it = packed_of_.find(x); it != packed_of_.end()) return it->second;
+  if (storage_.size() + size_t(size) > storage_.capacity())
+    throw InternalError("ProblemBuilder: packed parameter storage exhausted");
+  const size_t at = storage_.size();
+  storage_.insert(storage_.end(), x, x + size);
+  double* p = storage_.data() + at;
+  packed_of_.emplace(x, p);
+  return p;
+}
+
+double* ProblemBuilder::packed(const double* x) const {
+  if (!packed_) return const_cast<double*>(x);
+  const auto it = packed_of_.find(x);
+  return it == packed_of_.end() ? const_cast<double*>(x) : it->second;
 }
 
 double* ProblemBuilder::bias_block(int flight) {
@@ -72,8 +98,8 @@ int ProblemBuilder::AddImageObservations(const std::vector<int>& observations, P
     Camera& cam = block_.cameras[ob.camera];
     Sensor& s = block_.sensors[cam.sensor];
     problem_->AddResidualBlock(CreateReprojectionCost(ob.pixel, ob.sigma_px, s.intrinsics.skew),
-                               MakeLoss(loss), s.params.data(), cam.C.data(), cam.angle_axis.data(),
-                               pt.X.data());
+                               MakeLoss(loss), P(s.params.data(), kIntrinsicsParams),
+                               P(cam.C.data(), 3), P(cam.angle_axis.data(), 3), P(pt.X.data(), 3));
     camera_used_[ob.camera] = 1;
     sensor_used_[cam.sensor] = 1;
     ++num_observations_;
@@ -95,10 +121,12 @@ void ProblemBuilder::AddControl(const AdjustOptions& options) {
       // A zero sigma on one axis only would be a singular weight: floor it at 1 mm.
       const Eigen::Vector3d sigma = pt.sigma.cwiseMax(1e-3);
       problem_->AddResidualBlock(CreateDeviationPrior(pt.known, sigma), MakeLoss(options.gcp.loss),
-                                 pt.X.data());
+                                 P(pt.X.data(), 3));
     } else {
       pt.X = pt.known;
-      problem_->SetParameterBlockConstant(pt.X.data());
+      double* x = P(pt.X.data(), 3);
+      std::copy(pt.X.data(), pt.X.data() + 3, x);  // the packed copy too
+      problem_->SetParameterBlockConstant(x);
     }
   }
 }
@@ -121,14 +149,14 @@ void ProblemBuilder::AddNavigation(const AdjustOptions& options) {
       bias_used_[bias_mode_ == GpsBiasMode::kBlock ? 0 : g.flight] = 1;
       problem_->AddResidualBlock(
           CreateGpsCost(g.antenna, g.sigma, m.lever_arm_ins_cam, m.R_cam_from_ins_nominal, dt),
-          MakeLoss(options.gps.loss), cam.C.data(), cam.angle_axis.data(),
-          m.lever_arm_gps_ins.data(), m.boresight_deg.data(), bias, drift);
+          MakeLoss(options.gps.loss), P(cam.C.data(), 3), P(cam.angle_axis.data(), 3),
+          P(m.lever_arm_gps_ins.data(), 3), P(m.boresight_deg.data(), 3), P(bias, 3), P(drift, 3));
       lever_arm_used_ = boresight_used_ = true;
     }
     if (options.ins.enabled && cam.ins) {
       problem_->AddResidualBlock(
           CreateInsCost(cam.ins->R_world_from_ins, cam.ins->sigma_deg, m.R_cam_from_ins_nominal),
-          MakeLoss(options.ins.loss), cam.angle_axis.data(), m.boresight_deg.data());
+          MakeLoss(options.ins.loss), P(cam.angle_axis.data(), 3), P(m.boresight_deg.data(), 3));
       boresight_used_ = true;
     }
   }
@@ -139,18 +167,20 @@ void ProblemBuilder::AddNavigation(const AdjustOptions& options) {
                                  MakeLoss(options.mounting_priors.loss), x);
   };
   if (options.estimate_lever_arm && lever_arm_used_)
-    prior(m.lever_arm_gps_ins.data(), block_.mounting_prior.lever_arm_gps_ins,
+    prior(P(m.lever_arm_gps_ins.data(), 3), block_.mounting_prior.lever_arm_gps_ins,
           options.lever_arm_sigma_m);
   if (options.estimate_boresight && boresight_used_)
-    prior(m.boresight_deg.data(), block_.mounting_prior.boresight_deg, options.boresight_sigma_deg);
+    prior(P(m.boresight_deg.data(), 3), block_.mounting_prior.boresight_deg,
+          options.boresight_sigma_deg);
   if (options.gps_bias != GpsBiasMode::kNone)
     for (size_t i = 0; i < bias_used_.size(); ++i)
       if (bias_used_[i])
-        prior(block_.gps_bias[i].data(), block_.gps_bias_prior[i], options.gps_bias_sigma_m);
+        prior(P(block_.gps_bias[i].data(), 3), block_.gps_bias_prior[i], options.gps_bias_sigma_m);
   if (options.estimate_gps_drift)
     for (size_t i = 0; i < drift_used_.size(); ++i)
       if (drift_used_[i])
-        prior(block_.gps_drift[i].data(), Eigen::Vector3d::Zero(), options.gps_drift_sigma_m_s);
+        prior(P(block_.gps_drift[i].data(), 3), Eigen::Vector3d::Zero(),
+              options.gps_drift_sigma_m_s);
 }
 
 void ProblemBuilder::AddGroups(const AdjustOptions& options) {
@@ -174,8 +204,8 @@ void ProblemBuilder::AddGroups(const AdjustOptions& options) {
     problem_->AddResidualBlock(
         CreateRelativePoseCost(R_ij, t_ij, W_j, m.R_cam_from_ins_nominal, options.group_sigma_m,
                                options.group_sigma_deg),
-        MakeLoss(options.camera_groups.loss), cam.C.data(), cam.angle_axis.data(), ref.C.data(),
-        ref.angle_axis.data(), m.boresight_deg.data());
+        MakeLoss(options.camera_groups.loss), P(cam.C.data(), 3), P(cam.angle_axis.data(), 3),
+        P(ref.C.data(), 3), P(ref.angle_axis.data(), 3), P(m.boresight_deg.data(), 3));
     boresight_used_ = true;
   }
 }
@@ -190,7 +220,7 @@ void ProblemBuilder::AddScene(const AdjustOptions& options) {
   if (!(options.scene_cell_m > 0)) {
     for (int p : points)
       problem_->AddResidualBlock(CreateSceneCost(options.scene_surface, options.scene_sigma_m),
-                                 MakeLoss(options.scene.loss), block_.points[p].X.data());
+                                 MakeLoss(options.scene.loss), P(block_.points[p].X.data(), 3));
     return;
   }
   // Cells on a grid anchored at the world origin, from the points' current plan positions
@@ -214,11 +244,12 @@ void ProblemBuilder::AddScene(const AdjustOptions& options) {
       std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
       offset = d[d.size() / 2];
     }
-    problem_->AddResidualBlock(CreateScalarPrior(options.scene_cell_sigma_m), nullptr, &offset);
+    problem_->AddResidualBlock(CreateScalarPrior(options.scene_cell_sigma_m), nullptr,
+                               P(&offset, 1));
     for (int p : members)
       problem_->AddResidualBlock(
           CreateSceneOffsetCost(options.scene_surface, options.scene_sigma_m),
-          MakeLoss(options.scene.loss), block_.points[p].X.data(), &offset);
+          MakeLoss(options.scene.loss), P(block_.points[p].X.data(), 3), P(&offset, 1));
   }
 }
 
@@ -227,8 +258,8 @@ void ProblemBuilder::SetVariability(const AdjustOptions& options) {
     if (!camera_used_[c]) continue;
     ++num_cameras_;
     if (block_.cameras[c].fixed) {
-      problem_->SetParameterBlockConstant(block_.cameras[c].C.data());
-      problem_->SetParameterBlockConstant(block_.cameras[c].angle_axis.data());
+      problem_->SetParameterBlockConstant(P(block_.cameras[c].C.data(), 3));
+      problem_->SetParameterBlockConstant(P(block_.cameras[c].angle_axis.data(), 3));
     }
   }
   for (size_t s = 0; s < block_.sensors.size(); ++s) {
@@ -238,24 +269,24 @@ void ProblemBuilder::SetVariability(const AdjustOptions& options) {
     for (int i = 0; i < kIntrinsicsParams; ++i)
       if (sensor.fixed[i]) fixed.push_back(i);
     if (int(fixed.size()) == kIntrinsicsParams)
-      problem_->SetParameterBlockConstant(sensor.params.data());
+      problem_->SetParameterBlockConstant(P(sensor.params.data(), kIntrinsicsParams));
     else if (!fixed.empty())
-      problem_->SetManifold(sensor.params.data(),
+      problem_->SetManifold(P(sensor.params.data(), kIntrinsicsParams),
                             new ceres::SubsetManifold(kIntrinsicsParams, fixed));
   }
   Mounting& m = block_.mounting;
   if (lever_arm_used_ && !options.estimate_lever_arm)
-    problem_->SetParameterBlockConstant(m.lever_arm_gps_ins.data());
+    problem_->SetParameterBlockConstant(P(m.lever_arm_gps_ins.data(), 3));
   if (boresight_used_ && !options.estimate_boresight)
-    problem_->SetParameterBlockConstant(m.boresight_deg.data());
+    problem_->SetParameterBlockConstant(P(m.boresight_deg.data(), 3));
   for (size_t i = 0; i < bias_used_.size(); ++i)
     if (bias_used_[i] && options.gps_bias == GpsBiasMode::kNone)
-      problem_->SetParameterBlockConstant(block_.gps_bias[i].data());
+      problem_->SetParameterBlockConstant(P(block_.gps_bias[i].data(), 3));
   for (size_t i = 0; i < drift_used_.size(); ++i)
     if (drift_used_[i] && !options.estimate_gps_drift)
-      problem_->SetParameterBlockConstant(block_.gps_drift[i].data());
-  if (problem_->HasParameterBlock(zero_drift_.data()))
-    problem_->SetParameterBlockConstant(zero_drift_.data());
+      problem_->SetParameterBlockConstant(P(block_.gps_drift[i].data(), 3));
+  if (double* z = packed(zero_drift_.data()); problem_->HasParameterBlock(z))
+    problem_->SetParameterBlockConstant(z);
 }
 
 int ProblemBuilder::NumFreeParameters() const {

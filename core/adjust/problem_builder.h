@@ -5,6 +5,7 @@
 
 #include <ceres/problem.h>
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -16,7 +17,15 @@ namespace aerotri::adjust::internal {
 class ProblemBuilder {
  public:
   // The block must outlive the builder; its storage is modified by solving the problem.
-  ProblemBuilder(Block& block, const AdjustOptions& options);
+  //
+  // packed: the parameter blocks are copies of the block's values in one buffer of the builder,
+  // laid out in the order the problem first uses them (the block is not changed by a solve).
+  // Ceres's covariance orders the parameter blocks by address, and the relative addresses of
+  // the block's separate arrays depend on the allocation history of the run; in one buffer
+  // they follow the problem, so the covariance is the same bit for bit on every run.
+  // packed(x) maps a pointer into the block to its copy (x itself when not packed).
+  ProblemBuilder(Block& block, const AdjustOptions& options, bool packed = false);
+  double* packed(const double* x) const;
 
   ceres::Problem& problem() { return *problem_; }
   bool camera_in_problem(int c) const { return camera_used_[c]; }
@@ -49,7 +58,13 @@ class ProblemBuilder {
   void AddControl(const AdjustOptions& options);
   void SetVariability(const AdjustOptions& options);
 
+  // The parameter block Ceres sees for x (size doubles): x, or its packed copy.
+  double* P(double* x, int size);
+
   Block& block_;
+  bool packed_ = false;
+  std::vector<double> storage_;                 // packed copies (reserved once)
+  std::map<const double*, double*> packed_of_;  // block pointer -> copy
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<char> camera_used_, point_used_, sensor_used_;
   int num_cameras_ = 0, num_points_ = 0, num_observations_ = 0;
