@@ -18,3 +18,10 @@ if(TARGET aerotri_synth)
                     LINK aerotri_pipeline aerotri_synth SQLite::SQLite3 LABELS e2e TIMEOUT 900)
   add_dependencies(test_e2e_cancel aerotri-cli)
 endif()
+# Issue 15 item 7: the same project gives bit-identical report.json numbers on every run and
+# for every thread count (fresh workspaces, other thread counts, a rerun on stored features).
+if(TARGET aerotri_synth)
+  aerotri_add_gtest(test_e2e_determinism SOURCES test_e2e_determinism.cc
+                    LINK aerotri_synth nlohmann_json::nlohmann_json LABELS e2e TIMEOUT 600)
+  add_dependencies(test_e2e_determinism aerotri-cli)
+endif()
