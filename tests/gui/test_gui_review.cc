@@ -20,7 +20,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTreeWidget>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -543,6 +545,75 @@ class GuiReviewTest : public QObject {
       QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
       QVERIFY(QFileInfo(png).size() > 20000);
     }
+  }
+
+  // Issue 15: an image file that cannot be read (here a text file, and then the same file
+  // truncated to a broken TIFF header) settles the image and pair views with an error tile
+  // naming the file and the reason, and lists the image in the problems dock; before, the views
+  // waited for its pyramid forever (IsReady() never became true, `--screenshot` never exited).
+  void unreadableImageShowsErrorTileAndProblem() {
+    Project p = window_->document()->project();
+    QVERIFY(p.images.size() >= 2);
+    Image broken = p.images.front();
+    broken.name = "BROKEN";
+    broken.path = "images/broken.tif";
+    p.images.push_back(broken);
+    const std::filesystem::path file = p.Resolve(broken.path);
+    { std::ofstream(file) << "This is a text file, not an image.\n"; }
+    window_->document()->ReplaceProject(p, QStringLiteral("add a broken image"));
+    auto problem_for = [&](const std::string& image) -> const Problem* {
+      for (const Problem& q : window_->problems()->problems())
+        if (q.kind == "image" && q.id == image && q.IsError()) return &q;
+      return nullptr;
+    };
+    gui::ImageTab* it = window_->imageTab();
+    window_->ShowView(QStringLiteral("image"));
+    QVERIFY(it->OpenImage("BROKEN"));
+    QVERIFY(WaitFor([&] { return it->IsImageSettled(); }, 30000));
+    QVERIFY(!it->IsImageReady());
+    QVERIFY2(it->imageError().startsWith(QStringLiteral("Cannot read broken.tif")),
+             qPrintable(it->imageError()));
+    QVERIFY2(it->imageError().contains(QStringLiteral("not a raster GDAL understands")),
+             qPrintable(it->imageError()));
+    QCOMPARE(it->view()->error(), it->imageError());
+    QVERIFY(!it->view()->pyramid());
+    QVERIFY(gui::WaitUntilDrawn(window_.get(), 30000));
+    QVERIFY(problem_for("BROKEN"));
+    QVERIFY(Shot(QStringLiteral("unreadable_image.png")));
+
+    // The pair view: the readable side shows its image, the other the error tile.
+    gui::PairTab* pt = window_->pairTab();
+    const std::string good = p.images.front().name;
+    QVERIFY(pt->ShowPair(good, "BROKEN"));
+    window_->ShowView(QStringLiteral("pair"));
+    QVERIFY(WaitFor([&] { return pt->IsReady(); }, 30000));
+    QVERIFY(pt->view1()->pyramid());
+    QVERIFY(pt->view1()->error().isEmpty());
+    QVERIFY(!pt->view2()->pyramid());
+    QVERIFY2(pt->view2()->error().startsWith(QStringLiteral("Cannot read broken.tif")),
+             qPrintable(pt->view2()->error()));
+    QVERIFY(gui::WaitUntilDrawn(window_.get(), 30000));
+
+    // A copy of a real image truncated to 30 %: GDAL's own reason is shown.
+    {
+      const std::filesystem::path src = p.Resolve(p.images.front().path);
+      std::ifstream in(src, std::ios::binary);
+      std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      bytes.resize(bytes.size() * 3 / 10);
+      std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+    }
+    window_->ShowView(QStringLiteral("image"));
+    QVERIFY(it->OpenImage(good));
+    QVERIFY(WaitFor([&] { return it->IsImageReady(); }, 30000));
+    QVERIFY(it->OpenImage("BROKEN"));
+    QVERIFY(WaitFor([&] { return it->IsImageSettled(); }, 30000));
+    QVERIFY2(it->imageError().contains(QStringLiteral("GDAL:")), qPrintable(it->imageError()));
+    QVERIFY(problem_for("BROKEN"));
+
+    window_->document()->undoStack()->undo();
+    QVERIFY(!window_->document()->project().FindImage("BROKEN"));
+    QVERIFY(!problem_for("BROKEN"));
+    std::filesystem::remove(file);
   }
 
   void cleanupTestCase() { window_.reset(); }
