@@ -229,6 +229,34 @@
         <translation>DGM-Abdeckung kann nicht geprüft werden: %1</translation>
     </message>
     <message>
+        <source>run settings: %1</source>
+        <translation>Laufeinstellungen: %1</translation>
+    </message>
+    <message>
+        <source>%1 = %2 is more than the %3 hardware threads of this computer (no faster, more memory)</source>
+        <translation>%1 = %2 ist mehr als die %3 Hardware-Threads dieses Rechners (nicht schneller, mehr Speicher)</translation>
+    </message>
+    <message>
+        <source>principal point (%1, %2) lies outside the %3x%4 image</source>
+        <translation>Bildhauptpunkt (%1, %2) liegt außerhalb des %3x%4-Bildes</translation>
+    </message>
+    <message>
+        <source>lies %1 km from the block of camera positions (%2 footprints of %3 m): its coordinates or their CRS are wrong</source>
+        <translation>liegt %1 km vom Block der Kamerapositionen entfernt (%2 Bildfußabdrücke zu %3 m): seine Koordinaten oder deren KBS sind falsch</translation>
+    </message>
+    <message>
+        <source>lies %1 km from the block of camera positions (%2 footprints of %3 m); its coordinates fit the block (%4 m off) as %5 coordinates: they were probably read as %6 (the project CRS); give the control file&apos;s CRS</source>
+        <translation>liegt %1 km vom Block der Kamerapositionen entfernt (%2 Bildfußabdrücke zu %3 m); als %5-Koordinaten passen sie zum Block (%4 m daneben): sie wurden wohl als %6 (KBS des Projekts) gelesen; das KBS der Passpunktdatei angeben</translation>
+    </message>
+    <message>
+        <source>lies %1 km from the block of camera positions (%2 footprints of %3 m); its coordinates fit the block (%4 m off) as %5 coordinates (the project CRS): they were probably converted from %6; correct the control file&apos;s CRS</source>
+        <translation>liegt %1 km vom Block der Kamerapositionen entfernt (%2 Bildfußabdrücke zu %3 m); als %5-Koordinaten (KBS des Projekts) passen sie zum Block (%4 m daneben): sie wurden wohl aus %6 umgerechnet; das KBS der Passpunktdatei korrigieren</translation>
+    </message>
+    <message>
+        <source>lies %1 km from the block of camera positions (%2 footprints of %3 m); its coordinates fit the block (%4 m off) as %5 coordinates read as %6 (the project CRS), or as %6 coordinates converted from %7: check the control file&apos;s CRS</source>
+        <translation>liegt %1 km vom Block der Kamerapositionen entfernt (%2 Bildfußabdrücke zu %3 m); die Koordinaten passen zum Block (%4 m daneben) als %5-Koordinaten, gelesen als %6 (KBS des Projekts), oder als %6-Koordinaten, umgerechnet aus %7: das KBS der Passpunktdatei prüfen</translation>
+    </message>
+    <message>
         <location filename="../app/gui/problem_text.cc" line="63"/>
         <source>project</source>
         <translation>Projekt</translation>
@@ -2269,6 +2297,13 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
 </context>
 <context>
     <name>aerotri::gui::RunPanel</name>
+    <message numerus="yes">
+        <source>Not run: %n error(s) in the project (the Problems dock lists them):</source>
+        <translation>
+            <numerusform>Nicht gestartet: %n Fehler im Projekt (das Fenster „Probleme“ listet sie auf):</numerusform>
+            <numerusform>Nicht gestartet: %n Fehler im Projekt (das Fenster „Probleme“ listet sie auf):</numerusform>
+        </translation>
+    </message>
     <message>
         <location filename="../app/gui/run_panel.cc" line="53"/>
         <source>Features</source>

@@ -1,19 +1,17 @@
 // aerotri-cli check PROJECT
 // Prints the project's problems one per line ("error: image 'IMG_3.tif': file not found: ..."),
 // then a summary on stderr. Exit 1 if any error, 0 otherwise (warnings alone are fine).
-// Besides ValidateProject it checks what core/project cannot see: the DEM's coverage of the
-// footprints and the stage settings of `run` (core/pipeline/settings.h), so that a typo in
-// project.json's "settings" is reported here and not only when a run starts.
+// The problems are pipeline::ProjectProblems (core/pipeline/checks.h): ValidateProject, the DEM's
+// coverage of the footprints and the stage settings of `run` (core/pipeline/settings.h), the
+// same list `run`, `demo`, `new` and the GUI's Run stop on.
 
 #include <cstdio>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "core/pipeline/checks.h"
-#include "core/pipeline/settings.h"
 #include "core/project/project.h"
 #include "core/project/validation.h"
-#include "core/util/error.h"
 
 namespace aerotri::cli {
 namespace {
@@ -22,15 +20,9 @@ int RunCheck(const Argv& argv, Progress& progress) {
   Args args("check", argv, {}, {});
   args.RequirePositional(1, "check PROJECT");
   const Project project = LoadProject(args.positional()[0]);
-  ValidationOptions options;
+  pipeline::GateOptions options;
   options.progress = &progress;
-  options.dem_coverage = [](const Project& p) { return pipeline::DemCoverageProblems(p); };
-  std::vector<Problem> problems = ValidateProject(project, options);
-  try {
-    (void)pipeline::RunOptionsFromProject(project);
-  } catch (const InputError& e) {
-    problems.push_back({Problem::Severity::kError, "project", "settings", e.what()});
-  }
+  const std::vector<Problem> problems = pipeline::ProjectProblems(project, options);
   int errors = 0, warnings = 0;
   for (const Problem& p : problems) {
     std::printf("%s\n", p.ToString().c_str());

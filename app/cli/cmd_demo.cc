@@ -9,6 +9,7 @@
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "core/pipeline/checks.h"
 #include "core/pipeline/run.h"
 #include "core/pipeline/run_store.h"
 #include "core/pipeline/settings.h"
@@ -46,10 +47,13 @@ int RunDemo(const Argv& argv, Progress& progress) {
   if (const auto m = args.Get("matcher")) o.matcher = *m;
   o.correspondences_from_truth = from_truth;
   if (from_truth) o.triangulation.tie_sigma_px = o.truth_correspondences.noise_px;
+  for (const Problem& w : pipeline::GateBeforeRun(project, o))  // as `run` (exit 1 on errors)
+    std::fprintf(stderr, "%s\n", w.ToString().c_str());
   const WorkspaceLock lock(Workspace::PathForProject(project.file));  // one writer per workspace
   Workspace workspace(Workspace::PathForProject(project.file));
   auto p_run = progress.Sub(0.3, 1.0, "");
   const pipeline::RunResult r = pipeline::RunPipeline(project, workspace, o, *p_run);
+  if (const auto failed = pipeline::FailedRunReason(r.report)) throw InputError(*failed);
   pipeline::WriteReport(r.report, r.state, out);
   const int64_t run_id = pipeline::SaveRun(workspace, project, o, r, "demo");
 

@@ -1,14 +1,17 @@
 // aerotri-cli new PROJECT --images DIR [--poses CSV --poses-crs CRS --attitude rpy|opk|ypr-camera]
 //     [--sensor f_mm=F,pixel_um=P | --sensor f_px=F] [--control FILE [--control-crs CRS]]
 //     [--dem FILE --dem-vertical egm96|ellipsoidal] [--ground-height H] [--crs CRS] [--force]
-// Builds a project headless from the importers (core/project/new_project.h), saves it and
-// prints the validation problems (as `check` would). Exit 0 even with validation problems:
-// the project was created; `check` decides whether it can run.
+// Builds a project headless from the importers (core/project/new_project.h), checks it with the
+// gate `check` and `run` use (core/pipeline/checks.h) and saves it. An input error (a pose height
+// of 1e308, a GCP pixel outside its image, a DEM that does not cover the block or cannot be
+// placed) stops it with exit 1 before anything is written; what only a run needs (check point
+// observations) does not: those problems and the warnings are printed, as `check` would.
 
 #include <cstdio>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "core/pipeline/checks.h"
 #include "core/project/new_project.h"
 #include "core/project/validation.h"
 #include "core/util/error.h"
@@ -82,16 +85,20 @@ int RunNew(const Argv& argv, Progress& progress) {
 
   auto build = progress.Sub(0.0, 0.8, "new");
   const Project project = CreateProject(o, *build);
+  auto check = progress.Sub(0.8, 1.0, "check");
+  pipeline::GateOptions gate;
+  gate.purpose = pipeline::GateFor::kNewProject;
+  gate.check_image_files = false;  // CreateProject has read every image's header
+  gate.progress = check.get();
+  const std::vector<Problem> problems = pipeline::ProjectProblems(WithAbsolutePaths(project), gate);
+  pipeline::ThrowIfBlocked(project, problems, pipeline::GateFor::kNewProject);
   if (o.project_file.has_parent_path())
     std::filesystem::create_directories(o.project_file.parent_path());
   SaveProject(project, o.project_file);
   std::printf("created %s: %zu images, %zu sensors, %zu control points, CRS %s\n",
               o.project_file.string().c_str(), project.images.size(), project.sensors.size(),
               project.control_points.size(), project.crs.c_str());
-  auto check = progress.Sub(0.8, 1.0, "check");
-  ValidationOptions vo;
-  vo.progress = check.get();
-  for (const Problem& p : ValidateProject(project, vo)) std::printf("%s\n", p.ToString().c_str());
+  for (const Problem& p : problems) std::printf("%s\n", p.ToString().c_str());
   return 0;
 }
 

@@ -13,6 +13,7 @@
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "core/pipeline/checks.h"
 #include "core/pipeline/run.h"
 #include "core/pipeline/run_store.h"
 #include "core/pipeline/settings.h"
@@ -80,12 +81,16 @@ int RunRun(const Argv& argv, Progress& progress) {
   if (const auto v = args.GetInt("seed")) o.truth_correspondences.seed = uint64_t(*v);
   if (args.Has("correspondences-from-truth"))  // the keypoint sigma is the simulated noise
     o.triangulation.tie_sigma_px = std::max(0.05, o.truth_correspondences.noise_px);
+  // The gate: what `check` reports as an error stops the run before any stage (exit 1).
+  for (const Problem& w : pipeline::GateBeforeRun(project, o, &progress))
+    std::fprintf(stderr, "%s\n", w.ToString().c_str());
 
   const std::filesystem::path out = args.GetOr("out", (project.dir() / "run").string());
   // One writer per workspace for the whole run ("workspace in use by PID n" otherwise).
   const WorkspaceLock lock(Workspace::PathForProject(project.file));
   Workspace workspace(Workspace::PathForProject(project.file));
   const pipeline::RunResult r = pipeline::RunPipeline(project, workspace, o, progress);
+  if (const auto failed = pipeline::FailedRunReason(r.report)) throw InputError(*failed);
   pipeline::WriteReport(r.report, r.state, out);
   const int64_t run_id = pipeline::SaveRun(workspace, project, o, r, args.GetOr("label", ""));
 

@@ -74,6 +74,28 @@ const char* const kTexts[] = {
     QT_TRANSLATE_NOOP("Problem",
                       "footprint touches voids of the DEM %1 (%2 points; they will be filled)"),
     QT_TRANSLATE_NOOP("Problem", "DEM coverage cannot be checked: %1"),
+    // The gate (core/pipeline/checks.cc) and the plausibility checks (validation.cc).
+    QT_TRANSLATE_NOOP("Problem", "run settings: %1"),
+    QT_TRANSLATE_NOOP("Problem",
+                      "%1 = %2 is more than the %3 hardware threads of this computer (no faster, "
+                      "more memory)"),
+    QT_TRANSLATE_NOOP("Problem", "principal point (%1, %2) lies outside the %3x%4 image"),
+    QT_TRANSLATE_NOOP("Problem",
+                      "lies %1 km from the block of camera positions (%2 footprints of %3 m): its "
+                      "coordinates or their CRS are wrong"),
+    QT_TRANSLATE_NOOP("Problem",
+                      "lies %1 km from the block of camera positions (%2 footprints of %3 m); its "
+                      "coordinates fit the block (%4 m off) as %5 coordinates: they were probably "
+                      "read as %6 (the project CRS); give the control file's CRS"),
+    QT_TRANSLATE_NOOP("Problem",
+                      "lies %1 km from the block of camera positions (%2 footprints of %3 m); its "
+                      "coordinates fit the block (%4 m off) as %5 coordinates (the project CRS): "
+                      "they were probably converted from %6; correct the control file's CRS"),
+    QT_TRANSLATE_NOOP("Problem",
+                      "lies %1 km from the block of camera positions (%2 footprints of %3 m); its "
+                      "coordinates fit the block (%4 m off) as %5 coordinates read as %6 (the "
+                      "project CRS), or as %6 coordinates converted from %7: check the control "
+                      "file's CRS"),
 };
 
 const char* const kKinds[] = {

@@ -22,6 +22,8 @@
 #include <cmath>
 
 #include "app/gui/document.h"
+#include "app/gui/problem_text.h"
+#include "core/pipeline/checks.h"
 #include "core/pipeline/matching_stage.h"
 #include "core/pipeline/run.h"
 #include "core/pipeline/run_store.h"
@@ -36,6 +38,25 @@ namespace aerotri::gui {
 namespace {
 
 using json = nlohmann::ordered_json;
+
+// The errors that stop a run, translated, for the panel's message ("" when none).
+QString BlockingProblems(const Project& project, const pipeline::RunOptions& options) {
+  pipeline::GateOptions gate;
+  gate.run = &options;
+  QStringList lines;
+  for (const Problem& p : pipeline::ProjectProblems(project, gate))
+    if (pipeline::Blocks(p, pipeline::GateFor::kRun))
+      lines << ProblemKind(p.kind) +
+                   (p.id.empty() ? QString() : " '" + QString::fromStdString(p.id) + "'") + ": " +
+                   ProblemMessage(p);
+  if (lines.isEmpty()) return {};
+  const qsizetype n = lines.size();
+  if (n > 10) lines = lines.mid(0, 10) << QStringLiteral("...");
+  return QCoreApplication::translate(
+             "aerotri::gui::RunPanel",
+             "Not run: %n error(s) in the project (the Problems dock lists them):", "", int(n)) +
+         "\n" + lines.join("\n");
+}
 
 QString Q(const std::string& s) {
   return QString::fromStdString(s);
@@ -549,6 +570,12 @@ bool RunPanel::StartRun() {
     message_->setText(Q(e.what()));
     return false;
   }
+  // The gate of `run` and `check` (core/pipeline/checks.h): errors stop the run before it starts.
+  if (const QString blocked = BlockingProblems(project, options); !blocked.isEmpty()) {
+    message_->setText(blocked);
+    emit status(blocked);
+    return false;
+  }
   const bool adjust = stage_adjustment_->isChecked();
   const json settings = settings_;
   {
@@ -595,6 +622,7 @@ bool RunPanel::StartRun() {
                     std::to_string(m.correspondences_verified) + " verified correspondences";
       } else {
         const pipeline::RunResult result = pipeline::RunPipeline(project, ws, options, *progress);
+        if (const auto failed = pipeline::FailedRunReason(result.report)) throw InputError(*failed);
         o.run_id = pipeline::SaveRun(ws, project, options, result);
         const auto& a = result.report.adjustment;
         o.summary = "run " + std::to_string(o.run_id) + ": " + std::to_string(a.points) +

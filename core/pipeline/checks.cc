@@ -4,11 +4,14 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <thread>
 
 #include "core/dem/raster.h"
 #include "core/dem/view.h"
 #include "core/geo/georeference.h"
+#include "core/pipeline/run.h"
 #include "core/pipeline/scene.h"
+#include "core/pipeline/settings.h"
 #include "core/util/error.h"
 
 namespace aerotri::pipeline {
@@ -22,6 +25,9 @@ constexpr std::string_view kVoids =
     "footprint touches voids of the DEM %1 (%2 points; they will "
     "be filled)";
 constexpr std::string_view kUnreadable = "DEM coverage cannot be checked: %1";
+constexpr std::string_view kSettings = "run settings: %1";
+constexpr std::string_view kThreads =
+    "%1 = %2 is more than the %3 hardware threads of this computer (no faster, more memory)";
 
 Problem MakeProblem(Problem::Severity severity, std::string kind, std::string id,
                     std::string_view text, std::vector<std::string> args) {
@@ -179,9 +185,103 @@ std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageC
 }
 
 const std::vector<std::string_view>& CheckTexts() {
-  static const std::vector<std::string_view> texts = {kOutside, kPartlyOutside, kVoids,
-                                                      kUnreadable};
+  static const std::vector<std::string_view> texts = {kOutside,    kPartlyOutside, kVoids,
+                                                      kUnreadable, kSettings,      kThreads};
   return texts;
+}
+
+std::vector<Problem> ProjectProblems(const Project& project, const GateOptions& options) {
+  ValidationOptions vo;
+  vo.progress = options.progress;
+  vo.check_image_files = options.check_image_files;
+  if (options.run)
+    vo.require_image_files = options.run->run_matching && !options.run->correspondences_from_truth;
+  vo.dem_coverage = [](const Project& p) { return DemCoverageProblems(p); };
+  std::vector<Problem> problems = ValidateProject(project, vo);
+  std::optional<RunOptions> from_project;
+  const RunOptions* run = options.run;
+  if (!run) {
+    try {
+      from_project = RunOptionsFromProject(project);
+      run = &*from_project;
+    } catch (const InputError& e) {
+      problems.push_back(
+          MakeProblem(Problem::Severity::kError, "project", "settings", kSettings, {e.what()}));
+    }
+  }
+  if (run) {
+    if (options.run)  // the settings after files and flags (RunOptionsFromProject checked its own)
+      for (const std::string& p : run->Check())
+        problems.push_back(
+            MakeProblem(Problem::Severity::kError, "project", "settings", kSettings, {p}));
+    const unsigned hardware = std::thread::hardware_concurrency();
+    const int threads = run->adjustment.adjust.num_threads;
+    if (hardware > 0 && threads > int(hardware))
+      problems.push_back(MakeProblem(
+          Problem::Severity::kWarning, "project", "settings", kThreads,
+          {"settings.adjustment.num_threads", std::to_string(threads), std::to_string(hardware)}));
+  }
+  return problems;
+}
+
+bool Blocks(const Problem& problem, GateFor purpose) {
+  if (!problem.IsError()) return false;
+  return purpose == GateFor::kRun || !problem.run_readiness;
+}
+
+void ThrowIfBlocked(const Project& project, const std::vector<Problem>& problems, GateFor purpose) {
+  constexpr int kListed = 20;
+  int n = 0;
+  std::string list;
+  for (const Problem& p : problems) {
+    if (!Blocks(p, purpose)) continue;
+    if (++n <= kListed) list += "\n  " + p.ToString();
+  }
+  if (n == 0) return;
+  if (n > kListed) list += "\n  ... and " + std::to_string(n - kListed) + " more";
+  const std::string what =
+      std::to_string(n) + (n == 1 ? " error" : " errors") +
+      (purpose == GateFor::kRun ? "; nothing was run or stored" : "; the project was not written") +
+      " (aerotri-cli check lists every problem):" + list;
+  throw InputError(Location{project.file.string(), 0, ""}, what);
+}
+
+std::vector<Problem> GateBeforeRun(const Project& project, const RunOptions& run,
+                                   Progress* progress) {
+  GateOptions o;
+  o.run = &run;
+  o.progress = progress;
+  std::vector<Problem> problems = ProjectProblems(project, o);
+  ThrowIfBlocked(project, problems, GateFor::kRun);
+  std::vector<Problem> warnings;
+  for (Problem& p : problems)
+    if (!p.IsError()) warnings.push_back(std::move(p));
+  return warnings;
+}
+
+std::optional<std::string> FailedRunReason(const RunReport& report) {
+  const AdjustmentSummary& a = report.adjustment;
+  const int removed = a.loop.removed_total;
+  const double min_points = std::max<double>(kMinPoints, kMinPointsPerImage * report.images);
+  const double outlier_fraction =
+      a.points + removed > 0 ? double(removed) / double(a.points + removed) : 0.0;
+  char what[256];
+  if (a.points < min_points) {
+    std::snprintf(what, sizeof what,
+                  "the adjustment ended with %d tie points for %d images (fewer than %.0f) and "
+                  "%d outliers removed",
+                  a.points, report.images, min_points, removed);
+  } else if (outlier_fraction > kMaxOutlierFraction) {
+    std::snprintf(what, sizeof what,
+                  "the outlier rounds removed %d of %d tie points (%.0f %%, more than %.0f %%)",
+                  removed, a.points + removed, 100.0 * outlier_fraction,
+                  100.0 * kMaxOutlierFraction);
+  } else {
+    return std::nullopt;
+  }
+  return std::string("run failed: ") + what +
+         "; its poses are not a result (often wrong control point coordinates or CRS, a wrong "
+         "focal length or wrong poses: see aerotri-cli check)";
 }
 
 }  // namespace aerotri::pipeline

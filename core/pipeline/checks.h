@@ -2,6 +2,11 @@
 // Project checks that need more than core/project can see (it sits below core/dem): the DEM's
 // coverage of the block. Shared by `aerotri-cli check` and the GUI's problems dock through
 // ValidationOptions::dem_coverage, so both report the same problems with the same words.
+//
+// The gate (issue 15): `check`, `run`, `demo`, `new` and the GUI's Run all call ProjectProblems
+// and stop on what Blocks() says, before any stage starts or anything is written. And a run
+// whose adjustment ended with almost no points or almost all outliers is a failure
+// (FailedRunReason), not a stored result.
 
 #include <functional>
 #include <optional>
@@ -10,8 +15,10 @@
 
 #include "core/camera/intrinsics.h"
 #include "core/camera/pose.h"
+#include "core/pipeline/report.h"
 #include "core/project/project.h"
 #include "core/project/validation.h"
+#include "core/util/progress.h"
 
 namespace aerotri::pipeline {
 
@@ -34,7 +41,53 @@ using CoverageCameraFn = std::function<CoverageCamera(const Image&)>;
 std::vector<Problem> DemCoverageProblems(const Project& project,
                                          const CoverageCameraFn& camera = {});
 
-// The message templates DemCoverageProblems uses (Problem::text), for the GUI's translations.
+// The message templates DemCoverageProblems and ProjectProblems use (Problem::text), for the
+// GUI's translations.
 const std::vector<std::string_view>& CheckTexts();
+
+struct RunOptions;
+
+// What the gate is for. A new project may lack what only a run needs (check points without
+// observations yet, Problem::run_readiness); a run needs everything.
+enum class GateFor { kNewProject, kRun };
+
+struct GateOptions {
+  GateFor purpose = GateFor::kRun;
+  // The run's settings after settings files and flags; nullptr: the project's "settings"
+  // (RunOptionsFromProject; one that does not parse is an error problem).
+  const RunOptions* run = nullptr;
+  // Open the image files (size against the sensor). `new` has read them already.
+  bool check_image_files = true;
+  Progress* progress = nullptr;
+};
+
+// Every problem `aerotri-cli check` prints: ValidateProject with the DEM coverage hook, the run
+// settings (RunOptions::Check through RunOptionsFromProject) and the thread counts against the
+// hardware (a warning above it). With options.run set and a run that never opens the images
+// (correspondences from truth, stored matches), a missing image file is a warning.
+std::vector<Problem> ProjectProblems(const Project& project, const GateOptions& options = {});
+
+// Whether a problem stops `purpose`: every error stops a run; a new project is stopped by the
+// input errors, not by the run_readiness ones.
+bool Blocks(const Problem& problem, GateFor purpose);
+
+// Throws InputError naming the project file and listing the blocking problems one per line
+// (at most 20, then how many more; `aerotri-cli check` lists all). No-op when none blocks.
+void ThrowIfBlocked(const Project& project, const std::vector<Problem>& problems, GateFor purpose);
+
+// ProjectProblems + ThrowIfBlocked for a run with these settings; returns the warnings (the
+// caller prints them).
+std::vector<Problem> GateBeforeRun(const Project& project, const RunOptions& run,
+                                   Progress* progress = nullptr);
+
+// A run is failed rather than a result when its adjustment ended with fewer active tie points
+// than kMinPointsPerImage per image (at least kMinPoints), or when the outlier rounds removed
+// more than kMaxOutlierFraction of the points (removed / (kept + removed)). Returns the reason
+// ("adjustment ended with 0 tie points for 21 images and 8643 outliers removed: ..."), or
+// nullopt for a usable run.
+inline constexpr int kMinPoints = 20;
+inline constexpr double kMinPointsPerImage = 3.0;
+inline constexpr double kMaxOutlierFraction = 0.9;
+std::optional<std::string> FailedRunReason(const RunReport& report);
 
 }  // namespace aerotri::pipeline

@@ -177,4 +177,15 @@ Project CreateProject(const NewProjectOptions& o, Progress& progress) {
   return p;
 }
 
+Project WithAbsolutePaths(const Project& project) {
+  Project p = project;
+  const fs::path dir = fs::absolute(project.dir());
+  auto absolute = [&dir](const std::string& path) {
+    return (dir / fs::path(path)).lexically_normal().string();
+  };
+  for (Image& im : p.images) im.path = absolute(im.path);
+  if (p.dem) p.dem->path = absolute(p.dem->path);
+  return p;
+}
+
 }  // namespace aerotri

@@ -56,4 +56,9 @@ struct NewProjectOptions {
 // saved; the caller saves it (SaveProject) and may validate it first.
 Project CreateProject(const NewProjectOptions& options, Progress& progress);
 
+// The project with its image and DEM paths absolute (the project folder joined lexically), to
+// validate it before its folder exists: "../images/a.tif" cannot be opened through a folder
+// that does not exist yet.
+Project WithAbsolutePaths(const Project& project);
+
 }  // namespace aerotri

@@ -14,6 +14,10 @@
 //    observations (warning: it is unused), observations naming an unknown image, lying outside
 //    their image, observing the same image twice, or with sigma_px <= 0;
 //  - DEM: file missing or unreadable; coverage through ValidationOptions::dem_coverage.
+//  - plausibility: a control point farther than a few image footprints from the block of camera
+//    positions (a warning; an error from kFarControlErrorFootprints on when it has observations,
+//    which cannot be right), naming which UTM zone or CRS its coordinates would fit (a control
+//    file with the wrong zone puts the points one zone, ~456 km at 47 deg N, away).
 //  - what `run` will need, with the fix in the message ("run needs"): a sensor without focal
 //    length (error); images with GPS but no attitude (warning; an error when no image has one,
 //    as run then has no measured pose at all); neither a DEM nor a ground plane height (warning:
@@ -44,6 +48,10 @@ struct Problem {
   // elsewhere with a plain message.
   std::string text = {};
   std::vector<std::string> args = {};
+  // An error only because the project is not complete enough to run yet (a check point with
+  // fewer than 2 observations, no focal length, no measured pose at all): it stops `run`, not
+  // `new` (a new project has no CP observations yet). Other errors are bad input and stop both.
+  bool run_readiness = false;
 
   bool IsError() const { return severity == Severity::kError; }
   // One readable line: "error: image 'IMG_3.tif': file not found: images/IMG_3.tif".
@@ -54,6 +62,9 @@ struct ValidationOptions {
   // Open image files (header only, GDAL) to check that they exist, are readable and match
   // their sensor's size. Off: no file access for images (fast live validation in the GUI).
   bool check_image_files = true;
+  // A missing image file is an error; false: not a problem (a run with correspondences from
+  // truth or stored matches never opens the images). Existing files are checked either way.
+  bool require_image_files = true;
   // Transform every GPS position to WGS84 to find positions outside the CRS's domain. Costs
   // ~0.15 ms per image (geo::CrsTransform's per-point exactness check); a live GUI check may
   // turn it off and leave it to the full check.
@@ -77,6 +88,14 @@ struct ValidationOptions {
 // All problems of a project, errors and warnings, in a stable order (project, sensors, images,
 // control points, DEM).
 std::vector<Problem> ValidateProject(const Project& project, const ValidationOptions& options = {});
+
+// Control points farther than this many footprints (the ground size of a nadir image's
+// diagonal at the block's median height above the control points) from the bounding box of the
+// camera positions: a warning from kFarControlWarningFootprints, an error from
+// kFarControlErrorFootprints on for a point with observations. Oblique images see a few
+// footprints out; ten is beyond any image's view.
+inline constexpr double kFarControlWarningFootprints = 3.0;
+inline constexpr double kFarControlErrorFootprints = 10.0;
 
 bool HasErrors(const std::vector<Problem>& problems);
 

@@ -37,6 +37,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/points_tab.h"
 #include "app/gui/problem_text.h"
+#include "app/gui/run_panel.h"
 #include "app/gui/scene_tab.h"
 #include "core/camera/attitude.h"
 #include "core/dem/view.h"
@@ -203,6 +204,26 @@ class GuiWorkstationTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
     QVERIFY(window_->OpenProject(QString::fromStdString(block_.project_file.string()), false));
     QCOMPARE(doc()->project().images.size(), block_.images.size());
+  }
+
+  // issue 15: the GUI's Run applies the gate of `run` (core/pipeline/checks.h). The test block's
+  // check point has no observations yet, an error for a run (not for a new project): Run does
+  // not start, nothing is stored, and the panel's message lists the problem as the problems
+  // dock words it. (Before the gate the run started.)
+  void runRefusedOnProjectErrors() {
+    gui::RunPanel* panel = window_->runPanel();
+    QString shown;
+    const auto connection =
+        connect(panel, &gui::RunPanel::status, this, [&shown](const QString& m) { shown = m; });
+    QVERIFY(!panel->StartRun());
+    disconnect(connection);
+    QVERIFY(!panel->IsRunning());
+    QVERIFY2(shown.startsWith(QStringLiteral("Not run: ")), qPrintable(shown));
+    QVERIFY2(shown.contains(
+                 QString::fromStdString("control point '" + block_.cp +
+                                        "': check point has 0 observations; it needs at least 2")),
+             qPrintable(shown));
+    QCOMPARE(panel->RunIds().size(), size_t(0));
   }
 
   // The suggestion computed through the project's GPS/attitude equals the true projection.

@@ -3,3 +3,8 @@ if(TARGET aerotri_synth)
   aerotri_add_gtest(test_run_store SOURCES test_run_store.cc LINK aerotri_pipeline aerotri_synth LABELS unit)
   aerotri_add_gtest(test_export SOURCES test_export.cc LINK aerotri_pipeline aerotri_synth LABELS unit)
 endif()
+# The gate of `run`/`new` (core/pipeline/checks.h) through the real aerotri-cli binary.
+aerotri_add_gtest(test_gate_cli SOURCES test_gate_cli.cc
+  LINK aerotri_geo aerotri::opencv GDAL::GDAL nlohmann_json::nlohmann_json LABELS unit)
+add_dependencies(test_gate_cli aerotri-cli)
+aerotri_add_gtest(test_plausibility SOURCES test_plausibility.cc LINK aerotri_pipeline LABELS unit)
