@@ -144,6 +144,10 @@ std::string RunAndCancel(const fs::path& project_file, const std::string& stage,
 
 // What the stages of one survey leave: dumps after each cancel (computed once per process).
 struct StageDumps {
+  ~StageDumps() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
   fs::path dir;  // the survey, with features and matches stored after all steps
   Dump fresh;    // the empty workspace
   std::string kept_features_cancel, kept_matching_cancel, kept_triangulation_cancel;
@@ -215,17 +219,19 @@ TEST(Cancel, EveryStageLeavesTheTablesAsTheyWereExceptTheCommittedCaches) {
   EXPECT_EQ(before, s.after_triangulation_cancel);
   EXPECT_EQ(RunAndCancel(dir / "project.json", "adjustment", false), "the workspace is unchanged");
   EXPECT_EQ(DumpTables(db), before);
+  fs::remove_all(dir);
 }
 
 // Starts aerotri-cli with progress output on a pipe; when `trigger` first appears in its output,
-// calls on_trigger(pid). Returns the exit status (-signal when killed) and the output.
+// calls on_trigger(pid). As root, user >= 0 runs it as that user. Returns the exit status
+// (-signal when killed) and the output.
 struct CliRun {
   int status = 0;
   std::string out;
   bool triggered = false;
 };
 CliRun RunCliUntil(const std::vector<std::string>& args, const std::string& trigger,
-                   const std::function<void(pid_t)>& on_trigger) {
+                   const std::function<void(pid_t)>& on_trigger, int user = -1) {
   int fds[2];
   CliRun r;
   if (::pipe(fds) != 0) return r;
@@ -236,6 +242,8 @@ CliRun RunCliUntil(const std::vector<std::string>& args, const std::string& trig
     ::close(fds[0]);
     ::close(fds[1]);
     ::unsetenv("AEROTRI_QUIET");  // the progress lines are the trigger
+    if (user >= 0 && ::geteuid() == 0 && (::setgid(gid_t(user)) != 0 || ::setuid(uid_t(user)) != 0))
+      ::_exit(126);
     std::vector<char*> argv{const_cast<char*>(AEROTRI_CLI)};
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -286,6 +294,7 @@ TEST(Cancel, SigtermAndSighupMidRunExitOneAndLeaveTheWorkspaceUnchanged) {
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("cancelled; the workspace is unchanged"), std::string::npos) << r.out;
   EXPECT_EQ(DumpTables(db), before);
+  fs::remove_all(dir);
 }
 
 TEST(Cancel, ASecondWriterIsRefusedNamingThePidAndReadersWriteNothing) {
@@ -361,9 +370,8 @@ TEST(Cancel, ASecondWriterIsRefusedNamingThePidAndReadersWriteNothing) {
     EXPECT_TRUE(o.str() == bytes_before) << "runs/export changed the database file";
   }
 
-  // From a folder the user cannot write (as root through setpriv to nobody: permissions do not
+  // From a folder the user cannot write (as root the CLI runs as nobody: permissions do not
   // bind root). The old `runs` failed there on "PRAGMA journal_mode=WAL".
-  if (::geteuid() == 0 && ::access("/usr/bin/setpriv", X_OK) != 0) GTEST_SKIP() << "no setpriv";
   for (const fs::path& p :
        {db.parent_path() / "aerotri.db-wal", db.parent_path() / "aerotri.db-shm"})
     fs::remove(p);
@@ -371,18 +379,13 @@ TEST(Cancel, ASecondWriterIsRefusedNamingThePidAndReadersWriteNothing) {
                          db.parent_path().string() + " && chmod a+w " + dir.string())
                             .c_str()),
             0);
-  const std::string as_user =
-      ::geteuid() == 0 ? "/usr/bin/setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
-  const std::string cli = std::string(AEROTRI_CLI);
   auto run_as_user = [&](const std::string& args) {
-    test::CliOutput o;
-    const std::string cmd = "AEROTRI_QUIET=1 " + as_user + cli + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    char line[4096];
-    while (pipe && fgets(line, sizeof line, pipe)) o.out += line;
-    const int status = pipe ? pclose(pipe) : -1;
-    o.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return o;
+    std::vector<std::string> argv;
+    std::istringstream in(args);
+    for (std::string a; in >> a;) argv.push_back(a);
+    const CliRun c = RunCliUntil(
+        argv, "\x01 (no trigger)", [](pid_t) {}, 65534);
+    return test::CliOutput{c.status, c.out};
   };
   r = run_as_user("runs " + project);
   EXPECT_EQ(r.status, 0) << r.out;
@@ -391,6 +394,7 @@ TEST(Cancel, ASecondWriterIsRefusedNamingThePidAndReadersWriteNothing) {
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(fs::exists(dir / "cloud.ply"));
   EXPECT_EQ(std::system(("chmod -R u+w " + dir.string()).c_str()), 0);
+  fs::remove_all(dir);
 }
 
 }  // namespace
