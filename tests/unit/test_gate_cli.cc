@@ -212,6 +212,31 @@ TEST(CliGate, ControlPointsInTheWrongUtmZoneAreNamedWithTheZoneThatFits) {
   EXPECT_EQ(StoredRuns(project), 0);
 }
 
+// issue 15: "run then exits 0 with 0 points, 8643 outliers removed, reprojection rms 0.000 px".
+// A run whose adjustment keeps almost no tie points is reported as failed (exit 1), writes no
+// report and stores nothing; the same survey with clean correspondences is stored. 97 % of the
+// synthetic keypoints displaced by 10..40 px leave 28 of ~1100 points, fewer than 3 per image.
+TEST(CliGate, ARunThatKeepsAlmostNoPointsFailsAndIsNotStored) {
+  TempDir tmp;
+  fs::copy(Survey(), tmp.path() / "s", fs::copy_options::recursive);
+  const fs::path project = tmp.path() / "s" / "project.json";
+  const auto bad =
+      RunCli("run " + Q(project) + " --correspondences-from-truth --truth-outliers 0.97 --out " +
+             Q(tmp.path() / "bad"));
+  EXPECT_EQ(bad.status, 1) << bad.out;
+  EXPECT_NE(bad.out.find("error: run failed: the adjustment ended with "), std::string::npos)
+      << bad.out;
+  EXPECT_NE(bad.out.find("tie points for 21 images (fewer than 63)"), std::string::npos) << bad.out;
+  EXPECT_FALSE(fs::exists(tmp.path() / "bad" / "report.json"));
+  EXPECT_EQ(StoredRuns(project), 0);
+
+  const auto good =
+      RunCli("run " + Q(project) + " --correspondences-from-truth --out " + Q(tmp.path() / "good"));
+  EXPECT_EQ(good.status, 0) << good.out;
+  EXPECT_TRUE(fs::exists(tmp.path() / "good" / "report.json"));
+  EXPECT_EQ(StoredRuns(project), 1);
+}
+
 namespace {
 
 // Three 64x48 images, lat/lon poses (1000 m ellipsoidal, ground ~180 m) around 48.2 N 16.37 E.
