@@ -13,3 +13,6 @@ add_dependencies(test_project_cli aerotri-cli)
 # through the real aerotri-cli binary.
 aerotri_add_gtest(test_json_inputs SOURCES test_json_inputs.cc LINK aerotri_pipeline LABELS unit)
 add_dependencies(test_json_inputs aerotri-cli)
+# geo and the importers transform through the same geo::CrsTransform (heights, areas of use).
+aerotri_add_gtest(test_geo_consistency SOURCES test_geo_consistency.cc LINK aerotri_project LABELS unit)
+add_dependencies(test_geo_consistency aerotri-cli)
