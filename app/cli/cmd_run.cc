@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -17,6 +18,7 @@
 #include "core/pipeline/run.h"
 #include "core/pipeline/run_store.h"
 #include "core/pipeline/settings.h"
+#include "core/project/json_text.h"
 #include "core/project/project.h"
 #include "core/store/workspace.h"
 #include "core/store/workspace_lock.h"
@@ -45,10 +47,11 @@ int RunRun(const Argv& argv, Progress& progress) {
   // Project defaults, then a settings file (same layout), then the flags.
   pipeline::RunOptions o = pipeline::RunOptionsFromProject(project);
   if (const auto file = args.Get("settings")) {
-    std::ifstream in(*file);
+    std::ifstream in(*file, std::ios::binary);
     if (!in) throw InputError(Location{*file, 0, ""}, "cannot read the settings file");
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded()) throw InputError(Location{*file, 0, ""}, "is not valid JSON");
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    // Syntax errors and out-of-range numbers name the line, column and item.
+    const nlohmann::json j = json_text::ParseJsonText(text, *file);
     o = pipeline::RunOptionsFromJson(j, o, *file, "", false);
   }
   if (const auto v = args.Get("matcher")) o.matcher = *v;

@@ -84,7 +84,9 @@ std::vector<ControlPoint> ReadControlCsv(const fs::path& file, const Project& pr
     else
       throw InputError(t.Where(row, c_type), "'" + type + "' is not gcp or cp");
     const Eigen::Vector3d p(t.Number(row, c_x), t.Number(row, c_y), t.Number(row, c_z));
-    cp.xyz = transform.Apply(p, t.Where(row, -1));
+    Location where = t.Where(row, -1);
+    where.item = "point '" + cp.id + "'";
+    cp.xyz = transform.Apply(p, where);
     cp.sigma = options.default_sigma;
     auto sigma = [&](const std::optional<int>& c, std::initializer_list<int> axes) {
       if (!c) return;

@@ -85,8 +85,7 @@ TEST(GeoConsistency, ImportersRefusePointsFarOutsideTheProjectCrsNamingFileLineA
   ControlImportOptions co;
   co.crs = "wgs84";
   const std::string c = ErrorOf([&] { ReadControlCsv(dir / "gcp.csv", project, co); });
-  EXPECT_NE(c.find("gcp.csv:3"), std::string::npos) << c;
-  // (The control CSV names the line; its item is the row, not yet the point id.)
+  EXPECT_NE(c.find("gcp.csv:3: point 'G2'"), std::string::npos) << c;
   EXPECT_NE(c.find("outside the area of use of 'EPSG:32632'"), std::string::npos) << c;
   fs::remove_all(dir);
 }

@@ -136,3 +136,22 @@ TEST(TruthJson, ErrorsNameFileLineAndItem) {
   EXPECT_NE(e.find("EPSG:32632"), std::string::npos) << e;
   fs::remove_all(dir);
 }
+
+// `run --settings FILE` reads the settings file with the same reader: the line and the item.
+TEST(SettingsJson, RunSettingsFileErrorsNameLineAndItem) {
+  const fs::path dir = aerotri::test::FreshTempDir("aerotri_json_settings");
+  Write(dir / "project.json", ProjectText("600"));
+  Write(dir / "settings.json", "{\n  \"adjustment\": {\n    \"max_iterations\": 1e400\n  }\n}\n");
+  const auto r = aerotri::test::RunCli("run '" + (dir / "project.json").string() +
+                                       "' --settings '" + (dir / "settings.json").string() + "'");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("settings.json:3: adjustment.max_iterations: number 1e400 is out of range"),
+            std::string::npos)
+      << r.out;
+  Write(dir / "settings.json", "{\n  \"adjustment\": {,\n}\n");
+  const auto s = aerotri::test::RunCli("run '" + (dir / "project.json").string() +
+                                       "' --settings '" + (dir / "settings.json").string() + "'");
+  EXPECT_EQ(s.status, 1) << s.out;
+  EXPECT_NE(s.out.find("settings.json:2: not valid JSON"), std::string::npos) << s.out;
+  fs::remove_all(dir);
+}
