@@ -1030,6 +1030,11 @@ für den Zusammenhang hinzugefügt: verbindet zwei sonst getrennte Teile des Blo
     </message>
     <message>
         <location filename="../app/gui/image_tab.cc"/>
+        <source>some of its pixel data cannot be read (GDAL&apos;s messages are in the log)</source>
+        <translation>ein Teil seiner Pixeldaten kann nicht gelesen werden (die Meldungen von GDAL stehen im Protokoll)</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/image_tab.cc"/>
         <source>Cannot read %1</source>
         <translation>%1 kann nicht gelesen werden</translation>
     </message>
@@ -3018,6 +3023,11 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <location filename="../widgets/image_view.cc" line="484"/>
         <source>No image</source>
         <translation>Kein Bild</translation>
+    </message>
+    <message>
+        <location filename="../widgets/image_view.cc"/>
+        <source>unreadable tile</source>
+        <translation>unlesbare Kachel</translation>
     </message>
 </context>
 <context>

@@ -63,6 +63,8 @@ struct ImageView::Tiles {
   QCache<TileKey, QImage> display{kDisplayCacheKiB};
   std::array<uchar, 256> lut{};
   std::vector<TileKey> wanted;  // collected during one paint
+  // Tiles whose read failed (corrupt pixel data): drawn hatched in red.
+  std::unordered_set<TileKey> failed;
 
   Tiles() {
     pool.setMaxThreadCount(std::max(2, QThread::idealThreadCount()));
@@ -76,6 +78,7 @@ struct ImageView::Tiles {
     ++state->generation;
     raw.clear();
     display.clear();
+    failed.clear();
   }
 
   void Shutdown() {
@@ -156,6 +159,9 @@ struct ImageView::Tiles {
             QImage* copy = new QImage(img.isNull() ? QImage(1, 1, QImage::Format_Grayscale8) : img);
             if (img.isNull()) copy->fill(0);
             view->tiles_->raw.insert(key, copy, static_cast<int>(copy->sizeInBytes() / 1024) + 1);
+            if (img.isNull() && view->tiles_->failed.insert(key).second &&
+                view->tiles_->failed.size() == 1)
+              emit view->tilesUnreadable();
             view->OnTileLoaded();
           },
           Qt::QueuedConnection);
@@ -272,6 +278,10 @@ void ImageView::SetLoupeEnabled(bool on) {
   update();
 }
 
+int ImageView::FailedTiles() const {
+  return static_cast<int>(tiles_->failed.size());
+}
+
 int ImageView::PendingTiles() const {
   std::lock_guard lock(tiles_->state->mutex);
   return static_cast<int>(tiles_->state->queue.size() + tiles_->state->in_flight.size());
@@ -360,6 +370,7 @@ bool ImageView::DrawImage(QPainter& p, QPointF centre_edge, double scale, const 
       const QRectF target = tile_rect(level, tx, ty);
       if (const QImage* img = tiles_->Display(key)) {
         p.drawImage(target, *img, QRectF(img->rect()));
+        if (tiles_->failed.count(key)) DrawFailedTile(p, target);
         continue;
       }
       complete = false;
@@ -477,6 +488,18 @@ void ImageView::DrawLoupe(QPainter& p) {
   p.restore();
   p.setPen(QPen(QColor(230, 230, 230), 1));
   p.drawRect(r);
+}
+
+void ImageView::DrawFailedTile(QPainter& p, const QRectF& target) {
+  p.save();
+  p.fillRect(target, QBrush(QColor(200, 50, 50, 160), Qt::BDiagPattern));
+  p.setPen(QPen(QColor(220, 60, 60), 1));
+  p.drawRect(target.adjusted(0.5, 0.5, -0.5, -0.5));
+  if (target.width() > 120 && target.height() > 40) {
+    p.setPen(QColor(255, 220, 220));
+    p.drawText(target, Qt::AlignCenter | Qt::TextWordWrap, tr("unreadable tile"));
+  }
+  p.restore();
 }
 
 void ImageView::DrawError(QPainter& p) {

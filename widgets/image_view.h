@@ -85,6 +85,8 @@ class ImageView : public QWidget {
   // Instrumentation (benchmarks, tests): tiles still queued or loading, whether the last
   // paint had every visible tile of the wanted level, and the duration of the last paint.
   int PendingTiles() const;
+  // Tiles of the current image whose pixel data could not be read (drawn hatched in red).
+  int FailedTiles() const;
   bool LastFrameComplete() const { return last_frame_complete_; }
   double LastPaintMs() const { return last_paint_ms_; }
   // Pyramid level the view draws at the current scale.
@@ -98,6 +100,8 @@ class ImageView : public QWidget {
   void viewChanged();
   // Emitted after a paint in which all visible tiles of the wanted level were present.
   void frameComplete();
+  // The first tile of the current image whose pixel data cannot be read (corrupt file).
+  void tilesUnreadable();
 
  protected:
   void paintEvent(QPaintEvent* e) override;
@@ -118,6 +122,7 @@ class ImageView : public QWidget {
   void DrawMarkers(class QPainter& p);
   void DrawLoupe(class QPainter& p);
   void DrawError(class QPainter& p);
+  void DrawFailedTile(class QPainter& p, const QRectF& target);
   void OnTileLoaded();
   double MinScale() const;
   int LevelForScale(double scale) const;

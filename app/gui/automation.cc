@@ -52,14 +52,28 @@ bool Drawn(MainWindow* w) {
   return true;
 }
 
-// The error tile's message of the view on screen, if it shows one instead of an image.
+// The error tile's message of the view on screen, if it shows one instead of an image, or
+// tiles of the image whose pixel data could not be read.
 QString ShownImageError(MainWindow* w) {
+  auto failed_tiles = [](const widgets::ImageView* v, const std::string& name) {
+    return QStringLiteral("%1 tile(s) of image '%2' cannot be read (corrupt pixel data)")
+        .arg(v->FailedTiles())
+        .arg(QString::fromStdString(name));
+  };
   QWidget* current = w->tabs()->currentWidget();
-  if (current == w->imageTab()) return w->imageTab()->imageError();
+  if (current == w->imageTab()) {
+    ImageTab* t = w->imageTab();
+    if (!t->imageError().isEmpty()) return t->imageError();
+    if (t->view()->FailedTiles() > 0) return failed_tiles(t->view(), t->currentImage());
+  }
   if (current == w->pairTab()) {
-    for (const widgets::ImageView* v : {static_cast<widgets::ImageView*>(w->pairTab()->view1()),
-                                        static_cast<widgets::ImageView*>(w->pairTab()->view2())})
+    PairTab* t = w->pairTab();
+    for (int side = 0; side < 2; ++side) {
+      const widgets::ImageView* v = side == 0 ? static_cast<widgets::ImageView*>(t->view1())
+                                              : static_cast<widgets::ImageView*>(t->view2());
       if (!v->error().isEmpty()) return v->error();
+      if (v->FailedTiles() > 0) return failed_tiles(v, side == 0 ? t->image1() : t->image2());
+    }
   }
   return {};
 }

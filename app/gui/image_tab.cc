@@ -136,6 +136,12 @@ ImageTab::ImageTab(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) 
                                .arg(px.y(), 0, 'f', 2)
                                .arg(view_->scale(), 0, 'g', 3));
   });
+  connect(view_, &widgets::ImageView::tilesUnreadable, this, [this] {
+    if (image_.empty()) return;
+    doc_->ReportImageRead(
+        image_,
+        tr("some of its pixel data cannot be read (GDAL's messages are in the log)").toStdString());
+  });
   connect(doc_, &Document::changed, this, &ImageTab::Refresh);
   Refresh();
 }

@@ -69,8 +69,14 @@ add_test(NAME gui_robust_survey
   COMMAND ${CMAKE_COMMAND} ${robust_args} -DCASE=survey -P ${CMAKE_CURRENT_SOURCE_DIR}/robustness_cli.cmake)
 set_tests_properties(gui_robust_survey PROPERTIES LABELS gui TIMEOUT 300
   FIXTURES_SETUP gui_robust_survey)
-foreach(case image-empty image-text image-truncate image-garbage views-garbage
-             size-huge size-invalid dem-truncate dem-text workspace-text workspace-garbage)
+find_program(GDAL_TRANSLATE gdal_translate)  # gdal-bin (packaging/install-deps.sh)
+set(robust_cases image-empty image-text image-truncate image-garbage views-garbage size-huge
+    size-invalid dem-truncate dem-text workspace-text workspace-garbage)
+if(GDAL_TRANSLATE)
+  list(APPEND robust_cases image-tile-garbage)
+  list(APPEND robust_args -DGDAL_TRANSLATE=${GDAL_TRANSLATE})
+endif()
+foreach(case ${robust_cases})
   add_test(NAME gui_robust_${case}
     COMMAND ${CMAKE_COMMAND} ${robust_args} -DCASE=${case} -DOUT=${robust_dir}/${case}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/robustness_cli.cmake)

@@ -95,6 +95,21 @@ if(CASE MATCHES "^image-(empty|text|truncate|garbage)$")
   run_aerotri(rc err --project ${P} --view image --image s01_003 --screenshot ${png}
               --size 1400x900)
   expect("${rc}" "${err}" 1 "Cannot read s01_003.tif: .*s01_003.tif: cannot read" ${png})
+elseif(CASE STREQUAL "image-tile-garbage")
+  # An image small enough to need no overviews (one pyramid tile), tiled and deflated, with
+  # garbage in its pixel data: the pyramid opens, the tile read fails and is drawn as an
+  # "unreadable tile"; exit 1 (was: a black tile and exit 0).
+  execute_process(COMMAND ${GDAL_TRANSLATE} -q -of GTiff -co TILED=YES -co BLOCKXSIZE=128
+                          -co BLOCKYSIZE=128 -co COMPRESS=DEFLATE -srcwin 0 0 240 200 ${IMG}
+                          ${OUT}/small.tif RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "gdal_translate failed")
+  endif()
+  file(RENAME ${OUT}/small.tif ${IMG})
+  corrupt(garbage ${IMG})
+  run_aerotri(rc err --project ${P} --view image --image s01_003 --screenshot ${png}
+              --size 1400x900)
+  expect("${rc}" "${err}" 1 "tile\\(s\\) of image 's01_003' cannot be read" ${png})
 elseif(CASE STREQUAL "views-garbage")
   # Views that do not show the damaged image finish normally (exit 0).
   corrupt(garbage ${IMG})
