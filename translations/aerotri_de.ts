@@ -2007,6 +2007,11 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <translation>Schwere</translation>
     </message>
     <message>
+        <location filename="../app/gui/docks.cc"/>
+        <source>the workspace database cannot be read, so its runs are not shown: %1</source>
+        <translation>die Arbeitsbereichsdatenbank kann nicht gelesen werden, ihre Läufe werden daher nicht gezeigt: %1</translation>
+    </message>
+    <message>
         <location filename="../app/gui/docks.cc" line="126"/>
         <source>Item</source>
         <translation>Element</translation>

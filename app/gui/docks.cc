@@ -12,12 +12,15 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 
 #include "app/gui/document.h"
 #include "app/gui/problem_text.h"
 #include "core/geo/crs.h"
 #include "core/pipeline/checks.h"
+#include "core/pipeline/run_store.h"
+#include "core/store/workspace.h"
 #include "core/util/error.h"
 
 namespace aerotri::gui {
@@ -186,6 +189,24 @@ void ProblemsList::CheckFiles() {
       return q.kind == p.kind && q.id == p.id && q.message == p.message;
     });
     if (!in_quick) file_problems_.push_back(p);
+  }
+  // The workspace database (runs, features, matches): a damaged one is reported here too, not
+  // only in the log (issue 15).
+  const Project& project = doc_->project();
+  const auto db = Workspace::PathForProject(project.file);
+  std::error_code ec;
+  if (!project.file.empty() && std::filesystem::exists(db, ec)) {
+    try {
+      const Workspace ws(db, Workspace::Mode::kReadOnly);
+      (void)pipeline::ListRuns(ws);
+    } catch (const std::exception& e) {
+      Problem p;
+      p.kind = "project";
+      p.message = tr("the workspace database cannot be read, so its runs are not shown: %1")
+                      .arg(QString::fromStdString(e.what()))
+                      .toStdString();  // translated here: no template
+      file_problems_.push_back(p);
+    }
   }
   Refresh();
 }
