@@ -616,6 +616,36 @@ class GuiReviewTest : public QObject {
     std::filesystem::remove(file);
   }
 
+  // Issue 15: a truncated DEM and a workspace database that is a text file, at startup: the
+  // project opens, the 3D view is drawn without the DEM, and both are errors in the problems
+  // dock (before, only log lines said so).
+  void damagedDemAndWorkspaceAreProblems() {
+    const Project& p = window_->document()->project();
+    QVERIFY(p.dem);
+    const std::filesystem::path dir = std::filesystem::path(tmp_.path().toStdString()) / "damaged";
+    std::filesystem::create_directories(dir / "workspace");
+    std::filesystem::create_directories((dir / p.dem->path).parent_path());
+    std::filesystem::copy_file(p.file, dir / "project.json");
+    {
+      std::ifstream in(p.Resolve(p.dem->path), std::ios::binary);
+      std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      bytes.resize(bytes.size() * 3 / 10);
+      std::ofstream(dir / p.dem->path, std::ios::binary) << bytes;
+      std::ofstream(dir / "workspace" / "aerotri.db") << "This is a text file, not SQLite.\n";
+    }
+    QVERIFY(window_->OpenProject(QString::fromStdString((dir / "project.json").string()), false));
+    window_->ShowView(QStringLiteral("scene"));
+    QVERIFY(gui::WaitUntilDrawn(window_.get(), 60000));
+    auto has = [&](const std::string& kind, const std::string& text) {
+      for (const Problem& q : window_->problems()->problems())
+        if (q.kind == kind && q.IsError() && q.message.find(text) != std::string::npos) return true;
+      return false;
+    };
+    QVERIFY(has("dem", "the 3D view cannot show the DEM: "));
+    QVERIFY(has("project", "the workspace database cannot be read, so its runs are not shown: "));
+    QVERIFY(Shot(QStringLiteral("damaged_dem_workspace.png")));
+  }
+
   void cleanupTestCase() { window_.reset(); }
 };
 
