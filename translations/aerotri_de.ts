@@ -241,6 +241,10 @@
         <translation>Bildhauptpunkt (%1, %2) liegt außerhalb des %3x%4-Bildes</translation>
     </message>
     <message>
+        <source>%1 GPS positions lie a little outside the area of use of %2 and are transformed anyway; check the CRS (first: image &apos;%3&apos;: %4)</source>
+        <translation>%1 GPS-Positionen liegen knapp außerhalb des Gültigkeitsbereichs von %2 und werden trotzdem transformiert; bitte das Koordinatenreferenzsystem prüfen (erste: Bild &apos;%3&apos;: %4)</translation>
+    </message>
+    <message>
         <source>lies %1 km from the block of camera positions (%2 footprints of %3 m): its coordinates or their CRS are wrong</source>
         <translation>liegt %1 km vom Block der Kamerapositionen entfernt (%2 Bildfußabdrücke zu %3 m): seine Koordinaten oder deren KBS sind falsch</translation>
     </message>

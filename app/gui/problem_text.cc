@@ -81,6 +81,9 @@ const char* const kTexts[] = {
                       "more memory)"),
     QT_TRANSLATE_NOOP("Problem", "principal point (%1, %2) lies outside the %3x%4 image"),
     QT_TRANSLATE_NOOP("Problem",
+                      "%1 GPS positions lie a little outside the area of use of %2 and are "
+                      "transformed anyway; check the CRS (first: image '%3': %4)"),
+    QT_TRANSLATE_NOOP("Problem",
                       "lies %1 km from the block of camera positions (%2 footprints of %3 m): its "
                       "coordinates or their CRS are wrong"),
     QT_TRANSLATE_NOOP("Problem",

@@ -80,6 +80,9 @@ constexpr const char* kGpsNaN = "GPS %1 is %2";
 constexpr const char* kGpsHeight = "GPS height %1 m is outside the plausible range [%2, %3]";
 constexpr const char* kGpsLonLat = "GPS longitude/latitude (%1, %2) out of range";
 constexpr const char* kGpsTransform = "GPS position cannot be transformed from %1: %2";
+constexpr const char* kGpsNearArea =
+    "%1 GPS positions lie a little outside the area of use of %2 and are transformed anyway; "
+    "check the CRS (first: image '%3': %4)";
 constexpr const char* kGpsSigma = "GPS sigma[%1] must be a positive number (got %2)";
 constexpr const char* kAttitudeSigma = "attitude sigma[%1] must be a positive number (got %2)";
 constexpr const char* kPointSigma = "coordinate sigma[%1] must be a positive number (got %2)";
@@ -430,7 +433,7 @@ const std::vector<std::string_view>& ProblemTexts() {
       kCpObservations, kGcpUnused,    kUnknownImage,    kObservedTwice,  kPixelNaN,
       kSigmaPx,        kPixelOutside, kCoverageFailed,  kNoFocal,        kGpsNoAttitude,
       kNoGroundHeight, kCpFar,        kCpFarRead,       kCpFarConverted, kCpFarBoth,
-      kPrincipalPoint};
+      kPrincipalPoint, kGpsNearArea};
   return all;
 }
 
@@ -487,6 +490,9 @@ std::vector<Problem> ValidateProject(const Project& project, const ValidationOpt
   std::set<std::string> reported_duplicates;
   // The finite GPS positions (project CRS), for the plausibility of the control points.
   std::vector<Eigen::Vector3d> cameras;
+  // GPS positions transformed with a warning (a little outside the CRS's area of use).
+  int near_area_count = 0;
+  std::string near_area_first, near_area_reason;
   for (size_t i = 0; i < project.images.size(); ++i) {
     const Image& im = project.images[i];
     progress.ThrowIfCancelled();
@@ -543,7 +549,12 @@ std::vector<Problem> ValidateProject(const Project& project, const ValidationOpt
           c.Error("image", im.name, text::kGpsLonLat, {Num(g.xyz.x()), Num(g.xyz.y())});
         } else if (to_wgs84) {
           try {
-            const Eigen::Vector3d ll = to_wgs84->Apply(g.xyz);
+            std::string near_area;
+            const Eigen::Vector3d ll = to_wgs84->Apply(g.xyz, &near_area);
+            if (!near_area.empty() && near_area_count++ == 0) {
+              near_area_first = im.name;
+              near_area_reason = near_area;
+            }
             if (!ll.allFinite() || std::abs(ll.y()) > 90)
               throw InputError("outside the CRS's domain");
           } catch (const InputError& e) {
@@ -555,6 +566,11 @@ std::vector<Problem> ValidateProject(const Project& project, const ValidationOpt
     }
     if (im.attitude) CheckAttitude(c, im);
   }
+
+  // One warning for the block, not one per image: a block over a zone's edge has many.
+  if (near_area_count > 0)
+    c.Warning("project", "", text::kGpsNearArea,
+              {std::to_string(near_area_count), project.crs, near_area_first, near_area_reason});
 
   // ---- what run needs: a measured pose (GPS + attitude) per image
   {

@@ -132,7 +132,10 @@ TEST(ControlPlausibility, DistanceThresholdsInFootprints) {
     }
     ASSERT_EQ(problems.size(), 1u) << Dump(problems);
     EXPECT_EQ(problems[0].IsError(), error) << problems[0].ToString();
-    EXPECT_EQ(problems[0].text, ProblemTexts()[ProblemTexts().size() - 5]);  // kCpFar, no fit
+    // kCpFar: no CRS fits it.
+    EXPECT_EQ(problems[0].text,
+              "lies %1 km from the block of camera positions (%2 footprints of %3 m): its "
+              "coordinates or their CRS are wrong");
     char km[16];
     std::snprintf(km, sizeof km, "%.1f", (offset_m - 200) / 1000);
     EXPECT_EQ(problems[0].args[0], km);
@@ -239,4 +242,32 @@ TEST(Gate, ARunWithAlmostNoPointsOrAlmostAllOutliersFailed) {
   r.adjustment.points = 1000;
   r.adjustment.loop.removed_total = 9000;  // exactly 90 %: still a result
   EXPECT_FALSE(pipeline::FailedRunReason(r).has_value());
+}
+
+// A block flown 1.5 deg east of zone 32's edge (12 E) but kept in EPSG:32632: PROJ transforms
+// it (the warning zone of core/geo/crs.h), and `check` says so once for the block, naming the
+// first image, instead of nothing (issue 15: "a warning for UTM zones slightly exceeded").
+TEST(CrsPlausibility, ABlockALittleOutsideItsUtmZoneIsOneWarning) {
+  Block b;
+  const geo::CrsTransform utm(geo::kWgs84, "EPSG:32632");
+  const Eigen::Vector3d east = utm.Apply({13.5, 47.0, 700.0}, nullptr);
+  for (Image& im : b.p.images) im.gps->xyz += east - b.centre;
+  b.p.control_points[0].xyz += east - b.centre;
+  const auto problems = b.Problems();
+  int near = 0;
+  for (const Problem& p : problems) {
+    if (p.text.find("a little outside the area of use") == std::string::npos) continue;
+    ++near;
+    EXPECT_FALSE(p.IsError()) << p.ToString();
+    EXPECT_EQ(p.kind, "project");
+    ASSERT_EQ(p.args.size(), 4u);
+    EXPECT_EQ(p.args[0], "9");  // every image of the block
+    EXPECT_EQ(p.args[2], "IMG_0");
+    EXPECT_NE(p.args[3].find("outside the area of use of 'EPSG:32632'"), std::string::npos)
+        << p.args[3];
+  }
+  EXPECT_EQ(near, 1) << Dump(problems);
+  // Inside the zone: no such warning (the fixture's block at 11 E).
+  for (const Problem& p : Block().Problems())
+    EXPECT_EQ(p.text.find("a little outside the area of use"), std::string::npos) << p.ToString();
 }
