@@ -32,8 +32,9 @@
 //      "gps_bias_sigma_m": [3], "estimate_gps_drift", "gps_drift_sigma_m_s": [3],
 //      "group_sigma_m", "group_sigma_deg", "scene_sigma_m", "scene_cell_m", "scene_cell_sigma_m",
 //      "max_iterations", "function_tolerance", "parameter_tolerance", "gradient_tolerance",
-//      "num_threads", "solver": "auto" | "dense-schur" | "sparse-schur" | "iterative-schur",
-//      "iterative_min_cameras",
+//      "num_threads" (the covariance's threads; the solver runs on one so that results are
+//      bit-identical for any thread count), "solver": "auto" | "dense-schur" | "sparse-schur" |
+//      "iterative-schur", "iterative_min_cameras",
 //      "outliers": {"rounds", "max_reprojection_px", "max_scene_distance_m",
 //                   "min_observations", "removal_function_tolerance"},
 //      "precision": {"compute", "cameras", "check_points", "scale_by_sigma0"},
