@@ -17,6 +17,7 @@
 #include "core/pipeline/export.h"
 #include "core/synth/survey_io.h"
 #include "core/util/error.h"
+#include "tests/support/temp_files.h"
 
 namespace aerotri {
 namespace {
@@ -24,25 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("aerotri_atomic_writers_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string ReadAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> Names(const fs::path& dir) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
-  std::sort(out.begin(), out.end());
-  return out;
+  return test::FreshTempDir("aerotri_atomic_writers_" + name);
 }
 
 // Runs f with the file-size limit at `bytes` (SIGXFSZ ignored: writes fail with EFBIG).
@@ -84,16 +67,16 @@ TEST(AtomicWriters, AnExportFailingMidwayKeepsTheOldFile) {
     }
   });
   EXPECT_TRUE(threw);
-  EXPECT_EQ(ReadAll(dir / "poses.csv"), old_text);
-  EXPECT_EQ(Names(dir), std::vector<std::string>{"poses.csv"});
+  EXPECT_EQ(test::ReadBytes(dir / "poses.csv"), old_text);
+  EXPECT_EQ(test::FileNames(dir), std::vector<std::string>{"poses.csv"});
   pipeline::WriteTextFile(dir / "poses.csv", "new");
-  EXPECT_EQ(ReadAll(dir / "poses.csv"), "new");
+  EXPECT_EQ(test::ReadBytes(dir / "poses.csv"), "new");
 }
 
 TEST(AtomicWriters, AGeoTiffFailingMidwayKeepsTheOldRaster) {
   const fs::path dir = FreshDir("geotiff");
   synth::WriteGeoTiff(Raster(64, 100.0f), dir / "dtm.tif");
-  const std::string old_bytes = ReadAll(dir / "dtm.tif");
+  const std::string old_bytes = test::ReadBytes(dir / "dtm.tif");
   ASSERT_GT(old_bytes.size(), 1000u);
   bool threw = false;
   WithFileSizeLimit(4096, [&] {
@@ -105,8 +88,8 @@ TEST(AtomicWriters, AGeoTiffFailingMidwayKeepsTheOldRaster) {
     }
   });
   EXPECT_TRUE(threw);
-  EXPECT_EQ(ReadAll(dir / "dtm.tif"), old_bytes);
-  EXPECT_EQ(Names(dir), std::vector<std::string>{"dtm.tif"});
+  EXPECT_EQ(test::ReadBytes(dir / "dtm.tif"), old_bytes);
+  EXPECT_EQ(test::FileNames(dir), std::vector<std::string>{"dtm.tif"});
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "core/store/workspace_lock.h"
 #include "core/util/atomic_file.h"
 #include "core/util/error.h"
+#include "tests/support/temp_files.h"
 
 namespace aerotri {
 namespace {
@@ -23,25 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("aerotri_store_safety_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string ReadAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> Names(const fs::path& dir) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
-  std::sort(out.begin(), out.end());
-  return out;
+  return test::FreshTempDir("aerotri_store_safety_" + name);
 }
 
 struct timespec MTime(const fs::path& p) {
@@ -67,7 +50,7 @@ fs::path MakeWorkspace(const std::string& name) {
 
 TEST(StoreReadOnly, ReadsWithoutWritingAByte) {
   const fs::path db = MakeWorkspace("ro");
-  const std::string before = ReadAll(db);
+  const std::string before = test::ReadBytes(db);
   const auto mtime = MTime(db);
   {
     const Workspace ws(db, Workspace::Mode::kReadOnly);
@@ -83,7 +66,7 @@ TEST(StoreReadOnly, ReadsWithoutWritingAByte) {
     Workspace ws(db, Workspace::Mode::kReadOnly);
     EXPECT_THROW(ws.AddRun("adjustment", "{}"), InternalError);  // SQLite refuses the write
   }
-  EXPECT_EQ(ReadAll(db), before);
+  EXPECT_EQ(test::ReadBytes(db), before);
   const auto after = MTime(db);
   EXPECT_EQ(after.tv_sec, mtime.tv_sec);
   EXPECT_EQ(after.tv_nsec, mtime.tv_nsec);
@@ -118,7 +101,7 @@ TEST(StoreReadOnly, OpensInAFolderWithoutWritePermission) {
   fs::permissions(db, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
   fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
                            fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
-  const std::string before = ReadAll(db);
+  const std::string before = test::ReadBytes(db);
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
@@ -153,7 +136,7 @@ TEST(StoreReadOnly, OpensInAFolderWithoutWritePermission) {
   ASSERT_EQ(::waitpid(child2, &status, 0), child2);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1);
-  EXPECT_EQ(ReadAll(db), before);
+  EXPECT_EQ(test::ReadBytes(db), before);
   fs::permissions(dir, fs::perms::owner_all, fs::perm_options::add);
 }
 
@@ -162,7 +145,7 @@ TEST(WorkspaceLock, ASecondHolderIsRefusedWithThePidEvenInOneProcess) {
   {
     const WorkspaceLock first(db);
     EXPECT_EQ(first.path(), db.parent_path() / "aerotri.lock");
-    EXPECT_EQ(ReadAll(first.path()), std::to_string(::getpid()) + "\n");
+    EXPECT_EQ(test::ReadBytes(first.path()), std::to_string(::getpid()) + "\n");
     // flock belongs to the open file description: a second open() in this process conflicts.
     try {
       const WorkspaceLock second(db);
@@ -217,14 +200,14 @@ TEST(AtomicFile, ReplacesTheFileAndLeavesNoTemporaryFile) {
   const fs::path dir = FreshDir("atomic");
   WriteFileAtomically(dir / "a.txt", "first");
   WriteFileAtomically(dir / "a.txt", "second, longer");
-  EXPECT_EQ(ReadAll(dir / "a.txt"), "second, longer");
-  EXPECT_EQ(Names(dir), std::vector<std::string>{"a.txt"});
+  EXPECT_EQ(test::ReadBytes(dir / "a.txt"), "second, longer");
+  EXPECT_EQ(test::FileNames(dir), std::vector<std::string>{"a.txt"});
   struct stat st {};
   ASSERT_EQ(::stat((dir / "a.txt").c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0644u);
   // A folder that does not exist: InputError naming the file, nothing created.
   EXPECT_THROW(WriteFileAtomically(dir / "missing" / "b.txt", "x"), InputError);
-  EXPECT_EQ(Names(dir), std::vector<std::string>{"a.txt"});
+  EXPECT_EQ(test::FileNames(dir), std::vector<std::string>{"a.txt"});
 }
 
 // A write that fails midway (the file-size limit is hit after 4 KiB of 64 KiB: EFBIG) keeps the
@@ -250,8 +233,8 @@ TEST(AtomicFile, AWriteFailingMidwayKeepsTheOldFile) {
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &saved), 0);
   std::signal(SIGXFSZ, old_handler);
   EXPECT_TRUE(threw);
-  EXPECT_EQ(ReadAll(dir / "report.json"), old_text);
-  EXPECT_EQ(Names(dir), std::vector<std::string>{"report.json"});
+  EXPECT_EQ(test::ReadBytes(dir / "report.json"), old_text);
+  EXPECT_EQ(test::FileNames(dir), std::vector<std::string>{"report.json"});
 }
 
 TEST(AtomicFile, AReplacementWithoutCommitRemovesItsTemporaryFile) {
@@ -265,15 +248,15 @@ TEST(AtomicFile, AReplacementWithoutCommitRemovesItsTemporaryFile) {
     throw InputError("the writer failed");
   } catch (const InputError&) {
   }
-  EXPECT_EQ(ReadAll(dir / "dtm.tif"), "old raster");
-  EXPECT_EQ(Names(dir), std::vector<std::string>{"dtm.tif"});
+  EXPECT_EQ(test::ReadBytes(dir / "dtm.tif"), "old raster");
+  EXPECT_EQ(test::FileNames(dir), std::vector<std::string>{"dtm.tif"});
   {
     AtomicFileReplacement file(dir / "dtm.tif", ".tif");
     std::ofstream(file.temp_path()) << "new raster";
     file.Commit();
   }
-  EXPECT_EQ(ReadAll(dir / "dtm.tif"), "new raster");
-  EXPECT_EQ(Names(dir), std::vector<std::string>{"dtm.tif"});
+  EXPECT_EQ(test::ReadBytes(dir / "dtm.tif"), "new raster");
+  EXPECT_EQ(test::FileNames(dir), std::vector<std::string>{"dtm.tif"});
 }
 
 }  // namespace
