@@ -22,6 +22,7 @@ include(AerotriDependencies)
 include(AerotriHelpers)
 
 add_subdirectory(core)
+aerotri_sanitize_exceptions()
 if(AEROTRI_BUILD_GUI)
   add_subdirectory(widgets)
 endif()

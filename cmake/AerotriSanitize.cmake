@@ -30,3 +30,20 @@ function(aerotri_fuzz_instrument)
     endforeach()
   endif()
 endfunction()
+
+# Exceptions for third-party code, each with its reason. Call after add_subdirectory(core).
+function(aerotri_sanitize_exceptions)
+  if(NOT AEROTRI_SANITIZE)
+    return()
+  endif()
+  # CGAL 5.5's arrangement iterators (Arrangement_2_iterators.h, I_Filtered_const_iterator, in
+  # every polygon-set operation: core/dem/polygon_set_cgal.cc Difference) static_cast a DCEL
+  # Arr_face to the arrangement's derived Face type, which is not the object's dynamic type:
+  # UBSan's vptr check stops there. The header code is not ours; the cast adds no data. The
+  # other checks stay on in these files.
+  file(GLOB cgal_sources ${PROJECT_SOURCE_DIR}/core/*/*_cgal.cc)
+  foreach(f ${cgal_sources})
+    get_filename_component(dir ${f} DIRECTORY)
+    set_source_files_properties(${f} DIRECTORY ${dir} PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+  endforeach()
+endfunction()
