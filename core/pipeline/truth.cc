@@ -188,7 +188,10 @@ Correspondences SynthesizeCorrespondences(const Project& project, const Truth& t
           if (!cams[c]) continue;
           const auto px = ProjectPoint(*ks[c], cams[c]->pose, X);
           if (!px || !ks[c]->Contains(*px, o.margin_px)) continue;
-          Eigen::Vector2d m = *px + o.noise_px * Eigen::Vector2d(noise(rng), noise(rng));
+          // y first: the order GCC gave the former Vector2d(noise(rng), noise(rng)) (the
+          // order of arguments is unspecified; clang differs).
+          const double ny = noise(rng);
+          Eigen::Vector2d m = *px + o.noise_px * Eigen::Vector2d(noise(rng), ny);
           if (u01(rng) < o.outlier_fraction) {
             const double a = 2 * M_PI * u01(rng), r = 10 + 30 * u01(rng);
             m += r * Eigen::Vector2d(std::cos(a), std::sin(a));

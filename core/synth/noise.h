@@ -5,7 +5,9 @@
 // (no global generator, no std:: distributions, whose output is implementation-defined). The
 // same seed therefore gives bit-identical output on every platform and with any number of
 // threads: a pixel's sensor noise is a function of (seed, image, pixel), never of the order in
-// which threads rendered it.
+// which threads rendered it. Two draws from one Rng never go into the arguments of one call:
+// the order of function arguments is unspecified (GCC and clang differ), so each draw is its
+// own statement.
 
 #include <cmath>
 #include <cstdint>

@@ -281,8 +281,11 @@ void Scene::PlaceObjects(const std::vector<Eigen::Vector2d>& clear_sites, uint64
                     const double tv = front + dir * (setback + lv + rng.Uniform(3.0, 10.0));
                     const double tu = u + rng.Uniform(2.0, lot - 2.0);
                     if ((dir > 0 && tv < front + row_depth - 1) ||
-                        (dir < 0 && tv > front - row_depth + 1))
-                      add_tree({tu, tv}, rng.Uniform(1.8, 4.0), rng.Uniform(5.0, 12.0));
+                        (dir < 0 && tv > front - row_depth + 1)) {
+                      const double tree_height = rng.Uniform(5.0, 12.0);
+                      const double crown = rng.Uniform(1.8, 4.0);
+                      add_tree({tu, tv}, crown, tree_height);
+                    }
                   }
                 }
               }
@@ -293,25 +296,36 @@ void Scene::PlaceObjects(const std::vector<Eigen::Vector2d>& clear_sites, uint64
         }
         case LandUse::kPark: {
           const int n = static_cast<int>((u1 - u0) * (v1 - v0) / 350.0 * dens_t);
-          for (int i = 0; i < n; ++i)
-            add_tree({rng.Uniform(u0, u1), rng.Uniform(v0, v1)}, rng.Uniform(2.5, 5.5),
-                     rng.Uniform(8.0, 18.0));
+          for (int i = 0; i < n; ++i) {
+            const double tree_height = rng.Uniform(8.0, 18.0);
+            const double crown = rng.Uniform(2.5, 5.5);
+            const double tu = rng.Uniform(u0, u1);
+            const double tv = rng.Uniform(v0, v1);
+            add_tree({tu, tv}, crown, tree_height);
+          }
           break;
         }
         case LandUse::kForest: {
           const double g = 6.0;
           for (double tu = u0 + 2; tu < u1 - 2; tu += g)
             for (double tv = v0 + 2; tv < v1 - 2; tv += g)
-              if (rng.Uniform() < 0.85 * dens_t)
-                add_tree({tu + rng.Uniform(-2.0, 2.0), tv + rng.Uniform(-2.0, 2.0)},
-                         rng.Uniform(2.5, 4.5), rng.Uniform(14.0, 26.0));
+              if (rng.Uniform() < 0.85 * dens_t) {
+                const double tree_height = rng.Uniform(14.0, 26.0);
+                const double crown = rng.Uniform(2.5, 4.5);
+                const double du = rng.Uniform(-2.0, 2.0);
+                const double dv = rng.Uniform(-2.0, 2.0);
+                add_tree({tu + du, tv + dv}, crown, tree_height);
+              }
           break;
         }
         case LandUse::kField: {
           if (rng.Uniform() < 0.35) {  // hedgerow along one edge
             for (double tu = u0 + 3; tu < u1 - 3; tu += rng.Uniform(5.0, 11.0))
-              if (rng.Uniform() < dens_t)
-                add_tree({tu, v0 + 1.5}, rng.Uniform(2.0, 4.0), rng.Uniform(6.0, 14.0));
+              if (rng.Uniform() < dens_t) {
+                const double tree_height = rng.Uniform(6.0, 14.0);
+                const double crown = rng.Uniform(2.0, 4.0);
+                add_tree({tu, v0 + 1.5}, crown, tree_height);
+              }
           }
           break;
         }

@@ -25,6 +25,16 @@
 namespace aerotri::synth {
 namespace {
 
+// Three normal draws scaled per axis, drawn z, y, x: the order in which GCC evaluated the
+// Vector3d(Normal(), Normal(), Normal()) this replaces, so surveys keep their numbers. The
+// order of function arguments is unspecified (clang drew x, y, z: another survey).
+Eigen::Vector3d NormalVector3(Rng& rng, const Eigen::Vector3d& sigma) {
+  const double z = rng.Normal(sigma.z());
+  const double y = rng.Normal(sigma.y());
+  const double x = rng.Normal(sigma.x());
+  return {x, y, z};
+}
+
 using Clock = std::chrono::steady_clock;
 double Since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -317,14 +327,18 @@ std::vector<ControlSite> PlaceControl(const SurveyOptions& o, const Box2& region
   for (int i = 0; i < o.gcps; ++i) {
     if (i < 9)
       add(true, i, kGcp[i][0], kGcp[i][1]);
-    else
-      add(true, i, rng.Uniform(), rng.Uniform());
+    else {
+      const double v = rng.Uniform();
+      add(true, i, rng.Uniform(), v);
+    }
   }
   for (int i = 0; i < o.cps; ++i) {
     if (i < 16)
       add(false, i, kCp[i][0], kCp[i][1]);
-    else
-      add(false, i, rng.Uniform(0.1, 0.9), rng.Uniform(0.1, 0.9));
+    else {
+      const double v = rng.Uniform(0.1, 0.9);
+      add(false, i, rng.Uniform(0.1, 0.9), v);
+    }
   }
   return sites;
 }
@@ -528,12 +542,8 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
 
   Rng nav_rng(o.seed, 0x9a5);
   GpsErrorModel gps_truth;
-  gps_truth.bias =
-      Eigen::Vector3d(nav_rng.Normal(o.nav.bias_sigma_m), nav_rng.Normal(o.nav.bias_sigma_m),
-                      nav_rng.Normal(o.nav.bias_sigma_m));
-  gps_truth.drift =
-      Eigen::Vector3d(nav_rng.Normal(o.nav.drift_sigma_mps), nav_rng.Normal(o.nav.drift_sigma_mps),
-                      nav_rng.Normal(o.nav.drift_sigma_mps));
+  gps_truth.bias = NormalVector3(nav_rng, Eigen::Vector3d::Constant(o.nav.bias_sigma_m));
+  gps_truth.drift = NormalVector3(nav_rng, Eigen::Vector3d::Constant(o.nav.drift_sigma_mps));
   gps_truth.t0 = o.flight.start_time_s;
   // Per strip: the flight it belongs to and its error model (the first flight's bias and the
   // survey's drift come from nav_rng as before, so surveys with one flight and one drift keep
@@ -666,8 +676,8 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
     cp.id = s.id;
     cp.type = s.gcp ? PointType::kGcp : PointType::kCp;
     cp.sigma = Eigen::Vector3d(o.survey_sigma_h_m, o.survey_sigma_h_m, o.survey_sigma_v_m);
-    const Eigen::Vector3d err(cp_rng.Normal(o.survey_sigma_h_m), cp_rng.Normal(o.survey_sigma_h_m),
-                              cp_rng.Normal(o.survey_sigma_v_m));
+    const Eigen::Vector3d err = NormalVector3(
+        cp_rng, Eigen::Vector3d(o.survey_sigma_h_m, o.survey_sigma_h_m, o.survey_sigma_v_m));
     cp.xyz = georef.EnuToMap(s.true_enu + err);
     nlohmann::ordered_json true_obs = nlohmann::ordered_json::array();
     for (size_t i = 0; i < plan.exposures.size(); ++i) {
@@ -682,7 +692,8 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
       }
       Observation ob;
       ob.image = e.name;
-      ob.px = *px + click_sigma[i] * Eigen::Vector2d(cp_rng.Normal(), cp_rng.Normal());
+      const double ny = cp_rng.Normal();  // drawn first (see NormalVector3)
+      ob.px = *px + click_sigma[i] * Eigen::Vector2d(cp_rng.Normal(), ny);
       ob.sigma_px = click_sigma[i];
       cp.observations.push_back(ob);
       true_obs.push_back({{"image", e.name}, {"x", px->x()}, {"y", px->y()}});
