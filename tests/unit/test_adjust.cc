@@ -162,10 +162,10 @@ TEST(Adjust, ExactObservationsAndPerturbedPosesRecoverTruthToMicrometres) {
   std::mt19937 rng(5);
   std::normal_distribution<double> n(0, 1);
   for (Camera& c : b.cameras) {
-    c.C += Eigen::Vector3d(n(rng), n(rng), n(rng));
-    c.angle_axis += 0.001 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    c.C += test::Draw3(n, rng);
+    c.angle_axis += 0.001 * test::Draw3(n, rng);
   }
-  for (Point& p : b.points) p.X += 0.5 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+  for (Point& p : b.points) p.X += 0.5 * test::Draw3(n, rng);
   AdjustOptions o;
   o.reprojection.loss.type = LossType::kSquared;
   o.gps.enabled = false;  // datum from the fixed GCPs alone

@@ -13,6 +13,23 @@
 
 namespace aerotri::test {
 
+// Random vectors drawn in a fixed order: z, y, x (and y, x), the order GCC evaluated the former
+// Vector3d(n(rng), n(rng), n(rng)) in, so GCC's data stay as they were. The order of function
+// arguments is unspecified: a clang build drew x, y, z and adjusted other data.
+template <class Dist, class Gen>
+Eigen::Vector3d Draw3(Dist& d, Gen& g) {
+  const double z = d(g);
+  const double y = d(g);
+  const double x = d(g);
+  return {x, y, z};
+}
+template <class Dist, class Gen>
+Eigen::Vector2d Draw2(Dist& d, Gen& g) {
+  const double y = d(g);
+  const double x = d(g);
+  return {x, y};
+}
+
 // ENU from NED for a small block around the origin (no meridian convergence).
 inline Eigen::Matrix3d EnuFromNed() {
   Eigen::Matrix3d R;
@@ -100,7 +117,7 @@ inline Synth MakeSynth(const SynthOptions& o) {
       const NavMeasurement m = PredictNavMeasurement(pose, s.true_mounting, gps, t, R_enu_ned);
       adjust::GpsObservation g;
       g.antenna = m.antenna;
-      if (o.noisy_priors) g.antenna += o.gps_sigma * Eigen::Vector3d(n01(rng), n01(rng), n01(rng));
+      if (o.noisy_priors) g.antenna += o.gps_sigma * Draw3(n01, rng);
       g.sigma = Eigen::Vector3d::Constant(o.gps_sigma);
       g.flight = 0;
       g.strip = st;
@@ -108,7 +125,7 @@ inline Synth MakeSynth(const SynthOptions& o) {
       adjust::InsObservation ins;
       Eigen::Matrix3d R_meas = R_world_from_ins;
       if (o.noisy_priors) {
-        const Eigen::Vector3d e = o.ins_sigma_deg * Eigen::Vector3d(n01(rng), n01(rng), n01(rng));
+        const Eigen::Vector3d e = o.ins_sigma_deg * Draw3(n01, rng);
         R_meas = R_meas * RotationFromVectorDeg(e);
       }
       ins.R_world_from_ins = R_meas;
@@ -138,7 +155,7 @@ inline Synth MakeSynth(const SynthOptions& o) {
       adjust::Observation ob;
       ob.camera = int(c);
       ob.point = index;
-      ob.pixel = *px + o.noise_px * Eigen::Vector2d(n01(rng), n01(rng));
+      ob.pixel = *px + o.noise_px * Draw2(n01, rng);
       ob.sigma_px = o.noise_px > 0 ? o.noise_px : 1.0;
       bool outlier = false;
       if (kind == adjust::PointKind::kTie && u01(rng) < o.outlier_fraction) {
