@@ -39,12 +39,16 @@ TEST(Tracks, ConflictingComponentIsSplitOrDropped) {
 
   TrackStats s2;
   const auto split = BuildTracks(pairs, {}, &s2);  // default: split
-  // Greedy in pair order keeps 0:1-1:1-2:1; 0:2 is left alone (too short).
-  ASSERT_EQ(split.size(), 1u);
-  const std::vector<FeatureRef> expect = {{0, 1}, {1, 1}, {2, 1}};
-  EXPECT_EQ(split[0].features, expect);
-  EXPECT_EQ(s2.split_tracks, 1u);
-  EXPECT_EQ(s2.dropped_short, 1u);
+  // Greedy in (image, image) order, whatever order the pairs come in (deterministic runs):
+  // (0,1) makes 0:1-1:1, (0,2) makes 0:2-2:1, and (1,2) would join them with two features of
+  // image 0, so both stay as they are.
+  ASSERT_EQ(split.size(), 2u);
+  const std::vector<FeatureRef> first = {{0, 1}, {1, 1}};
+  const std::vector<FeatureRef> second = {{0, 2}, {2, 1}};
+  EXPECT_EQ(split[0].features, first);
+  EXPECT_EQ(split[1].features, second);
+  EXPECT_EQ(s2.split_tracks, 2u);  // both come from the one conflicting component
+  EXPECT_EQ(s2.dropped_short, 0u);
   // Every track has at most one feature per image.
   for (const auto& t : split)
     for (size_t i = 1; i < t.features.size(); ++i)
