@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -102,6 +103,15 @@ class NativeCrs {
       }
     }
     ctx_ = proj_context_create();
+    // When this constructor throws, the destructor does not run: free the context (and the
+    // operation) on that path too (LeakSanitizer, fuzz_dem: a GeoTIFF with an unusable CRS).
+    struct ReleaseOnThrow {
+      NativeCrs& crs;
+      int uncaught = std::uncaught_exceptions();
+      ~ReleaseOnThrow() {
+        if (std::uncaught_exceptions() > uncaught) crs.Release();
+      }
+    } release_on_throw{*this};
     proj_context_set_enable_network(ctx_, 0);
     proj_log_level(ctx_, PJ_LOG_NONE);
     std::string horizontal = definition;
@@ -170,9 +180,12 @@ class NativeCrs {
       throw FileError(path,
                       "PROJ cannot transform WGS84 to the DEM's CRS '" + horizontal_name_ + "'");
   }
-  ~NativeCrs() {
+  ~NativeCrs() { Release(); }
+  void Release() {
     if (op_) proj_destroy(op_);
+    op_ = nullptr;
     if (ctx_) proj_context_destroy(ctx_);
+    ctx_ = nullptr;
   }
   NativeCrs(const NativeCrs&) = delete;
   NativeCrs& operator=(const NativeCrs&) = delete;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <type_traits>
 
 #include "core/geo/geodesy.h"
 #include "core/pipeline/report.h"
@@ -80,6 +81,15 @@ class ByteReader {
   size_t pos_ = 0;
   uint64_t count_ = 0;
 };
+
+// json::get<integer>() of a floating-point value is a static_cast: undefined behaviour out of
+// range (fuzz_run_store: "outliers_removed": 7.8e45). Stored integers must be JSON integers; the
+// type_error becomes "stored run data is corrupt" like every other malformed item.
+template <typename T>
+T Int(const json& v) {
+  if (!v.is_number_integer()) throw json::type_error::create(302, "not an integer", nullptr);
+  return v.get<T>();
+}
 
 uint8_t KindCode(adjust::PointKind k) {
   return k == adjust::PointKind::kGcp ? 1 : k == adjust::PointKind::kCheck ? 2 : 0;
@@ -209,7 +219,11 @@ RunInfo InfoFromRecord(const PipelineRunRecord& r, const std::string& where) {
     const auto it = j.find(key);
     if (it == j.end() || it->is_null()) return;
     try {
-      *out = it->get<std::remove_pointer_t<decltype(out)>>();
+      using T = std::remove_pointer_t<decltype(out)>;
+      if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>)
+        *out = Int<T>(*it);
+      else
+        *out = it->get<T>();
     } catch (const json::exception&) {
       throw InputError(Location{where, 0, "run " + std::to_string(r.id) + " info." + key},
                        "stored run data is corrupt; delete the run");
@@ -684,7 +698,10 @@ StoredRun LoadRun(const Workspace& workspace, int64_t id) {
   }
   if (!model_text || !points_bytes || !residual_bytes) m.Fail(item + " data");
   const json model = json::parse(*model_text, nullptr, false);
-  if (!model.is_object() || model.value("format", 0) != kModelFormat) m.Fail(item + " model");
+  // (Not model.value("format", 0): it throws json::type_error for a non-number.)
+  if (!model.is_object() || !model.contains("format") || !model.at("format").is_number_integer() ||
+      model.at("format").get<int64_t>() != kModelFormat)
+    m.Fail(item + " model");
   const std::string mi = item + " model";
   const json& crs = m.At(model, "crs", mi);
   if (!crs.is_string()) m.Fail(mi + ".crs");
@@ -823,13 +840,13 @@ StoredRun LoadRun(const Workspace& workspace, int64_t id) {
       sa.termination = aj.at("termination").get<std::string>();
       sa.solver = aj.at("solver").get<std::string>();
       sa.usable = aj.at("usable").get<bool>();
-      sa.iterations = aj.at("iterations").get<int>();
+      sa.iterations = Int<int>(aj.at("iterations"));
       sa.precision_available = aj.at("precision_available").get<bool>();
       sa.precision_message = aj.at("precision_message").get<std::string>();
       for (const json& r : aj.at("rounds"))
-        sa.rounds.push_back({r.at("round").get<int>(), r.at("removed_reprojection").get<int>(),
-                             r.at("removed_scene").get<int>(), m.Num(r.at("rms_px"), ai),
-                             r.at("iterations").get<int>(), m.Num(r.at("sigma0"), ai)});
+        sa.rounds.push_back({Int<int>(r.at("round")), Int<int>(r.at("removed_reprojection")),
+                             Int<int>(r.at("removed_scene")), m.Num(r.at("rms_px"), ai),
+                             Int<int>(r.at("iterations")), m.Num(r.at("sigma0"), ai)});
     } catch (const json::exception&) {
       m.Fail(ai);
     }
@@ -920,11 +937,11 @@ StoredSelection SelectionFromStoredJson(const nlohmann::json& j, const std::stri
     s.created = j.value("created", std::string());
     s.min_overlap = j.at("min_overlap").get<double>();
     s.max_angle_deg = j.at("max_angle_deg").get<double>();
-    s.candidates = j.at("candidates").get<size_t>();
+    s.candidates = Int<size_t>(j.at("candidates"));
     s.plane_z = j.at("plane_z").get<double>();
-    s.dem_faces = j.at("dem_faces").get<size_t>();
+    s.dem_faces = Int<size_t>(j.at("dem_faces"));
     s.image_names = j.at("images").get<std::vector<std::string>>();
-    for (const json& c : j.at("has_camera")) s.has_camera.push_back(c.get<int>() != 0 ? 1 : 0);
+    for (const json& c : j.at("has_camera")) s.has_camera.push_back(Int<int>(c) != 0 ? 1 : 0);
   } catch (const json::exception& e) {
     fail(std::string("selection: ") + e.what());
   }

@@ -126,8 +126,12 @@ class ExifTags {
     static std::once_flag once;
     std::call_once(once, [] { GDALAllRegister(); });
     CPLPushErrorHandler(CPLQuietErrorHandler);
+    // Only the image formats that carry EXIF: with all of GDAL's drivers, any bytes are parsed
+    // as whatever they resemble (a file starting "CTABLE V2" made the CTable2 grid driver
+    // allocate a line of 77 million pixels: fuzz_exif's timeout).
+    const char* const drivers[] = {"GTiff", "JPEG", "PNG", nullptr};
     GDALDatasetH ds =
-        GDALOpenEx(file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
+        GDALOpenEx(file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, drivers, nullptr, nullptr);
     CPLPopErrorHandler();
     if (!ds) return false;
     for (const char* domain : {"", "EXIF"}) {
@@ -271,8 +275,14 @@ ExifFocal ReadExifFocal(const fs::path& file) {
     if (f.f_mm) f.f_px = *f.f_mm * *f.px_per_mm;
   }
   f.f_35mm_mm = exif.Positive("FocalLengthIn35mmFilm");
-  if (const auto w = exif.Positive("PixelXDimension")) f.exif_width = static_cast<int>(*w);
-  if (const auto h = exif.Positive("PixelYDimension")) f.exif_height = static_cast<int>(*h);
+  // A pixel count beyond any camera's (or int's range: UB to convert) is malformed: absent.
+  auto dimension = [&](const char* tag) -> std::optional<int> {
+    const auto v = exif.Positive(tag);
+    if (!v || *v > 1e6) return std::nullopt;
+    return static_cast<int>(*v);
+  };
+  f.exif_width = dimension("PixelXDimension");
+  f.exif_height = dimension("PixelYDimension");
   return f;
 }
 
