@@ -42,7 +42,7 @@ endif()
 
 if(AEROTRI_BUILD_GUI)
   find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test
-                                       LinguistTools Charts)
+                                       LinguistTools)
   find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersSources FiltersCore
                                        FiltersGeneral RenderingCore RenderingOpenGL2
                                        RenderingFreeType RenderingAnnotation InteractionStyle

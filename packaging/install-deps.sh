@@ -3,10 +3,13 @@
 # Idempotent: packages already present are skipped; apt-get update runs at most once.
 set -euo pipefail
 
+# The FLANN matching baseline uses OpenCV's flann module (cv::flann, FLANN's kd-tree and
+# autotuned indices built into OpenCV), so libflann-dev is not needed; the plots are drawn by
+# widgets/plot_view.cc, so Qt Charts is not either.
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
-  qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libqt6opengl6-dev qt6-charts-dev
-  libvtk9-dev libceres-dev libcgal-dev libopencv-dev libflann-dev liblz4-dev
+  qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libqt6opengl6-dev
+  libvtk9-dev libceres-dev libcgal-dev libopencv-dev liblz4-dev
   libgeographiclib-dev libgdal-dev gdal-bin libproj-dev proj-data libeigen3-dev
   nlohmann-json3-dev libsqlite3-dev libexiv2-dev libtiff-dev
   libgtest-dev libgmock-dev googletest

@@ -56,13 +56,6 @@ void Block::Validate() const {
       fail("GCP '" + p.id + "' has a negative sigma");
 }
 
-int Block::NumFlights() const {
-  int n = 0;
-  for (const Camera& c : cameras)
-    if (c.gps) n = std::max(n, c.gps->flight + 1);
-  return n;
-}
-
 int Block::NumStrips() const {
   int n = 0;
   for (const Camera& c : cameras)

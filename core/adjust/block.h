@@ -104,8 +104,7 @@ struct Block {
 
   // Throws InternalError naming the element when indices or sigmas are invalid.
   void Validate() const;
-  // Largest flight index + 1 and strip index + 1 used by the cameras' GPS observations.
-  int NumFlights() const;
+  // Largest strip index + 1 used by the cameras' GPS observations.
   int NumStrips() const;
   // Observations of each point (indices into observations), active or not.
   std::vector<std::vector<int>> ObservationsByPoint() const;

@@ -52,10 +52,6 @@ class DemSurface {
   // difference), simplifies it per options and builds the query structures. Throws InputError
   // if the options are invalid. Reports progress; honours cancellation.
   static DemSurface FromGrid(const DemGrid& grid, const TinOptions& options, Progress& progress);
-  // A TIN from explicit vertices and faces (counter-clockwise from above). Throws InputError if
-  // a face index is out of range or there are no faces.
-  static DemSurface FromMesh(std::vector<Eigen::Vector3d> vertices,
-                             std::vector<std::array<int, 3>> faces);
 
   const std::vector<Eigen::Vector3d>& vertices() const;
   const std::vector<std::array<int, 3>>& faces() const;

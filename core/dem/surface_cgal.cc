@@ -303,20 +303,6 @@ DemSurface DemSurface::FromGrid(const DemGrid& grid, const TinOptions& options,
   return DemSurface(std::move(impl));
 }
 
-DemSurface DemSurface::FromMesh(std::vector<Eigen::Vector3d> vertices,
-                                std::vector<std::array<int, 3>> faces) {
-  if (faces.empty()) throw InputError("TIN: no faces");
-  for (const auto& f : faces)
-    for (int i : f)
-      if (i < 0 || static_cast<size_t>(i) >= vertices.size())
-        throw InputError("TIN: face vertex index " + std::to_string(i) + " out of range");
-  auto impl = std::make_shared<Impl>();
-  impl->vertices = std::move(vertices);
-  impl->faces = std::move(faces);
-  impl->Build();
-  return DemSurface(std::move(impl));
-}
-
 const std::vector<Eigen::Vector3d>& DemSurface::vertices() const {
   return impl_->vertices;
 }

@@ -663,9 +663,4 @@ bool Scene::Intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, Hit* h
   return true;
 }
 
-bool Scene::Occluded(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max) const {
-  Hit h;
-  return Intersect(o, d, &h) && h.t < t_max;
-}
-
 }  // namespace aerotri::synth

@@ -108,8 +108,6 @@ class Scene {
   // First intersection of the ray o + t d (d unit length, t > 0). False if the ray leaves the
   // grid extent without hitting anything.
   bool Intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, Hit* hit) const;
-  // Like Intersect but only reports whether anything is hit before distance t_max.
-  bool Occluded(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max) const;
 
   double Ground(double x, double y) const;   // true DTM (bilinear on the grid)
   double Surface(double x, double y) const;  // DTM + canopy (no buildings)

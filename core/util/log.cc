@@ -7,12 +7,9 @@ namespace aerotri {
 namespace {
 std::mutex g_mutex;
 LogSink g_sink;
-LogLevel g_level = LogLevel::kInfo;
 
 const char* LevelName(LogLevel level) {
   switch (level) {
-    case LogLevel::kDebug:
-      return "debug";
     case LogLevel::kInfo:
       return "info";
     case LogLevel::kWarning:
@@ -29,14 +26,8 @@ void SetLogSink(LogSink sink) {
   g_sink = std::move(sink);
 }
 
-void SetLogLevel(LogLevel level) {
-  std::lock_guard lock(g_mutex);
-  g_level = level;
-}
-
 void Log(LogLevel level, const std::string& message) {
   std::lock_guard lock(g_mutex);
-  if (level < g_level) return;
   if (g_sink) {
     g_sink(level, message);
   } else {

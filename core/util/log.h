@@ -7,14 +7,12 @@
 
 namespace aerotri {
 
-enum class LogLevel { kDebug, kInfo, kWarning, kError };
+enum class LogLevel { kInfo, kWarning, kError };
 
 using LogSink = std::function<void(LogLevel, const std::string&)>;
 
 // Installs the process-wide sink (call from main() only). nullptr restores the stderr default.
 void SetLogSink(LogSink sink);
-// Messages below this level are dropped (default kInfo).
-void SetLogLevel(LogLevel level);
 
 void Log(LogLevel level, const std::string& message);
 inline void LogInfo(const std::string& m) {
