@@ -9,13 +9,11 @@
 // i.e. bit for bit; every string and array length too), and so must cameras.csv.
 //
 // Ignored keys: only "timings_s" (wall-clock seconds per stage; they depend on the machine's
-// load). One known remaining source is tolerated: the check points' predicted sigmas
-// (adjustment.check_points.*predicted_sigma_m) alternate between two values one ulp apart on
-// about one run in three, independent of the thread counts (seen in A vs B with equal
-// settings); they are compared to 1e-12 relative (before the fixes they differed by 1e-5).
-// The adjustment's estimates, the GCP sigmas and everything else are compared exactly. The test
-// also checks that report.json holds no other key that looks like a time
-// ("seconds", "_s" suffix, "time"), so a new timing field has to be added here explicitly.
+// load). Nothing is tolerated: the check points' predicted sigmas, which an earlier build gave
+// one ulp apart on some runs, are compared exactly like everything else (the covariance runs on
+// packed parameter blocks in a fixed order, core/adjust/precision.cc).
+// The test also checks that report.json holds no other key that looks like a time ("seconds",
+// "_s" suffix, "time"), so a new timing field has to be added here explicitly.
 //
 // The adjustment is shortened to keep the test fast (10 iterations per solve, one outlier round,
 // one variance-component re-adjustment): a bit-level difference shows in the first iteration
@@ -27,7 +25,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -50,13 +47,6 @@ namespace {
 
 // Keys left out of the comparison, anywhere in the tree, and why (see the file comment).
 const std::set<std::string> kIgnoredKeys = {"timings_s"};
-
-// The one known remaining source (see the file comment): the check points' predicted sigmas
-// may differ in the last bit. Compared to 1e-12 relative; everything else exactly.
-bool LastBitTolerated(const std::string& path) {
-  return path.rfind(".adjustment.check_points.", 0) == 0 &&
-         path.find("predicted_sigma_m") != std::string::npos;
-}
 
 // Every difference between a and b (paths like ".adjustment.points"), ignoring kIgnoredKeys.
 void Diff(const nlohmann::json& a, const nlohmann::json& b, const std::string& path,
@@ -84,10 +74,6 @@ void Diff(const nlohmann::json& a, const nlohmann::json& b, const std::string& p
                      " elements");
     for (size_t i = 0; i < std::min(a.size(), b.size()); ++i)
       Diff(a[i], b[i], path + "[" + std::to_string(i) + "]", out);
-  } else if (a.is_number_float() && LastBitTolerated(path)) {
-    const double x = a.get<double>(), y = b.get<double>();
-    if (!(std::abs(x - y) <= 1e-12 * std::max(std::abs(x), std::abs(y))))
-      out->push_back(path + ": " + a.dump() + " vs " + b.dump() + " (beyond 1e-12 relative)");
   } else if (a != b) {  // numbers: exact (the doubles as parsed from the shortest round trip)
     std::ostringstream s;
     s.precision(17);
