@@ -1,17 +1,19 @@
 // aerotri-cli bench-matching PROJECT [--out FILE] [--methods LIST] [--scene plane|dem]
-//                                    [--min-overlap F] [--threads N]
+//                                    [--min-overlap F] [--threads N] [--force]
 // Runs every matcher on the same stored features in one process (features are extracted first
 // if the workspace lacks them, incrementally), prints a table and writes it as JSON with a
 // "methods" array (one object per matcher, the report.json "matching" shape plus timings).
 // Pairs come from view selection (core/selection, the project's "selection" settings; scene:
 // the DEM when the project has one, else the ground plane); --min-overlap overrides O_ij.
+// It may store features, so it holds the workspace lock like `run`. FILE is checked before any
+// work (never the project's own files; an existing one needs --force) and replaced atomically.
 
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/overwrite.h"
 #include "core/features/sift.h"
 #include "core/matching/stage.h"
 #include "core/pipeline/matching_stage.h"
@@ -20,6 +22,8 @@
 #include "core/project/project.h"
 #include "core/selection/project_selection.h"
 #include "core/store/workspace.h"
+#include "core/store/workspace_lock.h"
+#include "core/util/atomic_file.h"
 #include "core/util/error.h"
 #include "core/util/strings.h"
 
@@ -54,14 +58,17 @@ std::string Fmt(double v, const char* f = "%.2f") {
   return buf;
 }
 
+constexpr const char* kUsage =
+    "bench-matching PROJECT [--out FILE] [--methods LIST] [--scene auto|plane|dem] "
+    "[--min-overlap F] [--threads N] [--force]";
+
 int RunBenchMatching(const Argv& argv, Progress& progress) {
-  const char* usage =
-      "bench-matching PROJECT [--out FILE] [--methods LIST] [--scene auto|plane|dem] "
-      "[--min-overlap F] "
-      "[--threads N]";
-  Args args("bench-matching", argv, {"out", "methods", "scene", "min-overlap", "threads"});
-  args.RequirePositional(1, usage);
+  Args args("bench-matching", argv, {"out", "methods", "scene", "min-overlap", "threads"},
+            {"force"});
+  args.RequirePositional(1, kUsage);
   const Project project = LoadProject(args.positional()[0]);
+  const auto out_file = args.Get("out");
+  if (out_file) CheckOverwrite(*out_file, project.file, args.Has("force"));  // before any work
   const auto methods = ParseMethods(
       args.GetOr("methods", "flann-kdtree,flann-kmeans,homography,dem,reconstructing"));
   auto selection_options = selection::ProjectSelectionOptions::FromProject(project);
@@ -75,6 +82,7 @@ int RunBenchMatching(const Argv& argv, Progress& progress) {
     throw InputError("aerotri-cli bench-matching: --scene must be auto, plane or dem (got '" + *v +
                      "')");
 
+  const WorkspaceLock lock(Workspace::PathForProject(project.file));
   Workspace workspace(Workspace::PathForProject(project.file));
   SiftOptions sift = matching::SiftOptionsFromProject(project);
   matching::MatchingOptions options = matching::MatchingOptionsFromProject(project);
@@ -146,19 +154,12 @@ int RunBenchMatching(const Argv& argv, Progress& progress) {
                 Fmt(s.mean_observations_per_point).c_str());
   }
   std::fflush(stdout);
-  if (const auto file = args.Get("out")) {
-    std::ofstream f(*file);
-    if (!f) throw InputError(Location{*file, 0, "--out"}, "cannot write the output file");
-    f << out.dump(2) << "\n";
-    if (!f) throw InputError(Location{*file, 0, "--out"}, "write failed");
-  }
+  if (out_file) WriteFileAtomically(*out_file, out.dump(2) + "\n");
   return 0;
 }
 
 const CommandRegistration kRegistration(
-    {"bench-matching",
-     "bench-matching PROJECT [--out FILE] [--methods LIST] [--scene plane|dem] [--min-overlap F] "
-     "[--threads N]",
+    {"bench-matching", kUsage,
      "run every matcher on the same stored features; table + JSON with a \"methods\" array",
      &RunBenchMatching});
 }  // namespace

@@ -6,6 +6,7 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "core/store/workspace.h"
+#include "core/store/workspace_lock.h"
 #include "core/synth/survey.h"
 #include "core/util/error.h"
 
@@ -38,13 +39,16 @@ int RunSynth(const Argv& argv, Progress& progress) {
 
   // A folder that already holds a project: replacing it needs --force, and then its workspace
   // goes too (its runs belong to the old survey and would attach themselves to the new one).
+  // Not while a run writes it: the workspace lock is taken first ("workspace in use by PID").
   const std::filesystem::path dir = *out;
   if (std::filesystem::exists(dir / "project.json")) {
     if (!args.Has("force"))
       throw InputError(Location{(dir / "project.json").string(), 0, "--out"},
                        "holds a project already; pass --force to replace it (its workspace with "
                        "the stored runs is removed)");
-    std::filesystem::remove_all(Workspace::PathForProject(dir / "project.json").parent_path());
+    const std::filesystem::path db = Workspace::PathForProject(dir / "project.json");
+    const WorkspaceLock lock(db);
+    std::filesystem::remove_all(db.parent_path());
   }
   const synth::SurveyReport r = synth::GenerateSurvey(options, *out, progress);
   std::printf(

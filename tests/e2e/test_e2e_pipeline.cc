@@ -24,6 +24,7 @@
 #include "core/pipeline/run_store.h"
 #include "core/project/project.h"
 #include "core/store/workspace.h"
+#include "core/store/workspace_lock.h"
 #include "core/synth/survey.h"
 #include "tests/support/run_cli.h"
 #include "tests/support/temp_files.h"
@@ -456,6 +457,15 @@ TEST(CliWithTruthCorrespondences, WritersNeverOverwriteTheProjectOrItsRuns) {
   EXPECT_EQ(again.status, 1) << again.out;
   EXPECT_EQ(read(project), project_bytes);
   EXPECT_TRUE(fs::exists(db));
+  {  // --force while a run holds the workspace: refused, the runs stay
+    const WorkspaceLock held(db);
+    const auto busy =
+        test::RunCli("synth --preset demo --scale 0.05 --no-images --force --out " + dir.string());
+    EXPECT_EQ(busy.status, 1) << busy.out;
+    EXPECT_NE(busy.out.find("in use by PID " + std::to_string(::getpid())), std::string::npos)
+        << busy.out;
+    EXPECT_EQ(read(db), db_bytes);
+  }
   EXPECT_EQ(
       test::RunCli("synth --preset demo --scale 0.05 --no-images --force --out " + dir.string())
           .status,

@@ -42,7 +42,7 @@ TEST(MatchingE2E, BenchMatchingOnDemoSurvey) {
   EXPECT_GT(m["reconstructing"]["mean_observations_per_point"].get<double>(), 2.0) << bench.out;
   // The workspace keeps the features: a second run extracts nothing.
   const auto again = test::RunCli("bench-matching " + (dir / "project.json").string() +
-                                  " --methods dem --out " + json_file.string());
+                                  " --methods dem --out " + json_file.string() + " --force");
   ASSERT_EQ(again.status, 0) << again.out;
   std::ifstream g(json_file);
   const nlohmann::json k = nlohmann::json::parse(g);

@@ -4,14 +4,17 @@
 // 10 %: 4 + 3 = 7 pairs at min_overlap 0.3).
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "core/geo/crs.h"
 #include "core/pipeline/run_store.h"
 #include "core/store/workspace.h"
+#include "core/store/workspace_lock.h"
 #include "tests/support/run_cli.h"
 
 namespace fs = std::filesystem;
@@ -170,7 +173,8 @@ TEST(CliSelect, ConnectivityRuleJoinsTwoStripsAndRecordsWhy) {
   // settings.selection turns the rule off: the thresholds alone, two components.
   p["settings"]["selection"] = {{"min_partners", 0}, {"connect_components", false}};
   std::ofstream(project) << p.dump(1);
-  const auto off = RunCli("select " + project.string() + " --scene plane --out " + out.string());
+  const auto off =
+      RunCli("select " + project.string() + " --scene plane --out " + out.string() + " --force");
   ASSERT_EQ(off.status, 0) << off.out;
   const nlohmann::json jo = ReadJson(out);
   EXPECT_EQ(jo["pairs"].size(), 2u);
@@ -183,5 +187,47 @@ TEST(CliSelect, ConnectivityRuleJoinsTwoStripsAndRecordsWhy) {
   const auto bad = RunCli("select " + project.string() + " --scene plane");
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.out.find("settings.selection.connect_components"), std::string::npos) << bad.out;
+  fs::remove_all(dir);
+}
+
+// `select` writes the workspace and an --out file: the project file is refused even with
+// --force, an existing file needs --force (and is then replaced whole), and a second writer on
+// the workspace gets "workspace in use" with the holder's PID. Nothing is written on refusal.
+TEST(CliSelect, OutputAndWorkspaceAreProtected) {
+  const fs::path dir = fs::temp_directory_path() / "aerotri_test_cli_select_protect";
+  fs::remove_all(dir);
+  const fs::path project = WriteProject(dir);
+  const std::string before = [&] {
+    std::ifstream in(project);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  const auto own = RunCli("select " + project.string() + " --scene plane --out " +
+                          project.string() + " --force");
+  EXPECT_EQ(own.status, 1) << own.out;
+  EXPECT_NE(own.out.find("project file"), std::string::npos) << own.out;
+  {
+    std::ifstream in(project);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), before);
+  }
+  const fs::path out = dir / "pairs.json";
+  std::ofstream(out) << "operator's notes\n";
+  const auto exists = RunCli("select " + project.string() + " --scene plane --out " + out.string());
+  EXPECT_EQ(exists.status, 1) << exists.out;
+  EXPECT_NE(exists.out.find("--force"), std::string::npos) << exists.out;
+  {
+    std::ifstream in(out);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "operator's notes\n");
+  }
+  {
+    const aerotri::WorkspaceLock held(aerotri::Workspace::PathForProject(project));
+    const auto busy = RunCli("select " + project.string() + " --scene plane");
+    EXPECT_EQ(busy.status, 1) << busy.out;
+    EXPECT_NE(busy.out.find("in use by PID " + std::to_string(::getpid())), std::string::npos)
+        << busy.out;
+  }
+  const auto forced =
+      RunCli("select " + project.string() + " --scene plane --out " + out.string() + " --force");
+  ASSERT_EQ(forced.status, 0) << forced.out;
+  EXPECT_EQ(ReadJson(out)["pairs"].size(), 7u);
   fs::remove_all(dir);
 }
