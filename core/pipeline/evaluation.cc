@@ -6,6 +6,7 @@
 #include <numeric>
 #include <optional>
 
+#include "core/sfm/point_suggestion.h"
 #include "core/sfm/triangulation.h"
 
 namespace aerotri::pipeline {
@@ -187,33 +188,16 @@ ReprojectionEvaluation EvaluateReprojection(const adjust::Block& block, int tile
 
 namespace {
 // The precision of a point intersected from its image observations with the cameras held
-// fixed: sqrt(diag((sum J^T J / sigma_px^2)^-1)), J the 2x3 derivative of the projection
-// (central differences through the full camera model). It leaves out the cameras' own
-// uncertainty, so it is a lower bound — but it tells a GCP seen in two near-parallel images
-// (metres) from a well-intersected one (centimetres). nullopt when the normal matrix is singular.
+// fixed: sqrt(diag((sum J^T J / sigma_px^2)^-1)) (sfm::IntersectionCovariance). It leaves out
+// the cameras' own uncertainty, so it is a lower bound — but it tells a GCP seen in two
+// near-parallel images (metres) from a well-intersected one (centimetres). nullopt when the
+// normal matrix is singular.
 std::optional<Eigen::Vector3d> IntersectionSigma(const std::vector<sfm::ViewObservation>& views,
                                                  const std::vector<double>& sigma_px,
                                                  const Eigen::Vector3d& X) {
-  Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
-  const double h = 1e-3;  // metres
-  for (size_t v = 0; v < views.size(); ++v) {
-    Eigen::Matrix<double, 2, 3> J;
-    for (int a = 0; a < 3; ++a) {
-      Eigen::Vector3d lo = X, hi = X;
-      lo[a] -= h;
-      hi[a] += h;
-      const auto p_lo = ProjectPoint(*views[v].intrinsics, *views[v].pose, lo);
-      const auto p_hi = ProjectPoint(*views[v].intrinsics, *views[v].pose, hi);
-      if (!p_lo || !p_hi) return std::nullopt;
-      J.col(a) = (*p_hi - *p_lo) / (2 * h);
-    }
-    N += J.transpose() * J / (sigma_px[v] * sigma_px[v]);
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(N);
-  if (eig.info() != Eigen::Success || !(eig.eigenvalues().minCoeff() > 1e-12 * N.trace()))
-    return std::nullopt;
-  const Eigen::Matrix3d cov = N.inverse();
-  return cov.diagonal().cwiseSqrt();
+  const std::optional<Eigen::Matrix3d> cov = sfm::IntersectionCovariance(views, sigma_px, X);
+  if (!cov) return std::nullopt;
+  return Eigen::Vector3d(cov->diagonal().cwiseSqrt());
 }
 }  // namespace
 
