@@ -3,7 +3,6 @@
 #include <QAction>
 #include <QApplication>
 #include <QCoreApplication>
-#include <QFile>
 #include <QFileDialog>
 #include <QImage>
 #include <QMenu>
@@ -14,10 +13,12 @@
 #include <QTextDocument>
 #include <QUrl>
 #include <cmath>
+#include <filesystem>
 
 #include "app/gui/adjustment_tab.h"
 #include "app/gui/main_window.h"
 #include "core/pipeline/export.h"
+#include "core/util/atomic_file.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
 #include "widgets/plot_view.h"
@@ -197,13 +198,19 @@ QString ExportRun(const pipeline::StoredRun& run, ExportKind kind, const QString
                             img);
           }
         doc.setHtml(ReportHtml(run, plots, false));
-        QPdfWriter pdf(path);
-        pdf.setPageSize(QPageSize(QPageSize::A4));
-        pdf.setTitle(MainWindow::tr("Aerotri run report"));
-        pdf.setResolution(150);
-        doc.print(&pdf);
-        if (!QFile::exists(path))
+        // Atomic like every other export: the PDF goes to a temporary file next to the target
+        // (closed when the writer goes out of scope) and replaces it only when complete.
+        AtomicFileReplacement replacement(file, ".pdf");
+        {
+          QPdfWriter pdf(QString::fromStdString(replacement.temp_path().string()));
+          pdf.setPageSize(QPageSize(QPageSize::A4));
+          pdf.setTitle(MainWindow::tr("Aerotri run report"));
+          pdf.setResolution(150);
+          doc.print(&pdf);
+        }
+        if (std::error_code ec; std::filesystem::file_size(replacement.temp_path(), ec) == 0 || ec)
           throw InputError(Location{file.string(), 0, ""}, "cannot write the file");
+        replacement.Commit();
         break;
       }
       case ExportKind::kPosesOpk:
