@@ -1,0 +1,105 @@
+#include "core/pipeline/suggestions.h"
+
+#include "core/pipeline/run_store.h"
+#include "core/util/error.h"
+#include "core/util/log.h"
+
+namespace aerotri::pipeline {
+
+RunPoses AdjustedPoses(const Project& project, const geo::Georeference& georef,
+                       const StoredRun& run) {
+  RunPoses out;
+  if (run.crs != project.crs) {
+    // Poses in another CRS would put every suggestion off by the difference of the CRSs.
+    out.warning = "run " + std::to_string(run.info.id) +
+                  ": made in another CRS than the project now has; its adjusted poses are not used";
+    return out;
+  }
+  // The ENU origin moves when images are added to a project without a fixed origin: carry the
+  // run's poses into the current frame (exact, both frames are Cartesian).
+  geo::LocalFrame::Transform now_from_run;
+  if (!SameOrigin(run.origin, georef.frame().origin()))
+    now_from_run = georef.frame().FromFrame(geo::LocalFrame(run.origin));
+  for (const StoredCamera& c : run.cameras) {
+    if (!c.adjusted || !project.FindImage(c.name)) continue;
+    out.pose[c.name] = PoseInFrame(c.pose, now_from_run);
+    if (c.sensor >= 0 && c.sensor < static_cast<int>(run.sensors.size()))
+      out.intrinsics[c.name] = run.sensors[static_cast<size_t>(c.sensor)].intrinsics;
+  }
+  return out;
+}
+
+std::vector<sfm::SuggestionCamera> SuggestionCameras(const Project& project,
+                                                     const geo::Georeference& georef,
+                                                     const StoredRun* run) {
+  RunPoses adjusted;
+  if (run) adjusted = AdjustedPoses(project, georef, *run);
+  if (!adjusted.warning.empty()) LogWarning(adjusted.warning);
+  std::vector<sfm::SuggestionCamera> out;
+  for (const Image& img : project.images) {
+    const Sensor* sensor = project.FindSensor(img.sensor);
+    if (!sensor) continue;
+    sfm::SuggestionCamera cam{img.name, Pose(), sensor->intrinsics};
+    if (auto it = adjusted.pose.find(img.name); it != adjusted.pose.end()) {
+      cam.pose = it->second;
+    } else {
+      try {
+        const std::optional<Pose> pose = MeasuredPose(project, img, georef);
+        if (!pose) continue;
+        cam.pose = *pose;
+      } catch (const std::exception& e) {
+        LogWarning("image '" + img.name + "': no pose: " + e.what());
+        continue;
+      }
+    }
+    if (auto it = adjusted.intrinsics.find(img.name); it != adjusted.intrinsics.end() &&
+                                                      it->second.width == cam.intrinsics.width &&
+                                                      it->second.height == cam.intrinsics.height)
+      cam.intrinsics = it->second;
+    out.push_back(std::move(cam));
+  }
+  return out;
+}
+
+std::optional<Eigen::Vector3d> SurveyedEnu(const geo::Georeference& georef,
+                                           const ControlPoint& point) {
+  if (!point.xyz.allFinite()) return std::nullopt;
+  try {
+    return georef.MapToEnu(point.xyz);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+sfm::PointInput SuggestionInput(const ControlPoint& point,
+                                const std::vector<sfm::SuggestionCamera>& cameras,
+                                const std::optional<Eigen::Vector3d>& surveyed_enu) {
+  sfm::PointInput in;
+  for (const Observation& o : point.observations)
+    for (size_t c = 0; c < cameras.size(); ++c)
+      if (cameras[c].image == o.image) {
+        in.observations.push_back({static_cast<int>(c), o.px, o.sigma_px});
+        break;
+      }
+  in.surveyed = surveyed_enu;
+  in.surveyed_sigma = point.sigma;
+  // One ray cut at the surveyed height removes most of the pose error along the image.
+  if (surveyed_enu) in.surface = sfm::CutSurface::Plane(surveyed_enu->z(), point.sigma.z());
+  return in;
+}
+
+PointSuggestions SuggestControlPoint(const Project& project, const StoredRun* run,
+                                     const std::string& point_id) {
+  const ControlPoint* cp = project.FindControlPoint(point_id);
+  if (!cp)
+    throw InputError(project.file.string() + ": control_points: no point '" + point_id + "'");
+  const geo::Georeference georef = MakeGeoreference(project);
+  const std::vector<sfm::SuggestionCamera> cameras = SuggestionCameras(project, georef, run);
+  const sfm::PointInput in = SuggestionInput(*cp, cameras, SurveyedEnu(georef, *cp));
+  PointSuggestions out;
+  out.position = sfm::LocatePoint(cameras, in);
+  out.images = sfm::SuggestInImages(cameras, out.position, in.observations);
+  return out;
+}
+
+}  // namespace aerotri::pipeline
