@@ -22,6 +22,7 @@
 #include "core/pipeline/run_store.h"
 #include "core/store/workspace.h"
 #include "core/util/error.h"
+#include "core/util/log.h"
 
 namespace aerotri::gui {
 namespace {
@@ -215,6 +216,7 @@ void ProblemsList::Refresh() {
   ValidationOptions fast;
   fast.check_image_files = false;
   problems_ = ValidateProject(doc_->project(), fast);
+  for (Problem& p : pipeline::SettingsProblems(doc_->project())) problems_.push_back(std::move(p));
   for (const Problem& p : file_problems_) {
     // Keep file problems only for items that still exist.
     if (p.kind == "image" && !doc_->project().FindImage(p.id)) continue;
@@ -257,9 +259,11 @@ LogView::LogView(QWidget* parent) : QPlainTextEdit(parent) {
 }
 
 void LogView::Append(int level, const QString& message) {
-  static const char* names[] = {"debug", "info", "warning", "error"};
+  // Indexed by aerotri::LogLevel (core/util/log.h).
+  static const char* names[] = {"info", "warning", "error"};
+  static_assert(static_cast<int>(LogLevel::kInfo) == 0 && static_cast<int>(LogLevel::kError) == 2);
   const QString prefix = QTime::currentTime().toString(QStringLiteral("HH:mm:ss")) +
-                         QStringLiteral(" ") + QString::fromLatin1(names[std::clamp(level, 0, 3)]);
+                         QStringLiteral(" ") + QString::fromLatin1(names[std::clamp(level, 0, 2)]);
   appendPlainText(prefix + QStringLiteral(": ") + message);
   verticalScrollBar()->setValue(verticalScrollBar()->maximum());
 }

@@ -198,8 +198,14 @@ std::vector<Problem> ProjectProblems(const Project& project, const GateOptions& 
     vo.require_image_files = options.run->run_matching && !options.run->correspondences_from_truth;
   vo.dem_coverage = [](const Project& p) { return DemCoverageProblems(p); };
   std::vector<Problem> problems = ValidateProject(project, vo);
+  for (Problem& p : SettingsProblems(project, options.run)) problems.push_back(std::move(p));
+  return problems;
+}
+
+std::vector<Problem> SettingsProblems(const Project& project, const RunOptions* options) {
+  std::vector<Problem> problems;
   std::optional<RunOptions> from_project;
-  const RunOptions* run = options.run;
+  const RunOptions* run = options;
   if (!run) {
     try {
       from_project = RunOptionsFromProject(project);
@@ -210,7 +216,7 @@ std::vector<Problem> ProjectProblems(const Project& project, const GateOptions& 
     }
   }
   if (run) {
-    if (options.run)  // the settings after files and flags (RunOptionsFromProject checked its own)
+    if (options)  // the settings after files and flags (RunOptionsFromProject checked its own)
       for (const std::string& p : run->Check())
         problems.push_back(
             MakeProblem(Problem::Severity::kError, "project", "settings", kSettings, {p}));

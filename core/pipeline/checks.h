@@ -67,6 +67,12 @@ struct GateOptions {
 // (correspondences from truth, stored matches), a missing image file is a warning.
 std::vector<Problem> ProjectProblems(const Project& project, const GateOptions& options = {});
 
+// The settings part of ProjectProblems (cheap: no files are opened): `run` checked by
+// RunOptions::Check, or, when nullptr, the project's "settings" parsed (an error problem when they
+// do not parse); then the thread counts against the hardware. The GUI's problems dock shows these
+// live, next to ValidateProject's.
+std::vector<Problem> SettingsProblems(const Project& project, const RunOptions* run = nullptr);
+
 // Whether a problem stops `purpose`: every error stops a run; a new project is stopped by the
 // input errors, not by the run_readiness ones.
 bool Blocks(const Problem& problem, GateFor purpose);

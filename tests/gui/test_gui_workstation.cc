@@ -381,6 +381,27 @@ class GuiWorkstationTest : public QObject {
     QVERIFY(!find("NEWCP"));
   }
 
+  // The run settings are checked live like the rest of the project (the gate's SettingsProblems):
+  // an out-of-range value in the project's settings is an error entry naming the key, gone when
+  // the value is valid again.
+  void problemsShowSettings() {
+    gui::ProblemsList* problems = window_->problems();
+    auto settings_errors = [&] {
+      int n = 0;
+      for (int i = 0; i < problems->topLevelItemCount(); ++i)
+        if (problems->topLevelItem(i)->text(2).contains(QStringLiteral("num_threads"))) ++n;
+      return n;
+    };
+    QCOMPARE(settings_errors(), 0);
+    const nlohmann::json before = doc()->project().settings;
+    doc()->mutableProject().settings["adjustment"]["num_threads"] = 100000;
+    problems->CheckFiles();  // what an edit triggers
+    QCOMPARE(settings_errors(), 1);
+    doc()->mutableProject().settings = before;
+    problems->CheckFiles();
+    QCOMPARE(settings_errors(), 0);
+  }
+
   void sceneRendersCameras() {
     window_->ShowView(QStringLiteral("scene"));
     QVERIFY(gui::WaitUntilDrawn(window_.get(), 30000));
