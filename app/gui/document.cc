@@ -7,7 +7,7 @@
 #include <algorithm>
 
 #include "core/pipeline/run_store.h"
-#include "core/sfm/triangulation.h"
+#include "core/pipeline/suggestions.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
 
@@ -92,7 +92,6 @@ void Document::Reset(Project project, const QString& path) {
   undo_.clear();
   project_ = std::move(project);
   file_path_ = path;
-  pose_override_.clear();
   const bool had_run = run_ != nullptr;
   run_.reset();
   run_pose_.clear();
@@ -177,6 +176,7 @@ void Document::EnsureGeometry() const {
   georef_error_.clear();
   poses_.clear();
   measured_poses_.clear();
+  cameras_.clear();
   positions_.clear();
   try {
     // Georeference is not movable: construct in place (guaranteed copy elision).
@@ -197,7 +197,11 @@ void Document::EnsureGeometry() const {
   }
   for (const auto& [name, pose] : run_pose_)
     if (project_.FindImage(name)) poses_[name] = pose;
-  for (const auto& [name, pose] : pose_override_) poses_[name] = pose;
+  for (const Image& img : project_.images) {
+    const auto pose = poses_.find(img.name);
+    const Intrinsics* k = ImageIntrinsics(img.name);
+    if (pose != poses_.end() && k) cameras_.push_back({img.name, pose->second, *k});
+  }
 }
 
 const geo::Georeference* Document::georef() const {
@@ -243,12 +247,8 @@ const Intrinsics* Document::ImageIntrinsicsMeasured(const std::string& image) co
 
 std::optional<Eigen::Vector3d> Document::SurveyedEnu(const ControlPoint& p) const {
   const geo::Georeference* g = georef();
-  if (!g || !p.xyz.allFinite()) return std::nullopt;
-  try {
-    return g->MapToEnu(p.xyz);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
+  if (!g) return std::nullopt;
+  return pipeline::SurveyedEnu(*g, p);
 }
 
 PointPosition Document::PointPositionOf(const std::string& point_id) const {
@@ -257,84 +257,17 @@ PointPosition Document::PointPositionOf(const std::string& point_id) const {
   PointPosition out;
   const ControlPoint* cp = project_.FindControlPoint(point_id);
   if (!cp || !georef_) return out;
-  const std::optional<Eigen::Vector3d> surveyed = SurveyedEnu(*cp);
-
-  std::vector<Pose> poses;  // storage for the views' pointers
-  std::vector<const Intrinsics*> ks;
-  std::vector<Eigen::Vector2d> pxs;
-  poses.reserve(cp->observations.size());
-  for (const Observation& o : cp->observations) {
-    auto pose = ImagePose(o.image);
-    const Intrinsics* k = ImageIntrinsics(o.image);
-    if (!pose || !k || !o.px.allFinite()) continue;
-    poses.push_back(*pose);
-    ks.push_back(k);
-    pxs.push_back(o.px);
-  }
-  if (poses.size() >= 2) {
-    std::vector<sfm::ViewObservation> views;
-    for (size_t i = 0; i < poses.size(); ++i) views.push_back({ks[i], &poses[i], pxs[i]});
-    sfm::TriangulationOptions opt;
-    opt.min_angle_deg = 0.5;
-    const sfm::TriangulatedPoint tp = sfm::TriangulatePoint(views, opt);
-    if (tp.ok()) {
-      out.source = PointSource::kTriangulated;
-      out.enu = tp.X;
-      out.max_reprojection_px = tp.max_reprojection_px;
-    }
-  }
-  if (out.source == PointSource::kNone && !poses.empty() && surveyed) {
-    // One ray, cut at the surveyed height: removes most of the pose error along the image.
-    const Eigen::Vector3d ray = PixelRay(*ks[0], poses[0], pxs[0]);
-    if (std::abs(ray.z()) > 1e-9) {
-      const double t = (surveyed->z() - poses[0].C.z()) / ray.z();
-      if (t > 0) {
-        out.source = PointSource::kSingleRay;
-        out.enu = poses[0].C + t * ray;
-      }
-    }
-  }
-  if (out.source == PointSource::kNone && surveyed) {
-    out.source = PointSource::kSurveyed;
-    out.enu = *surveyed;
-  }
+  out = sfm::LocatePoint(cameras_, pipeline::SuggestionInput(*cp, cameras_, SurveyedEnu(*cp)));
   positions_[point_id] = out;
   return out;
 }
 
 std::vector<Suggestion> Document::Suggestions(const std::string& point_id) const {
-  std::vector<Suggestion> out;
   const ControlPoint* cp = project_.FindControlPoint(point_id);
   const PointPosition pos = PointPositionOf(point_id);
-  if (!cp || pos.source == PointSource::kNone) return out;
-  for (const Image& img : project_.images) {
-    auto pose = ImagePose(img.name);
-    const Intrinsics* k = ImageIntrinsics(img.name);
-    if (!pose || !k) continue;
-    auto px = ProjectPoint(*k, *pose, pos.enu);
-    if (!px) continue;
-    Suggestion s;
-    s.image = img.name;
-    s.px = *px;
-    s.inside = k->Contains(*px);
-    s.centre_distance = (*px - Eigen::Vector2d(k->width / 2.0 - 0.5, k->height / 2.0 - 0.5)).norm();
-    s.observed = std::any_of(cp->observations.begin(), cp->observations.end(),
-                             [&](const Observation& o) { return o.image == img.name; });
-    out.push_back(s);
-  }
-  std::stable_sort(out.begin(), out.end(), [](const Suggestion& a, const Suggestion& b) {
-    if (a.inside != b.inside) return a.inside;
-    return a.centre_distance < b.centre_distance;
-  });
-  return out;
-}
-
-void Document::SetPoseOverride(const std::string& image, std::optional<Pose> pose) {
-  if (pose)
-    pose_override_[image] = *pose;
-  else
-    pose_override_.erase(image);
-  NotifyChanged(true);
+  if (!cp || pos.source == PointSource::kNone) return {};
+  return sfm::SuggestInImages(cameras_, pos,
+                              pipeline::SuggestionInput(*cp, cameras_, std::nullopt).observations);
 }
 
 void Document::SetRun(std::shared_ptr<const pipeline::StoredRun> run) {
@@ -343,23 +276,14 @@ void Document::SetRun(std::shared_ptr<const pipeline::StoredRun> run) {
   run_sensor_.clear();
   if (run_) {
     geometry_valid_ = false;
-    const geo::Georeference* g = georef();
-    if (!g || run_->crs != project_.crs) {
-      // Poses in another CRS would put every suggestion off by the difference of the CRSs.
-      LogWarning("run " + std::to_string(run_->info.id) +
-                 ": made in another CRS than the project now has; its adjusted poses are not used");
+    if (const geo::Georeference* g = georef()) {
+      pipeline::RunPoses adjusted = pipeline::AdjustedPoses(project_, *g, *run_);
+      if (!adjusted.warning.empty()) LogWarning(adjusted.warning);
+      run_pose_ = std::move(adjusted.pose);
+      run_sensor_ = std::move(adjusted.intrinsics);
     } else {
-      // The ENU origin moves when images are added to a project without a fixed origin: carry
-      // the run's poses into the current frame (exact, both frames are Cartesian).
-      geo::LocalFrame::Transform now_from_run;
-      if (!pipeline::SameOrigin(run_->origin, g->frame().origin()))
-        now_from_run = g->frame().FromFrame(geo::LocalFrame(run_->origin));
-      for (const pipeline::StoredCamera& c : run_->cameras) {
-        if (!c.adjusted || !project_.FindImage(c.name)) continue;
-        run_pose_[c.name] = pipeline::PoseInFrame(c.pose, now_from_run);
-        if (c.sensor >= 0 && c.sensor < static_cast<int>(run_->sensors.size()))
-          run_sensor_[c.name] = run_->sensors[static_cast<size_t>(c.sensor)].intrinsics;
-      }
+      LogWarning("run " + std::to_string(run_->info.id) +
+                 ": the project has no georeference; its adjusted poses are not used");
     }
   }
   NotifyChanged(true);

@@ -7,10 +7,12 @@
 //
 // Derived geometry (computed lazily, cached until the next edit that can change it):
 //  - the georeference (MakeGeoreference) and each image's measured pose (MeasuredPose);
-//  - each control point's position for suggestions (PointPosition): the point triangulated
-//    from its observations (core/sfm) once it has >= 2, else its surveyed coordinates;
-//    with exactly one observation, the ray of that observation cut at the surveyed height;
-//  - suggestions: the projection of that position into every image (ProjectPoint).
+//  - each control point's position for suggestions (PointPosition, sfm::LocatePoint through
+//    pipeline::SuggestionInput): the point triangulated from its observations once it has >= 2,
+//    else with exactly one observation the ray of that observation cut at the surveyed height,
+//    else its surveyed coordinates;
+//  - suggestions: the projection of that position into every image with its precision and
+//    rank (sfm::SuggestInImages).
 // Poses are the measured ones until an adjustment exists. SetRun() installs a stored pipeline
 // run (core/pipeline/run_store.h): for every image the run adjusted, its adjusted pose and its
 // sensor's adjusted intrinsics replace the measured ones, so suggestions, re-triangulation and
@@ -33,6 +35,7 @@
 #include "core/geo/georeference.h"
 #include "core/project/project.h"
 #include "core/project/validation.h"
+#include "core/sfm/point_suggestion.h"
 
 namespace aerotri {
 namespace pipeline {
@@ -41,27 +44,11 @@ struct StoredRun;
 
 namespace gui {
 
-// Where a suggestion for a point falls in one image.
-struct Suggestion {
-  std::string image;
-  Eigen::Vector2d px = Eigen::Vector2d::Zero();  // pixels (DESIGN.md §3)
-  double centre_distance = 0;                    // pixels from the image centre
-  bool inside = false;                           // within the image
-  bool observed = false;                         // the point has an observation in this image
-};
-
-enum class PointSource {
-  kNone,          // no usable position
-  kSurveyed,      // the control point's coordinates
-  kSingleRay,     // one observation, cut at the surveyed height
-  kTriangulated,  // >= 2 observations (core/sfm TriangulatePoint)
-};
-
-struct PointPosition {
-  PointSource source = PointSource::kNone;
-  Eigen::Vector3d enu = Eigen::Vector3d::Zero();
-  double max_reprojection_px = 0;  // for kTriangulated
-};
+// The suggestion types of core (core/sfm/point_suggestion.h: position, projection, ranking and
+// precision model).
+using Suggestion = sfm::Suggestion;
+using PointSource = sfm::PointSource;
+using PointPosition = sfm::PointPosition;
 
 class Document : public QObject {
   Q_OBJECT
@@ -95,7 +82,7 @@ class Document : public QObject {
   const geo::Georeference* georef() const;
   QString georefError() const;  // why georef() is null
   std::optional<Pose> ImagePose(const std::string& image) const;
-  // The pose from GPS/INS (no adjustment, no override).
+  // The pose from GPS/INS (no adjustment).
   std::optional<Pose> MeasuredImagePose(const std::string& image) const;
   const Intrinsics* ImageIntrinsics(const std::string& image) const;  // adjusted when in the run
   PointPosition PointPositionOf(const std::string& point_id) const;
@@ -104,9 +91,6 @@ class Document : public QObject {
   std::vector<Suggestion> Suggestions(const std::string& point_id) const;
   // The surveyed point in ENU, nullopt if not finite or no georeference.
   std::optional<Eigen::Vector3d> SurveyedEnu(const ControlPoint& p) const;
-
-  // Replaces a measured pose; nullopt removes the override.
-  void SetPoseOverride(const std::string& image, std::optional<Pose> pose);
 
   // The adjustment in use (see the header comment); null: measured poses. Opening or creating a
   // project clears it.
@@ -155,7 +139,6 @@ class Document : public QObject {
   Project project_;
   QString file_path_;
   QUndoStack undo_;
-  std::map<std::string, Pose> pose_override_;
   std::shared_ptr<const pipeline::StoredRun> run_;
   std::map<std::string, Pose> run_pose_;          // per image, from run_
   std::map<std::string, Intrinsics> run_sensor_;  // per image, from run_
@@ -167,6 +150,7 @@ class Document : public QObject {
   mutable QString georef_error_;
   mutable std::map<std::string, Pose> poses_;
   mutable std::map<std::string, Pose> measured_poses_;
+  mutable std::vector<sfm::SuggestionCamera> cameras_;  // every image with a pose and a sensor
   mutable std::map<std::string, PointPosition> positions_;
 };
 
