@@ -840,7 +840,7 @@ class GuiWorkstationTest : public QObject {
                  QStringLiteral("--out"), out, QStringLiteral("--scale"), QStringLiteral("0.05")});
     if (!synth.waitForFinished(420000) || synth.exitStatus() != QProcess::NormalExit ||
         synth.exitCode() != 0)
-      QSKIP(qPrintable(QStringLiteral("aerotri-cli synth --preset demo unavailable: ") +
+      QFAIL(qPrintable(QStringLiteral("aerotri-cli synth --preset demo failed: ") +
                        QString::fromLocal8Bit(synth.readAllStandardError()).left(300)));
     doc()->undoStack()->setClean();
     QVERIFY(window_->OpenProject(out + QStringLiteral("/project.json"), false));
