@@ -1,6 +1,5 @@
-# libaerotri_core: one static library per domain folder, linked strictly downward:
-#   util <- geo <- camera <- project <- store/dem <- selection/features <- matching/sfm <- adjust
-#   <- pipeline, synth. Qt never appears here.
+# libaerotri_core: one static library per domain folder, linked downward only (each module's
+# CMakeLists.txt names its dependencies; docs/architecture.md draws them). Qt never appears here.
 add_subdirectory(util)
 add_subdirectory(geo)
 add_subdirectory(camera)
