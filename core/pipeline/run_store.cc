@@ -660,6 +660,19 @@ std::vector<RunInfo> ListRuns(const Workspace& workspace) {
   return out;
 }
 
+nlohmann::ordered_json LoadRunSettings(const Workspace& workspace, int64_t id) {
+  const std::string where = Where(workspace);
+  const std::string item = "run " + std::to_string(id);
+  for (const PipelineRunRecord& r : workspace.PipelineRuns()) {
+    if (r.id != id) continue;
+    ojson j = ojson::parse(r.settings_json, nullptr, false);
+    if (j.is_discarded()) ModelReader{where}.Fail(item + " settings");
+    return j;
+  }
+  throw InputError(Location{where, 0, item},
+                   "no such run in the workspace (aerotri-cli run stores one per finished run)");
+}
+
 std::optional<int64_t> LatestRunId(const Workspace& workspace) {
   const auto runs = workspace.PipelineRuns();
   if (runs.empty()) return std::nullopt;

@@ -236,6 +236,10 @@ int64_t SaveRun(Workspace& workspace, const StoredRun& run);
 std::vector<RunInfo> ListRuns(const Workspace& workspace);  // ascending id
 // Throws InputError naming the workspace and id when there is no such run.
 StoredRun LoadRun(const Workspace& workspace, int64_t id);
+// The settings of a stored run (StoredRun::settings) alone: reads the run's row without its
+// data blobs and decodes nothing else (the GUI's "Use its settings"). Throws InputError naming
+// the workspace and id when there is no such run or its settings are not JSON.
+nlohmann::ordered_json LoadRunSettings(const Workspace& workspace, int64_t id);
 std::optional<int64_t> LatestRunId(const Workspace& workspace);
 void DeleteRun(Workspace& workspace, int64_t id);
 

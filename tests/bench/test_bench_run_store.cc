@@ -7,54 +7,18 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <random>
 
 #include "core/pipeline/export.h"
 #include "core/pipeline/run_store.h"
-#include "core/pipeline/settings.h"
+#include "tests/support/synthetic_run.h"
 
 namespace aerotri::pipeline {
 namespace {
 
 StoredRun SyntheticRun(size_t observations) {
-  StoredRun run;
-  run.crs = "EPSG:32632";
-  run.origin = {47.0, 11.0, 0.0};
-  run.settings = RunOptionsToJson(RunOptions{});
-  run.report = nlohmann::ordered_json::object();
-  StoredSensor s;
-  s.id = "frame";
-  s.intrinsics = Intrinsics::Ideal(6000, 4000, 5000);
-  run.sensors.push_back(s);
-  const int cameras = 1000;
-  for (int c = 0; c < cameras; ++c) {
-    StoredCamera cam;
-    cam.name = "img" + std::to_string(c);
-    cam.adjusted = true;
-    cam.pose.C = Eigen::Vector3d(100.0 * (c % 40), 100.0 * (c / 40), 1000);
-    cam.pose.R_cam_from_world = Eigen::Vector3d(1, -1, -1).asDiagonal();
-    cam.sigma_C_m = Eigen::Vector3d::Constant(0.05);
-    run.cameras.push_back(cam);
-  }
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<double> u(-1, 1);
-  const size_t points = observations / 5;
-  for (size_t p = 0; p < points; ++p) {
-    StoredPoint pt;
-    pt.X = Eigen::Vector3d(4000 * u(rng), 4000 * u(rng), 10 * u(rng));
-    pt.track_length = 5;
-    pt.mean_error_px = 0.3;
-    run.points.push_back(pt);
-    for (int k = 0; k < 5; ++k) {
-      StoredResidual r;
-      r.camera = int((p * 7 + size_t(k)) % cameras);
-      r.point = int(p);
-      r.pixel = Eigen::Vector2d(3000 + 2000 * u(rng), 2000 + 1500 * u(rng));
-      r.residual = Eigen::Vector2d(0.3 * u(rng), 0.3 * u(rng));
-      run.residuals.push_back(r);
-    }
-  }
-  return run;
+  std::vector<std::string> names;
+  for (int c = 0; c < 1000; ++c) names.push_back("img" + std::to_string(c));
+  return test::SyntheticStoredRun(observations, names);
 }
 
 double Since(std::chrono::steady_clock::time_point t) {

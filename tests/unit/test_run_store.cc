@@ -2,6 +2,7 @@
 // (core/pipeline/run_store.h).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 
@@ -12,6 +13,7 @@
 #include "core/pipeline/scene.h"
 #include "core/pipeline/settings.h"
 #include "core/util/error.h"
+#include "tests/support/synthetic_run.h"
 #include "tests/unit/test_run_support.h"
 
 namespace aerotri::pipeline {
@@ -387,6 +389,39 @@ TEST(RunStore, MissingRunIsAnInputErrorNamingIt) {
   Workspace ws(test::TempWorkspace("missing"));
   try {
     LoadRun(ws, 42);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run 42"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("aerotri.db"), std::string::npos) << e.what();
+  }
+}
+
+// LoadRunSettings reads what LoadRun reads as the settings, for each run, without decoding the
+// run's data: on a run of 200,000 observations it takes under a tenth of LoadRun's time.
+TEST(RunStore, LoadRunSettingsReadsOnlyTheSettings) {
+  Workspace ws(test::TempWorkspace("settings_only"));
+  StoredRun a = test::SyntheticStoredRun(200000, {"img0", "img1", "img2"});
+  StoredRun b = a;
+  b.settings["test_marker"] = "second";
+  const int64_t id_a = SaveRun(ws, a);
+  const int64_t id_b = SaveRun(ws, b);
+  auto seconds = [](auto&& f) {
+    const auto t = std::chrono::steady_clock::now();
+    f();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  StoredRun full;
+  const double load_s = seconds([&] { full = LoadRun(ws, id_a); });
+  nlohmann::ordered_json settings;
+  const double settings_s = seconds([&] { settings = LoadRunSettings(ws, id_a); });
+  EXPECT_EQ(settings, full.settings);
+  EXPECT_EQ(settings, a.settings);
+  EXPECT_FALSE(settings.contains("test_marker"));
+  EXPECT_EQ(LoadRunSettings(ws, id_b), LoadRun(ws, id_b).settings);
+  EXPECT_EQ(LoadRunSettings(ws, id_b).at("test_marker"), "second");
+  EXPECT_LT(settings_s, load_s / 10) << "LoadRun " << load_s << " s";
+  try {
+    LoadRunSettings(ws, 42);
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("run 42"), std::string::npos) << e.what();
