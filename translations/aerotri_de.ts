@@ -1780,6 +1780,14 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <source>Reviewing run %1</source>
         <translation>Lauf %1 wird geprüft</translation>
     </message>
+    <message>
+        <source>Loading run %1...</source>
+        <translation>Lauf %1 wird geladen...</translation>
+    </message>
+    <message>
+        <source>Loading runs %1 and %2...</source>
+        <translation>Läufe %1 und %2 werden geladen...</translation>
+    </message>
 </context>
 <context>
     <name>aerotri::gui::PairTab</name>

@@ -11,6 +11,7 @@ add_library(aerotri_gui_lib STATIC
   export_actions.cc export_actions.h
   image_tab.cc image_tab.h
   import_actions.cc
+  job_runner.cc job_runner.h
   main_window.cc main_window.h
   pair_tab.cc pair_tab.h
   points_tab.cc points_tab.h

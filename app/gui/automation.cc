@@ -31,6 +31,7 @@ void Fail(int code, const QString& message) {
 }
 
 bool Drawn(MainWindow* w) {
+  if (w->IsLoadingRun()) return false;  // the review views follow once the run has arrived
   QWidget* current = w->tabs()->currentWidget();
   if (current == w->imageTab()) {
     ImageTab* t = w->imageTab();
@@ -105,6 +106,14 @@ void StartAutomation(MainWindow* w, const AutomationOptions& o) {
     if (!w->OpenProject(o.project, /*ask=*/false)) {
       Fail(1, QStringLiteral("cannot open project %1").arg(Elide(o.project)));
       return;
+    }
+    // The latest run loads in the background; the review views (and "pair"'s choice of the
+    // strongest pair of the run's selection) need it first.
+    QElapsedTimer loading;
+    loading.start();
+    while (w->IsLoadingRun() && loading.elapsed() < o.timeout_ms) {
+      QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+      QThread::msleep(5);
     }
     if (!w->ShowView(o.view.isEmpty() ? QStringLiteral("image") : o.view)) {
       Fail(1, QStringLiteral("unknown view '%1' (image, scene, points, graph|adjacency, pair, "

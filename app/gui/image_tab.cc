@@ -10,7 +10,6 @@
 #include <QToolBar>
 #include <QTreeWidget>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrent>
 #include <cmath>
 
 #include "app/gui/document.h"
@@ -146,17 +145,21 @@ ImageTab::ImageTab(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) 
   Refresh();
 }
 
-ImageTab::~ImageTab() {
-  for (auto& [name, w] : loading_) w->waitForFinished();
+// The pyramid jobs are cancelled by ~JobRunner (jobs_); a build in progress stops at its next
+// progress report and leaves no cache entry (image_pyramid.h).
+ImageTab::~ImageTab() = default;
+
+bool ImageTab::IsLoading(const std::string& name) const {
+  return jobs_.IsRunning("pyramid:" + name);
 }
 
 bool ImageTab::IsImageReady() const {
-  return view_->pyramid() != nullptr && !image_.empty() && loading_.count(image_) == 0;
+  return view_->pyramid() != nullptr && !image_.empty() && !IsLoading(image_);
 }
 
 bool ImageTab::IsImageSettled() const {
   if (image_.empty()) return true;
-  return loading_.count(image_) == 0 && (IsImageReady() || !image_error_.isEmpty());
+  return !IsLoading(image_) && (IsImageReady() || !image_error_.isEmpty());
 }
 
 void ImageTab::Refresh() {
@@ -264,14 +267,14 @@ bool ImageTab::OpenImage(const std::string& name) {
       return true;
     }
   }
-  if (!loading_.count(name)) StartLoad(name, /*report=*/true);
+  if (!IsLoading(name)) StartLoad(name, /*report=*/true);
   progress_->setVisible(true);
   emit status(tr("Opening %1 ...").arg(Q(name)));
   return true;
 }
 
 void ImageTab::Prefetch(const std::string& name) {
-  if (name.empty() || loading_.count(name)) return;
+  if (name.empty() || IsLoading(name)) return;
   for (auto& [n, pyr] : open_)
     if (n == name) return;
   // Build/open the next image's pyramid in the background; failures are reported when the
@@ -284,46 +287,40 @@ void ImageTab::StartLoad(const std::string& name, bool report) {
   if (!img) return;
   const std::filesystem::path source = doc_->project().Resolve(img->path);
   const std::filesystem::path cache = doc_->PyramidDir();
-  auto watcher = std::make_unique<QFutureWatcher<PyramidResult>>();
-  auto* w = watcher.get();
-  connect(w, &QFutureWatcherBase::finished, this, [this, name, w, report] {
-    const PyramidResult r = w->result();
-    std::shared_ptr<widgets::ImagePyramid> pyr = r.pyramid;
-    if (!pyr && (report || name == image_)) {
-      LogError("image '" + name + "': " + r.error);
-      emit status(tr("Cannot open image %1: %2").arg(Q(name), QString::fromStdString(r.error)));
-      doc_->ReportImageRead(name, r.error);
-    }
-    if (!pyr && name == image_) {
-      // An error tile instead of the previous image, which would look like this one.
-      const Image* entry = doc_->project().FindImage(name);
-      const QString file =
-          entry ? Q(std::filesystem::path(entry->path).filename().string()) : Q(name);
-      image_error_ = tr("Cannot read %1").arg(file) + QStringLiteral("\n") + Q(r.error);
-      view_->SetError(image_error_);
-      view_->SetMarkers({});
-    }
-    if (pyr) doc_->ReportImageRead(name, {});
-    auto node = loading_.extract(name);
-    progress_->setVisible(!loading_.empty());
-    if (pyr) {
-      open_.emplace_back(name, pyr);
-      if (open_.size() > kKeepOpen) open_.erase(open_.begin());
-      if (name == image_) ShowPyramid(name, pyr);
-    }
-    node.mapped().release()->deleteLater();
-  });
-  watcher->setFuture(QtConcurrent::run([source, cache] {
-    // Exceptions must not cross the thread boundary as QUnhandledException: carry the text.
-    PyramidResult r;
-    try {
-      r.pyramid = widgets::ImagePyramid::Open(source, cache, Progress::Null());
-    } catch (const std::exception& e) {
-      r.error = e.what();
-    }
-    return r;
-  }));
-  loading_[name] = std::move(watcher);
+  jobs_.Start(
+      "pyramid:" + name,
+      [source, cache](Progress& progress) {
+        return widgets::ImagePyramid::Open(source, cache, progress);
+      },
+      [this, name, report](std::shared_ptr<widgets::ImagePyramid> pyramid) {
+        OnLoaded(name, report, std::move(pyramid), {});
+      },
+      [this, name, report](const std::string& error) { OnLoaded(name, report, nullptr, error); });
+}
+
+void ImageTab::OnLoaded(const std::string& name, bool report,
+                        std::shared_ptr<widgets::ImagePyramid> pyr, const std::string& error) {
+  if (!pyr && (report || name == image_)) {
+    LogError("image '" + name + "': " + error);
+    emit status(tr("Cannot open image %1: %2").arg(Q(name), QString::fromStdString(error)));
+    doc_->ReportImageRead(name, error);
+  }
+  if (!pyr && name == image_) {
+    // An error tile instead of the previous image, which would look like this one.
+    const Image* entry = doc_->project().FindImage(name);
+    const QString file =
+        entry ? Q(std::filesystem::path(entry->path).filename().string()) : Q(name);
+    image_error_ = tr("Cannot read %1").arg(file) + QStringLiteral("\n") + Q(error);
+    view_->SetError(image_error_);
+    view_->SetMarkers({});
+  }
+  if (pyr) doc_->ReportImageRead(name, {});
+  progress_->setVisible(!jobs_.IsIdle());
+  if (pyr) {
+    open_.emplace_back(name, pyr);
+    if (open_.size() > kKeepOpen) open_.erase(open_.begin());
+    if (name == image_) ShowPyramid(name, pyr);
+  }
 }
 
 void ImageTab::ShowPyramid(const std::string& name, std::shared_ptr<widgets::ImagePyramid> p) {

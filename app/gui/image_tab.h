@@ -12,14 +12,15 @@
 // previous image, J / Space jump to the suggestion (auto-zoom), Delete remove the observation,
 // L loupe; the view itself handles + / - / arrows / Home / 1.
 //
-// Pyramids are opened (and built once) off the GUI thread; imageShown() fires when an image is
-// on screen.
+// Pyramids are opened (and built once) off the GUI thread by the tab's JobRunner, one job per
+// image; imageShown() fires when an image is on screen.
 
-#include <QFutureWatcher>
 #include <QWidget>
-#include <map>
 #include <memory>
 #include <string>
+#include <vector>
+
+#include "app/gui/job_runner.h"
 
 class QAction;
 class QLabel;
@@ -39,12 +40,6 @@ namespace aerotri {
 namespace gui {
 
 class Document;
-
-// Outcome of opening a pyramid on a worker thread.
-struct PyramidResult {
-  std::shared_ptr<widgets::ImagePyramid> pyramid;
-  std::string error;  // empty on success
-};
 
 class ImageTab : public QWidget {
   Q_OBJECT
@@ -88,6 +83,10 @@ class ImageTab : public QWidget {
   void ShowPyramid(const std::string& name, std::shared_ptr<widgets::ImagePyramid> p);
   void Prefetch(const std::string& name);
   void StartLoad(const std::string& name, bool report);
+  // A pyramid job ended: the pyramid, or null and the reason it cannot be opened.
+  void OnLoaded(const std::string& name, bool report,
+                std::shared_ptr<widgets::ImagePyramid> pyramid, const std::string& error);
+  bool IsLoading(const std::string& name) const;
 
   Document* doc_;
   widgets::ImageView* view_;
@@ -104,7 +103,8 @@ class ImageTab : public QWidget {
 
   // Open pyramids, most recent last (a handful are kept for quick next/previous).
   std::vector<std::pair<std::string, std::shared_ptr<widgets::ImagePyramid>>> open_;
-  std::map<std::string, std::unique_ptr<QFutureWatcher<PyramidResult>>> loading_;
+  // One job per image being opened, kind "pyramid:NAME" (destroyed first: cancels them).
+  JobRunner jobs_;
 };
 
 }  // namespace gui

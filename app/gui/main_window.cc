@@ -85,6 +85,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resizeDocks({problems_dock}, {170}, Qt::Vertical);
 
   problem_counts_ = new QLabel(this);
+  loading_ = new QLabel(this);
+  loading_->setVisible(false);
+  statusBar()->addPermanentWidget(loading_);
   statusBar()->addPermanentWidget(problem_counts_);
 
   connect(problems_, &ProblemsList::navigate, this, &MainWindow::Navigate);
@@ -112,22 +115,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     if (ok && id > 0) ReviewRun(id);
     RefreshRunTree();
   });
-  connect(run_panel_, &RunPanel::showRun, this, [this](qint64 id) {
-    if (ReviewRun(id)) ShowView(QStringLiteral("adjustment"));
-  });
-  connect(run_panel_, &RunPanel::compareRuns, this, [this](qint64 a, qint64 b) {
-    try {
-      const Workspace ws(Workspace::PathForProject(doc_->project().file),
-                         Workspace::Mode::kReadOnly);
-      auto ra = std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, a));
-      auto rb = std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, b));
-      auto* dlg = new CompareRunsDialog(ra, rb, this);
-      dlg->setAttribute(Qt::WA_DeleteOnClose);
-      dlg->show();
-    } catch (const std::exception& e) {
-      LogError(e.what());
-    }
-  });
+  connect(run_panel_, &RunPanel::showRun, this,
+          [this](qint64 id) { ReviewRun(id, [this] { ShowView(QStringLiteral("adjustment")); }); });
+  connect(run_panel_, &RunPanel::compareRuns, this, &MainWindow::CompareRuns);
   connect(run_panel_, &RunPanel::status, this, &MainWindow::ShowStatus);
   connect(graph_tab_, &ViewGraphTab::pairClicked, this, [this](const QString& a, const QString& b) {
     pair_tab_->ShowPair(a.toStdString(), b.toStdString());
@@ -155,6 +145,8 @@ void MainWindow::CreateActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* a = file->addAction(tr("&New project"), this, [this] {
     if (!MaybeSave()) return;
+    jobs_.CancelAll();  // a run of the project before must not arrive for review
+    UpdateLoading();
     autosaver_->Discard();
     doc_->NewProject();
   });
@@ -231,6 +223,16 @@ void MainWindow::ShowStatus(const QString& message) {
   statusBar()->showMessage(message, 8000);
 }
 
+void MainWindow::UpdateLoading() {
+  QStringList what;
+  if (jobs_.IsRunning("review run")) what << tr("Loading run %1...").arg(loading_review_);
+  if (jobs_.IsRunning("compare runs"))
+    what
+        << tr("Loading runs %1 and %2...").arg(loading_compare_.first).arg(loading_compare_.second);
+  loading_->setText(what.join(QStringLiteral("  ")));
+  loading_->setVisible(!what.isEmpty());
+}
+
 bool MainWindow::OpenProject(const QString& path, bool ask) {
   QString error;
   const QString recovery = Autosaver::RecoveryFileFor(QFileInfo(path).absoluteFilePath());
@@ -255,7 +257,10 @@ bool MainWindow::OpenProject(const QString& path, bool ask) {
   }
   AddRecent(doc_->filePath());
   if (!doc_->project().images.empty()) image_tab_->OpenImage(doc_->project().images.front().name);
-  // Review the latest stored run of the workspace (none: the review tabs say so).
+  // Review the latest stored run of the workspace (none: the review tabs say so); a run of the
+  // project before that is still loading is not wanted any more.
+  jobs_.CancelAll();
+  UpdateLoading();
   run_panel_->RefreshRuns();
   RefreshRunTree();
   SetCurrentRun(nullptr);
@@ -334,16 +339,61 @@ void MainWindow::RefreshRunTree() {
   tree_->SetRuns(std::move(entries));
 }
 
-bool MainWindow::ReviewRun(qint64 id) {
-  try {
-    const Workspace ws(Workspace::PathForProject(doc_->project().file), Workspace::Mode::kReadOnly);
-    SetCurrentRun(std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, id)));
-    ShowStatus(tr("Reviewing run %1").arg(id));
-    return true;
-  } catch (const std::exception& e) {
-    LogError(e.what());
-    return false;
-  }
+bool MainWindow::ReviewRun(qint64 id, std::function<void()> then) {
+  const std::filesystem::path file = doc_->project().file;
+  if (file.empty()) return false;
+  const auto db = Workspace::PathForProject(file);
+  jobs_.Start(
+      "review run",
+      [db, id](Progress&) {
+        // LoadRun cannot observe a cancel; a cancelled load ends on its worker, unseen.
+        const Workspace ws(db, Workspace::Mode::kReadOnly);
+        return std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, id));
+      },
+      [this, id, file, then = std::move(then)](std::shared_ptr<const pipeline::StoredRun> run) {
+        UpdateLoading();
+        if (doc_->project().file != file) return;  // another project by now
+        emit runArrived(id);
+        SetCurrentRun(std::move(run));
+        ShowStatus(tr("Reviewing run %1").arg(id));
+        if (then) then();
+      },
+      [this](const std::string& error) { RunLoadFailed(error); });
+  loading_review_ = id;
+  UpdateLoading();
+  return true;
+}
+
+void MainWindow::RunLoadFailed(const std::string& error) {
+  UpdateLoading();
+  LogError(error);
+}
+
+void MainWindow::CompareRuns(qint64 a, qint64 b) {
+  const std::filesystem::path file = doc_->project().file;
+  if (file.empty()) return;
+  const auto db = Workspace::PathForProject(file);
+  using RunPair = std::pair<std::shared_ptr<const pipeline::StoredRun>,
+                            std::shared_ptr<const pipeline::StoredRun>>;
+  jobs_.Start(
+      "compare runs",
+      [db, a, b](Progress& progress) {
+        const Workspace ws(db, Workspace::Mode::kReadOnly);
+        auto ra = std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, a));
+        progress.ThrowIfCancelled();
+        return RunPair{std::move(ra),
+                       std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, b))};
+      },
+      [this, file](RunPair runs) {
+        UpdateLoading();
+        if (doc_->project().file != file) return;
+        auto* dlg = new CompareRunsDialog(runs.first, runs.second, this);
+        dlg->setAttribute(Qt::WA_DeleteOnClose);
+        dlg->show();
+      },
+      [this](const std::string& error) { RunLoadFailed(error); });
+  loading_compare_ = {a, b};
+  UpdateLoading();
 }
 
 void MainWindow::OpenObservation(const QString& image, QPointF px, const QString& point) {
@@ -383,7 +433,7 @@ void MainWindow::Navigate(const ItemRef& ref) {
     if (at != std::string::npos) image_tab_->OpenImage(ref.id.substr(at + 1));
     image_tab_->JumpToSuggestion();
   } else if (ref.kind == "run") {
-    if (ReviewRun(std::stoll(ref.id))) ShowView(QStringLiteral("adjustment"));
+    ReviewRun(std::stoll(ref.id), [this] { ShowView(QStringLiteral("adjustment")); });
   }
 }
 

@@ -5,12 +5,18 @@
 //
 // The window only wires parts together: the Document owns the project and the undo stack,
 // each tab/dock reads it, import actions live in import_actions.cc, autosave in autosave.h.
+// Stored runs are loaded (decoded: up to a million observations) by the window's JobRunner,
+// off the GUI thread; the status bar says so while a run is loading.
 
 #include <QMainWindow>
 #include <QPointF>
 #include <QString>
+#include <functional>
 #include <memory>
 #include <string>
+#include <utility>
+
+#include "app/gui/job_runner.h"
 
 class QTabWidget;
 class QMenu;
@@ -62,8 +68,15 @@ class MainWindow : public QMainWindow {
   // The run under review (null: none). Opening a project selects its latest stored run.
   std::shared_ptr<const pipeline::StoredRun> currentRun() const { return current_run_; }
   void SetCurrentRun(std::shared_ptr<const pipeline::StoredRun> run);
-  // Loads a stored run of the project's workspace and reviews it; false (logged) on failure.
-  bool ReviewRun(qint64 id);
+  // Starts loading a stored run of the project's workspace (a job: the window stays usable) and
+  // reviews it when it has arrived, then calls `then`. A newer review request, or opening
+  // another project, cancels the load. false when the project has no file; a run that cannot
+  // be loaded is logged and leaves the run under review as it was.
+  bool ReviewRun(qint64 id, std::function<void()> then = {});
+  // A run (for review or comparison) is being loaded.
+  bool IsLoadingRun() const { return !jobs_.IsIdle(); }
+  // Loads two stored runs (a job) and shows them side by side.
+  void CompareRuns(qint64 a, qint64 b);
   // Lists the workspace's stored runs in the project dock.
   void RefreshRunTree();
   // Opens the image view at an observation (adjustment review double-click).
@@ -86,6 +99,11 @@ class MainWindow : public QMainWindow {
   // Off (automation): errors are logged instead of shown in message boxes.
   void SetInteractive(bool on) { interactive_ = on; }
 
+ signals:
+  // A run requested by ReviewRun has been loaded; emitted on the GUI thread just before the
+  // review tabs take it (SetCurrentRun).
+  void runArrived(qint64 id);
+
  protected:
   void closeEvent(QCloseEvent* e) override;
 
@@ -95,6 +113,9 @@ class MainWindow : public QMainWindow {
   void AddRecent(const QString& path);
   void RebuildRecentMenu();
   void ShowStatus(const QString& message);
+  // The status bar's "Loading run N..." after a run job started or ended.
+  void UpdateLoading();
+  void RunLoadFailed(const std::string& error);
 
   Document* doc_;
   Autosaver* autosaver_;
@@ -114,7 +135,11 @@ class MainWindow : public QMainWindow {
   PropertiesView* properties_;
   QMenu* recent_menu_ = nullptr;
   QLabel* problem_counts_ = nullptr;
+  QLabel* loading_ = nullptr;  // "Loading run N..." while a run job is running
+  qint64 loading_review_ = 0;
+  std::pair<qint64, qint64> loading_compare_{0, 0};
   bool interactive_ = true;
+  JobRunner jobs_;  // kinds "review run", "compare runs" (destroyed first: cancels them)
 };
 
 // Import menu (import_actions.cc): adds the actions to `menu`, each editing the window's

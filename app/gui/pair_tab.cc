@@ -7,7 +7,6 @@
 #include <QPainter>
 #include <QSplitter>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -35,10 +34,92 @@ QColor MatchColour(int i) {
   return QColor::fromHsvF(float(std::fmod(i * 0.618034, 1.0)), 0.85f, 0.95f);
 }
 
-struct PyramidLoad {
-  std::shared_ptr<widgets::ImagePyramid> pyramid;
-  std::string error;
-};
+// The baseline's candidates that are not verified matches: nearest neighbour in image 2 +
+// ratio/distance test, one-to-one in image 2 (best distance wins), as matching/flann.cc forms
+// them.
+std::vector<FeatureMatch> RejectedCandidates(const PairData& d) {
+  const matching::MatchingOptions mo;
+  const matching::FlannIndex index(d.features2, matching::MatcherKind::kFlannKdTree, mo.flann);
+  std::vector<matching::NearestTwo> nn;
+  std::vector<uint32_t> best;
+  index.Search2(d.features1, &nn, &best);
+  const matching::DescriptorTests tests(mo.descriptor);
+  std::vector<std::pair<int, FeatureMatch>> found;
+  for (uint32_t i = 0; i < nn.size(); ++i)
+    if (tests.Pass(nn[i])) found.push_back({nn[i].best_sq, {i, best[i]}});
+  std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) {
+    return x.second.index2 != y.second.index2 ? x.second.index2 < y.second.index2
+                                              : x.first < y.first;
+  });
+  std::set<std::pair<uint32_t, uint32_t>> verified;
+  if (d.matches)
+    for (const FeatureMatch& m : d.matches->matches) verified.insert({m.index1, m.index2});
+  std::vector<FeatureMatch> rejected;
+  for (size_t k = 0; k < found.size(); ++k) {
+    if (k > 0 && found[k].second.index2 == found[k - 1].second.index2) continue;
+    const FeatureMatch& m = found[k].second;
+    if (!verified.count({m.index1, m.index2})) rejected.push_back(m);
+  }
+  return rejected;
+}
+
+// The matches of the pair stored by `method`, oriented a -> b (stored the other way round: the
+// indices swapped and F transposed).
+std::optional<PairMatches> ReadOrientedMatches(const Workspace& ws, const std::string& a,
+                                               const std::string& b, const std::string& method) {
+  if (auto m = ws.ReadMatches(a, b, method)) return m;
+  auto r = ws.ReadMatches(b, a, method);
+  if (!r) return std::nullopt;
+  PairMatches swapped = *r;
+  std::swap(swapped.image1, swapped.image2);
+  for (FeatureMatch& fm : swapped.matches) std::swap(fm.index1, fm.index2);
+  if (swapped.fundamental) {
+    const auto f = *swapped.fundamental;
+    swapped.fundamental =
+        std::array<double, 9>{f[0], f[3], f[6], f[1], f[4], f[7], f[2], f[5], f[8]};
+  }
+  return swapped;
+}
+
+// The pair's data (worker thread). Errors other than a cancel are carried in PairData::error;
+// what `previous` already holds for the same pair is reused.
+std::shared_ptr<PairData> ReadPairData(const std::filesystem::path& db, const std::string& a,
+                                       const std::string& b, const std::string& method,
+                                       bool with_rejected,
+                                       const std::shared_ptr<const PairData>& previous,
+                                       Progress& progress) {
+  auto d = std::make_shared<PairData>();
+  d->image1 = a;
+  d->image2 = b;
+  d->method = method;
+  const bool same_pair = previous && previous->image1 == a && previous->image2 == b;
+  try {
+    const Workspace ws(db, Workspace::Mode::kReadOnly);
+    if (same_pair) {
+      d->features1 = previous->features1;
+      d->features2 = previous->features2;
+    } else {
+      d->features1 = ws.ReadFeatures(a);
+      progress.ThrowIfCancelled();
+      d->features2 = ws.ReadFeatures(b);
+    }
+    progress.ThrowIfCancelled();
+    d->matches = ReadOrientedMatches(ws, a, b, method);
+    progress.ThrowIfCancelled();
+    if (with_rejected && !d->features1.keypoints.empty() && !d->features2.keypoints.empty()) {
+      d->rejected = RejectedCandidates(*d);
+      d->rejected_computed = true;
+    } else if (same_pair && previous->method == method) {
+      d->rejected = previous->rejected;
+      d->rejected_computed = previous->rejected_computed;
+    }
+  } catch (const Cancelled&) {
+    throw;
+  } catch (const std::exception& e) {
+    d->error = e.what();
+  }
+  return d;
+}
 
 }  // namespace
 
@@ -160,11 +241,8 @@ PairTab::PairTab(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   });
 }
 
-PairTab::~PairTab() {
-  if (data_watcher_) data_watcher_->waitForFinished();
-  for (auto& w : pyramid_watchers_)
-    static_cast<QFutureWatcher<PyramidLoad>*>(w.get())->waitForFinished();
-}
+// The loads are cancelled by ~JobRunner (jobs_), without waiting for them (job_runner.h).
+PairTab::~PairTab() = default;
 
 void PairTab::SetRun(std::shared_ptr<const pipeline::StoredRun> run) {
   run_ = std::move(run);
@@ -181,7 +259,7 @@ void PairTab::SetRun(std::shared_ptr<const pipeline::StoredRun> run) {
 bool PairTab::IsReady() const {
   // A side that cannot be read shows its error tile: nothing more will arrive for it.
   auto settled = [](const PairImageView* v) { return v->pyramid() || !v->error().isEmpty(); };
-  return pending_ == 0 && !data_loading_ && data_ && settled(view1_) && settled(view2_);
+  return jobs_.IsIdle() && data_ && settled(view1_) && settled(view2_);
 }
 
 size_t PairTab::VerifiedCount() const {
@@ -217,8 +295,10 @@ bool PairTab::ShowPair(const std::string& a, const std::string& b) {
 
 void PairTab::LoadPyramid(int side, const std::string& name) {
   PairImageView* view = side == 0 ? view1_ : view2_;
+  const std::string kind = "pyramid:" + std::to_string(side);
   for (const auto& [n, pyr] : pyramids_)
     if (n == name) {
+      jobs_.Cancel(kind);  // the side's previous image, if it is still loading
       view->SetPyramid(pyr);
       return;
     }
@@ -226,150 +306,75 @@ void PairTab::LoadPyramid(int side, const std::string& name) {
   const Image* img = doc_->project().FindImage(name);
   const std::filesystem::path source = doc_->project().Resolve(img->path);
   const std::filesystem::path cache = doc_->PyramidDir();
-  auto* w = new QFutureWatcher<PyramidLoad>();
-  pyramid_watchers_.emplace_back(w);
-  ++pending_;
-  connect(w, &QFutureWatcherBase::finished, this, [this, w, side, name] {
-    --pending_;
-    const PyramidLoad r = w->result();
-    if (!r.pyramid) {
-      LogError("image '" + name + "': " + r.error);
-      doc_->ReportImageRead(name, r.error);
-      if ((side == 0 ? name1_ : name2_) == name) {
-        const Image* entry = doc_->project().FindImage(name);
-        const QString file =
-            entry ? Q(std::filesystem::path(entry->path).filename().string()) : Q(name);
-        (side == 0 ? view1_ : view2_)
-            ->SetError(tr("Cannot read %1").arg(file) + QStringLiteral("\n") + Q(r.error));
-      }
-    } else {
-      doc_->ReportImageRead(name, {});
-      pyramids_.emplace_back(name, r.pyramid);
-      if (pyramids_.size() > 6) pyramids_.erase(pyramids_.begin());
-      if ((side == 0 ? name1_ : name2_) == name)
-        (side == 0 ? view1_ : view2_)->SetPyramid(r.pyramid);
-    }
-    for (auto it = pyramid_watchers_.begin(); it != pyramid_watchers_.end(); ++it)
-      if (it->get() == w) {
-        it->release();
-        pyramid_watchers_.erase(it);
-        break;
-      }
-    w->deleteLater();
-  });
-  w->setFuture(QtConcurrent::run([source, cache] {
-    PyramidLoad r;
-    try {
-      r.pyramid = widgets::ImagePyramid::Open(source, cache, Progress::Null());
-    } catch (const std::exception& e) {
-      r.error = e.what();
-    }
-    return r;
-  }));
+  jobs_.Start(
+      kind,
+      [source, cache](Progress& progress) {
+        return widgets::ImagePyramid::Open(source, cache, progress);
+      },
+      [this, side, name](std::shared_ptr<widgets::ImagePyramid> pyramid) {
+        OnPyramid(side, name, std::move(pyramid), {});
+      },
+      [this, side, name](const std::string& error) { OnPyramid(side, name, nullptr, error); });
+}
+
+void PairTab::OnPyramid(int side, const std::string& name,
+                        std::shared_ptr<widgets::ImagePyramid> pyramid, const std::string& error) {
+  PairImageView* view = side == 0 ? view1_ : view2_;
+  if (!pyramid) {
+    LogError("image '" + name + "': " + error);
+    doc_->ReportImageRead(name, error);
+    const Image* entry = doc_->project().FindImage(name);
+    const QString file =
+        entry ? Q(std::filesystem::path(entry->path).filename().string()) : Q(name);
+    view->SetError(tr("Cannot read %1").arg(file) + QStringLiteral("\n") + Q(error));
+    return;
+  }
+  doc_->ReportImageRead(name, {});
+  pyramids_.emplace_back(name, pyramid);
+  if (pyramids_.size() > 6) pyramids_.erase(pyramids_.begin());
+  view->SetPyramid(pyramid);
 }
 
 void PairTab::LoadData(bool with_rejected) {
-  if (data_watcher_ && data_watcher_->isRunning()) data_watcher_->waitForFinished();
   const Project& project = doc_->project();
   if (project.file.empty()) return;
   const auto db = Workspace::PathForProject(project.file);
   const std::string a = name1_, b = name2_;
   const std::string method = method_->currentData().toString().toStdString();
   std::shared_ptr<const PairData> previous = data_;
-  data_watcher_ = std::make_unique<QFutureWatcher<std::shared_ptr<PairData>>>();
-  connect(data_watcher_.get(), &QFutureWatcherBase::finished, this, [this] {
-    auto d = data_watcher_->result();
-    data_loading_ = false;
-    if (d->image1 != name1_ || d->image2 != name2_) return;  // a newer pair was requested
-    if (!d->error.empty()) LogWarning("pair " + d->image1 + " - " + d->image2 + ": " + d->error);
-    data_ = d;
-    for (int s = 0; s < 2; ++s) {
-      und_[s].clear();
-      const FeatureSet& f = s == 0 ? d->features1 : d->features2;
-      if (!k_[s]) continue;
-      und_[s].reserve(f.keypoints.size());
-      for (const Keypoint& kp : f.keypoints) und_[s].push_back(k_[s]->UndistortPixel({kp.x, kp.y}));
-    }
-    F_.reset();
-    F_stored_ = false;
-    if (d->matches && d->matches->fundamental) {
-      const auto& f = *d->matches->fundamental;
-      Eigen::Matrix3d F;
-      F << f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7], f[8];
-      F_ = F;
-      F_stored_ = true;
-    } else if (k_[0] && k_[1] && pose_[0] && pose_[1]) {
-      F_ = matching::FundamentalFromPoses(*k_[0], *pose_[0], *k_[1], *pose_[1]);
-    }
-    UpdateOverlays();
-  });
-  data_watcher_->setFuture(QtConcurrent::run([db, a, b, method, with_rejected, previous] {
-    auto d = std::make_shared<PairData>();
-    d->image1 = a;
-    d->image2 = b;
-    d->method = method;
-    try {
-      const Workspace ws(db, Workspace::Mode::kReadOnly);
-      if (previous && previous->image1 == a && previous->image2 == b) {
-        d->features1 = previous->features1;
-        d->features2 = previous->features2;
-      } else {
-        d->features1 = ws.ReadFeatures(a);
-        d->features2 = ws.ReadFeatures(b);
-      }
-      if (auto m = ws.ReadMatches(a, b, method)) {
-        d->matches = std::move(m);
-      } else if (auto r = ws.ReadMatches(b, a, method)) {
-        // Stored the other way round: swap the indices and transpose F.
-        PairMatches swapped = *r;
-        std::swap(swapped.image1, swapped.image2);
-        for (FeatureMatch& fm : swapped.matches) std::swap(fm.index1, fm.index2);
-        if (swapped.fundamental) {
-          const auto f = *swapped.fundamental;
-          swapped.fundamental =
-              std::array<double, 9>{f[0], f[3], f[6], f[1], f[4], f[7], f[2], f[5], f[8]};
-        }
-        d->matches = std::move(swapped);
-      }
-      if (with_rejected && !d->features1.keypoints.empty() && !d->features2.keypoints.empty()) {
-        // The baseline's candidates: nearest neighbour in image 2 + ratio/distance test,
-        // one-to-one in image 2 (best distance wins), as matching/flann.cc forms them.
-        const matching::MatchingOptions mo;
-        const matching::FlannIndex index(d->features2, matching::MatcherKind::kFlannKdTree,
-                                         mo.flann);
-        std::vector<matching::NearestTwo> nn;
-        std::vector<uint32_t> best;
-        index.Search2(d->features1, &nn, &best);
-        const matching::DescriptorTests tests(mo.descriptor);
-        std::vector<std::pair<int, FeatureMatch>> found;
-        for (uint32_t i = 0; i < nn.size(); ++i)
-          if (tests.Pass(nn[i])) found.push_back({nn[i].best_sq, {i, best[i]}});
-        std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) {
-          return x.second.index2 != y.second.index2 ? x.second.index2 < y.second.index2
-                                                    : x.first < y.first;
-        });
-        std::set<std::pair<uint32_t, uint32_t>> verified;
-        if (d->matches)
-          for (const FeatureMatch& m : d->matches->matches) verified.insert({m.index1, m.index2});
-        for (size_t k = 0; k < found.size(); ++k) {
-          if (k > 0 && found[k].second.index2 == found[k - 1].second.index2) continue;
-          const FeatureMatch& m = found[k].second;
-          if (!verified.count({m.index1, m.index2})) d->rejected.push_back(m);
-        }
-        d->rejected_computed = true;
-      } else if (previous && previous->image1 == a && previous->image2 == b &&
-                 previous->method == method) {
-        d->rejected = previous->rejected;
-        d->rejected_computed = previous->rejected_computed;
-      }
-    } catch (const std::exception& e) {
-      d->error = e.what();
-    }
-    return d;
-  }));
-  data_loading_ = true;
+  // A newer request (another pair, method or the rejected toggle) cancels this one.
+  jobs_.Start(
+      "pair data",
+      [db, a, b, method, with_rejected, previous](Progress& progress) {
+        return ReadPairData(db, a, b, method, with_rejected, previous, progress);
+      },
+      [this](std::shared_ptr<PairData> d) { OnData(std::move(d)); });
   info_->setText(with_rejected ? tr("Loading the pair and matching its rejected candidates...")
                                : tr("Loading the pair..."));
+}
+
+void PairTab::OnData(std::shared_ptr<PairData> d) {
+  if (!d->error.empty()) LogWarning("pair " + d->image1 + " - " + d->image2 + ": " + d->error);
+  data_ = d;
+  for (int s = 0; s < 2; ++s) {
+    und_[s].clear();
+    const FeatureSet& f = s == 0 ? d->features1 : d->features2;
+    if (!k_[s]) continue;
+    und_[s].reserve(f.keypoints.size());
+    for (const Keypoint& kp : f.keypoints) und_[s].push_back(k_[s]->UndistortPixel({kp.x, kp.y}));
+  }
+  F_.reset();
+  F_stored_ = false;
+  if (d->matches && d->matches->fundamental) {
+    const auto& f = *d->matches->fundamental;
+    Eigen::Matrix3d F;
+    F << f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7], f[8];
+    F_ = F;
+    F_stored_ = true;
+  } else if (k_[0] && k_[1] && pose_[0] && pose_[1]) {
+    F_ = matching::FundamentalFromPoses(*k_[0], *pose_[0], *k_[1], *pose_[1]);
+  }
+  UpdateOverlays();
 }
 
 std::optional<double> PairTab::PlaneHeight() const {

@@ -13,16 +13,17 @@
 //    to the matched position (measured poses, ground plane), with their median.
 // Geometry in undistorted pixels (as the matchers work), drawn at the distorted positions.
 //
-// GUI-thread only.
+// The pyramids (one job per side) and the pair data are loaded by the tab's JobRunner: a newer
+// pair cancels the loads of the one before. GUI-thread only.
 
 #include <Eigen/Core>
-#include <QFutureWatcher>
 #include <QWidget>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "app/gui/job_runner.h"
 #include "core/camera/intrinsics.h"
 #include "core/camera/pose.h"
 #include "core/pipeline/run_store.h"
@@ -109,7 +110,10 @@ class PairTab : public QWidget {
 
  private:
   void LoadPyramid(int side, const std::string& name);
+  void OnPyramid(int side, const std::string& name, std::shared_ptr<widgets::ImagePyramid> pyramid,
+                 const std::string& error);
   void LoadData(bool with_rejected);
+  void OnData(std::shared_ptr<PairData> d);
   void UpdateOverlays();
   void OnHover(int side, QPointF px);
   std::optional<double> PlaneHeight() const;
@@ -135,11 +139,9 @@ class PairTab : public QWidget {
   bool F_stored_ = false;
   std::optional<double> median_error_;
   int hover_side_ = -1, hover_feature_ = -1;
-  int pending_ = 0;
-  bool data_loading_ = false;  // LoadData started, its result not yet taken
-  std::unique_ptr<QFutureWatcher<std::shared_ptr<PairData>>> data_watcher_;
-  std::vector<std::unique_ptr<QObject>> pyramid_watchers_;
   std::vector<std::pair<std::string, std::shared_ptr<widgets::ImagePyramid>>> pyramids_;
+  // Kinds "pyramid:0", "pyramid:1" and "pair data" (destroyed first: cancels them).
+  JobRunner jobs_;
 };
 
 }  // namespace gui

@@ -8,7 +8,6 @@
 #include <QPushButton>
 #include <QToolBar>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrent>
 #include <cmath>
 
 #include "app/gui/document.h"
@@ -150,9 +149,8 @@ void SceneTab::ApplyColouring() {
   view_->SetSparseColouring(c, title);
 }
 
-SceneTab::~SceneTab() {
-  if (dem_watcher_) dem_watcher_->waitForFinished();
-}
+// The DEM job is cancelled by ~JobRunner (jobs_), without waiting for it (job_runner.h).
+SceneTab::~SceneTab() = default;
 
 void SceneTab::SetHighlightedImage(const std::string& name) {
   view_->SetHighlightedCamera(QString::fromStdString(name));
@@ -187,6 +185,7 @@ void SceneTab::StartDemLoad() {
   const Project& p = doc_->project();
   const geo::Georeference* g = doc_->georef();
   if (!p.dem || !g) {
+    jobs_.Cancel("dem");
     dem_.reset();
     surface_.reset();
     dem_key_.clear();
@@ -197,51 +196,46 @@ void SceneTab::StartDemLoad() {
   const std::string key = path + "|" + std::to_string(o.lat_deg) + "," + std::to_string(o.lon_deg) +
                           "," + std::to_string(o.h) + "|" + ToString(p.dem->vertical) + "|" +
                           std::to_string(p.images.size());
-  if (key == dem_key_ || dem_watcher_) return;
+  if (key == dem_key_ || (key == loading_key_ && DemLoading())) return;
+  loading_key_ = key;
   // The run's scene (pipeline::BuildProjectScene): the DEM over the terrain the block sees,
   // continued as a plane where a clipped DEM ends, shown with the TIN view selection uses.
-  dem_watcher_ = std::make_unique<QFutureWatcher<DemResult>>();
-  connect(dem_watcher_.get(), &QFutureWatcherBase::finished, this, [this] {
-    DemResult r = dem_watcher_->result();
-    dem_watcher_.release()->deleteLater();
-    dem_key_ = r.key;  // on failure: do not retry until the project changes
-    const Project& project = doc_->project();
-    if (!r.error.empty()) {
-      LogWarning("DEM not shown: " + r.error);
-      dem_.reset();
-      surface_.reset();
-      if (project.dem) {
-        // A problem entry as well (a truncated DEM has a readable header, so the file check of
-        // the problems dock does not see it).
-        Problem problem;
-        problem.kind = "dem";
-        problem.id = project.dem->path;
-        problem.message = tr("the 3D view cannot show the DEM: %1")
-                              .arg(QString::fromStdString(r.error))
-                              .toStdString();  // translated here: no template
-        doc_->ReportUnreadable(problem);
-      }
-    } else {
-      if (project.dem) doc_->ReportReadable("dem", project.dem->path);
-      dem_ = r.grid;
-      surface_ = r.surface;
+  jobs_.Start(
+      "dem",
+      [project = p](Progress& progress) {
+        const pipeline::ProjectScene scene =
+            pipeline::BuildProjectScene(project, selection::SceneKind::kDem, progress);
+        return DemResult{scene.grid, scene.selection_surface};
+      },
+      [this, key](const DemResult& r) { OnDemLoaded(key, r, {}); },
+      [this, key](const std::string& error) { OnDemLoaded(key, {}, error); });
+}
+
+void SceneTab::OnDemLoaded(const std::string& key, const DemResult& r, const std::string& error) {
+  dem_key_ = key;  // on failure: do not retry until the project changes
+  const Project& project = doc_->project();
+  if (!error.empty()) {
+    LogWarning("DEM not shown: " + error);
+    dem_.reset();
+    surface_.reset();
+    if (project.dem) {
+      // A problem entry as well (a truncated DEM has a readable header, so the file check of
+      // the problems dock does not see it).
+      Problem problem;
+      problem.kind = "dem";
+      problem.id = project.dem->path;
+      problem.message = tr("the 3D view cannot show the DEM: %1")
+                            .arg(QString::fromStdString(error))
+                            .toStdString();  // translated here: no template
+      doc_->ReportUnreadable(problem);
     }
-    dem_arrived_ = true;
-    Rebuild();
-  });
-  dem_watcher_->setFuture(QtConcurrent::run([project = p, key] {
-    DemResult r;
-    r.key = key;
-    try {
-      const pipeline::ProjectScene scene =
-          pipeline::BuildProjectScene(project, selection::SceneKind::kDem, Progress::Null());
-      r.grid = scene.grid;
-      r.surface = scene.selection_surface;
-    } catch (const std::exception& e) {
-      r.error = e.what();
-    }
-    return r;
-  }));
+  } else {
+    if (project.dem) doc_->ReportReadable("dem", project.dem->path);
+    dem_ = r.grid;
+    surface_ = r.surface;
+  }
+  dem_arrived_ = true;
+  Rebuild();
 }
 
 void SceneTab::Rebuild() {

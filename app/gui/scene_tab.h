@@ -8,7 +8,8 @@
 // the ground plane (dem::BackProjectToPlane at the project's ground_plane_height, else the mean
 // surveyed control point height). The DEM is loaded once per project on a worker thread (core/dem
 // LoadDem over the block's region of interest, then DemSurface::FromGrid) and shown coloured by
-// height, subsampled to at most ~200 x 200 nodes.
+// height, subsampled to at most ~200 x 200 nodes. The load is a job of the tab's JobRunner: a
+// project change that needs another DEM cancels the load of the one before.
 //
 // The view is reset (framing cameras, footprints and the DEM) when a project is opened and again
 // when its DEM arrives, unless the user has moved the view in between.
@@ -20,11 +21,11 @@
 // by a factor the view states (auto: the median ellipsoid becomes ~4% of the block size, so it is
 // visible next to the camera pyramids).
 
-#include <QFutureWatcher>
 #include <QWidget>
 #include <memory>
 #include <string>
 
+#include "app/gui/job_runner.h"
 #include "widgets/scene_view.h"
 
 class QCheckBox;
@@ -43,8 +44,6 @@ class Document;
 struct DemResult {
   std::shared_ptr<const dem::DemGrid> grid;
   std::shared_ptr<const dem::DemSurface> surface;
-  std::string key;    // what was loaded (path + frame), to drop stale results
-  std::string error;  // empty on success
 };
 
 class SceneTab : public QWidget {
@@ -57,7 +56,7 @@ class SceneTab : public QWidget {
   // Number of cameras put into the scene by the last rebuild.
   int SceneCameraCount() const { return camera_count_; }
   // True while the DEM is still loading.
-  bool DemLoading() const { return dem_watcher_ != nullptr; }
+  bool DemLoading() const { return jobs_.IsRunning("dem"); }
   // The DEM shown (null: none, still loading or not loadable).
   const dem::DemGrid* dem() const { return dem_.get(); }
   const dem::DemSurface* demSurface() const { return surface_.get(); }
@@ -76,6 +75,8 @@ class SceneTab : public QWidget {
 
  private:
   void StartDemLoad();
+  // The DEM job ended: its result, or the reason the DEM cannot be shown.
+  void OnDemLoaded(const std::string& key, const DemResult& r, const std::string& error);
   void ApplyColouring();
 
   Document* doc_;
@@ -89,9 +90,10 @@ class SceneTab : public QWidget {
   bool dem_arrived_ = false;
   std::shared_ptr<const dem::DemGrid> dem_;
   std::shared_ptr<const dem::DemSurface> surface_;
-  std::string dem_key_;
-  std::string shown_file_;  // project file of the last rebuild (a new project resets the view)
-  std::unique_ptr<QFutureWatcher<DemResult>> dem_watcher_;
+  std::string dem_key_;      // what was loaded last (path + frame + images)
+  std::string loading_key_;  // what the running DEM job loads
+  std::string shown_file_;   // project file of the last rebuild (a new project resets the view)
+  JobRunner jobs_;           // kind "dem" (destroyed first: cancels it)
 };
 
 }  // namespace gui

@@ -12,7 +12,6 @@
 #include <QSplitter>
 #include <QToolTip>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -300,12 +299,11 @@ ViewGraphTab::ViewGraphTab(Document* doc, QWidget* parent) : QWidget(parent), do
   Refresh();
 }
 
-ViewGraphTab::~ViewGraphTab() {
-  if (watcher_) watcher_->waitForFinished();
-}
+// The selection job is cancelled by ~JobRunner (jobs_), without waiting for it (job_runner.h).
+ViewGraphTab::~ViewGraphTab() = default;
 
 bool ViewGraphTab::IsComputing() const {
-  return watcher_ && watcher_->isRunning();
+  return jobs_.IsRunning("view selection");
 }
 
 void ViewGraphTab::SetRun(std::shared_ptr<const pipeline::StoredRun> run) {
@@ -440,38 +438,33 @@ void ViewGraphTab::Compute(const std::string& scene) {
   if (project.file.empty()) return;
   const auto kind = scene == "dem" ? selection::SceneKind::kDem : selection::SceneKind::kPlane;
   const auto db = Workspace::PathForProject(project.file);
-  watcher_ = std::make_unique<QFutureWatcher<Computed>>();
-  connect(watcher_.get(), &QFutureWatcherBase::finished, this, [this, scene] {
-    const Computed c = watcher_->result();
-    if (!c.error.empty()) {
-      LogError("view selection (" + scene + "): " + c.error);
-      info_->setText(tr("View selection failed: %1").arg(Q(c.error)));
-    } else {
-      (scene == "dem" ? dem_ : plane_) = c.selection;
-      Refresh();
-    }
-    compute_button_->setEnabled(true);
-  });
+  auto work = [project, kind, db](Progress& progress) {
+    const auto options = selection::ProjectSelectionOptions::FromProject(project);
+    // No workspace: estimating a missing ground height extracts features, which is the run's
+    // (cancellable) work; a project without DEM or height gets the message naming the fix.
+    const pipeline::ProjectScene run_scene = pipeline::BuildProjectScene(project, kind, progress);
+    const auto sel =
+        selection::SelectViewsForProject(project, run_scene.ForSelection(), options, progress);
+    pipeline::StoredSelection stored =
+        pipeline::MakeStoredSelection(project, sel, options.selection);
+    Workspace ws(db);
+    pipeline::SaveSelection(ws, stored);
+    return stored;
+  };
+  jobs_.Start(
+      "view selection", std::move(work),
+      [this, scene](pipeline::StoredSelection selection) {
+        (scene == "dem" ? dem_ : plane_) = std::move(selection);
+        Refresh();
+        compute_button_->setEnabled(true);
+      },
+      [this, scene](const std::string& error) {
+        LogError("view selection (" + scene + "): " + error);
+        info_->setText(tr("View selection failed: %1").arg(Q(error)));
+        compute_button_->setEnabled(true);
+      });
   compute_button_->setEnabled(false);
   info_->setText(tr("Selecting views..."));
-  watcher_->setFuture(QtConcurrent::run([project, kind, db] {
-    Computed c;
-    try {
-      const auto options = selection::ProjectSelectionOptions::FromProject(project);
-      // No workspace: estimating a missing ground height extracts features, which is the run's
-      // (cancellable) work; a project without DEM or height gets the message naming the fix.
-      const pipeline::ProjectScene run_scene =
-          pipeline::BuildProjectScene(project, kind, Progress::Null());
-      const auto sel = selection::SelectViewsForProject(project, run_scene.ForSelection(), options,
-                                                        Progress::Null());
-      c.selection = pipeline::MakeStoredSelection(project, sel, options.selection);
-      Workspace ws(db);
-      pipeline::SaveSelection(ws, *c.selection);
-    } catch (const std::exception& e) {
-      c.error = e.what();
-    }
-    return c;
-  }));
 }
 
 }  // namespace aerotri::gui

@@ -8,18 +8,18 @@
 //    selected pair, shaded by O_ij (PlotView: exportable as PNG/SVG).
 //  - Toggle ground plane / DEM: the latest stored selection of each scene (the one a run matched
 //    on is stored with it). Cells selected only under the other scene are outlined in orange,
-//    so the differences show at a glance. A missing selection can be computed here (worker
-//    thread, stored in the workspace).
+//    so the differences show at a glance. A missing selection can be computed here (a job of
+//    the tab's JobRunner, stored in the workspace).
 //
 // GUI-thread only.
 
-#include <QFutureWatcher>
 #include <QWidget>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "app/gui/job_runner.h"
 #include "core/pipeline/run_store.h"
 
 class QLabel;
@@ -112,11 +112,7 @@ class ViewGraphTab : public QWidget {
   QLabel* info_;
   AdjacencyMatrixView* matrix_;
   widgets::PlotView* graph_;
-  struct Computed {
-    std::optional<pipeline::StoredSelection> selection;
-    std::string error;
-  };
-  std::unique_ptr<QFutureWatcher<Computed>> watcher_;
+  JobRunner jobs_;  // kind "view selection" (destroyed first: cancels it)
 };
 
 }  // namespace gui

@@ -92,3 +92,16 @@ foreach(case ${robust_cases})
     FIXTURES_REQUIRED gui_robust_survey
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
 endforeach()
+
+# The job runner (issue 16 §4): results and errors on the GUI thread, a newer request cancels
+# the stale one, destruction does not wait; the GUI thread stays responsive (max timer gap
+# < 100 ms) while a stored run of 500,000 observations loads for review.
+add_executable(test_gui_jobs test_gui_jobs.cc test_project.cc test_project.h)
+set_target_properties(test_gui_jobs PROPERTIES AUTOMOC ON)
+target_link_libraries(test_gui_jobs PRIVATE aerotri_gui_lib Qt6::Test GDAL::GDAL aerotri_warnings)
+target_include_directories(test_gui_jobs PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME test_gui_jobs
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:test_gui_jobs>
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(test_gui_jobs PROPERTIES LABELS gui TIMEOUT 300
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")

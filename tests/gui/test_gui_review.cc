@@ -171,6 +171,8 @@ class GuiReviewTest : public QObject {
     const int64_t id = panel()->lastOutcome().run_id;
     QVERIFY(id > 0);
     QCOMPARE(panel()->RunIds(), std::vector<int64_t>{id});
+    // The finished run is loaded for review off the GUI thread (issue 16).
+    QVERIFY(WaitFor([&] { return !window_->IsLoadingRun(); }, 60000));
     QVERIFY(window_->currentRun());
     QCOMPARE(window_->currentRun()->info.id, id);
     Workspace ws = OpenWorkspace();
@@ -194,6 +196,7 @@ class GuiReviewTest : public QObject {
     const nlohmann::json report = nlohmann::json::parse(in);
     // The CLI stored its run: reopening the project reviews it (the latest).
     QVERIFY(window_->OpenProject(project_, false));
+    QVERIFY(WaitFor([&] { return !window_->IsLoadingRun(); }, 60000));
     QVERIFY(window_->currentRun());
     QCOMPARE(panel()->RunIds().size(), size_t(2));
     QCOMPARE(window_->currentRun()->info.id, panel()->RunIds().back());
@@ -208,9 +211,12 @@ class GuiReviewTest : public QObject {
             run_items.push_back(tree->topLevelItem(g)->child(c));
       QCOMPARE(run_items.size(), size_t(2));
       emit tree->itemActivated(run_items.front(), 0);
+      QVERIFY(WaitFor([&] { return !window_->IsLoadingRun(); }, 60000));
       QVERIFY(window_->currentRun());
       QCOMPARE(window_->currentRun()->info.id, panel()->RunIds().front());
       QVERIFY(window_->ReviewRun(panel()->RunIds().back()));
+      QVERIFY(WaitFor([&] { return !window_->IsLoadingRun(); }, 60000));
+      QCOMPARE(window_->currentRun()->info.id, panel()->RunIds().back());
     }
     window_->ShowView(QStringLiteral("adjustment"));
     int checked = 0, numbers = 0;
