@@ -39,14 +39,9 @@ using namespace aerotri;
 
 namespace {
 
+// Spins the event loop until `done` (QTest::qWaitFor); false on timeout.
 bool WaitFor(const std::function<bool()>& done, int timeout_ms) {
-  QElapsedTimer t;
-  t.start();
-  while (!done()) {
-    if (t.elapsed() > timeout_ms) return false;
-    QTest::qWait(2);
-  }
-  return true;
+  return QTest::qWaitFor(done, timeout_ms);
 }
 
 // Spins the event loop for `ms` (results that were wrongly posted would arrive meanwhile).

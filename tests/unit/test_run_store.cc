@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <functional>
 
 #include "core/camera/attitude.h"
 #include "core/geo/geodesy.h"
@@ -387,17 +388,22 @@ TEST(RunStore, CompareRunsRecoversKnownPoseDifferencesAcrossFrames) {
 
 TEST(RunStore, MissingRunIsAnInputErrorNamingIt) {
   Workspace ws(test::TempWorkspace("missing"));
-  try {
-    LoadRun(ws, 42);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("run 42"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("aerotri.db"), std::string::npos) << e.what();
+  const std::function<void()> loads[] = {[&] { LoadRun(ws, 42); },
+                                         [&] { LoadRunSettings(ws, 42); }};
+  for (const auto& load : loads) {
+    try {
+      load();
+      FAIL() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("run 42"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("aerotri.db"), std::string::npos) << e.what();
+    }
   }
 }
 
 // LoadRunSettings reads what LoadRun reads as the settings, for each run, without decoding the
-// run's data: on a run of 200,000 observations it takes under a tenth of LoadRun's time.
+// run's data: on a run of 200,000 observations it takes under a tenth of LoadRun's time (a
+// missing run: MissingRunIsAnInputErrorNamingIt).
 TEST(RunStore, LoadRunSettingsReadsOnlyTheSettings) {
   Workspace ws(test::TempWorkspace("settings_only"));
   StoredRun a = test::SyntheticStoredRun(200000, {"img0", "img1", "img2"});
@@ -420,13 +426,6 @@ TEST(RunStore, LoadRunSettingsReadsOnlyTheSettings) {
   EXPECT_EQ(LoadRunSettings(ws, id_b), LoadRun(ws, id_b).settings);
   EXPECT_EQ(LoadRunSettings(ws, id_b).at("test_marker"), "second");
   EXPECT_LT(settings_s, load_s / 10) << "LoadRun " << load_s << " s";
-  try {
-    LoadRunSettings(ws, 42);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("run 42"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("aerotri.db"), std::string::npos) << e.what();
-  }
 }
 
 class CancelAt : public Progress {
