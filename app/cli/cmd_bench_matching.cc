@@ -40,9 +40,8 @@ std::vector<matching::MatcherKind> ParseMethods(const std::string& list) {
     if (!name.empty()) {
       const auto kind = matching::ParseMatcher(name);
       if (!kind)
-        throw InputError(
-            "aerotri-cli bench-matching: unknown method '" + name +
-            "' (flann-kdtree, flann-kmeans, flann-auto, homography, dem, reconstructing)");
+        throw InputError("aerotri-cli bench-matching: unknown method '" + name + "' (" +
+                         matching::MatcherNameList() + ")");
       out.push_back(*kind);
     }
     if (comma == std::string::npos) break;

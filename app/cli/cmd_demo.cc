@@ -45,8 +45,7 @@ int RunDemo(const Argv& argv, Progress& progress) {
   // The demo survey has a DEM: the defaults (scene and matcher "auto") run it over the DEM with
   // the DEM-guided matcher, as `run` does for any project with a DEM.
   if (const auto m = args.Get("matcher")) o.matcher = *m;
-  o.correspondences_from_truth = from_truth;
-  if (from_truth) o.triangulation.tie_sigma_px = o.truth_correspondences.noise_px;
+  if (from_truth) pipeline::UseTruthCorrespondences(&o);        // the tie sigma as `run` sets it
   for (const Problem& w : pipeline::GateBeforeRun(project, o))  // as `run` (exit 1 on errors)
     std::fprintf(stderr, "%s\n", w.ToString().c_str());
   const WorkspaceLock lock(Workspace::PathForProject(project.file));  // one writer per workspace

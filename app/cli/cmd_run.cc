@@ -1,5 +1,5 @@
-// aerotri-cli run PROJECT [--matcher auto|M] [--scene auto|plane|dem] [--out DIR] [--settings FILE]
-// [...] Chains the stages (core/pipeline/run.h) with the project's settings
+// aerotri-cli run PROJECT [--out DIR] [--settings FILE] [flags of the settings schema]:
+// chains the stages (core/pipeline/run.h) with the project's settings
 // (core/pipeline/settings.h: project.json "settings" sections run, block, triangulation,
 // adjustment), then a settings file and the flags on top; writes report.json, report.html and
 // cameras.csv into the output folder (default: <project dir>/run) and stores the run in the
@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "app/cli/args.h"
@@ -27,20 +29,18 @@
 namespace aerotri::cli {
 namespace {
 
-const char* kUsage =
-    "run PROJECT [--matcher auto|flann|homography|dem|reconstructing] [--scene auto|plane|dem] "
-    "[--out DIR]"
-    " [--settings FILE.json] [--label TEXT] [--stored-matches] [--scene-term] [--rounds N] "
-    "[--tau-px PX] [--tau-m M] [--loss NAME] "
-    "[--no-precision]"
-    " [--correspondences-from-truth [--truth-noise-px PX] [--truth-points-per-image N]"
-    " [--truth-outliers F] [--seed N]]";
+// The flags that set settings come from the schema (settings.h RunSchema; docs/settings.md).
+const std::string kUsage = "run PROJECT [--out DIR] [--settings FILE.json] [--label TEXT]" +
+                           pipeline::RunFlagsUsage() +
+                           "\n\nflags (each sets one settings key, after the project's "
+                           "settings and the settings file):\n" +
+                           pipeline::RunFlagsHelp();
 
 int RunRun(const Argv& argv, Progress& progress) {
-  Args args("run", argv,
-            {"matcher", "scene", "out", "rounds", "tau-px", "tau-m", "loss", "truth-noise-px",
-             "truth-points-per-image", "truth-outliers", "seed", "settings", "label"},
-            {"correspondences-from-truth", "scene-term", "no-precision", "stored-matches"});
+  std::set<std::string> value_flags = {"out", "settings", "label"};
+  for (const std::string& f : pipeline::RunValueFlags()) value_flags.insert(f);
+  const std::vector<std::string> switches = pipeline::RunSwitches();
+  Args args("run", argv, value_flags, {switches.begin(), switches.end()});
   args.RequirePositional(1, kUsage);
   const Project project = LoadProject(args.positional()[0]);
 
@@ -54,36 +54,14 @@ int RunRun(const Argv& argv, Progress& progress) {
     const nlohmann::json j = json_text::ParseJsonText(text, *file);
     o = pipeline::RunOptionsFromJson(j, o, *file, "", false);
   }
-  if (const auto v = args.Get("matcher")) o.matcher = *v;
-  if (args.Has("stored-matches")) o.run_matching = false;
-  if (const auto scene = args.Get("scene")) {
-    if (!pipeline::SceneSettingFromName(*scene, &o.scene))
-      throw InputError("aerotri-cli run: --scene must be auto, plane or dem (got '" + *scene +
-                       "')");
-  }
-  if (args.Has("scene-term")) o.scene_term = true;
-  if (const auto v = args.GetInt("rounds")) o.adjustment.outliers.rounds = int(*v);
-  if (const auto v = args.GetDouble("tau-px")) o.adjustment.outliers.max_reprojection_px = *v;
-  if (const auto v = args.GetDouble("tau-m")) o.adjustment.outliers.max_scene_distance_m = *v;
-  if (const auto v = args.Get("loss")) {
-    const auto t = adjust::LossTypeFromString(*v);
-    if (!t)
-      throw InputError(
-          "aerotri-cli run: --loss must be squared, huber, pseudo-huber, cauchy, "
-          "blake-zisserman or corrupted-gaussian (got '" +
-          *v + "')");
-    o.adjustment.adjust.reprojection.loss.type = *t;
-  }
-  if (args.Has("no-precision")) o.adjustment.compute_precision = false;
-  if (args.Has("correspondences-from-truth")) o.correspondences_from_truth = true;
-  if (const auto v = args.GetDouble("truth-noise-px")) o.truth_correspondences.noise_px = *v;
-  if (const auto v = args.GetInt("truth-points-per-image"))
-    o.truth_correspondences.points_per_image = int(*v);
-  if (const auto v = args.GetDouble("truth-outliers"))
-    o.truth_correspondences.outlier_fraction = *v;
-  if (const auto v = args.GetInt("seed")) o.truth_correspondences.seed = uint64_t(*v);
-  if (args.Has("correspondences-from-truth"))  // the keypoint sigma is the simulated noise
-    o.triangulation.tie_sigma_px = std::max(0.05, o.truth_correspondences.noise_px);
+  std::map<std::string, std::string> values;
+  for (const std::string& f : pipeline::RunValueFlags())
+    if (const auto v = args.Get(f)) values[f] = *v;
+  std::set<std::string> given;
+  for (const std::string& f : switches)
+    if (args.Has(f)) given.insert(f);
+  pipeline::ApplyRunFlags(values, given, &o);
+  if (const auto p = o.Check(); !p.empty()) throw InputError("aerotri-cli run: " + p.front());
   // The gate: what `check` reports as an error stops the run before any stage (exit 1).
   for (const Problem& w : pipeline::GateBeforeRun(project, o, &progress))
     std::fprintf(stderr, "%s\n", w.ToString().c_str());
@@ -125,7 +103,7 @@ int RunRun(const Argv& argv, Progress& progress) {
 }
 
 const CommandRegistration kRegistration(
-    {"run", kUsage,
+    {"run", kUsage.c_str(),
      "triangulate and adjust the block, write report.json, report.html and cameras.csv, store "
      "the run in the workspace",
      &RunRun});

@@ -49,6 +49,13 @@ enum class MatcherKind {
 // "flann-kdtree", "flann-kmeans", "flann-auto", "homography", "dem", "reconstructing".
 const char* MatcherName(MatcherKind kind);
 std::optional<MatcherKind> ParseMatcher(const std::string& name);  // also "flann" = kd-tree
+// Every matcher, in the one order the CLI, the GUI, the settings and messages list them.
+inline constexpr MatcherKind kMatcherKinds[] = {
+    MatcherKind::kFlannKdTree, MatcherKind::kFlannKMeans, MatcherKind::kFlannAuto,
+    MatcherKind::kHomography,  MatcherKind::kDem,         MatcherKind::kReconstructing};
+// MatcherName of each kMatcherKinds, and the same joined with ", " (for messages).
+std::vector<std::string> MatcherNames();
+std::string MatcherNameList();
 
 struct FlannOptions {
   int kdtree_trees = 4;                   // randomized kd-trees (FLANN KDTreeIndexParams)

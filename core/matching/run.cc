@@ -56,10 +56,21 @@ const char* MatcherName(MatcherKind kind) {
 
 std::optional<MatcherKind> ParseMatcher(const std::string& name) {
   if (name == "flann") return MatcherKind::kFlannKdTree;
-  for (auto k : {MatcherKind::kFlannKdTree, MatcherKind::kFlannKMeans, MatcherKind::kFlannAuto,
-                 MatcherKind::kHomography, MatcherKind::kDem, MatcherKind::kReconstructing})
+  for (auto k : kMatcherKinds)
     if (name == MatcherName(k)) return k;
   return std::nullopt;
+}
+
+std::vector<std::string> MatcherNames() {
+  std::vector<std::string> out;
+  for (auto k : kMatcherKinds) out.push_back(MatcherName(k));
+  return out;
+}
+
+std::string MatcherNameList() {
+  std::string out;
+  for (const std::string& n : MatcherNames()) out += (out.empty() ? "" : ", ") + n;
+  return out;
 }
 
 std::vector<std::string> MatchingOptions::Check() const {

@@ -11,74 +11,138 @@
 namespace aerotri::matching {
 namespace {
 
-const nlohmann::json* Section(const Project& p, const char* stage) {
-  if (!p.settings.is_object()) return nullptr;
-  const auto it = p.settings.find(stage);
-  if (it == p.settings.end() || it->is_null()) return nullptr;
-  if (!it->is_object())
-    throw InputError(Location{p.file.string(), 0, std::string("settings.") + stage},
-                     "must be an object");
-  return &*it;
+const char* const kSift = "SiftOptions";
+const char* const kMatching = "MatchingOptions";
+
+schema::Schema<SiftOptions> MakeSiftSchema() {
+  using O = SiftOptions;
+  const char* T = kSift;
+  schema::Schema<O> s;
+  s.Add(schema::Value("contrast_threshold", &O::contrast_threshold,
+                      "SIFT contrast threshold (lower: more, weaker features)", T));
+  s.Internal(&O::edge_threshold, T);  // Lowe's defaults: not settings
+  s.Internal(&O::n_octave_layers, T);
+  s.Internal(&O::sigma, T);
+  s.Add(schema::Value("max_features", &O::max_features, "features kept per image", T));
+  s.Internal(&O::tile_cap_factor, T);
+  s.Add(schema::Value("min_scale_px", &O::min_scale_px, "smallest feature scale (0 = any)", T)
+            .Unit("px"));
+  s.Add(schema::Value("max_scale_px", &O::max_scale_px, "largest feature scale (0 = any)", T)
+            .Unit("px"));
+  s.Add(schema::Value("tile_size", &O::tile_size, "extraction tile edge", T).Unit("px"));
+  s.Add(schema::Value("tile_overlap", &O::tile_overlap, "pixels read beyond each side of a tile", T)
+            .Unit("px"));
+  s.Add(schema::Mapped<O, DescriptorNormalization>(
+      "root_sift", &O::normalization, schema::Kind::kBool,
+      [](const DescriptorNormalization& n) {
+        return nlohmann::json(n == DescriptorNormalization::kL1Root);
+      },
+      [](DescriptorNormalization& n, const nlohmann::json& v) {
+        n = v.get<bool>() ? DescriptorNormalization::kL1Root : DescriptorNormalization::kL2;
+      },
+      "RootSIFT descriptors (false: unit L2 norm)", T));
+  s.Add(schema::Value("num_threads", &O::num_threads, "images in parallel (0 = hardware)", T));
+  s.Check("", [](const O& o) { return o.Check(); });
+  return s;
 }
 
-template <typename T>
-void Read(const Project& p, const nlohmann::json* s, const char* stage, const char* key, T* out) {
-  if (!s) return;
-  const auto it = s->find(key);
-  if (it == s->end() || it->is_null()) return;
-  const Location where{p.file.string(), 0, std::string("settings.") + stage + "." + key};
-  if constexpr (std::is_same_v<T, bool>) {
-    if (!it->is_boolean()) throw InputError(where, "must be true or false");
-  } else {
-    if (!it->is_number()) throw InputError(where, "must be a number");
-  }
-  *out = it->get<T>();
+schema::Schema<MatchingOptions> MakeMatchingSchema() {
+  using O = MatchingOptions;
+  const char* T = kMatching;
+  schema::Schema<DescriptorTestOptions> d;
+  d.Add(schema::Value("max_distance", &DescriptorTestOptions::max_distance,
+                      "absolute bound on the nearest unit-descriptor distance, (0, 2]",
+                      "DescriptorTestOptions")
+            .Range(0, 2));
+  d.Add(schema::Value("max_ratio", &DescriptorTestOptions::max_ratio,
+                      "Lowe ratio bound d1 / d2, (0, 1]", "DescriptorTestOptions")
+            .Range(0, 1));
+  schema::Schema<VerificationOptions> v;
+  const char* V = "VerificationOptions";
+  v.Add(schema::Value("max_sampson_px2", &VerificationOptions::max_sampson_px2,
+                      "final inlier bound on the Sampson error", V)
+            .Unit("px^2"));
+  v.Internal(&VerificationOptions::confidence, V);  // RANSAC internals: not settings
+  v.Internal(&VerificationOptions::max_iterations, V);
+  v.Internal(&VerificationOptions::min_inliers, V);
+  v.Internal(&VerificationOptions::use_usac, V);
+  using R = PairRefinementOptions;
+  const char* P = "PairRefinementOptions";
+  schema::Schema<R> r;
+  r.Internal(&R::reprojection_sigma_px, P);
+  r.Internal(&R::huber_px, P);
+  r.Add(schema::Value("position_sigma_m", &R::position_sigma_m,
+                      "refinement: prior sigma of each camera centre coordinate", P)
+            .Unit("m"));
+  r.Add(schema::Value("rotation_sigma_deg", &R::rotation_sigma_deg,
+                      "refinement: prior sigma of each rotation axis", P)
+            .Unit("deg"));
+  r.Add(schema::Value("scene_sigma_m", &R::scene_sigma_m,
+                      "refinement: sigma of a point's height about the DEM", P)
+            .Unit("m"));
+  r.Internal(&R::max_iterations, P);
+  r.Add(schema::Value("correction_neighbours", &R::correction_neighbours,
+                      "refined scene: neighbours per correction cell (0 = the plain DEM)", P));
+  r.Add(schema::Value("correction_cols", &R::correction_cols, "refined scene: cells across", P));
+  r.Add(schema::Value("correction_rows", &R::correction_rows, "refined scene: cells down", P));
+  r.Internal(&R::correction_min_angle_deg, P);
+  schema::Schema<O> s;
+  s.Nest("", &O::descriptor, d, T);
+  s.Nest("", &O::verification, v, T);
+  s.Add(schema::Value("primary_radius_px", &O::primary_radius_px,
+                      "search radius of the primary set", T)
+            .Unit("px"));
+  s.Add(schema::Value("secondary_radius_px", &O::secondary_radius_px,
+                      "search radius of the secondary set", T)
+            .Unit("px"));
+  s.Add(schema::Value("reconstructing_primary_radius_px", &O::reconstructing_primary_radius_px,
+                      "the reconstructing matcher's primary radius", T)
+            .Unit("px"));
+  s.Add(schema::Value("epipolar_band_px", &O::epipolar_band_px,
+                      "half width of the secondary epipolar band", T)
+            .Unit("px"));
+  s.Add(schema::Value("primary_count", &O::primary_count,
+                      "features drawn for the primary set per pair", T));
+  s.Internal(&O::bucket_cols, T);  // bucketing grid and coarse model: not settings
+  s.Internal(&O::bucket_rows, T);
+  s.Internal(&O::min_primary_matches, T);
+  s.Internal(&O::coarse_threshold_px, T);
+  s.Nest("", &O::refinement, r, T);
+  s.Internal(&O::flann, T);  // the FLANN baseline's index parameters: not settings
+  s.Add(schema::Value("num_threads", &O::num_threads,
+                      "pairs matched concurrently (0 = hardware concurrency)", T));
+  s.Add(schema::Value("seed", &O::seed, "seed of the bucketing draws", T));
+  s.Check("", [](const O& o) { return o.Check(); });
+  return s;
+}
+
+template <typename S>
+S FromSection(const Project& p, const char* section, const schema::Schema<S>& s) {
+  S o;
+  if (p.settings.is_object())
+    if (const auto it = p.settings.find(section); it != p.settings.end() && !it->is_null())
+      schema::Read(s, *it, &o, p.file.string(), std::string("settings.") + section);
+  return o;
 }
 
 }  // namespace
 
+const schema::Schema<SiftOptions>& SiftSchema() {
+  static const schema::Schema<SiftOptions> s = MakeSiftSchema();
+  return s;
+}
+
+const schema::Schema<MatchingOptions>& MatchingSchema() {
+  static const schema::Schema<MatchingOptions> s = MakeMatchingSchema();
+  return s;
+}
+
 SiftOptions SiftOptionsFromProject(const Project& p) {
-  SiftOptions o;
-  const auto* s = Section(p, "features");
-  Read(p, s, "features", "contrast_threshold", &o.contrast_threshold);
-  Read(p, s, "features", "max_features", &o.max_features);
-  Read(p, s, "features", "tile_size", &o.tile_size);
-  Read(p, s, "features", "tile_overlap", &o.tile_overlap);
-  Read(p, s, "features", "min_scale_px", &o.min_scale_px);
-  Read(p, s, "features", "max_scale_px", &o.max_scale_px);
-  Read(p, s, "features", "num_threads", &o.num_threads);
-  bool root = false;
-  Read(p, s, "features", "root_sift", &root);
-  if (root) o.normalization = DescriptorNormalization::kL1Root;
-  const auto problems = o.Check();
-  if (!problems.empty())
-    throw InputError(Location{p.file.string(), 0, "settings.features"}, problems.front());
-  return o;
+  return FromSection(p, "features", SiftSchema());
 }
 
 MatchingOptions MatchingOptionsFromProject(const Project& p) {
-  MatchingOptions o;
-  const auto* s = Section(p, "matching");
-  Read(p, s, "matching", "max_distance", &o.descriptor.max_distance);
-  Read(p, s, "matching", "max_ratio", &o.descriptor.max_ratio);
-  Read(p, s, "matching", "primary_radius_px", &o.primary_radius_px);
-  Read(p, s, "matching", "secondary_radius_px", &o.secondary_radius_px);
-  Read(p, s, "matching", "reconstructing_primary_radius_px", &o.reconstructing_primary_radius_px);
-  Read(p, s, "matching", "epipolar_band_px", &o.epipolar_band_px);
-  Read(p, s, "matching", "primary_count", &o.primary_count);
-  Read(p, s, "matching", "max_sampson_px2", &o.verification.max_sampson_px2);
-  Read(p, s, "matching", "num_threads", &o.num_threads);
-  Read(p, s, "matching", "seed", &o.seed);
-  Read(p, s, "matching", "position_sigma_m", &o.refinement.position_sigma_m);
-  Read(p, s, "matching", "rotation_sigma_deg", &o.refinement.rotation_sigma_deg);
-  Read(p, s, "matching", "scene_sigma_m", &o.refinement.scene_sigma_m);
-  Read(p, s, "matching", "correction_neighbours", &o.refinement.correction_neighbours);
-  Read(p, s, "matching", "correction_cols", &o.refinement.correction_cols);
-  Read(p, s, "matching", "correction_rows", &o.refinement.correction_rows);
-  const auto problems = o.Check();
-  if (!problems.empty())
-    throw InputError(Location{p.file.string(), 0, "settings.matching"}, problems.front());
-  return o;
+  return FromSection(p, "matching", MatchingSchema());
 }
 
 std::vector<ImageToExtract> ImagesToExtract(const Project& project) {

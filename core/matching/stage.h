@@ -3,15 +3,10 @@
 // features, undistorted positions), the scene (DEM TIN or ground plane), candidate pairs, and
 // the statistics in report.json form (DESIGN.md §6 "matching").
 //
-// Settings (Project::settings, all optional; defaults = the options structs' defaults):
-//   "features": {"contrast_threshold", "max_features", "tile_size", "tile_overlap",
-//                "min_scale_px", "max_scale_px", "root_sift" (bool), "num_threads"}
-//   "matching": {"max_distance", "max_ratio", "primary_radius_px", "secondary_radius_px",
-//                "reconstructing_primary_radius_px", "epipolar_band_px", "primary_count",
-//                "max_sampson_px2", "num_threads", "seed", "min_overlap",
-//                DEM/reconstructing refinement: "position_sigma_m", "rotation_sigma_deg",
-//                "scene_sigma_m", "correction_neighbours" (0 = no refined scene)}
-// A setting of the wrong type throws InputError naming "settings.<stage>.<key>".
+// Settings (Project::settings, all optional; defaults = the options structs' defaults): the
+// sections "features" (SiftSchema) and "matching" (MatchingSchema); docs/settings.md lists
+// their keys. An unknown key or a value of the wrong type or range throws InputError naming
+// "settings.<stage>.<key>" (option_schema.h).
 
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -20,6 +15,7 @@
 
 #include "core/features/sift.h"
 #include "core/matching/matcher.h"
+#include "core/project/option_schema.h"
 #include "core/project/project.h"
 #include "core/store/workspace.h"
 #include "core/util/progress.h"
@@ -29,6 +25,10 @@ class DemSurface;
 }
 
 namespace aerotri::matching {
+
+// The one description of the "features" and "matching" sections.
+const schema::Schema<SiftOptions>& SiftSchema();
+const schema::Schema<MatchingOptions>& MatchingSchema();
 
 SiftOptions SiftOptionsFromProject(const Project& project);
 MatchingOptions MatchingOptionsFromProject(const Project& project);

@@ -33,7 +33,7 @@ MatchingStageSummary run_matching(const Project& project, Workspace& workspace,
   const auto kind = matching::ParseMatcher(options.method);
   if (!kind)
     throw InputError(Location{"", 0, "matcher '" + options.method + "'"},
-                     "unknown matcher (flann, flann-kmeans, homography, dem, reconstructing)");
+                     "unknown matcher (" + matching::MatcherNameList() + ")");
   MatchingStageSummary s;
   s.method = matching::MatcherName(*kind);
   using clock = std::chrono::steady_clock;

@@ -1,350 +1,387 @@
 #include "core/pipeline/settings.h"
 
-#include <cmath>
-#include <limits>
+#include <algorithm>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "core/adjust/losses.h"
+#include "core/matching/matcher.h"
+#include "core/matching/stage.h"
 #include "core/util/error.h"
 
 namespace aerotri::pipeline {
 namespace {
 
 using json = nlohmann::json;
-using ojson = nlohmann::ordered_json;
+using schema::Choice;
+using schema::Schema;
+using schema::Value;
 
-ojson Vec(const Eigen::Vector3d& v) {
-  return ojson::array({v.x(), v.y(), v.z()});
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+schema::Schema<adjust::LossOptions> LossSchema() {
+  using adjust::LossOptions;
+  using adjust::LossType;
+  const char* T = "LossOptions";
+  std::vector<std::pair<std::string, LossType>> table;
+  for (LossType t : {LossType::kSquared, LossType::kHuber, LossType::kPseudoHuber,
+                     LossType::kCauchy, LossType::kBlakeZisserman, LossType::kCorruptedGaussian})
+    table.emplace_back(adjust::ToString(t), t);
+  Schema<LossOptions> s;
+  s.Add(Choice("type", &LossOptions::type, table, "robust loss on the whitened residual", T));
+  s.Add(Value("scale", &LossOptions::scale, "loss scale a", T).Unit("sigma"));
+  s.Add(Value("outlier_ratio", &LossOptions::outlier_ratio,
+              "e: Blake-Zisserman floor / corrupted-Gaussian outlier weight", T));
+  s.Add(Value("outlier_width", &LossOptions::outlier_width,
+              "w: corrupted-Gaussian outlier sigma / inlier sigma (> 1)", T));
+  s.Check("", [](const LossOptions& l) { return l.Check(); });
+  return s;
 }
 
-const char* GpsBiasName(adjust::GpsBiasMode m) {
-  switch (m) {
-    case adjust::GpsBiasMode::kNone:
-      return "none";
-    case adjust::GpsBiasMode::kBlock:
-      return "block";
-    case adjust::GpsBiasMode::kPerFlight:
-      return "per-flight";
-  }
-  return "none";
-}
-
-const char* SolverName(adjust::SolverChoice s) {
-  switch (s) {
-    case adjust::SolverChoice::kAuto:
-      return "auto";
-    case adjust::SolverChoice::kDenseSchur:
-      return "dense-schur";
-    case adjust::SolverChoice::kSparseSchur:
-      return "sparse-schur";
-    case adjust::SolverChoice::kIterativeSchur:
-      return "iterative-schur";
-  }
-  return "auto";
-}
-
-ojson LossJson(const adjust::LossOptions& l) {
-  return {{"type", adjust::ToString(l.type)},
-          {"scale", l.scale},
-          {"outlier_ratio", l.outlier_ratio},
-          {"outlier_width", l.outlier_width}};
-}
-
-ojson TermJson(const adjust::TermOptions& t) {
-  return {{"enabled", t.enabled}, {"loss", LossJson(t.loss)}};
-}
-
-// One JSON object being read: knows its key path for messages and refuses unknown keys.
-class Reader {
- public:
-  Reader(const json& object, std::string file, std::string path)
-      : j_(object), file_(std::move(file)), path_(std::move(path)) {
-    if (!j_.is_object()) Fail(path_, "must be an object");
-  }
-
-  // Every key of the object must have been asked for (Done() checks).
-  void Done() const {
-    for (auto it = j_.begin(); it != j_.end(); ++it)
-      if (!seen_.count(it.key()))
-        Fail(Key(it.key()), "unknown key (see core/pipeline/settings.h for the known ones)");
-  }
-
-  // nullptr when absent or null.
-  const json* Find(const std::string& key) {
-    seen_.insert(key);
-    const auto it = j_.find(key);
-    if (it == j_.end() || it->is_null()) return nullptr;
-    return &*it;
-  }
-
-  void Bool(const std::string& key, bool* out) {
-    if (const json* v = Find(key)) {
-      if (!v->is_boolean()) Fail(Key(key), "must be true or false (got " + v->dump() + ")");
-      *out = v->get<bool>();
-    }
-  }
-  void Double(const std::string& key, double* out) {
-    if (const json* v = Find(key)) {
-      if (!v->is_number() || !std::isfinite(v->get<double>()))
-        Fail(Key(key), "must be a finite number (got " + v->dump() + ")");
-      *out = v->get<double>();
-    }
-  }
-  template <typename Int>
-  void Integer(const std::string& key, Int* out) {
-    if (const json* v = Find(key)) {
-      if (!v->is_number_integer()) Fail(Key(key), "must be an integer (got " + v->dump() + ")");
-      if constexpr (std::is_unsigned_v<Int>) {
-        if (v->is_number_unsigned()) {
-          *out = static_cast<Int>(v->get<uint64_t>());
-          return;
-        }
-        if (v->get<int64_t>() < 0) Fail(Key(key), "must not be negative (got " + v->dump() + ")");
-        *out = static_cast<Int>(v->get<int64_t>());
-      } else {
-        const int64_t x = v->get<int64_t>();
-        if (x < std::numeric_limits<Int>::min() || x > std::numeric_limits<Int>::max())
-          Fail(Key(key), "is out of range (got " + v->dump() + ")");
-        *out = static_cast<Int>(x);
-      }
-    }
-  }
-  void String(const std::string& key, std::string* out) {
-    if (const json* v = Find(key)) {
-      if (!v->is_string()) Fail(Key(key), "must be a string (got " + v->dump() + ")");
-      *out = v->get<std::string>();
-    }
-  }
-  void Vector3(const std::string& key, Eigen::Vector3d* out) {
-    if (const json* v = Find(key)) *out = ParseVector3(key, *v);
-  }
-  // null is a value here (nullopt), absence keeps the base.
-  void OptionalVector3(const std::string& key, std::optional<Eigen::Vector3d>* out) {
-    seen_.insert(key);
-    const auto it = j_.find(key);
-    if (it == j_.end()) return;
-    if (it->is_null()) {
-      out->reset();
-      return;
-    }
-    *out = ParseVector3(key, *it);
-  }
-  // A sub-object (nullopt when absent or null).
-  std::optional<Reader> Object(const std::string& key) {
-    if (const json* v = Find(key)) return Reader(*v, file_, Key(key));
-    return std::nullopt;
-  }
-
-  // A value read before must lie in [lo, hi].
-  template <typename T>
-  void InRange(const std::string& key, T value, double lo, double hi) const {
-    if (!(double(value) >= lo && double(value) <= hi)) {
-      std::ostringstream s;
-      s << "must be in [" << lo << ", " << hi << "] (got " << value << ")";
-      Fail(Key(key), s.str());
-    }
-  }
-
-  std::string Key(const std::string& key) const {
-    if (key.empty()) return path_;
-    return path_.empty() ? key : path_ + "." + key;
-  }
-  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
-    throw InputError(Location{file_, 0, key}, what);
-  }
-
- private:
-  Eigen::Vector3d ParseVector3(const std::string& key, const json& v) const {
-    if (!v.is_array() || v.size() != 3)
-      Fail(Key(key), "must be an array of 3 numbers (got " + v.dump() + ")");
-    Eigen::Vector3d out;
-    for (int i = 0; i < 3; ++i) {
-      if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
-        Fail(Key(key), "must be an array of 3 finite numbers (got " + v.dump() + ")");
-      out[i] = v[i].get<double>();
-    }
-    return out;
-  }
-
-  const json& j_;
-  std::string file_, path_;
-  std::set<std::string> seen_;
-};
-
-void ReadLoss(Reader r, adjust::LossOptions* l) {
-  std::string type = adjust::ToString(l->type);
-  r.String("type", &type);
-  const auto t = adjust::LossTypeFromString(type);
-  if (!t)
-    r.Fail(r.Key("type"), "unknown loss '" + type +
-                              "' (squared, huber, pseudo-huber, cauchy, blake-zisserman, "
-                              "corrupted-gaussian)");
-  l->type = *t;
-  r.Double("scale", &l->scale);
-  r.Double("outlier_ratio", &l->outlier_ratio);
-  r.Double("outlier_width", &l->outlier_width);
-  r.Done();
-  if (const auto p = l->Check(); !p.empty()) r.Fail(r.Key(""), p.front());
-}
-
-void ReadTerm(Reader r, bool* enabled, adjust::LossOptions* loss) {
-  r.Bool("enabled", enabled);
-  if (auto l = r.Object("loss")) ReadLoss(*l, loss);
-  r.Done();
-}
-
-void ReadRun(Reader r, RunOptions* o) {
-  r.String("matcher", &o->matcher);
-  r.Bool("run_matching", &o->run_matching);
-  std::string scene = SceneSettingName(o->scene);
-  r.String("scene", &scene);
-  if (!SceneSettingFromName(scene, &o->scene))
-    r.Fail(r.Key("scene"), "must be \"auto\", \"plane\" or \"dem\" (got '" + scene + "')");
-  r.Bool("auto_systematics", &o->auto_systematics);
-  r.Bool("correspondences_from_truth", &o->correspondences_from_truth);
-  if (auto t = r.Object("truth_correspondences")) {
-    TruthCorrespondenceOptions& c = o->truth_correspondences;
-    t->Double("noise_px", &c.noise_px);
-    t->Integer("points_per_image", &c.points_per_image);
-    t->Double("margin_px", &c.margin_px);
-    t->Double("outlier_fraction", &c.outlier_fraction);
-    t->Integer("seed", &c.seed);
-    t->Done();
-    if (const auto p = c.Check(); !p.empty()) t->Fail(r.Key("truth_correspondences"), p.front());
-    t->InRange("noise_px", c.noise_px, 0, 100);
-    t->InRange("points_per_image", c.points_per_image, 1, 100000);
-    t->InRange("margin_px", c.margin_px, 0, 1e5);
-    t->InRange("outlier_fraction", c.outlier_fraction, 0, 0.99);
-  }
-  r.Done();
-}
-
-void ReadBlock(Reader r, BlockOptions* b) {
-  r.Bool("use_gps", &b->use_gps);
-  r.Bool("use_attitude", &b->use_attitude);
-  r.OptionalVector3("gps_sigma_m", &b->gps_sigma_m);
-  r.OptionalVector3("attitude_sigma_deg", &b->attitude_sigma_deg);
-  r.Bool("gps_bias_per_group", &b->gps_bias_per_group);
-  r.Bool("drift_per_group", &b->drift_per_group);
-  r.Bool("estimate_focal", &b->estimate_focal);
-  r.Bool("estimate_principal_point", &b->estimate_principal_point);
-  r.Bool("estimate_distortion", &b->estimate_distortion);
-  r.String("distortion_terms", &b->distortion_terms);
-  r.Done();
-  if (const auto p = b->Check(); !p.empty()) r.Fail(r.Key(""), p.front());
-}
-
-void ReadTriangulation(Reader r, TriangulationStageOptions* t) {
-  r.Double("tie_sigma_px", &t->tie_sigma_px);
-  r.Integer("min_track_length", &t->tracks.min_track_length);
-  std::string conflicts = t->tracks.conflicts == sfm::ConflictPolicy::kSplit ? "split" : "drop";
-  r.String("conflicts", &conflicts);
-  if (conflicts == "split")
-    t->tracks.conflicts = sfm::ConflictPolicy::kSplit;
-  else if (conflicts == "drop")
-    t->tracks.conflicts = sfm::ConflictPolicy::kDrop;
+// A cost term: on/off + its loss. with_enabled = false: the switch lives elsewhere (the scene
+// term's is RunOptions::scene_term; RunPipeline sets TermOptions::enabled from it).
+schema::Schema<adjust::TermOptions> TermSchema(bool with_enabled) {
+  using adjust::TermOptions;
+  Schema<TermOptions> s;
+  if (with_enabled)
+    s.Add(Value("enabled", &TermOptions::enabled, "add the term (false: not added at all)",
+                "TermOptions"));
   else
-    r.Fail(r.Key("conflicts"), "must be \"split\" or \"drop\" (got '" + conflicts + "')");
-  r.Double("min_angle_deg", &t->triangulation.min_angle_deg);
-  r.Bool("refine", &t->triangulation.refine);
-  r.Integer("max_refine_iterations", &t->triangulation.max_refine_iterations);
-  r.Double("max_reprojection_px", &t->triangulation.max_reprojection_px);
-  r.Done();
-  if (const auto p = t->Check(); !p.empty()) r.Fail(r.Key(""), p.front());
-  // Ranges beyond the stage's own checks: values outside them are typos, not settings.
-  r.InRange("tie_sigma_px", t->tie_sigma_px, 0.001, 100);
-  r.InRange("min_track_length", t->tracks.min_track_length, 2, 10000);
-  r.InRange("min_angle_deg", t->triangulation.min_angle_deg, 0, 89.9);
-  r.InRange("max_refine_iterations", t->triangulation.max_refine_iterations, 0, 10000);
-  r.InRange("max_reprojection_px", t->triangulation.max_reprojection_px, 0.001, 1e9);
+    s.Internal(&TermOptions::enabled, "TermOptions");
+  s.Nest("loss", &TermOptions::loss, LossSchema(), "TermOptions");
+  return s;
 }
 
-void ReadAdjustment(Reader r, RunOptions* o) {
-  adjust::AdjustOptions& a = o->adjustment.adjust;
-  if (auto terms = r.Object("terms")) {
-    struct Named {
-      const char* name;
-      adjust::TermOptions* term;
-    };
-    for (const Named& n : {Named{"reprojection", &a.reprojection}, Named{"gps", &a.gps},
-                           Named{"ins", &a.ins}, Named{"mounting_priors", &a.mounting_priors},
-                           Named{"camera_groups", &a.camera_groups}, Named{"gcp", &a.gcp}})
-      if (auto t = terms->Object(n.name)) ReadTerm(*t, &n.term->enabled, &n.term->loss);
-    // The scene term's switch is RunOptions::scene_term (RunPipeline sets scene.enabled).
-    if (auto t = terms->Object("scene")) ReadTerm(*t, &o->scene_term, &a.scene.loss);
-    terms->Done();
+schema::Schema<TruthCorrespondenceOptions> TruthSchema() {
+  using O = TruthCorrespondenceOptions;
+  const char* T = "TruthCorrespondenceOptions";
+  Schema<O> s;
+  s.Add(Value("noise_px", &O::noise_px, "Gaussian noise per pixel coordinate", T)
+            .Unit("px")
+            .Range(0, 100)
+            .Flag("truth-noise-px"));
+  s.Add(Value("points_per_image", &O::points_per_image,
+              "scene points seeded per image (on a jittered pixel grid)", T)
+            .Range(1, 100000)
+            .Flag("truth-points-per-image"));
+  s.Add(Value("margin_px", &O::margin_px, "keep keypoints this far inside the image", T)
+            .Unit("px")
+            .Range(0, 1e5));
+  s.Add(Value("outlier_fraction", &O::outlier_fraction,
+              "fraction of keypoints displaced by 10..40 px", T)
+            .Range(0, 0.99)
+            .Flag("truth-outliers"));
+  s.Add(Value("seed", &O::seed, "random seed of the synthesized correspondences", T)
+            .Range(0, 9.2e18)
+            .Flag("seed"));
+  s.Check("", [](const O& o) { return o.Check(); });
+  return s;
+}
+
+schema::Schema<BlockOptions> BlockSchema() {
+  using O = BlockOptions;
+  const char* T = "BlockOptions";
+  Schema<O> s;
+  s.Add(Value("use_gps", &O::use_gps, "GPS antenna observations", T));
+  s.Add(Value("use_attitude", &O::use_attitude, "INS attitude observations", T));
+  s.Add(Value("gps_sigma_m", &O::gps_sigma_m,
+              "override every image's GPS sigma (E, N, U); null: each image's own", T)
+            .Unit("m"));
+  s.Add(Value("attitude_sigma_deg", &O::attitude_sigma_deg,
+              "override every image's attitude sigma (roll, pitch, heading); null: each "
+              "image's own",
+              T)
+            .Unit("deg"));
+  s.Add(Value("gps_bias_per_group", &O::gps_bias_per_group,
+              "one GPS bias per image group (flight) instead of per block", T));
+  s.Add(Value("drift_per_group", &O::drift_per_group,
+              "one GPS drift per image group (strip); needs adjustment.estimate_gps_drift", T));
+  s.Add(Value("estimate_focal", &O::estimate_focal, "estimate the focal length", T));
+  s.Add(Value("estimate_principal_point", &O::estimate_principal_point,
+              "estimate the principal point", T));
+  s.Add(Value("estimate_distortion", &O::estimate_distortion,
+              "estimate the distortion terms of distortion_terms", T));
+  s.Add(Value("distortion_terms", &O::distortion_terms,
+              "distortion coefficients estimate_distortion frees, comma-separated from k1, k2, "
+              "k3, p1, p2",
+              T));
+  s.Check("", [](const O& o) { return o.Check(); });
+  return s;
+}
+
+schema::Schema<TriangulationStageOptions> TriangulationSchema() {
+  using O = TriangulationStageOptions;
+  Schema<sfm::TrackOptions> tracks;
+  const char* K = "TrackOptions";
+  tracks.Add(Value("min_track_length", &sfm::TrackOptions::min_track_length,
+                   "features (= images) per track", K)
+                 .Range(2, 10000));
+  tracks.Add(Choice("conflicts", &sfm::TrackOptions::conflicts,
+                    {{"split", sfm::ConflictPolicy::kSplit}, {"drop", sfm::ConflictPolicy::kDrop}},
+                    "inconsistent track components: split into consistent sub-tracks, or drop", K));
+  using TO = sfm::TriangulationOptions;
+  const char* R = "TriangulationOptions";
+  Schema<TO> tri;
+  tri.Add(
+      Value("min_angle_deg", &TO::min_angle_deg, "minimum of the largest ray intersection angle", R)
+          .Unit("deg")
+          .Range(0, 89.9));
+  tri.Add(Value("refine", &TO::refine, "Gauss-Newton refinement after the DLT", R));
+  tri.Add(Value("max_refine_iterations", &TO::max_refine_iterations, "Gauss-Newton iterations", R)
+              .Range(0, 10000));
+  tri.Add(Value("max_reprojection_px", &TO::max_reprojection_px,
+                "reject a point if any view's reprojection error exceeds this", R)
+              .Unit("px")
+              .Range(0.001, 1e9));
+  Schema<O> s;
+  s.Add(Value("tie_sigma_px", &O::tie_sigma_px, "sigma of tie-point keypoints in the adjustment",
+              "TriangulationStageOptions")
+            .Unit("px")
+            .Range(0.001, 100));
+  s.Nest("", &O::tracks, tracks, "TriangulationStageOptions");
+  s.Nest("", &O::triangulation, tri, "TriangulationStageOptions");
+  s.Check("", [](const O& o) { return o.Check(); });
+  return s;
+}
+
+schema::Schema<adjust::AdjustOptions> AdjustSchema() {
+  using adjust::AdjustOptions;
+  using A = AdjustOptions;
+  const char* T = "AdjustOptions";
+  Schema<A> s;
+  const auto term = TermSchema(true);
+  s.Nest("terms.reprojection", &A::reprojection, term, T);
+  s.Nest("terms.gps", &A::gps, term, T);
+  s.Nest("terms.ins", &A::ins, term, T);
+  s.Nest("terms.mounting_priors", &A::mounting_priors, term, T);
+  s.Nest("terms.camera_groups", &A::camera_groups, term, T);
+  s.Nest("terms.scene", &A::scene, TermSchema(false), T);
+  s.Nest("terms.gcp", &A::gcp, term, T);
+  s.Add(Value("estimate_lever_arm", &A::estimate_lever_arm, "estimate the GPS-INS lever arm", T));
+  s.Add(
+      Value("lever_arm_sigma_m", &A::lever_arm_sigma_m, "lever arm deviation prior", T).Unit("m"));
+  s.Add(Value("estimate_boresight", &A::estimate_boresight, "estimate the boresight angles", T));
+  s.Add(Value("boresight_sigma_deg", &A::boresight_sigma_deg, "boresight deviation prior", T)
+            .Unit("deg"));
+  s.Add(Choice("gps_bias", &A::gps_bias,
+               {{"none", adjust::GpsBiasMode::kNone},
+                {"block", adjust::GpsBiasMode::kBlock},
+                {"per-flight", adjust::GpsBiasMode::kPerFlight}},
+               "GPS bias: fixed, one per block, or one per flight (image group with "
+               "block.gps_bias_per_group)",
+               T));
+  s.Add(Value("gps_bias_sigma_m", &A::gps_bias_sigma_m, "GPS bias deviation prior", T).Unit("m"));
+  s.Add(Value("estimate_gps_drift", &A::estimate_gps_drift,
+              "estimate a linear GPS drift (per image group with block.drift_per_group)", T));
+  s.Add(Value("gps_drift_sigma_m_s", &A::gps_drift_sigma_m_s, "GPS drift prior towards 0", T)
+            .Unit("m/s"));
+  s.Add(Value("group_sigma_m", &A::group_sigma_m, "camera-group relative position sigma", T)
+            .Unit("m"));
+  s.Add(Value("group_sigma_deg", &A::group_sigma_deg, "camera-group relative rotation sigma", T)
+            .Unit("deg"));
+  s.Add(Value("scene_sigma_m", &A::scene_sigma_m, "scene distance sigma about the cell's offset", T)
+            .Unit("m"));
+  s.Add(Value("scene_cell_m", &A::scene_cell_m, "cell size of the DEM offsets (0 = none)", T)
+            .Unit("m"));
+  s.Add(Value("scene_cell_sigma_m", &A::scene_cell_sigma_m, "prior sigma of a cell's DEM offset", T)
+            .Unit("m"));
+  s.Internal(&A::scene_surface, T);  // set by the pipeline from the run's scene
+  s.Add(Value("max_iterations", &A::max_iterations, "Levenberg-Marquardt iterations", T));
+  s.Add(Value("function_tolerance", &A::function_tolerance, "relative cost change to stop", T));
+  s.Add(Value("parameter_tolerance", &A::parameter_tolerance, "relative step size to stop", T));
+  s.Add(Value("gradient_tolerance", &A::gradient_tolerance,
+              "max-norm of the projected gradient to stop", T));
+  s.Add(Value("num_threads", &A::num_threads,
+              "the covariance's threads (the solver runs on one, so that results are "
+              "bit-identical for any thread count)",
+              T));
+  s.Add(Choice("solver", &A::solver,
+               {{"auto", adjust::SolverChoice::kAuto},
+                {"dense-schur", adjust::SolverChoice::kDenseSchur},
+                {"sparse-schur", adjust::SolverChoice::kSparseSchur},
+                {"iterative-schur", adjust::SolverChoice::kIterativeSchur}},
+               "linear solver (auto: dense < 60 cameras, sparse < iterative_min_cameras, else "
+               "iterative)",
+               T));
+  s.Add(Value("iterative_min_cameras", &A::iterative_min_cameras,
+              "auto switches to iterative Schur from this many cameras", T));
+  return s;
+}
+
+schema::Schema<AdjustmentStageOptions> AdjustmentSchema() {
+  using O = AdjustmentStageOptions;
+  const char* T = "AdjustmentStageOptions";
+  using adjust::OutlierOptions;
+  const char* L = "OutlierOptions";
+  Schema<OutlierOptions> out;
+  out.Add(Value("rounds", &OutlierOptions::rounds,
+                "adjust-and-remove rounds (a final adjust follows)", L)
+              .Flag("rounds"));
+  out.Add(Value("max_reprojection_px", &OutlierOptions::max_reprojection_px,
+                "tau_px: remove a tie point if any residual exceeds it", L)
+              .Unit("px")
+              .Flag("tau-px"));
+  out.Add(Value("max_scene_distance_m", &OutlierOptions::max_scene_distance_m,
+                "tau_m: remove a tie point farther from the scene (0 = off)", L)
+              .Unit("m")
+              .Flag("tau-m"));
+  out.Add(Value("min_observations", &OutlierOptions::min_observations,
+                "tie points need at least this many active observations", L));
+  out.Add(Value("removal_function_tolerance", &OutlierOptions::removal_function_tolerance,
+                "function tolerance of the adjustments between removals", L));
+  out.Check("", [](const OutlierOptions& o) { return o.Check(); });
+  using adjust::PrecisionOptions;
+  const char* P = "PrecisionOptions";
+  Schema<PrecisionOptions> pr;
+  pr.Add(Value("cameras", &PrecisionOptions::cameras, "camera centre and rotation blocks", P));
+  pr.Add(Value("check_points", &PrecisionOptions::check_points,
+               "check-point covariance propagated from the cameras", P));
+  pr.Add(Value("scale_by_sigma0", &PrecisionOptions::scale_by_sigma0,
+               "a-posteriori (sigma0^2 Q) instead of a-priori (Q)", P));
+  using adjust::VarianceComponentOptions;
+  const char* V = "VarianceComponentOptions";
+  Schema<VarianceComponentOptions> vc;
+  vc.Add(Value("tie_points", &VarianceComponentOptions::tie_points,
+               "estimate the tie-point sigma (false: the stated tie sigma stays)", V));
+  vc.Add(Value("max_iterations", &VarianceComponentOptions::max_iterations,
+               "re-adjustments at most", V));
+  vc.Add(Value("tolerance", &VarianceComponentOptions::tolerance,
+               "stop when the factor is within 1 +- tolerance", V));
+  Schema<O> s;
+  s.Nest("", &O::adjust, AdjustSchema(), T);
+  s.Nest("outliers", &O::outliers, out, T);
+  s.Add(Value("precision.compute", &O::compute_precision, "compute the precision", T)
+            .Switch("no-precision", false, "skip the precision"));
+  s.Nest("precision", &O::precision, pr, T);
+  s.Nest("variance_components", &O::variance_components, vc, T);
+  s.Check("", [](const O& o) { return o.Check(); });
+  return s;
+}
+
+std::vector<std::pair<std::string, std::string>> MatcherTable() {
+  std::vector<std::pair<std::string, std::string>> t = {{"auto", "auto"}};
+  for (const std::string& n : matching::MatcherNames()) t.emplace_back(n, n);
+  t.emplace_back("flann", "flann");  // = flann-kdtree (older runs and scripts)
+  return t;
+}
+
+schema::Schema<RunOptions> MakeRunSchema() {
+  using O = RunOptions;
+  const char* T = "RunOptions";
+  Schema<O> s;
+  s.Add(Choice("run.matcher", &O::matcher, MatcherTable(),
+               "matching method; auto: the guided matcher for the scene (DEM or "
+               "reconstructing); flann = flann-kdtree",
+               T)
+            .Flag("matcher"));
+  s.Add(Value("run.run_matching", &O::run_matching,
+              "extract features, select views and match (false: the stored matches)", T)
+            .Switch("stored-matches", false, "use the matches stored in the workspace"));
+  s.Add(Choice("run.scene", &O::scene,
+               {{"auto", std::nullopt}, {"plane", SceneKind::kPlane}, {"dem", SceneKind::kDem}},
+               "scene of the whole run; auto: the DEM when the project has one", T)
+            .Flag("scene"));
+  s.Add(Value("run.auto_systematics", &O::auto_systematics,
+              "add a block GPS bias and the boresight when >= 3 observed GCPs carry them", T));
+  s.Add(Value("run.correspondences_from_truth", &O::correspondences_from_truth,
+              "TEST ONLY: correspondences synthesized from truth.json", T)
+            .Switch("correspondences-from-truth", true,
+                    "TEST ONLY: correspondences from truth.json (tie sigma: the noise, >= "
+                    "0.05 px)"));
+  s.Nest("run.truth_correspondences", &O::truth_correspondences, TruthSchema(), T);
+  s.Internal(&O::scene_options, T);  // scene construction: not a project setting (scene.h)
+  s.Nest("block", &O::block, BlockSchema(), T);
+  s.Nest("triangulation", &O::triangulation, TriangulationSchema(), T);
+  s.Nest("adjustment", &O::adjustment, AdjustmentSchema(), T);
+  // The scene term's switch, where the other terms have theirs ("enabled" before "loss").
+  auto f = Value("adjustment.terms.scene.enabled", &O::scene_term,
+                 "add the scene-error term (tie points about the DEM or plane)", T)
+               .Switch("scene-term", true);
+  const auto at = std::find_if(s.fields.begin(), s.fields.end(), [](const auto& g) {
+    return g.key == "adjustment.terms.scene.loss.type";
+  });
+  s.fields.insert(at, std::move(f));
+  for (auto& g : s.fields)  // the reprojection term's loss has a flag of its own
+    if (g.key == "adjustment.terms.reprojection.loss.type") g.Flag("loss");
+  return s;
+}
+
+// "--name VALUE" placeholder of a value flag.
+std::string FlagValueText(const schema::FieldInfo& f) {
+  if (f.kind == schema::Kind::kChoice) {
+    std::string v;
+    for (const std::string& c : f.choices) v += (v.empty() ? "" : "|") + c;
+    return v;
   }
-  r.Bool("estimate_lever_arm", &a.estimate_lever_arm);
-  r.Vector3("lever_arm_sigma_m", &a.lever_arm_sigma_m);
-  r.Bool("estimate_boresight", &a.estimate_boresight);
-  r.Vector3("boresight_sigma_deg", &a.boresight_sigma_deg);
-  std::string bias = GpsBiasName(a.gps_bias);
-  r.String("gps_bias", &bias);
-  if (bias == "none")
-    a.gps_bias = adjust::GpsBiasMode::kNone;
-  else if (bias == "block")
-    a.gps_bias = adjust::GpsBiasMode::kBlock;
-  else if (bias == "per-flight")
-    a.gps_bias = adjust::GpsBiasMode::kPerFlight;
-  else
-    r.Fail(r.Key("gps_bias"), "must be \"none\", \"block\" or \"per-flight\" (got '" + bias + "')");
-  r.Vector3("gps_bias_sigma_m", &a.gps_bias_sigma_m);
-  r.Bool("estimate_gps_drift", &a.estimate_gps_drift);
-  r.Vector3("gps_drift_sigma_m_s", &a.gps_drift_sigma_m_s);
-  r.Double("group_sigma_m", &a.group_sigma_m);
-  r.Double("group_sigma_deg", &a.group_sigma_deg);
-  r.Double("scene_sigma_m", &a.scene_sigma_m);
-  r.Double("scene_cell_m", &a.scene_cell_m);
-  r.Double("scene_cell_sigma_m", &a.scene_cell_sigma_m);
-  r.Integer("max_iterations", &a.max_iterations);
-  r.Double("function_tolerance", &a.function_tolerance);
-  r.Double("parameter_tolerance", &a.parameter_tolerance);
-  r.Double("gradient_tolerance", &a.gradient_tolerance);
-  r.Integer("num_threads", &a.num_threads);
-  std::string solver = SolverName(a.solver);
-  r.String("solver", &solver);
-  bool known_solver = false;
-  for (auto s : {adjust::SolverChoice::kAuto, adjust::SolverChoice::kDenseSchur,
-                 adjust::SolverChoice::kSparseSchur, adjust::SolverChoice::kIterativeSchur})
-    if (solver == SolverName(s)) {
-      a.solver = s;
-      known_solver = true;
-    }
-  if (!known_solver)
-    r.Fail(r.Key("solver"),
-           "must be \"auto\", \"dense-schur\", \"sparse-schur\" or \"iterative-schur\" (got '" +
-               solver + "')");
-  r.Integer("iterative_min_cameras", &a.iterative_min_cameras);
-  if (auto out = r.Object("outliers")) {
-    adjust::OutlierOptions& l = o->adjustment.outliers;
-    out->Integer("rounds", &l.rounds);
-    out->Double("max_reprojection_px", &l.max_reprojection_px);
-    out->Double("max_scene_distance_m", &l.max_scene_distance_m);
-    out->Integer("min_observations", &l.min_observations);
-    out->Double("removal_function_tolerance", &l.removal_function_tolerance);
-    out->Done();
-    if (const auto p = l.Check(); !p.empty()) out->Fail(r.Key("outliers"), p.front());
-  }
-  if (auto pr = r.Object("precision")) {
-    pr->Bool("compute", &o->adjustment.compute_precision);
-    pr->Bool("cameras", &o->adjustment.precision.cameras);
-    pr->Bool("check_points", &o->adjustment.precision.check_points);
-    pr->Bool("scale_by_sigma0", &o->adjustment.precision.scale_by_sigma0);
-    pr->Done();
-  }
-  if (auto vc = r.Object("variance_components")) {
-    adjust::VarianceComponentOptions& v = o->adjustment.variance_components;
-    vc->Bool("tie_points", &v.tie_points);
-    vc->Integer("max_iterations", &v.max_iterations);
-    vc->Double("tolerance", &v.tolerance);
-    vc->Done();
-  }
-  r.Done();
-  if (const auto p = o->adjustment.Check(); !p.empty()) r.Fail(r.Key(""), p.front());
+  if (f.kind == schema::Kind::kInteger) return "N";
+  if (f.kind == schema::Kind::kNumber) return f.unit.empty() ? "X" : f.unit;
+  return "TEXT";
 }
 
 }  // namespace
+
+const schema::Schema<RunOptions>& RunSchema() {
+  static const schema::Schema<RunOptions> s = MakeRunSchema();
+  return s;
+}
+
+std::vector<std::string> RunValueFlags() {
+  std::vector<std::string> out;
+  for (const auto& f : RunSchema().fields)
+    if (!f.flag.empty() && f.kind != schema::Kind::kBool) out.push_back(f.flag);
+  return out;
+}
+
+std::vector<std::string> RunSwitches() {
+  std::vector<std::string> out;
+  for (const auto& f : RunSchema().fields)
+    if (!f.flag.empty() && f.kind == schema::Kind::kBool) out.push_back(f.flag);
+  return out;
+}
+
+std::string RunFlagsUsage() {
+  std::string out;
+  for (const auto& f : RunSchema().fields)
+    if (!f.flag.empty())
+      out += " [--" + f.flag + (f.kind == schema::Kind::kBool ? "" : " " + FlagValueText(f)) + "]";
+  return out;
+}
+
+std::string RunFlagsHelp() {
+  std::ostringstream s;
+  for (const auto& f : RunSchema().fields) {
+    if (f.flag.empty()) continue;
+    std::string name = "--" + f.flag;
+    if (f.kind != schema::Kind::kBool) name += " " + FlagValueText(f);
+    s << "  " << name << "\n      " << (f.flag_doc.empty() ? f.doc : f.flag_doc) << " (" << f.key;
+    if (f.kind == schema::Kind::kBool) s << " = " << (f.flag_value ? "true" : "false");
+    s << ")\n";
+  }
+  return s.str();
+}
+
+void ApplyRunFlags(const std::map<std::string, std::string>& values,
+                   const std::set<std::string>& switches, RunOptions* o) {
+  for (const auto& f : RunSchema().fields) {
+    if (f.flag.empty()) continue;
+    if (f.kind == schema::Kind::kBool) {
+      if (switches.count(f.flag)) f.set(*o, f.flag_value);
+    } else if (const auto it = values.find(f.flag); it != values.end()) {
+      f.set(*o, schema::ParseText(f, it->second, "aerotri-cli run: --" + f.flag));
+    }
+  }
+  if (switches.count("correspondences-from-truth")) UseTruthCorrespondences(o);
+}
+
+double TieSigmaForTruthNoise(double noise_px) {
+  return std::max(0.05, noise_px);
+}
+
+void UseTruthCorrespondences(RunOptions* o) {
+  o->correspondences_from_truth = true;
+  o->triangulation.tie_sigma_px = TieSigmaForTruthNoise(o->truth_correspondences.noise_px);
+}
 
 const char* SceneSettingName(const std::optional<SceneKind>& scene) {
   return scene ? selection::SceneKindName(*scene) : "auto";
@@ -366,87 +403,40 @@ std::optional<SceneKind> SceneKindFromName(const std::string& name) {
   return std::nullopt;
 }
 
+std::string SettingsReference() {
+  std::ostringstream s;
+  s << "# Settings reference\n\n"
+       "<!-- Generated by `aerotri-cli settings` from the option schemas "
+       "(core/pipeline/settings.cc,\n     core/matching/stage.cc, "
+       "core/selection/project_selection.cc); do not edit. -->\n\n"
+       "The \"settings\" object of project.json (DESIGN.md §4) and the file of `aerotri-cli "
+       "run --settings`\nhold these sections. Every key is optional: absent or null keeps "
+       "the default (null clears an\noptional vector). An unknown key, a wrong type or a "
+       "value out of range is an error naming the\nkey path. Keys with dots are nested "
+       "objects: `terms.gps.enabled` is `{\"terms\": {\"gps\":\n{\"enabled\": ...}}}`. "
+       "A flag is the `aerotri-cli run` option that sets the key.\n";
+  s << "\n## features\n\n" << schema::MarkdownTable(schema::Rows(matching::SiftSchema()));
+  s << "\n## selection\n\n"
+    << schema::MarkdownTable(schema::Rows(selection::ProjectSelectionSchema()));
+  s << "\n## matching\n\n" << schema::MarkdownTable(schema::Rows(matching::MatchingSchema()));
+  const std::vector<schema::Row> rows = schema::Rows(RunSchema());
+  for (const char* section : {"run", "block", "triangulation", "adjustment"}) {
+    const std::string prefix = std::string(section) + ".";
+    std::vector<schema::Row> own;
+    for (const schema::Row& r : rows)
+      if (r.info.key.rfind(prefix, 0) == 0) own.push_back(r);
+    s << "\n## " << section << "\n\n" << schema::MarkdownTable(own, prefix.size());
+  }
+  return s.str();
+}
+
 nlohmann::ordered_json RunOptionsToJson(const RunOptions& o) {
-  const TruthCorrespondenceOptions& tc = o.truth_correspondences;
-  ojson run = {{"matcher", o.matcher},
-               {"run_matching", o.run_matching},
-               {"scene", SceneSettingName(o.scene)},
-               {"auto_systematics", o.auto_systematics},
-               {"correspondences_from_truth", o.correspondences_from_truth},
-               {"truth_correspondences",
-                {{"noise_px", tc.noise_px},
-                 {"points_per_image", tc.points_per_image},
-                 {"margin_px", tc.margin_px},
-                 {"outlier_fraction", tc.outlier_fraction},
-                 {"seed", tc.seed}}}};
-  const BlockOptions& b = o.block;
-  ojson block = {
-      {"use_gps", b.use_gps},
-      {"use_attitude", b.use_attitude},
-      {"gps_sigma_m", b.gps_sigma_m ? Vec(*b.gps_sigma_m) : ojson(nullptr)},
-      {"attitude_sigma_deg", b.attitude_sigma_deg ? Vec(*b.attitude_sigma_deg) : ojson(nullptr)},
-      {"gps_bias_per_group", b.gps_bias_per_group},
-      {"drift_per_group", b.drift_per_group},
-      {"estimate_focal", b.estimate_focal},
-      {"estimate_principal_point", b.estimate_principal_point},
-      {"estimate_distortion", b.estimate_distortion},
-      {"distortion_terms", b.distortion_terms}};
-  const TriangulationStageOptions& t = o.triangulation;
-  ojson tri = {{"tie_sigma_px", t.tie_sigma_px},
-               {"min_track_length", t.tracks.min_track_length},
-               {"conflicts", t.tracks.conflicts == sfm::ConflictPolicy::kSplit ? "split" : "drop"},
-               {"min_angle_deg", t.triangulation.min_angle_deg},
-               {"refine", t.triangulation.refine},
-               {"max_refine_iterations", t.triangulation.max_refine_iterations},
-               {"max_reprojection_px", t.triangulation.max_reprojection_px}};
-  const adjust::AdjustOptions& a = o.adjustment.adjust;
-  adjust::TermOptions scene = a.scene;
-  scene.enabled = o.scene_term;
-  ojson terms = {{"reprojection", TermJson(a.reprojection)},
-                 {"gps", TermJson(a.gps)},
-                 {"ins", TermJson(a.ins)},
-                 {"mounting_priors", TermJson(a.mounting_priors)},
-                 {"camera_groups", TermJson(a.camera_groups)},
-                 {"scene", TermJson(scene)},
-                 {"gcp", TermJson(a.gcp)}};
-  const adjust::OutlierOptions& l = o.adjustment.outliers;
-  ojson adj = {{"terms", terms},
-               {"estimate_lever_arm", a.estimate_lever_arm},
-               {"lever_arm_sigma_m", Vec(a.lever_arm_sigma_m)},
-               {"estimate_boresight", a.estimate_boresight},
-               {"boresight_sigma_deg", Vec(a.boresight_sigma_deg)},
-               {"gps_bias", GpsBiasName(a.gps_bias)},
-               {"gps_bias_sigma_m", Vec(a.gps_bias_sigma_m)},
-               {"estimate_gps_drift", a.estimate_gps_drift},
-               {"gps_drift_sigma_m_s", Vec(a.gps_drift_sigma_m_s)},
-               {"group_sigma_m", a.group_sigma_m},
-               {"group_sigma_deg", a.group_sigma_deg},
-               {"scene_sigma_m", a.scene_sigma_m},
-               {"scene_cell_m", a.scene_cell_m},
-               {"scene_cell_sigma_m", a.scene_cell_sigma_m},
-               {"max_iterations", a.max_iterations},
-               {"function_tolerance", a.function_tolerance},
-               {"parameter_tolerance", a.parameter_tolerance},
-               {"gradient_tolerance", a.gradient_tolerance},
-               {"num_threads", a.num_threads},
-               {"solver", SolverName(a.solver)},
-               {"iterative_min_cameras", a.iterative_min_cameras},
-               {"outliers",
-                {{"rounds", l.rounds},
-                 {"max_reprojection_px", l.max_reprojection_px},
-                 {"max_scene_distance_m", l.max_scene_distance_m},
-                 {"min_observations", l.min_observations},
-                 {"removal_function_tolerance", l.removal_function_tolerance}}},
-               {"precision",
-                {{"compute", o.adjustment.compute_precision},
-                 {"cameras", o.adjustment.precision.cameras},
-                 {"check_points", o.adjustment.precision.check_points},
-                 {"scale_by_sigma0", o.adjustment.precision.scale_by_sigma0}}},
-               {"variance_components",
-                {{"tie_points", o.adjustment.variance_components.tie_points},
-                 {"max_iterations", o.adjustment.variance_components.max_iterations},
-                 {"tolerance", o.adjustment.variance_components.tolerance}}}};
-  return {{"run", run}, {"block", block}, {"triangulation", tri}, {"adjustment", adj}};
+  return schema::Write(RunSchema(), o);
+}
+
+const std::vector<std::string>& EarlierStageSections() {
+  static const std::vector<std::string> s = {"features", "selection", "matching"};
+  return s;
 }
 
 RunOptions RunOptionsFromJson(const nlohmann::json& settings, const RunOptions& base,
@@ -454,21 +444,25 @@ RunOptions RunOptionsFromJson(const nlohmann::json& settings, const RunOptions& 
                               bool allow_other_sections) {
   RunOptions o = base;
   if (settings.is_null()) return o;
-  // The prefix ends with '.' when non-empty ("settings."); the Reader joins with '.'.
+  // The prefix ends with '.' when non-empty ("settings."); keys are joined with '.'.
   std::string root = prefix;
   if (!root.empty() && root.back() == '.') root.pop_back();
-  Reader r(settings, file, root);
-  if (auto s = r.Object("run")) ReadRun(*s, &o);
-  if (auto s = r.Object("block")) ReadBlock(*s, &o.block);
-  if (auto s = r.Object("triangulation")) ReadTriangulation(*s, &o.triangulation);
-  if (auto s = r.Object("adjustment")) ReadAdjustment(*s, &o);
-  if (!allow_other_sections) r.Done();
+  if (!settings.is_object()) throw InputError(Location{file, 0, root}, "must be an object");
+  json own = settings;
+  if (allow_other_sections)
+    for (const std::string& section : EarlierStageSections()) own.erase(section);
+  schema::Read(RunSchema(), own, &o, file, root);
   if (const auto p = o.Check(); !p.empty())
     throw InputError(Location{file, 0, root.empty() ? "run settings" : root}, p.front());
   return o;
 }
 
 RunOptions RunOptionsFromProject(const Project& project) {
+  // The earlier stages' sections are read (and so checked) here too, so that a typo there is
+  // reported before any stage runs.
+  (void)matching::SiftOptionsFromProject(project);
+  (void)matching::MatchingOptionsFromProject(project);
+  (void)selection::ProjectSelectionOptions::FromProject(project);
   return RunOptionsFromJson(project.settings, RunOptions{}, project.file.string(), "settings.",
                             true);
 }

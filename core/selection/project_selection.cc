@@ -9,14 +9,37 @@
 namespace aerotri::selection {
 namespace {
 
-template <typename T>
-void ReadSetting(const nlohmann::json& s, const std::string& key, T* value,
-                 const std::string& file) {
-  if (!s.contains(key)) return;
-  const auto& v = s.at(key);
-  if (!v.is_number())
-    throw InputError(Location{file, 0, "settings.selection." + key}, "must be a number");
-  *value = v.get<T>();
+schema::Schema<ProjectSelectionOptions> MakeSchema() {
+  const char* T = "SelectionOptions";
+  schema::Schema<SelectionOptions> sel;
+  sel.Add(schema::Value("min_overlap", &SelectionOptions::min_overlap,
+                        "pairs with an overlap O_ij of at least this are matched", T));
+  sel.Add(schema::Value("max_angle_deg", &SelectionOptions::max_angle_deg,
+                        "and a viewing-direction angle of at most this", T)
+              .Unit("deg"));
+  sel.Add(schema::Value("min_partners", &SelectionOptions::min_partners,
+                        "partners every image keeps (from the pool), >= 0", T));
+  sel.Add(schema::Value("floor_overlap", &SelectionOptions::floor_overlap,
+                        "pool: O_ij > floor_overlap, in [0, 1)", T));
+  sel.Add(schema::Value("connect_max_angle_deg", &SelectionOptions::connect_max_angle_deg,
+                        "pool: angle <= this, in (0, 180]", T)
+              .Unit("deg"));
+  sel.Add(schema::Value("connect_components", &SelectionOptions::connect_components,
+                        "join components by their best pool pair", T));
+  sel.Add(schema::Value("threads", &SelectionOptions::threads, "threads (0 = hardware)", T));
+  sel.Internal(&SelectionOptions::view, T);  // view geometry (dem/view.h): not a setting
+  schema::Schema<dem::TinOptions> tin;
+  tin.Add(schema::Value("dem_max_faces", &dem::TinOptions::max_faces,
+                        "TIN of the DEM for view selection: faces at most (0 = no limit)",
+                        "TinOptions"));
+  tin.Add(schema::Value("dem_max_error_m", &dem::TinOptions::max_error_m,
+                        "TIN of the DEM for view selection: height error at most (0 = none)",
+                        "TinOptions")
+              .Unit("m"));
+  schema::Schema<ProjectSelectionOptions> s;
+  s.Nest("", &ProjectSelectionOptions::selection, sel, "ProjectSelectionOptions");
+  s.Nest("", &ProjectSelectionOptions::tin, tin, "ProjectSelectionOptions");
+  return s;
 }
 
 }  // namespace
@@ -41,26 +64,17 @@ ProjectCameras CamerasOf(const Project& project, const geo::Georeference& georef
   return out;
 }
 
+const schema::Schema<ProjectSelectionOptions>& ProjectSelectionSchema() {
+  static const schema::Schema<ProjectSelectionOptions> s = MakeSchema();
+  return s;
+}
+
 ProjectSelectionOptions ProjectSelectionOptions::FromProject(const Project& project) {
   ProjectSelectionOptions o;
-  if (project.settings.is_object() && project.settings.contains("selection")) {
-    const auto& s = project.settings.at("selection");
-    const std::string file = project.file.string();
-    ReadSetting(s, "min_overlap", &o.selection.min_overlap, file);
-    ReadSetting(s, "max_angle_deg", &o.selection.max_angle_deg, file);
-    ReadSetting(s, "threads", &o.selection.threads, file);
-    ReadSetting(s, "min_partners", &o.selection.min_partners, file);
-    ReadSetting(s, "floor_overlap", &o.selection.floor_overlap, file);
-    ReadSetting(s, "connect_max_angle_deg", &o.selection.connect_max_angle_deg, file);
-    if (s.contains("connect_components")) {
-      if (!s.at("connect_components").is_boolean())
-        throw InputError(Location{file, 0, "settings.selection.connect_components"},
-                         "must be true or false");
-      o.selection.connect_components = s.at("connect_components").get<bool>();
-    }
-    ReadSetting(s, "dem_max_faces", &o.tin.max_faces, file);
-    ReadSetting(s, "dem_max_error_m", &o.tin.max_error_m, file);
-  }
+  if (project.settings.is_object())
+    if (const auto it = project.settings.find("selection");
+        it != project.settings.end() && !it->is_null())
+      schema::Read(ProjectSelectionSchema(), *it, &o, project.file.string(), "settings.selection");
   return o;
 }
 

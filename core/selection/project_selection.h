@@ -9,6 +9,7 @@
 
 #include "core/dem/raster.h"
 #include "core/dem/surface.h"
+#include "core/project/option_schema.h"
 #include "core/project/project.h"
 #include "core/selection/selection.h"
 
@@ -26,11 +27,14 @@ struct ProjectSelectionOptions {
   SelectionOptions selection;        // O_ij / angle thresholds, threads, view options
   dem::TinOptions tin{200000, 0.0};  // TIN simplification of the run's scene for selection
 
-  // Reads "selection" settings of the project (min_overlap, max_angle_deg, threads) over the
-  // defaults. Throws InputError naming the key when a value has the wrong type.
+  // Reads the "selection" settings of the project over the defaults (ProjectSelectionSchema).
   static ProjectSelectionOptions FromProject(const Project& project);
   std::vector<std::string> Check() const;
 };
+
+// The one description of the "selection" section of a project's settings (docs/settings.md).
+// FromProject reads it strictly: an unknown key or a wrong type names "settings.selection.KEY".
+const schema::Schema<ProjectSelectionOptions>& ProjectSelectionSchema();
 
 struct ProjectSelection {
   SelectionResult result;  // camera indices = indices into `image_names`

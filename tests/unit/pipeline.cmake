@@ -8,6 +8,7 @@ aerotri_add_gtest(test_gate_cli SOURCES test_gate_cli.cc
   LINK aerotri_geo aerotri::opencv GDAL::GDAL nlohmann_json::nlohmann_json LABELS unit)
 add_dependencies(test_gate_cli aerotri-cli)
 aerotri_add_gtest(test_plausibility SOURCES test_plausibility.cc LINK aerotri_pipeline LABELS unit)
+aerotri_add_gtest(test_option_schema SOURCES test_option_schema.cc LINK aerotri_pipeline LABELS unit)
 # Issue 16: control-point suggestions for a project and `aerotri-cli suggest`.
 if(TARGET aerotri_synth)
   aerotri_add_gtest(test_suggestions SOURCES test_suggestions.cc LINK aerotri_pipeline aerotri_synth LABELS unit)
