@@ -55,8 +55,8 @@ void JobRunner::StartErased(const std::string& kind, ErasedWork work,
   QThreadPool::globalInstance()->start(
       [mailbox, kind, id, progress, work = std::move(work)]() mutable {
         Outcome out;
-        if (progress->IsCancelled()) {
-          out.cancelled = true;  // superseded while queued: do not start it at all
+        if (progress->dropped()) {
+          out.cancelled = true;  // superseded or cancelled while queued: do not start it at all
         } else {
           try {
             out.result = work(*progress);
@@ -72,7 +72,7 @@ void JobRunner::StartErased(const std::string& kind, ErasedWork work,
         }
         work = nullptr;  // what the work holds is released here, on the worker
         std::lock_guard lock(mailbox->mutex);
-        if (!mailbox->runner || out.cancelled) return;
+        if (!mailbox->runner) return;
         JobRunner* runner = mailbox->runner;
         QMetaObject::invokeMethod(
             runner,
@@ -88,7 +88,8 @@ void JobRunner::Finish(const std::string& kind, uint64_t id, Outcome outcome) {
   // Cancelled or superseded after the work ended: the result is dropped.
   if (it == jobs_.end() || it->second.id != id) return;
   Job job = std::move(it->second);
-  jobs_.erase(it);  // before the callback: it may start the next job of this kind
+  jobs_.erase(it);                // before the callback: it may start the next job of this kind
+  if (outcome.cancelled) return;  // interrupted (Interrupt) and its work threw Cancelled
   if (outcome.failed) {
     if (job.failed)
       job.failed(outcome.error);
@@ -103,12 +104,16 @@ void JobRunner::Finish(const std::string& kind, uint64_t id, Outcome outcome) {
 void JobRunner::Cancel(const std::string& kind) {
   auto it = jobs_.find(kind);
   if (it == jobs_.end()) return;
-  it->second.progress->RequestCancel();
+  it->second.progress->Drop();
   jobs_.erase(it);
 }
 
+void JobRunner::Interrupt(const std::string& kind) {
+  if (auto it = jobs_.find(kind); it != jobs_.end()) it->second.progress->RequestCancel();
+}
+
 void JobRunner::CancelAll() {
-  for (auto& [kind, job] : jobs_) job.progress->RequestCancel();
+  for (auto& [kind, job] : jobs_) job.progress->Drop();
   jobs_.clear();
 }
 

@@ -29,6 +29,7 @@
 
 #include <QObject>
 #include <QString>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -49,6 +50,12 @@ class JobProgress : public Progress {
  public:
   double latestFraction() const;
   std::string latestMessage() const;
+  // Cancelled and its result unwanted (JobRunner::Cancel): a job not started yet never starts.
+  void Drop() {
+    dropped_.store(true);
+    RequestCancel();
+  }
+  bool dropped() const { return dropped_.load(); }
 
  protected:
   void OnReport(double root_fraction, const std::string& message) override;
@@ -57,6 +64,7 @@ class JobProgress : public Progress {
   mutable std::mutex mutex_;
   double fraction_ = 0;
   std::string message_;
+  std::atomic<bool> dropped_{false};
 };
 
 // What a job's owner can poll about its running job.
@@ -83,6 +91,11 @@ class JobRunner : public QObject {
 
   // Cancels the live job of `kind` (no-op if there is none); its result is dropped.
   void Cancel(const std::string& kind);
+  // Sets the cancel flag of the live job of `kind` but keeps the job live: its work runs (also
+  // when it had not started yet) and what it then returns (an outcome that says it stopped,
+  // say) is still delivered; when it throws Cancelled the job ends without a callback. For jobs
+  // whose owner must learn how they ended (a run).
+  void Interrupt(const std::string& kind);
   void CancelAll();
   // A job of `kind` has been started and has not delivered (or been cancelled) yet.
   bool IsRunning(const std::string& kind) const { return jobs_.count(kind) != 0; }

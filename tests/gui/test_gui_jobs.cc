@@ -3,7 +3,8 @@
 //  - JobRunner: work runs off the GUI thread and its result or error arrives on it; a newer
 //    request of a kind cancels the stale job (its work sees the cancel) and the stale result is
 //    never delivered, even when its work completes; Cancel drops a result that is already on
-//    its way; destroying the runner with uncancellable work running returns at once.
+//    its way; Interrupt keeps a job live so that its outcome arrives; destroying the runner with
+//    uncancellable work running returns at once.
 //  - The main window stays responsive while it loads a stored run of 500,000 observations for
 //    review: from the request until the run arrives, the longest gap between the ticks of a
 //    10 ms timer stays under 100 ms, while a synchronous LoadRun of that run takes longer than
@@ -237,6 +238,39 @@ class GuiJobsTest : public QObject {
     Spin(50);
     QVERIFY(!queued_ran.load());
     QCOMPARE(value, 3);
+  }
+
+  // Interrupt keeps the job live: what its work returns after seeing the flag is delivered;
+  // work that throws Cancelled ends the job without a callback.
+  void interruptDeliversWhatTheWorkReturns() {
+    gui::JobRunner runner;
+    std::string outcome;
+    runner.Start(
+        "run",
+        [](Progress& progress) {
+          while (!progress.IsCancelled()) QThread::msleep(1);
+          return std::string("stopped");
+        },
+        [&](std::string s) { outcome = s; });
+    runner.Interrupt("run");
+    QVERIFY(runner.IsRunning("run"));
+    QVERIFY(WaitFor([&] { return runner.IsIdle(); }, 10000));
+    QCOMPARE(outcome, std::string("stopped"));
+
+    bool delivered = false, failed = false;
+    runner.Start(
+        "run",
+        [](Progress& progress) {
+          while (!progress.IsCancelled()) QThread::msleep(1);
+          progress.ThrowIfCancelled();
+          return 1;
+        },
+        [&](int) { delivered = true; }, [&](const std::string&) { failed = true; });
+    runner.Interrupt("run");
+    QVERIFY(WaitFor([&] { return runner.IsIdle(); }, 10000));
+    Spin(50);
+    QVERIFY(!delivered);
+    QVERIFY(!failed);
   }
 
   // The runner's destructor cancels and does not wait for work that ignores the cancel.
