@@ -11,12 +11,3 @@ endforeach()
 # The sanitizer build runs every unit test (labels only; keep this last).
 get_property(AEROTRI_UNIT_TESTS DIRECTORY PROPERTY TESTS)
 aerotri_sanitizer_set(${AEROTRI_UNIT_TESTS})
-# Two test_adjust cases draw their synthetic noise as Eigen::Vector3d(n(rng), n(rng), n(rng))
-# (test_adjust_synthetic.h, test_adjust.cc): argument order is unspecified, GCC evaluates right to
-# left and clang left to right, so the clang sanitizer build adjusts other data and lands just
-# outside bounds tuned on GCC's draw (covariance ratio 1.451 for < 1.45, one gross error kept).
-# No sanitizer report; they run in the GCC job. Remove once the tests draw in a fixed order.
-if(AEROTRI_SANITIZE AND TEST test_adjust)
-  set_property(TEST test_adjust PROPERTY ENVIRONMENT
-    "GTEST_FILTER=-Adjust.OutlierLoopRemovesGrossErrorsAndMatchesTheCleanSolution:Adjust.CheckPointErrorsAgreeWithPropagatedCovariance")
-endif()

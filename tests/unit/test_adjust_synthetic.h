@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <random>
+#include <utility>
 
 #include "core/adjust/block.h"
 #include "core/camera/attitude.h"
@@ -171,18 +172,27 @@ inline Synth MakeSynth(const SynthOptions& o) {
     s.true_points.push_back(X);
     return views;
   };
-  for (int i = 0; i < o.tie_points; ++i)
-    add_point(adjust::PointKind::kTie, "", (2 * u01(rng) - 1) * half_x * 0.9,
-              (2 * u01(rng) - 1) * half_y * 0.9);
+  // A point's plan position: y is drawn before x, the order in which GCC evaluated the former
+  // call arguments (unspecified in C++; clang went left to right and adjusted other data).
+  auto draw_xy = [&](double fraction) {
+    const double y = (2 * u01(rng) - 1) * half_y * fraction;
+    const double x = (2 * u01(rng) - 1) * half_x * fraction;
+    return std::pair{x, y};
+  };
+  for (int i = 0; i < o.tie_points; ++i) {
+    const auto [x, y] = draw_xy(0.9);
+    add_point(adjust::PointKind::kTie, "", x, y);
+  }
   // GCPs on a ring around the block, CPs inside.
   for (int i = 0; i < o.gcps; ++i) {
     const double a = 2 * M_PI * i / o.gcps + 0.3;
     add_point(adjust::PointKind::kGcp, std::string("G").append(std::to_string(i)),
               0.75 * half_x * std::cos(a), 0.75 * half_y * std::sin(a));
   }
-  for (int i = 0; i < o.cps; ++i)
-    add_point(adjust::PointKind::kCheck, std::string("C").append(std::to_string(i)),
-              (2 * u01(rng) - 1) * half_x * 0.6, (2 * u01(rng) - 1) * half_y * 0.6);
+  for (int i = 0; i < o.cps; ++i) {
+    const auto [x, y] = draw_xy(0.6);
+    add_point(adjust::PointKind::kCheck, std::string("C").append(std::to_string(i)), x, y);
+  }
   return s;
 }
 
