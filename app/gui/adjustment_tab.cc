@@ -27,6 +27,10 @@ namespace {
 
 using json = nlohmann::ordered_json;
 using pipeline::StoredRun;
+// (Unqualified return types: lupdate takes a function returning widgets::X for a member of
+// "widgets" and loses the context of the AdjustmentTab::tr calls inside.)
+using Plot = widgets::Plot;
+using SeriesPair = std::pair<widgets::PlotSeries, widgets::PlotSeries>;
 
 QString Q(const std::string& s) {
   return QString::fromStdString(s);
@@ -169,6 +173,289 @@ template <class F>
 void Subsampled(size_t n, size_t max, F f) {
   const size_t step = std::max<size_t>(1, (n + max - 1) / std::max<size_t>(1, max));
   for (size_t i = 0; i < n; i += step) f(i);
+}
+
+// ---- AdjustmentTab::Refresh pieces ---------------------------------------------------------
+// Every number drawn comes from core/pipeline/evaluation.h (the report.html draws the same).
+
+Plot TitledPlot(const QString& title, const QString& x_label, const QString& y_label) {
+  Plot plot;
+  plot.title = title;
+  plot.x_label = x_label;
+  plot.y_label = y_label;
+  return plot;
+}
+
+Plot ScatterPlot(const pipeline::ReprojectionEvaluation& ev) {
+  Plot plot = TitledPlot(AdjustmentTab::tr("Residual scatter"), AdjustmentTab::tr("dx [px]"),
+                         AdjustmentTab::tr("dy [px]"));
+  plot.equal_aspect = true;
+  plot.include_origin = true;
+  widgets::PlotSeries s;
+  s.kind = widgets::PlotSeries::Kind::kPoints;
+  s.marker_px = 1.3;
+  s.color = QColor(30, 80, 180, 120);
+  // Clipped at a high quantile so that one outlier does not squash the cloud.
+  const double lim = pipeline::ScatterLimit(ev.dx, ev.dy);
+  Subsampled(ev.dx.size(), 20000, [&](size_t i) {
+    if (std::abs(ev.dx[i]) <= lim && std::abs(ev.dy[i]) <= lim) {
+      s.x.push_back(ev.dx[i]);
+      s.y.push_back(-ev.dy[i]);  // image y points down: plot it so that up is up
+    }
+  });
+  plot.note = AdjustmentTab::tr("%1 observations; image y axis drawn upwards").arg(ev.dx.size());
+  plot.series = {s};
+  return plot;
+}
+
+// Mean residual vector per tile, in pixels of the first sensor (tiles are fractions).
+Plot TilePlot(const pipeline::ReprojectionEvaluation& ev, const StoredRun& run) {
+  Plot plot = TitledPlot(AdjustmentTab::tr("Mean residual per image tile"),
+                         AdjustmentTab::tr("x [px]"), AdjustmentTab::tr("y [px] (down)"));
+  plot.equal_aspect = true;
+  const double W = run.sensors.empty() ? 1 : run.sensors[0].intrinsics.width;
+  const double H = run.sensors.empty() ? 1 : run.sensors[0].intrinsics.height;
+  const pipeline::ArrowScale scale = pipeline::TileArrowScale(ev, W, H);
+  widgets::PlotSeries frame;
+  frame.kind = widgets::PlotSeries::Kind::kLine;
+  frame.color = QColor(150, 150, 150);
+  frame.line_px = 1;
+  frame.x = {0, W, W, 0, 0};
+  frame.y = {0, 0, -H, -H, 0};
+  widgets::PlotSeries arrows;
+  arrows.kind = widgets::PlotSeries::Kind::kArrows;
+  arrows.color = QColor(190, 40, 40);
+  arrows.arrow_scale = scale.scale;
+  for (const auto& t : ev.tiles) {
+    if (t.count == 0) continue;
+    arrows.x.push_back((t.col + 0.5) * W / ev.tiles_x);
+    arrows.y.push_back(-(t.row + 0.5) * H / ev.tiles_y);
+    arrows.u.push_back(t.mean.x());
+    arrows.v.push_back(-t.mean.y());
+  }
+  plot.note = AdjustmentTab::tr("%1 x %2 tiles; largest mean %3 px, arrows x%4")
+                  .arg(ev.tiles_x)
+                  .arg(ev.tiles_y)
+                  .arg(scale.longest, 0, 'f', 3)
+                  .arg(scale.scale, 0, 'f', 0);
+  plot.series = {frame, arrows};
+  return plot;
+}
+
+Plot RadialPlot(const pipeline::ReprojectionEvaluation& ev) {
+  Plot plot = TitledPlot(AdjustmentTab::tr("Radial residual dr against r"),
+                         AdjustmentTab::tr("r: distance from the principal point [px]"),
+                         AdjustmentTab::tr("dr [px]"));
+  plot.include_origin = true;
+  widgets::PlotSeries mean, rms;
+  mean.kind = widgets::PlotSeries::Kind::kLine;
+  mean.color = QColor(200, 30, 30);
+  mean.name = AdjustmentTab::tr("mean dr");
+  rms.kind = widgets::PlotSeries::Kind::kLine;
+  rms.color = QColor(120, 120, 120);
+  rms.name = AdjustmentTab::tr("RMS dr");
+  widgets::PlotSeries dots;
+  dots.kind = widgets::PlotSeries::Kind::kPoints;
+  dots.color = mean.color;
+  dots.marker_px = 3;
+  for (const auto& b : ev.radial) {
+    if (b.count == 0) continue;
+    const double r = 0.5 * (b.r_lo + b.r_hi);
+    mean.x.push_back(r);
+    mean.y.push_back(b.mean_dr);
+    rms.x.push_back(r);
+    rms.y.push_back(b.rms_dr);
+    dots.x.push_back(r);
+    dots.y.push_back(b.mean_dr);
+  }
+  plot.series = {rms, mean, dots};
+  return plot;
+}
+
+// Arrows and labelled points of one kind of control point.
+SeriesPair ControlSeries(const std::vector<pipeline::StoredControlError>& list,
+                         const QColor& colour, const QString& name, double scale) {
+  widgets::PlotSeries a;
+  a.kind = widgets::PlotSeries::Kind::kArrows;
+  a.color = colour;
+  a.arrow_scale = scale;
+  a.line_px = 2;
+  widgets::PlotSeries p;
+  p.kind = widgets::PlotSeries::Kind::kPoints;
+  p.color = colour;
+  p.marker_px = 3;
+  p.name = name;
+  for (const auto& e : list) {
+    a.x.push_back(e.known.x());
+    a.y.push_back(e.known.y());
+    a.u.push_back(e.error.x());
+    a.v.push_back(e.error.y());
+    p.x.push_back(e.known.x());
+    p.y.push_back(e.known.y());
+    p.labels.push_back(Q(e.id));  // dz: in the report tables; plan view stays readable
+  }
+  return {a, p};
+}
+
+Plot ControlPlanPlot(const StoredRun& run) {
+  Plot plot = TitledPlot(AdjustmentTab::tr("Check point errors (plan view)"),
+                         AdjustmentTab::tr("East [m]"), AdjustmentTab::tr("North [m]"));
+  plot.equal_aspect = true;
+  std::vector<Eigen::Vector2d> positions, errors;
+  for (const auto* list : {&run.check_points, &run.gcps})
+    for (const auto& e : *list) {
+      positions.push_back(e.known.head<2>());
+      errors.push_back(e.error.head<2>());
+    }
+  const pipeline::ArrowScale scale = pipeline::PlanArrowScale(positions, errors);
+  auto [ca, cp] =
+      ControlSeries(run.check_points, QColor(200, 30, 30), AdjustmentTab::tr("CP"), scale.scale);
+  auto [ga, gp] = ControlSeries(run.gcps, QColor(30, 120, 30),
+                                AdjustmentTab::tr("GCP (re-intersected)"), scale.scale);
+  // Camera centres for orientation.
+  widgets::PlotSeries cams;
+  cams.kind = widgets::PlotSeries::Kind::kPoints;
+  cams.color = QColor(160, 160, 160);
+  cams.marker_px = 1.8;
+  cams.name = AdjustmentTab::tr("camera");
+  for (const auto& c : run.cameras)
+    if (c.adjusted) {
+      cams.x.push_back(c.pose.C.x());
+      cams.y.push_back(c.pose.C.y());
+    }
+  plot.note = AdjustmentTab::tr("horizontal error vectors x%1 (largest %2 m)")
+                  .arg(scale.scale, 0, 'f', 0)
+                  .arg(scale.longest, 0, 'f', 3);
+  plot.series = {cams, ga, gp, ca, cp};
+  return plot;
+}
+
+QTableWidgetItem* RightAligned(double v, int decimals) {
+  auto* it = new QTableWidgetItem(QString::number(v, 'f', decimals));
+  it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  it->setData(Qt::UserRole, v);
+  return it;
+}
+
+// Per-image list, worst RMS first (pipeline::EvaluateImages).
+void FillImageList(QTableWidget* t, const StoredRun& run, const adjust::Block& block) {
+  const std::vector<pipeline::ImageResiduals> images = pipeline::EvaluateImages(block);
+  t->setColumnCount(7);
+  t->setHorizontalHeaderLabels({AdjustmentTab::tr("Image"), AdjustmentTab::tr("Observations"),
+                                AdjustmentTab::tr("RMS [px]"), AdjustmentTab::tr("Max [px]"),
+                                AdjustmentTab::tr("Mean dx [px]"),
+                                AdjustmentTab::tr("Mean dy [px]"), AdjustmentTab::tr("Removed")});
+  t->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  t->setRowCount(int(images.size()));
+  for (int row = 0; row < int(images.size()); ++row) {
+    const pipeline::ImageResiduals& s = images[size_t(row)];
+    t->setItem(row, 0, new QTableWidgetItem(Q(run.cameras[size_t(s.camera)].name)));
+    t->setItem(row, 1, RightAligned(double(s.observations), 0));
+    t->setItem(row, 2, RightAligned(s.rms, 3));
+    t->setItem(row, 3, RightAligned(s.max, 3));
+    t->setItem(row, 4, RightAligned(s.mean.x(), 3));
+    t->setItem(row, 5, RightAligned(s.mean.y(), 3));
+    t->setItem(row, 6, RightAligned(double(s.removed), 0));
+  }
+}
+
+void FillControlPointList(QTableWidget* t, const StoredRun* run) {
+  t->clear();
+  t->setColumnCount(9);
+  t->setHorizontalHeaderLabels(
+      {AdjustmentTab::tr("Kind"), AdjustmentTab::tr("Point"), AdjustmentTab::tr("Observations"),
+       AdjustmentTab::tr("dX [m]"), AdjustmentTab::tr("dY [m]"), AdjustmentTab::tr("dZ [m]"),
+       AdjustmentTab::tr("σX pred. [m]"), AdjustmentTab::tr("σY pred. [m]"),
+       AdjustmentTab::tr("σZ pred. [m]")});
+  t->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  t->setRowCount(0);
+  if (!run) return;
+  t->setRowCount(int(run->check_points.size() + run->gcps.size()));
+  int row = 0;
+  for (const auto* list : {&run->check_points, &run->gcps})
+    for (const pipeline::StoredControlError& e : *list) {
+      t->setItem(row, 0, new QTableWidgetItem(KindName(e.kind)));
+      t->setItem(row, 1, new QTableWidgetItem(Q(e.id)));
+      t->setItem(row, 2, RightAligned(e.observations, 4));
+      t->item(row, 2)->setText(QString::number(e.observations));
+      for (int a = 0; a < 3; ++a) {
+        t->setItem(row, 3 + a, RightAligned(e.error[a], 4));
+        if (e.sigma) {
+          t->setItem(row, 6 + a, RightAligned((*e.sigma)[a], 4));
+        } else {
+          auto* it = new QTableWidgetItem(QStringLiteral("–"));
+          it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+          t->setItem(row, 6 + a, it);
+        }
+      }
+      ++row;
+    }
+}
+
+QStringList RunBiasWarnings(const StoredRun* run) {
+  QStringList warnings;
+  if (!run) return warnings;
+  const auto& adj = run->report.contains("adjustment") ? run->report["adjustment"]
+                                                       : nlohmann::ordered_json::object();
+  auto table = [&](const char* key) {
+    return adj.contains(key) ? adj[key] : nlohmann::ordered_json::object();
+  };
+  warnings << BiasWarnings(run->check_points, AdjustmentTab::tr("Check points"),
+                           table("check_points"));
+  warnings << BiasWarnings(run->gcps, AdjustmentTab::tr("GCPs (re-intersected)"), table("gcps"));
+  return warnings;
+}
+
+// Pose differences per image (matched by name), largest first, into `t`; returns the summary line.
+QString FillPoseDifferences(QTableWidget* t, const StoredRun& a, const StoredRun& b) {
+  struct Diff {
+    QString name;
+    Eigen::Vector3d dC;
+    double drot;
+  };
+  std::map<std::string, const pipeline::StoredCamera*> in_b;
+  for (const auto& c : b.cameras)
+    if (c.adjusted) in_b[c.name] = &c;
+  std::vector<Diff> diffs;
+  for (const auto& c : a.cameras) {
+    auto it = in_b.find(c.name);
+    if (!c.adjusted || it == in_b.end()) continue;
+    diffs.push_back({Q(c.name), it->second->pose.C - c.pose.C,
+                     RotationAngleDeg(c.pose.R_cam_from_world, it->second->pose.R_cam_from_world)});
+  }
+  std::stable_sort(diffs.begin(), diffs.end(),
+                   [](const Diff& x, const Diff& y) { return x.dC.norm() > y.dC.norm(); });
+  double sum2 = 0, max = 0, rot2 = 0;
+  for (const Diff& d : diffs) {
+    sum2 += d.dC.squaredNorm();
+    max = std::max(max, d.dC.norm());
+    rot2 += d.drot * d.drot;
+  }
+  t->setColumnCount(6);
+  t->setHorizontalHeaderLabels({CompareRunsDialog::tr("Image"), CompareRunsDialog::tr("dE [m]"),
+                                CompareRunsDialog::tr("dN [m]"), CompareRunsDialog::tr("dU [m]"),
+                                CompareRunsDialog::tr("|dC| [m]"),
+                                CompareRunsDialog::tr("dRotation [°]")});
+  t->setRowCount(int(diffs.size()));
+  t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  t->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  t->verticalHeader()->hide();
+  for (int r = 0; r < int(diffs.size()); ++r) {
+    const Diff& d = diffs[size_t(r)];
+    t->setItem(r, 0, new QTableWidgetItem(d.name));
+    const double vals[] = {d.dC.x(), d.dC.y(), d.dC.z(), d.dC.norm(), d.drot};
+    for (int c = 0; c < 5; ++c) t->setItem(r, c + 1, RightAligned(vals[c], c == 4 ? 5 : 4));
+  }
+  const double n = std::max<size_t>(1, diffs.size());
+  return CompareRunsDialog::tr(
+             "<b>Pose differences</b> (run %1 − run %2), %3 common images: "
+             "RMS |dC| %4 m, max %5 m, RMS rotation %6°")
+      .arg(b.info.id)
+      .arg(a.info.id)
+      .arg(diffs.size())
+      .arg(std::sqrt(sum2 / n), 0, 'f', 4)
+      .arg(max, 0, 'f', 4)
+      .arg(std::sqrt(rot2 / n), 0, 'f', 5);
 }
 
 }  // namespace
@@ -430,55 +717,10 @@ void AdjustmentTab::Refresh() {
   FillControlTable(gcps_, report, "/adjustment/gcps");
   model_->SetRun(run_.get());
   images_->clear();
-  {
-    QStringList warnings;
-    if (run_) {
-      const auto& adj = run_->report.contains("adjustment") ? run_->report["adjustment"]
-                                                            : nlohmann::ordered_json::object();
-      auto table = [&](const char* key) {
-        return adj.contains(key) ? adj[key] : nlohmann::ordered_json::object();
-      };
-      warnings << BiasWarnings(run_->check_points, tr("Check points"), table("check_points"));
-      warnings << BiasWarnings(run_->gcps, tr("GCPs (re-intersected)"), table("gcps"));
-    }
-    bias_warning_->setText(warnings.join(QLatin1Char('\n')));
-    bias_warning_->setVisible(!warnings.isEmpty());
-  }
-  control_points_->clear();
-  control_points_->setColumnCount(9);
-  control_points_->setHorizontalHeaderLabels(
-      {tr("Kind"), tr("Point"), tr("Observations"), tr("dX [m]"), tr("dY [m]"), tr("dZ [m]"),
-       tr("σX pred. [m]"), tr("σY pred. [m]"), tr("σZ pred. [m]")});
-  control_points_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  control_points_->setRowCount(0);
-  if (run_) {
-    control_points_->setRowCount(int(run_->check_points.size() + run_->gcps.size()));
-    int row = 0;
-    auto num = [](double v) {
-      auto* it = new QTableWidgetItem(QString::number(v, 'f', 4));
-      it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-      it->setData(Qt::UserRole, v);
-      return it;
-    };
-    for (const auto* list : {&run_->check_points, &run_->gcps})
-      for (const pipeline::StoredControlError& e : *list) {
-        control_points_->setItem(row, 0, new QTableWidgetItem(KindName(e.kind)));
-        control_points_->setItem(row, 1, new QTableWidgetItem(Q(e.id)));
-        control_points_->setItem(row, 2, num(e.observations));
-        control_points_->item(row, 2)->setText(QString::number(e.observations));
-        for (int a = 0; a < 3; ++a) {
-          control_points_->setItem(row, 3 + a, num(e.error[a]));
-          if (e.sigma) {
-            control_points_->setItem(row, 6 + a, num((*e.sigma)[a]));
-          } else {
-            auto* it = new QTableWidgetItem(QStringLiteral("–"));
-            it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-            control_points_->setItem(row, 6 + a, it);
-          }
-        }
-        ++row;
-      }
-  }
+  const QStringList warnings = RunBiasWarnings(run_.get());
+  bias_warning_->setText(warnings.join(QLatin1Char('\n')));
+  bias_warning_->setVisible(!warnings.isEmpty());
+  FillControlPointList(control_points_, run_.get());
   if (!run_) {
     header_->setText(
         tr("Adjustment: not yet run. Run the pipeline (Run panel) or open a project "
@@ -504,212 +746,11 @@ void AdjustmentTab::Refresh() {
                               tr("Laplace b=%1"), tr("log-likelihood: Gauss %1, Laplace %2")};
   plots_[0]->SetPlot(HistogramPlot(ev.dx, tr("Reprojection residual x"), tr("dx [px]"), labels));
   plots_[1]->SetPlot(HistogramPlot(ev.dy, tr("Reprojection residual y"), tr("dy [px]"), labels));
-  {
-    widgets::Plot plot;
-    plot.title = tr("Residual scatter");
-    plot.x_label = tr("dx [px]");
-    plot.y_label = tr("dy [px]");
-    plot.equal_aspect = true;
-    plot.include_origin = true;
-    widgets::PlotSeries s;
-    s.kind = widgets::PlotSeries::Kind::kPoints;
-    s.marker_px = 1.3;
-    s.color = QColor(30, 80, 180, 120);
-    // Clip the view at the 99.5th percentile so one outlier does not squash the cloud.
-    std::vector<double> mags;
-    for (size_t i = 0; i < ev.dx.size(); ++i)
-      mags.push_back(std::max(std::abs(ev.dx[i]), std::abs(ev.dy[i])));
-    double lim = 0;
-    if (!mags.empty()) {
-      const size_t k = std::min(mags.size() - 1, size_t(0.995 * double(mags.size())));
-      std::nth_element(mags.begin(), mags.begin() + long(k), mags.end());
-      lim = mags[k];
-    }
-    Subsampled(ev.dx.size(), 20000, [&](size_t i) {
-      if (std::abs(ev.dx[i]) <= lim && std::abs(ev.dy[i]) <= lim) {
-        s.x.push_back(ev.dx[i]);
-        s.y.push_back(-ev.dy[i]);  // image y points down: plot it so that up is up
-      }
-    });
-    plot.note = tr("%1 observations; image y axis drawn upwards").arg(ev.dx.size());
-    plot.series = {s};
-    plots_[2]->SetPlot(plot);
-  }
-  {
-    // Mean residual vector per tile, in pixels of the first sensor (tiles are fractions).
-    widgets::Plot plot;
-    plot.title = tr("Mean residual per image tile");
-    plot.x_label = tr("x [px]");
-    plot.y_label = tr("y [px] (down)");
-    plot.equal_aspect = true;
-    const double W = run_->sensors.empty() ? 1 : run_->sensors[0].intrinsics.width;
-    const double H = run_->sensors.empty() ? 1 : run_->sensors[0].intrinsics.height;
-    double max_mean = 0;
-    for (const auto& t : ev.tiles)
-      if (t.count > 0) max_mean = std::max(max_mean, t.mean.norm());
-    const double tile_w = W / std::max(1, ev.tiles_x);
-    const double scale = max_mean > 0 ? 0.8 * tile_w / max_mean : 1;
-    widgets::PlotSeries frame;
-    frame.kind = widgets::PlotSeries::Kind::kLine;
-    frame.color = QColor(150, 150, 150);
-    frame.line_px = 1;
-    frame.x = {0, W, W, 0, 0};
-    frame.y = {0, 0, -H, -H, 0};
-    widgets::PlotSeries arrows;
-    arrows.kind = widgets::PlotSeries::Kind::kArrows;
-    arrows.color = QColor(190, 40, 40);
-    arrows.arrow_scale = scale;
-    for (const auto& t : ev.tiles) {
-      if (t.count == 0) continue;
-      arrows.x.push_back((t.col + 0.5) * W / ev.tiles_x);
-      arrows.y.push_back(-(t.row + 0.5) * H / ev.tiles_y);
-      arrows.u.push_back(t.mean.x());
-      arrows.v.push_back(-t.mean.y());
-    }
-    plot.note = tr("%1 x %2 tiles; largest mean %3 px, arrows x%4")
-                    .arg(ev.tiles_x)
-                    .arg(ev.tiles_y)
-                    .arg(max_mean, 0, 'f', 3)
-                    .arg(scale, 0, 'f', 0);
-    plot.series = {frame, arrows};
-    plots_[3]->SetPlot(plot);
-  }
-  {
-    widgets::Plot plot;
-    plot.title = tr("Radial residual dr against r");
-    plot.x_label = tr("r: distance from the principal point [px]");
-    plot.y_label = tr("dr [px]");
-    plot.include_origin = true;
-    widgets::PlotSeries mean, rms;
-    mean.kind = widgets::PlotSeries::Kind::kLine;
-    mean.color = QColor(200, 30, 30);
-    mean.name = tr("mean dr");
-    rms.kind = widgets::PlotSeries::Kind::kLine;
-    rms.color = QColor(120, 120, 120);
-    rms.name = tr("RMS dr");
-    widgets::PlotSeries dots;
-    dots.kind = widgets::PlotSeries::Kind::kPoints;
-    dots.color = mean.color;
-    dots.marker_px = 3;
-    for (const auto& b : ev.radial) {
-      if (b.count == 0) continue;
-      const double r = 0.5 * (b.r_lo + b.r_hi);
-      mean.x.push_back(r);
-      mean.y.push_back(b.mean_dr);
-      rms.x.push_back(r);
-      rms.y.push_back(b.rms_dr);
-      dots.x.push_back(r);
-      dots.y.push_back(b.mean_dr);
-    }
-    plot.series = {rms, mean, dots};
-    plots_[4]->SetPlot(plot);
-  }
-  {
-    widgets::Plot plot;
-    plot.title = tr("Check point errors (plan view)");
-    plot.x_label = tr("East [m]");
-    plot.y_label = tr("North [m]");
-    plot.equal_aspect = true;
-    double max_err = 0, min_x = 1e300, max_x = -1e300;
-    for (const auto* list : {&run_->check_points, &run_->gcps})
-      for (const auto& e : *list) {
-        max_err = std::max(max_err, e.error.head<2>().norm());
-        min_x = std::min(min_x, e.known.x());
-        max_x = std::max(max_x, e.known.x());
-      }
-    const double span = std::max(1.0, max_x - min_x);
-    const double scale = max_err > 0 ? 0.12 * span / max_err : 1;
-    auto series = [&](const std::vector<pipeline::StoredControlError>& list, QColor colour,
-                      const QString& name) {
-      widgets::PlotSeries a;
-      a.kind = widgets::PlotSeries::Kind::kArrows;
-      a.color = colour;
-      a.arrow_scale = scale;
-      a.line_px = 2;
-      widgets::PlotSeries p;
-      p.kind = widgets::PlotSeries::Kind::kPoints;
-      p.color = colour;
-      p.marker_px = 3;
-      p.name = name;
-      for (const auto& e : list) {
-        a.x.push_back(e.known.x());
-        a.y.push_back(e.known.y());
-        a.u.push_back(e.error.x());
-        a.v.push_back(e.error.y());
-        p.x.push_back(e.known.x());
-        p.y.push_back(e.known.y());
-        p.labels.push_back(Q(e.id));  // dz: in the report tables; plan view stays readable
-      }
-      return std::pair{a, p};
-    };
-    auto [ca, cp] = series(run_->check_points, QColor(200, 30, 30), tr("CP"));
-    auto [ga, gp] = series(run_->gcps, QColor(30, 120, 30), tr("GCP (re-intersected)"));
-    // Camera centres for orientation.
-    widgets::PlotSeries cams;
-    cams.kind = widgets::PlotSeries::Kind::kPoints;
-    cams.color = QColor(160, 160, 160);
-    cams.marker_px = 1.8;
-    cams.name = tr("camera");
-    for (const auto& c : run_->cameras)
-      if (c.adjusted) {
-        cams.x.push_back(c.pose.C.x());
-        cams.y.push_back(c.pose.C.y());
-      }
-    plot.note = tr("horizontal error vectors x%1 (largest %2 m)")
-                    .arg(scale, 0, 'f', 0)
-                    .arg(max_err, 0, 'f', 3);
-    plot.series = {cams, ga, gp, ca, cp};
-    plots_[5]->SetPlot(plot);
-  }
-
-  // Per-image list, worst RMS first.
-  struct ImageStats {
-    int n = 0, outliers = 0;
-    double sum2 = 0, max = 0;
-    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  };
-  std::vector<ImageStats> st(run_->cameras.size());
-  for (const auto& r : run_->residuals) {
-    if (r.camera < 0 || size_t(r.camera) >= st.size()) continue;
-    ImageStats& s = st[size_t(r.camera)];
-    if (!r.inlier) {
-      s.outliers++;
-      continue;
-    }
-    if (!std::isfinite(r.norm())) continue;
-    s.n++;
-    s.sum2 += r.residual.squaredNorm();
-    s.sum += r.residual;
-    s.max = std::max(s.max, r.norm());
-  }
-  std::vector<int> order(st.size());
-  std::iota(order.begin(), order.end(), 0);
-  auto rms = [&](int i) {
-    return st[size_t(i)].n ? std::sqrt(st[size_t(i)].sum2 / st[size_t(i)].n) : 0.0;
-  };
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rms(a) > rms(b); });
-  images_->setColumnCount(7);
-  images_->setHorizontalHeaderLabels({tr("Image"), tr("Observations"), tr("RMS [px]"),
-                                      tr("Max [px]"), tr("Mean dx [px]"), tr("Mean dy [px]"),
-                                      tr("Removed")});
-  images_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  images_->setRowCount(int(order.size()));
-  for (int row = 0; row < int(order.size()); ++row) {
-    const int i = order[size_t(row)];
-    const ImageStats& s = st[size_t(i)];
-    auto num = [](double v, int d) {
-      auto* it = new QTableWidgetItem(QString::number(v, 'f', d));
-      it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-      return it;
-    };
-    images_->setItem(row, 0, new QTableWidgetItem(Q(run_->cameras[size_t(i)].name)));
-    images_->setItem(row, 1, num(s.n, 0));
-    images_->setItem(row, 2, num(rms(i), 3));
-    images_->setItem(row, 3, num(s.max, 3));
-    images_->setItem(row, 4, num(s.n ? s.sum.x() / s.n : 0, 3));
-    images_->setItem(row, 5, num(s.n ? s.sum.y() / s.n : 0, 3));
-    images_->setItem(row, 6, num(s.outliers, 0));
-  }
+  plots_[2]->SetPlot(ScatterPlot(ev));
+  plots_[3]->SetPlot(TilePlot(ev, *run_));
+  plots_[4]->SetPlot(RadialPlot(ev));
+  plots_[5]->SetPlot(ControlPlanPlot(*run_));
+  FillImageList(images_, *run_, block);
 }
 
 // ---- CompareRunsDialog ---------------------------------------------------------------------
@@ -783,58 +824,7 @@ CompareRunsDialog::CompareRunsDialog(std::shared_ptr<const StoredRun> a,
   top->addWidget(box(tr("Check points [m]"), control_));
   top->addWidget(box(tr("Reprojection [px]"), reprojection_));
 
-  // Pose differences per image (matched by name), largest first.
-  struct Diff {
-    QString name;
-    Eigen::Vector3d dC;
-    double drot;
-  };
-  std::map<std::string, const pipeline::StoredCamera*> in_b;
-  for (const auto& c : b->cameras)
-    if (c.adjusted) in_b[c.name] = &c;
-  std::vector<Diff> diffs;
-  for (const auto& c : a->cameras) {
-    auto it = in_b.find(c.name);
-    if (!c.adjusted || it == in_b.end()) continue;
-    diffs.push_back({Q(c.name), it->second->pose.C - c.pose.C,
-                     RotationAngleDeg(c.pose.R_cam_from_world, it->second->pose.R_cam_from_world)});
-  }
-  std::stable_sort(diffs.begin(), diffs.end(),
-                   [](const Diff& x, const Diff& y) { return x.dC.norm() > y.dC.norm(); });
-  double sum2 = 0, max = 0, rot2 = 0;
-  for (const Diff& d : diffs) {
-    sum2 += d.dC.squaredNorm();
-    max = std::max(max, d.dC.norm());
-    rot2 += d.drot * d.drot;
-  }
-  poses_->setColumnCount(6);
-  poses_->setHorizontalHeaderLabels(
-      {tr("Image"), tr("dE [m]"), tr("dN [m]"), tr("dU [m]"), tr("|dC| [m]"), tr("dRotation [°]")});
-  poses_->setRowCount(int(diffs.size()));
-  poses_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  poses_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  poses_->verticalHeader()->hide();
-  for (int r = 0; r < int(diffs.size()); ++r) {
-    const Diff& d = diffs[size_t(r)];
-    poses_->setItem(r, 0, new QTableWidgetItem(d.name));
-    const double vals[] = {d.dC.x(), d.dC.y(), d.dC.z(), d.dC.norm(), d.drot};
-    for (int c = 0; c < 5; ++c) {
-      auto* it = new QTableWidgetItem(QString::number(vals[c], 'f', c == 4 ? 5 : 4));
-      it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-      it->setData(Qt::UserRole, vals[c]);
-      poses_->setItem(r, c + 1, it);
-    }
-  }
-  const double n = std::max<size_t>(1, diffs.size());
-  v->addWidget(new QLabel(tr("<b>Pose differences</b> (run %1 − run %2), %3 common images: "
-                             "RMS |dC| %4 m, max %5 m, RMS rotation %6°")
-                              .arg(b->info.id)
-                              .arg(a->info.id)
-                              .arg(diffs.size())
-                              .arg(std::sqrt(sum2 / n), 0, 'f', 4)
-                              .arg(max, 0, 'f', 4)
-                              .arg(std::sqrt(rot2 / n), 0, 'f', 5),
-                          this));
+  v->addWidget(new QLabel(FillPoseDifferences(poses_, *a, *b), this));
   v->addWidget(poses_, 1);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);

@@ -186,6 +186,70 @@ ReprojectionEvaluation EvaluateReprojection(const adjust::Block& block, int tile
   return e;
 }
 
+std::vector<ImageResiduals> EvaluateImages(const adjust::Block& block) {
+  std::vector<ImageResiduals> out(block.cameras.size());
+  std::vector<double> sum2(out.size(), 0.0);
+  for (size_t c = 0; c < out.size(); ++c) out[c].camera = int(c);
+  for (const adjust::Observation& ob : block.observations) {
+    if (ob.camera < 0 || size_t(ob.camera) >= out.size()) continue;
+    ImageResiduals& im = out[size_t(ob.camera)];
+    const bool point_active = ob.point >= 0 && size_t(ob.point) < block.points.size() &&
+                              block.points[size_t(ob.point)].active;
+    if (!ob.active || !point_active) {
+      im.removed++;
+      continue;
+    }
+    const auto r = adjust::ReprojectionResidual(block, ob);
+    if (!r || !r->allFinite()) continue;
+    im.observations++;
+    sum2[size_t(ob.camera)] += r->squaredNorm();
+    im.mean += *r;
+    im.max = std::max(im.max, r->norm());
+  }
+  for (size_t c = 0; c < out.size(); ++c)
+    if (out[c].observations) {
+      out[c].rms = std::sqrt(sum2[c] / double(out[c].observations));
+      out[c].mean /= double(out[c].observations);
+    }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const ImageResiduals& a, const ImageResiduals& b) { return a.rms > b.rms; });
+  return out;
+}
+
+double ScatterLimit(const std::vector<double>& dx, const std::vector<double>& dy, double quantile) {
+  std::vector<double> mags;
+  mags.reserve(dx.size());
+  for (size_t i = 0; i < dx.size() && i < dy.size(); ++i)
+    mags.push_back(std::max(std::abs(dx[i]), std::abs(dy[i])));
+  if (mags.empty()) return 0;
+  const size_t k = std::min(mags.size() - 1, size_t(quantile * double(mags.size())));
+  std::nth_element(mags.begin(), mags.begin() + long(k), mags.end());
+  return mags[k];
+}
+
+ArrowScale TileArrowScale(const ReprojectionEvaluation& e, double width, double height) {
+  ArrowScale a;
+  for (const TileResidual& t : e.tiles)
+    if (t.count > 0) a.longest = std::max(a.longest, t.mean.norm());
+  const double tile = std::min(width / std::max(1, e.tiles_x), height / std::max(1, e.tiles_y));
+  if (a.longest > 0) a.scale = kTileArrowFraction * tile / a.longest;
+  return a;
+}
+
+ArrowScale PlanArrowScale(const std::vector<Eigen::Vector2d>& positions,
+                          const std::vector<Eigen::Vector2d>& errors) {
+  ArrowScale a;
+  double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x;
+  for (const Eigen::Vector2d& p : positions) {
+    min_x = std::min(min_x, p.x());
+    max_x = std::max(max_x, p.x());
+  }
+  for (const Eigen::Vector2d& e : errors) a.longest = std::max(a.longest, e.norm());
+  const double span = positions.empty() ? 1.0 : std::max(1.0, max_x - min_x);
+  if (a.longest > 0) a.scale = kPlanArrowFraction * span / a.longest;
+  return a;
+}
+
 namespace {
 // The precision of a point intersected from its image observations with the cameras held
 // fixed: sqrt(diag((sum J^T J / sigma_px^2)^-1)) (sfm::IntersectionCovariance). It leaves out

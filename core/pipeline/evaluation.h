@@ -101,6 +101,44 @@ struct ReprojectionEvaluation {
 ReprojectionEvaluation EvaluateReprojection(const adjust::Block& block, int tiles_x = 8,
                                             int tiles_y = 6, int radial_bins = 10);
 
+// ---- Plot and table data shared by the GUI's Adjustment tab and report.html, so both show the
+// same numbers.
+
+// Residuals of one image over every active observation of an active point (tie points, GCPs
+// and check points), pixels. Observations behind the camera are left out.
+struct ImageResiduals {
+  int camera = -1;          // index into Block::cameras
+  size_t observations = 0;  // active observations with a residual
+  size_t removed = 0;       // inactive observations or observations of inactive points
+  double rms = 0, max = 0;  // of |r|; 0 without observations
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();  // mean residual vector
+};
+// One entry per camera, worst RMS first (stable: camera order among equal RMS).
+std::vector<ImageResiduals> EvaluateImages(const adjust::Block& block);
+
+// The view limit of the residual scatter plot: the `quantile` of max(|dx|, |dy|) over the
+// observations, so that a few outliers do not squash the cloud; 0 without values.
+inline constexpr double kScatterClipQuantile = 0.995;
+double ScatterLimit(const std::vector<double>& dx, const std::vector<double>& dy,
+                    double quantile = kScatterClipQuantile);
+
+// The magnification of an arrow plot: arrows are drawn `scale` times their value, in the
+// plot's units per unit of the value; `longest` is the largest value drawn (0: none, scale 1).
+struct ArrowScale {
+  double longest = 0;
+  double scale = 1;
+};
+// Mean residual per tile (EvaluateReprojection's tiles) drawn in image pixels of a
+// width x height image: the longest mean spans kTileArrowFraction of the smaller tile side, so
+// every arrow stays inside its tile.
+inline constexpr double kTileArrowFraction = 0.45;
+ArrowScale TileArrowScale(const ReprojectionEvaluation& e, double width, double height);
+// Horizontal control-point errors drawn at their positions (plan view, metres): the longest
+// error spans kPlanArrowFraction of the east extent of the positions (at least 1 m).
+inline constexpr double kPlanArrowFraction = 0.12;
+ArrowScale PlanArrowScale(const std::vector<Eigen::Vector2d>& positions,
+                          const std::vector<Eigen::Vector2d>& errors);
+
 struct PointError {
   std::string id;
   int observations = 0;

@@ -107,26 +107,50 @@ std::string HistogramSvg(const std::vector<double>& values, const std::string& t
   return s.str();
 }
 
-std::string TilesSvg(const ReprojectionEvaluation& e) {
-  double longest = 1e-12;
-  for (const auto& t : e.tiles) longest = std::max(longest, t.mean.norm());
+// The arrows are the GUI's (TileArrowScale in image pixels of the first sensor), mapped to the
+// cells of the SVG.
+std::string TilesSvg(const ReprojectionEvaluation& e, double width, double height) {
+  const ArrowScale arrows = TileArrowScale(e, width, height);
   const double cw = double(kW - kL - kR) / e.tiles_x, ch = double(kH - kT - kB) / e.tiles_y;
-  const double scale = 0.45 * std::min(cw, ch) / longest;
+  const double sx = arrows.scale * cw / (width / e.tiles_x);
+  const double sy = arrows.scale * ch / (height / e.tiles_y);
   std::ostringstream s;
   Axes a{0, 1, 0, 1};
-  s << Frame(a, "mean residual per image tile (arrow: " + F(longest, 3) + " px longest)",
+  s << Frame(a,
+             "mean residual per image tile (largest " + F(arrows.longest, 3) + " px, arrows x" +
+                 F(arrows.scale, 0) + ")",
              "image x (fraction of width)", "image y (top = 0)");
   for (const auto& t : e.tiles) {
     const double cx = kL + (t.col + 0.5) * cw, cy = kT + (t.row + 0.5) * ch;
     s << "<rect x='" << F(kL + t.col * cw, 1) << "' y='" << F(kT + t.row * ch, 1) << "' width='"
       << F(cw, 1) << "' height='" << F(ch, 1) << "' fill='none' stroke='#eee'/>";
     if (!t.count) continue;
-    const double ex = cx + scale * t.mean.x(), ey = cy + scale * t.mean.y();
+    const double ex = cx + sx * t.mean.x(), ey = cy + sy * t.mean.y();
     s << "<line x1='" << F(cx, 1) << "' y1='" << F(cy, 1) << "' x2='" << F(ex, 1) << "' y2='"
       << F(ey, 1) << "' stroke='#c33' stroke-width='1.5'/><circle cx='" << F(cx, 1) << "' cy='"
       << F(cy, 1) << "' r='1.5' fill='#333'/>";
   }
   s << "</svg>";
+  return s.str();
+}
+
+// The GUI's per-image list (EvaluateImages), the worst kMaxImageRows images.
+constexpr size_t kMaxImageRows = 200;
+std::string ImageTable(const adjust::Block& block) {
+  const std::vector<ImageResiduals> images = EvaluateImages(block);
+  std::ostringstream s;
+  s << "<h2>Per image (worst RMS first)</h2><table><tr><th>image</th><th>observations</th>"
+       "<th>RMS (px)</th><th>max (px)</th><th>mean dx</th><th>mean dy</th><th>removed</th></tr>";
+  for (size_t i = 0; i < images.size() && i < kMaxImageRows; ++i) {
+    const ImageResiduals& im = images[i];
+    s << "<tr><td>" << Esc(block.cameras[size_t(im.camera)].name) << "</td><td>" << im.observations
+      << "</td><td>" << F(im.rms) << "</td><td>" << F(im.max) << "</td><td>" << F(im.mean.x())
+      << "</td><td>" << F(im.mean.y()) << "</td><td>" << im.removed << "</td></tr>";
+  }
+  s << "</table>";
+  if (images.size() > kMaxImageRows)
+    s << "<p>" << images.size() - kMaxImageRows
+      << " more images (the Adjustment tab lists all).</p>";
   return s.str();
 }
 
@@ -172,6 +196,13 @@ std::string ControlSvg(const ControlEvaluation& e, const std::string& title) {
       << "' r='3' fill='#236'><title>" << Esc(p.id) << "</title></circle>";
   s << "</svg>";
   return s.str();
+}
+
+// Width and height of the first sensor (the tile plot's image), 1 x 1 without sensors.
+Eigen::Vector2d SensorSize(const adjust::Block& block) {
+  if (block.sensors.empty()) return Eigen::Vector2d(1, 1);
+  const Intrinsics k = block.sensors[0].Current();
+  return Eigen::Vector2d(k.width, k.height);
 }
 
 std::string StatsRow(const std::string& name, const Stats& st, int d = 4) {
@@ -229,6 +260,60 @@ std::string ControlTable(const ControlEvaluation& e, const std::optional<double>
     s << "</tr>";
   }
   s << "</table>";
+  return s.str();
+}
+
+// The GPS biases, lever arm and boresight with their sigmas.
+std::string SystematicsSection(const RunReport& r) {
+  const adjust::Precision& p = r.adjustment.precision;
+  std::ostringstream s;
+  s << "<h2>Systematic parameters</h2><table><tr><th></th><th>x</th><th>y</th><th>z</th><th>&#963; "
+       "x</th><th>&#963; y</th><th>&#963; z</th></tr>";
+  auto row = [&](const std::string& name, const Eigen::Vector3d& v,
+                 const std::optional<Eigen::Vector3d>& sg, bool estimated) {
+    s << "<tr><td>" << name << (estimated ? "" : " (held)") << "</td>";
+    for (int i = 0; i < 3; ++i) s << "<td>" << F(v[i], 5) << "</td>";
+    for (int i = 0; i < 3; ++i) s << "<td>" << (sg ? F((*sg)[i], 5) : "&ndash;") << "</td>";
+    s << "</tr>";
+  };
+  for (size_t i = 0; i < r.gps_bias_m.size(); ++i)
+    row("GPS bias " + std::to_string(i) + " (m)", r.gps_bias_m[i],
+        i < p.sigma_gps_bias_m.size() ? std::optional(p.sigma_gps_bias_m[i]) : std::nullopt,
+        r.estimated_gps_bias);
+  row("lever arm r_gps^ins (m)", r.lever_arm_m, p.sigma_lever_arm_m, r.estimated_lever_arm);
+  row("boresight (deg)", r.boresight_deg, p.sigma_boresight_deg, r.estimated_boresight);
+  s << "</table>";
+  return s.str();
+}
+
+// Camera sigmas and check-point error ellipsoids.
+std::string PrecisionSection(const adjust::Precision& p, const adjust::Block& block) {
+  std::ostringstream s;
+  s << "<h2>Precision</h2><p>" << (p.available ? "" : "<b>Not available:</b> ") << Esc(p.message)
+    << "</p>";
+  if (p.available) {
+    s << "<table><tr><th>camera</th><th>&#963;X</th><th>&#963;Y</th><th>&#963;Z</"
+         "th><th>&#963;&#969; "
+         "(deg)</th><th>&#963;&#966;</th><th>&#963;&#954;</th></tr>";
+    for (size_t c = 0; c < p.cameras.size() && c < block.cameras.size(); ++c) {
+      const auto& cp = p.cameras[c];
+      if (!cp) continue;
+      s << "<tr><td>" << Esc(block.cameras[c].name) << "</td>";
+      for (int i = 0; i < 3; ++i) s << "<td>" << F(cp->sigma_C[i], 4) << "</td>";
+      for (int i = 0; i < 3; ++i) s << "<td>" << F(cp->sigma_rotation_deg[i], 5) << "</td>";
+      s << "</tr>";
+    }
+    s << "</table><h3>Check point error ellipsoids (1&#963;)</h3><table><tr><th>id</th><th>a "
+         "(m)</th><th>b</th><th>c</th><th>major axis (E,N,U)</th></tr>";
+    for (const auto& pp : p.check_points) {
+      const auto& e = pp.ellipsoid;
+      s << "<tr><td>" << Esc(block.points[pp.point].id) << "</td><td>" << F(e.semi_axes[0], 4)
+        << "</td><td>" << F(e.semi_axes[1], 4) << "</td><td>" << F(e.semi_axes[2], 4) << "</td><td>"
+        << F(e.axes(0, 0), 3) << ", " << F(e.axes(1, 0), 3) << ", " << F(e.axes(2, 0), 3)
+        << "</td></tr>";
+    }
+    s << "</table>";
+  }
   return s.str();
 }
 
@@ -291,8 +376,9 @@ std::string ReportToHtml(const RunReport& r, const adjust::Block& block) {
     << StatsRow("x (px)", a.reprojection.x) << StatsRow("y (px)", a.reprojection.y)
     << "</table><p>RMS (norm): " << F(a.reprojection.rms, 4) << " px</p>";
   s << HistogramSvg(a.reprojection.dx, "x residual histogram", "px")
-    << HistogramSvg(a.reprojection.dy, "y residual histogram", "px") << TilesSvg(a.reprojection)
-    << RadialSvg(a.reprojection);
+    << HistogramSvg(a.reprojection.dy, "y residual histogram", "px")
+    << TilesSvg(a.reprojection, SensorSize(block).x(), SensorSize(block).y())
+    << RadialSvg(a.reprojection) << ImageTable(block);
 
   s << "<h2>Check points (not used in the adjustment)</h2>"
     << ControlTable(a.check_points, r.gsd_m, "covariance-predicted")
@@ -307,50 +393,7 @@ std::string ReportToHtml(const RunReport& r, const adjust::Block& block) {
                     "intersection-predicted (adjusted cameras held fixed: a lower bound)")
     << ControlSvg(a.gcps, "GCP horizontal errors");
 
-  s << "<h2>Systematic parameters</h2><table><tr><th></th><th>x</th><th>y</th><th>z</th><th>&#963; "
-       "x</th><th>&#963; y</th><th>&#963; z</th></tr>";
-  auto row = [&](const std::string& name, const Eigen::Vector3d& v,
-                 const std::optional<Eigen::Vector3d>& sg, bool estimated) {
-    s << "<tr><td>" << name << (estimated ? "" : " (held)") << "</td>";
-    for (int i = 0; i < 3; ++i) s << "<td>" << F(v[i], 5) << "</td>";
-    for (int i = 0; i < 3; ++i) s << "<td>" << (sg ? F((*sg)[i], 5) : "&ndash;") << "</td>";
-    s << "</tr>";
-  };
-  for (size_t i = 0; i < r.gps_bias_m.size(); ++i)
-    row("GPS bias " + std::to_string(i) + " (m)", r.gps_bias_m[i],
-        i < a.precision.sigma_gps_bias_m.size() ? std::optional(a.precision.sigma_gps_bias_m[i])
-                                                : std::nullopt,
-        r.estimated_gps_bias);
-  row("lever arm r_gps^ins (m)", r.lever_arm_m, a.precision.sigma_lever_arm_m,
-      r.estimated_lever_arm);
-  row("boresight (deg)", r.boresight_deg, a.precision.sigma_boresight_deg, r.estimated_boresight);
-  s << "</table>";
-
-  s << "<h2>Precision</h2><p>" << (a.precision.available ? "" : "<b>Not available:</b> ")
-    << Esc(a.precision.message) << "</p>";
-  if (a.precision.available) {
-    s << "<table><tr><th>camera</th><th>&#963;X</th><th>&#963;Y</th><th>&#963;Z</"
-         "th><th>&#963;&#969; "
-         "(deg)</th><th>&#963;&#966;</th><th>&#963;&#954;</th></tr>";
-    for (size_t c = 0; c < a.precision.cameras.size() && c < block.cameras.size(); ++c) {
-      const auto& cp = a.precision.cameras[c];
-      if (!cp) continue;
-      s << "<tr><td>" << Esc(block.cameras[c].name) << "</td>";
-      for (int i = 0; i < 3; ++i) s << "<td>" << F(cp->sigma_C[i], 4) << "</td>";
-      for (int i = 0; i < 3; ++i) s << "<td>" << F(cp->sigma_rotation_deg[i], 5) << "</td>";
-      s << "</tr>";
-    }
-    s << "</table><h3>Check point error ellipsoids (1&#963;)</h3><table><tr><th>id</th><th>a "
-         "(m)</th><th>b</th><th>c</th><th>major axis (E,N,U)</th></tr>";
-    for (const auto& pp : a.precision.check_points) {
-      const auto& e = pp.ellipsoid;
-      s << "<tr><td>" << Esc(block.points[pp.point].id) << "</td><td>" << F(e.semi_axes[0], 4)
-        << "</td><td>" << F(e.semi_axes[1], 4) << "</td><td>" << F(e.semi_axes[2], 4) << "</td><td>"
-        << F(e.axes(0, 0), 3) << ", " << F(e.axes(1, 0), 3) << ", " << F(e.axes(2, 0), 3)
-        << "</td></tr>";
-    }
-    s << "</table>";
-  }
+  s << SystematicsSection(r) << PrecisionSection(a.precision, block);
   if (r.ground_truth) {
     s << "<h2>Ground truth comparison</h2><table>"
       << "<tr><td>camera position RMSE (m)</td><td>" << F(r.ground_truth->camera_position_rmse_m, 4)

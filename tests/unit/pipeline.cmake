@@ -14,3 +14,5 @@ if(TARGET aerotri_synth)
   aerotri_add_gtest(test_suggestions SOURCES test_suggestions.cc LINK aerotri_pipeline aerotri_synth LABELS unit)
   add_dependencies(test_suggestions aerotri-cli)
 endif()
+# Issue 16: the per-image list and plot scales shared by the Adjustment tab and report.html.
+aerotri_add_gtest(test_evaluation_plots SOURCES test_evaluation_plots.cc LINK aerotri_pipeline LABELS unit)
