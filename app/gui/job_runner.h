@@ -21,11 +21,13 @@
 // Destruction policy (~JobRunner, CancelAll): every job is cancelled, and nothing waits for
 // one. Work that observes cancellation (pipeline stages, pyramid builds, view selection) ends
 // within its polling interval (~100 ms, progress.h); work that cannot (LoadRun's decoding, a
-// SQLite read) runs to its end on its worker thread and its result is destroyed there. Waiting
-// on the GUI thread for the second kind would block the window for as long as that call takes,
-// without a bound the GUI controls, so it is never done. The one wait left is Qt's own: the
-// QCoreApplication destructor waits for the global thread pool at process exit, after every
-// window is gone, bounded by the longest uncancellable call still running.
+// SQLite read) runs to its end on its worker thread and its result is destroyed there (or with
+// the runner's unprocessed events, if it was already on its way). Waiting on the GUI thread for
+// the second kind would block the window for as long as that call takes, without a bound the
+// GUI controls, so it is never done; the destructor only takes the mutex a worker holds while
+// it posts a result (microseconds). The one wait left is Qt's own: the QCoreApplication
+// destructor waits for the global thread pool at process exit, after every window is gone,
+// bounded by the longest uncancellable call still running.
 
 #include <QObject>
 #include <QString>
