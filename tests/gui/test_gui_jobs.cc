@@ -27,6 +27,7 @@
 #include <memory>
 #include <vector>
 
+#include "app/gui/automation.h"
 #include "app/gui/job_runner.h"
 #include "app/gui/main_window.h"
 #include "core/pipeline/run_store.h"
@@ -336,6 +337,9 @@ class GuiJobsTest : public QObject {
     QVERIFY(WaitFor([&] { return !window.IsLoadingRun(); }, 60000));
     QVERIFY(window.currentRun());
     window.SetCurrentRun(nullptr);
+    // Nothing else pending (the first image's pyramid and tiles, the 3D view), so the gaps below
+    // are the review's.
+    QVERIFY(gui::WaitUntilDrawn(&window, 60000));
     Spin(200);
 
     bool label_shown = false, tab_switched = false;
