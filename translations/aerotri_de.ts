@@ -2605,8 +2605,28 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
     </message>
     <message>
         <location filename="../app/gui/run_panel.cc" line="326"/>
-        <source>Bias and drift per image group</source>
-        <translation>Versatz und Drift je Bildgruppe</translation>
+        <source>Bias per image group (flight)</source>
+        <translation>Versatz je Bildgruppe (Flug)</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/run_panel.cc" line="386"/>
+        <source>per image group (strip)</source>
+        <translation>je Bildgruppe (Streifen)</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/run_panel.cc" line="387"/>
+        <source>The drift is estimated per image group: switching it on ticks that too</source>
+        <translation>Die Drift wird je Bildgruppe geschätzt: Einschalten setzt auch dieses Häkchen</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/run_panel.cc" line="312"/>
+        <source>FLANN (= k-d tree)</source>
+        <translation>FLANN (= k-d-Baum)</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/run_panel.cc" line="432"/>
+        <source>All other settings (keys of docs/settings.md)</source>
+        <translation>Alle weiteren Einstellungen (Schlüssel aus docs/settings.md)</translation>
     </message>
     <message>
         <location filename="../app/gui/run_panel.cc" line="328"/>

@@ -9,6 +9,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
@@ -19,7 +20,9 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 #include <QtConcurrent>
+#include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "app/gui/document.h"
 #include "app/gui/problem_text.h"
@@ -28,6 +31,7 @@
 #include "core/pipeline/run.h"
 #include "core/pipeline/run_store.h"
 #include "core/pipeline/settings.h"
+#include "core/project/option_schema.h"
 #include "core/store/workspace.h"
 #include "core/store/workspace_lock.h"
 #include "core/util/error.h"
@@ -118,12 +122,152 @@ QString FormatEta(double seconds) {
   return QStringLiteral("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QLatin1Char('0'));
 }
 
-const char* const kTermKeys[] = {"reprojection",  "gps",   "ins", "mounting_priors",
-                                 "camera_groups", "scene", "gcp"};
-const char* const kLossKeys[] = {"squared", "huber",           "pseudo-huber",
-                                 "cauchy",  "blake-zisserman", "corrupted-gaussian"};
+// The field of the run schema a control edits (InternalError for a key the schema lacks: the
+// form and the schema must agree).
+const schema::Field<pipeline::RunOptions>& FieldOf(const std::string& key) {
+  const auto* f = pipeline::RunSchema().Find(key);
+  if (!f) throw InternalError("run panel: no settings key '" + key + "'");
+  return *f;
+}
+
+json::json_pointer PointerOf(const std::string& key) {
+  std::string p = "/" + key;
+  std::replace(p.begin(), p.end(), '.', '/');
+  return json::json_pointer(p);
+}
+
+// The text of a value in the line edits of the "all settings" group ("" = null).
+QString TextOf(const json& v) {
+  if (v.is_null()) return {};
+  if (v.is_string()) return Q(v.get<std::string>());
+  if (v.is_array()) {
+    QStringList parts;
+    for (const auto& x : v) parts << Q(x.dump());
+    return parts.join(QStringLiteral(", "));
+  }
+  return Q(v.dump());
+}
 
 }  // namespace
+
+void RunPanel::AddBinding(QWidget* widget, const std::string& key,
+                          std::function<void(const json&)> load, std::function<void(json&)> store) {
+  widget->setObjectName(Q(key));
+  bindings_.push_back({key, std::move(load), std::move(store)});
+}
+
+QCheckBox* RunPanel::BindCheck(QCheckBox* box, const std::string& key) {
+  (void)FieldOf(key);
+  const auto p = PointerOf(key);
+  AddBinding(
+      box, key,
+      [box, p](const json& j) {
+        box->setChecked(j.contains(p) && j.at(p).is_boolean() && j.at(p).get<bool>());
+      },
+      [box, p](json& j) { j[p] = box->isChecked(); });
+  connect(box, &QCheckBox::toggled, this, [this] { StoreForm(); });
+  return box;
+}
+
+QDoubleSpinBox* RunPanel::BindDouble(const std::string& key, int decimals, const QString& suffix,
+                                     const QString& special) {
+  const auto& f = FieldOf(key);
+  const bool vector3 = f.kind == schema::Kind::kVector3 || f.kind == schema::Kind::kOptionalVector3;
+  const bool nullable = f.kind == schema::Kind::kOptionalVector3;  // the minimum means null
+  auto* spin = new QDoubleSpinBox;
+  // The schema's range; sigmas and sizes without one are >= 0.
+  spin->setRange(std::isfinite(f.min) ? f.min : 0.0, std::isfinite(f.max) ? f.max : 1e6);
+  spin->setDecimals(decimals);
+  spin->setSingleStep(std::pow(10.0, 1 - decimals));
+  if (!suffix.isEmpty()) spin->setSuffix(QStringLiteral(" ") + suffix);
+  if (!special.isEmpty()) spin->setSpecialValueText(special);
+  spin->setKeyboardTracking(false);
+  const auto p = PointerOf(key);
+  AddBinding(
+      spin, key,
+      [spin, p, vector3](const json& j) {
+        double value = spin->minimum();
+        if (j.contains(p)) {
+          const json& x = j.at(p);
+          if (vector3 && x.is_array() && !x.empty() && x[0].is_number())
+            value = x[0].get<double>();
+          else if (x.is_number())
+            value = x.get<double>();
+        }
+        spin->setValue(value);
+      },
+      [spin, p, vector3, nullable](json& j) {
+        const double value = spin->value();
+        if (nullable && value <= spin->minimum())
+          j[p] = nullptr;
+        else if (vector3)
+          j[p] = json::array({value, value, value});
+        else
+          j[p] = value;
+      });
+  connect(spin, &QDoubleSpinBox::valueChanged, this, [this] { StoreForm(); });
+  return spin;
+}
+
+QSpinBox* RunPanel::BindInt(const std::string& key) {
+  const auto& f = FieldOf(key);
+  auto* spin = new QSpinBox;
+  spin->setRange(std::isfinite(f.min) ? int(std::max(f.min, -1e9)) : 0,
+                 std::isfinite(f.max) ? int(std::min(f.max, 1e9)) : 1000000);
+  const auto p = PointerOf(key);
+  AddBinding(
+      spin, key,
+      [spin, p](const json& j) {
+        if (j.contains(p) && j.at(p).is_number()) spin->setValue(j.at(p).get<int>());
+      },
+      [spin, p](json& j) { j[p] = spin->value(); });
+  connect(spin, &QSpinBox::valueChanged, this, [this] { StoreForm(); });
+  return spin;
+}
+
+QComboBox* RunPanel::BindCombo(const std::string& key,
+                               const std::map<std::string, QString>& labels) {
+  const auto& f = FieldOf(key);
+  auto* combo = new QComboBox;
+  combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  for (const std::string& c : f.choices) {
+    const auto it = labels.find(c);
+    combo->addItem(it == labels.end() ? Q(c) : it->second, Q(c));
+  }
+  const auto p = PointerOf(key);
+  AddBinding(
+      combo, key,
+      [combo, p](const json& j) {
+        if (!j.contains(p) || !j.at(p).is_string()) return;
+        const int i = combo->findData(Q(j.at(p).get<std::string>()));
+        if (i >= 0) combo->setCurrentIndex(i);
+      },
+      [combo, p](json& j) { j[p] = combo->currentData().toString().toStdString(); });
+  connect(combo, &QComboBox::currentIndexChanged, this, [this] { StoreForm(); });
+  return combo;
+}
+
+// A line edit for any kind (the "all settings" group): the value as text, parsed by the
+// schema; a text the schema rejects shows its message and keeps the previous value.
+QLineEdit* RunPanel::BindText(const std::string& key) {
+  const auto& f = FieldOf(key);
+  auto* edit = new QLineEdit;
+  const auto p = PointerOf(key);
+  AddBinding(
+      edit, key, [edit, p](const json& j) { edit->setText(j.contains(p) ? TextOf(j.at(p)) : ""); },
+      [this, edit, p, &f](json& j) {
+        const std::string text = edit->text().trimmed().toStdString();
+        try {
+          j[p] = text.empty() && f.kind == schema::Kind::kOptionalVector3
+                     ? json(nullptr)
+                     : json::parse(schema::ParseText(f, text, f.key).dump());
+        } catch (const InputError& e) {
+          text_problem_ = e.what();
+        }
+      });
+  connect(edit, &QLineEdit::editingFinished, this, [this] { StoreForm(); });
+  return edit;
+}
 
 RunPanel::RunPanel(Document* doc, QWidget* parent)
     : QWidget(parent), doc_(doc), shared_(std::make_shared<Shared>()) {
@@ -144,6 +288,176 @@ RunPanel::~RunPanel() {
   }
 }
 
+QWidget* RunPanel::BuildWhatGroup(QWidget* parent) {
+  auto* what = new QGroupBox(tr("What to run"), parent);
+  auto* wf = new QFormLayout(what);
+  stage_matching_ =
+      BindCheck(new QCheckBox(tr("Features, view selection and matching")), "run.run_matching");
+  stage_matching_->setToolTip(
+      tr("Off: triangulate and adjust the matches already stored in the workspace."));
+  stage_adjustment_ = new QCheckBox(tr("Triangulation and adjustment"));
+  stage_adjustment_->setChecked(true);
+  stage_adjustment_->setToolTip(tr("Off: only match (nothing is stored as a run)."));
+  wf->addRow(stage_matching_);
+  wf->addRow(stage_adjustment_);
+  // "auto" (the default of RunOptions) follows the project: the DEM when it has one.
+  scene_ = BindCombo("run.scene", {{"auto", tr("Project's scene (DEM when there is one)")},
+                                   {"plane", tr("Ground plane")},
+                                   {"dem", tr("DEM")}});
+  wf->addRow(tr("Scene"), scene_);
+  // "auto" (the default): the guided matcher for the scene (pipeline::ResolveMatcher).
+  matcher_ = BindCombo("run.matcher", {{"auto", tr("Guided for the scene (DEM or reconstructing)")},
+                                       {"flann-kdtree", tr("FLANN k-d tree (baseline)")},
+                                       {"flann-kmeans", tr("FLANN k-means")},
+                                       {"flann-auto", tr("FLANN auto-tuned")},
+                                       {"homography", tr("Guided: homography")},
+                                       {"dem", tr("Guided: DEM")},
+                                       {"reconstructing", tr("Reconstructing")},
+                                       {"flann", tr("FLANN (= k-d tree)")}});
+  matcher_->setMinimumContentsLength(12);
+  wf->addRow(tr("Matcher"), matcher_);
+  return what;
+}
+
+QWidget* RunPanel::BuildTermsGroup(QWidget* parent) {
+  auto* terms = new QGroupBox(tr("Cost terms"), parent);
+  auto* tg = new QGridLayout(terms);
+  tg->addWidget(new QLabel(tr("Term")), 0, 0);
+  tg->addWidget(new QLabel(tr("Sigma")), 0, 1);
+  tg->addWidget(new QLabel(tr("Robust loss")), 0, 2);
+  tg->addWidget(new QLabel(tr("Scale")), 0, 3);
+  const std::map<std::string, QString> losses = {{"squared", tr("squared")},
+                                                 {"huber", tr("Huber")},
+                                                 {"pseudo-huber", tr("pseudo-Huber")},
+                                                 {"cauchy", tr("Cauchy")},
+                                                 {"blake-zisserman", tr("Blake-Zisserman")},
+                                                 {"corrupted-gaussian", tr("corrupted Gaussian")}};
+  // Per term: its key, its name, and the sigma that weights it (where it is one number).
+  struct Term {
+    const char* key;
+    QString name;
+    const char* sigma;
+    int decimals;
+    QString unit, special, note;
+  };
+  const Term rows[] = {
+      {"reprojection", tr("Reprojection"), "triangulation.tie_sigma_px", 2, tr("px"), {}, {}},
+      {"gps", tr("GPS"), "block.gps_sigma_m", 3, tr("m"), tr("per image"), {}},
+      {"ins", tr("INS attitude"), "block.attitude_sigma_deg", 4, tr("°"), tr("per image"), {}},
+      {"mounting_priors", tr("Mounting priors"), nullptr, 0, {}, {}, tr("see free parameters")},
+      {"camera_groups", tr("Camera groups"), "adjustment.group_sigma_m", 4, tr("m"), {}, {}},
+      {"scene", tr("Scene"), "adjustment.scene_sigma_m", 2, tr("m"), {}, {}},
+      {"gcp", tr("GCP"), nullptr, 0, {}, {}, tr("point sigmas")}};
+  int row = 1;
+  for (const Term& t : rows) {
+    const std::string base = std::string("adjustment.terms.") + t.key;
+    tg->addWidget(BindCheck(new QCheckBox(t.name), base + ".enabled"), row, 0);
+    if (t.sigma) {
+      tg->addWidget(BindDouble(t.sigma, t.decimals, t.unit, t.special), row, 1);
+    } else {
+      auto* l = new QLabel(t.note);
+      l->setStyleSheet(QStringLiteral("color: gray"));
+      tg->addWidget(l, row, 1);
+    }
+    auto* loss = BindCombo(base + ".loss.type", losses);
+    loss->setMinimumContentsLength(7);
+    tg->addWidget(loss, row, 2);
+    auto* scale = BindDouble(base + ".loss.scale", 2);
+    scale->setToolTip(tr("Loss scale in sigmas of the whitened residual"));
+    tg->addWidget(scale, row++, 3);
+  }
+  return terms;
+}
+
+QWidget* RunPanel::BuildFreeGroup(QWidget* parent) {
+  auto* free = new QGroupBox(tr("Free parameters"), parent);
+  auto* fg = new QGridLayout(free);
+  int row = 0;
+  auto* bias = BindCombo("adjustment.gps_bias", {{"none", tr("fixed")},
+                                                 {"block", tr("one per block")},
+                                                 {"per-flight", tr("one per flight")}});
+  bias->setMinimumContentsLength(8);
+  fg->addWidget(new QLabel(tr("GPS bias")), row, 0);
+  fg->addWidget(bias, row, 1);
+  fg->addWidget(BindDouble("adjustment.gps_bias_sigma_m", 3, tr("m")), row++, 2);
+  fg->addWidget(
+      BindCheck(new QCheckBox(tr("Bias per image group (flight)")), "block.gps_bias_per_group"),
+      row++, 0, 1, 3);
+  // The drift exists per image group only (InitialiseBlock): both switches, or none.
+  auto* drift = BindCheck(new QCheckBox(tr("GPS drift")), "adjustment.estimate_gps_drift");
+  fg->addWidget(drift, row, 0);
+  auto* per_group =
+      BindCheck(new QCheckBox(tr("per image group (strip)")), "block.drift_per_group");
+  drift->setToolTip(tr("The drift is estimated per image group: switching it on ticks that too"));
+  connect(drift, &QCheckBox::toggled, per_group, [per_group](bool on) {
+    if (on) per_group->setChecked(true);
+  });
+  fg->addWidget(per_group, row, 1);
+  fg->addWidget(BindDouble("adjustment.gps_drift_sigma_m_s", 5, tr("m/s")), row++, 2);
+  fg->addWidget(BindCheck(new QCheckBox(tr("Lever arm")), "adjustment.estimate_lever_arm"), row, 0,
+                1, 2);
+  fg->addWidget(BindDouble("adjustment.lever_arm_sigma_m", 4, tr("m")), row++, 2);
+  fg->addWidget(BindCheck(new QCheckBox(tr("Boresight")), "adjustment.estimate_boresight"), row, 0,
+                1, 2);
+  fg->addWidget(BindDouble("adjustment.boresight_sigma_deg", 4, tr("°")), row++, 2);
+  // The scene term's DEM offsets: one per cell, 0 = none (a DEM known exactly).
+  fg->addWidget(new QLabel(tr("DEM offset per cell")), row, 0);
+  auto* cell = BindDouble("adjustment.scene_cell_m", 0, tr("m"), tr("none"));
+  cell->setToolTip(
+      tr("Scene term: estimate one vertical DEM offset per cell of this size "
+         "(SRTM errors are correlated over hundreds of metres)"));
+  fg->addWidget(cell, row, 1);
+  fg->addWidget(BindDouble("adjustment.scene_cell_sigma_m", 2, tr("m")), row++, 2);
+  fg->addWidget(BindCheck(new QCheckBox(tr("Focal length")), "block.estimate_focal"), row, 0);
+  fg->addWidget(BindCheck(new QCheckBox(tr("Principal point")), "block.estimate_principal_point"),
+                row, 1);
+  fg->addWidget(BindCheck(new QCheckBox(tr("Distortion")), "block.estimate_distortion"), row++, 2);
+  fg->addWidget(BindCheck(new QCheckBox(tr("Add GPS bias and boresight when >= 3 GCPs carry them")),
+                          "run.auto_systematics"),
+                row++, 0, 1, 3);
+  return free;
+}
+
+QWidget* RunPanel::BuildOutlierGroup(QWidget* parent) {
+  auto* outl = new QGroupBox(tr("Outlier removal"), parent);
+  auto* of = new QFormLayout(outl);
+  of->addRow(tr("Rounds"), BindInt("adjustment.outliers.rounds"));
+  of->addRow(tr("Max reprojection error"),
+             BindDouble("adjustment.outliers.max_reprojection_px", 2, tr("px")));
+  of->addRow(tr("Max scene distance"),
+             BindDouble("adjustment.outliers.max_scene_distance_m", 2, tr("m"), tr("off")));
+  of->addRow(tr("Min observations per point"), BindInt("adjustment.outliers.min_observations"));
+  return outl;
+}
+
+// Every key the groups above do not show, generated from the schema (named by its key, as in
+// docs/settings.md), behind a switch.
+QWidget* RunPanel::BuildAllSettingsGroup(QWidget* parent) {
+  auto* box = new QGroupBox(tr("All other settings (keys of docs/settings.md)"), parent);
+  box->setCheckable(true);
+  box->setChecked(false);
+  auto* inner = new QWidget(box);
+  auto* form = new QFormLayout(inner);
+  auto* outer = new QVBoxLayout(box);
+  outer->addWidget(inner);
+  inner->setVisible(false);
+  connect(box, &QGroupBox::toggled, inner, &QWidget::setVisible);
+  std::set<std::string> shown;
+  for (const Binding& b : bindings_) shown.insert(b.key);
+  for (const auto& f : pipeline::RunSchema().fields) {
+    if (shown.count(f.key)) continue;
+    QWidget* w = nullptr;
+    if (f.kind == schema::Kind::kBool)
+      w = BindCheck(new QCheckBox, f.key);
+    else if (f.kind == schema::Kind::kChoice)
+      w = BindCombo(f.key, {});
+    else
+      w = BindText(f.key);
+    form->addRow(Q(f.key), w);
+  }
+  return box;
+}
+
 void RunPanel::BuildForm() {
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(0, 0, 0, 0);
@@ -157,254 +471,25 @@ void RunPanel::BuildForm() {
   scroll->setWidget(body);
   outer->addWidget(scroll);
 
-  // Helpers that create a control bound to a JSON pointer.
-  auto bind_check = [this](QCheckBox* box, const std::string& ptr) {
-    bindings_.push_back({ptr,
-                         [box, ptr](const json& j) {
-                           const json::json_pointer p(ptr);
-                           box->setChecked(j.contains(p) && j.at(p).is_boolean() &&
-                                           j.at(p).get<bool>());
-                         },
-                         [box, ptr](json& j) { j[json::json_pointer(ptr)] = box->isChecked(); }});
-    connect(box, &QCheckBox::toggled, this, [this] { StoreForm(); });
-    return box;
-  };
-  // A number; `vector3`: the key holds [a, a, a] (one spin box sets all three). `nullable`:
-  // the special value (minimum) means null ("each image's own sigma").
-  auto bind_double = [this](QDoubleSpinBox* spin, const std::string& ptr, bool vector3 = false,
-                            bool nullable = false) {
-    bindings_.push_back({ptr,
-                         [spin, ptr, vector3](const json& j) {
-                           const json::json_pointer p(ptr);
-                           double value = spin->minimum();
-                           if (j.contains(p)) {
-                             const json& x = j.at(p);
-                             if (vector3 && x.is_array() && !x.empty() && x[0].is_number())
-                               value = x[0].get<double>();
-                             else if (x.is_number())
-                               value = x.get<double>();
-                           }
-                           spin->setValue(value);
-                         },
-                         [spin, ptr, vector3, nullable](json& j) {
-                           const double value = spin->value();
-                           if (nullable && value <= spin->minimum())
-                             j[json::json_pointer(ptr)] = nullptr;
-                           else if (vector3)
-                             j[json::json_pointer(ptr)] = json::array({value, value, value});
-                           else
-                             j[json::json_pointer(ptr)] = value;
-                         }});
-    connect(spin, &QDoubleSpinBox::valueChanged, this, [this] { StoreForm(); });
-    return spin;
-  };
-  auto bind_int = [this](QSpinBox* spin, const std::string& ptr) {
-    bindings_.push_back({ptr,
-                         [spin, ptr](const json& j) {
-                           const json::json_pointer p(ptr);
-                           if (j.contains(p) && j.at(p).is_number())
-                             spin->setValue(j.at(p).get<int>());
-                         },
-                         [spin, ptr](json& j) { j[json::json_pointer(ptr)] = spin->value(); }});
-    connect(spin, &QSpinBox::valueChanged, this, [this] { StoreForm(); });
-    return spin;
-  };
-  // A combo whose item data are the JSON strings.
-  auto bind_combo = [this](QComboBox* combo, const std::string& ptr) {
-    bindings_.push_back({ptr,
-                         [combo, ptr](const json& j) {
-                           const json::json_pointer p(ptr);
-                           if (!j.contains(p) || !j.at(p).is_string()) return;
-                           const int i = combo->findData(Q(j.at(p).get<std::string>()));
-                           if (i >= 0) combo->setCurrentIndex(i);
-                         },
-                         [combo, ptr](json& j) {
-                           j[json::json_pointer(ptr)] =
-                               combo->currentData().toString().toStdString();
-                         }});
-    connect(combo, &QComboBox::currentIndexChanged, this, [this] { StoreForm(); });
-    return combo;
-  };
-  auto spin = [](double lo, double hi, double step, int decimals, const QString& suffix = {},
-                 const QString& special = {}) {
-    auto* s = new QDoubleSpinBox;
-    s->setRange(lo, hi);
-    s->setSingleStep(step);
-    s->setDecimals(decimals);
-    if (!suffix.isEmpty()) s->setSuffix(QStringLiteral(" ") + suffix);
-    if (!special.isEmpty()) s->setSpecialValueText(special);
-    s->setKeyboardTracking(false);
-    return s;
-  };
-
-  // ---- stages, scene, matcher
-  auto* what = new QGroupBox(tr("What to run"), body);
-  auto* wf = new QFormLayout(what);
-  stage_matching_ =
-      bind_check(new QCheckBox(tr("Features, view selection and matching")), "/run/run_matching");
-  stage_matching_->setToolTip(
-      tr("Off: triangulate and adjust the matches already stored in the workspace."));
-  stage_adjustment_ = new QCheckBox(tr("Triangulation and adjustment"));
-  stage_adjustment_->setChecked(true);
-  stage_adjustment_->setToolTip(tr("Off: only match (nothing is stored as a run)."));
-  wf->addRow(stage_matching_);
-  wf->addRow(stage_adjustment_);
-  scene_ = new QComboBox;
-  // "auto" (the default of RunOptions) follows the project: the DEM when it has one.
-  scene_->addItem(tr("Project's scene (DEM when there is one)"), QStringLiteral("auto"));
-  scene_->addItem(tr("Ground plane"), QStringLiteral("plane"));
-  scene_->addItem(tr("DEM"), QStringLiteral("dem"));
-  bind_combo(scene_, "/run/scene");
-  wf->addRow(tr("Scene"), scene_);
-  matcher_ = new QComboBox;
-  matcher_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-  matcher_->setMinimumContentsLength(12);
-  // "auto" (the default): the guided matcher for the scene (pipeline::ResolveMatcher).
-  matcher_->addItem(tr("Guided for the scene (DEM or reconstructing)"), QStringLiteral("auto"));
-  matcher_->addItem(tr("FLANN k-d tree (baseline)"), QStringLiteral("flann-kdtree"));
-  matcher_->addItem(tr("FLANN k-means"), QStringLiteral("flann-kmeans"));
-  matcher_->addItem(tr("FLANN auto-tuned"), QStringLiteral("flann-auto"));
-  matcher_->addItem(tr("Guided: homography"), QStringLiteral("homography"));
-  matcher_->addItem(tr("Guided: DEM"), QStringLiteral("dem"));
-  matcher_->addItem(tr("Reconstructing"), QStringLiteral("reconstructing"));
-  bind_combo(matcher_, "/run/matcher");
-  wf->addRow(tr("Matcher"), matcher_);
-  v->addWidget(what);
-
-  // ---- cost terms: on/off, sigma or weight, robust loss + scale
-  auto* terms = new QGroupBox(tr("Cost terms"), body);
-  auto* tg = new QGridLayout(terms);
-  tg->addWidget(new QLabel(tr("Term")), 0, 0);
-  tg->addWidget(new QLabel(tr("Sigma")), 0, 1);
-  tg->addWidget(new QLabel(tr("Robust loss")), 0, 2);
-  tg->addWidget(new QLabel(tr("Scale")), 0, 3);
-  const QString term_names[] = {
-      tr("Reprojection"),  tr("GPS"),   tr("INS attitude"), tr("Mounting priors"),
-      tr("Camera groups"), tr("Scene"), tr("GCP")};
-  const QString loss_names[] = {tr("squared"), tr("Huber"),           tr("pseudo-Huber"),
-                                tr("Cauchy"),  tr("Blake-Zisserman"), tr("corrupted Gaussian")};
-  for (int t = 0; t < 7; ++t) {
-    const std::string base = std::string("/adjustment/terms/") + kTermKeys[t];
-    auto* on = bind_check(new QCheckBox(term_names[t]), base + "/enabled");
-    tg->addWidget(on, t + 1, 0);
-    // The sigma that weights the term (where it is one number).
-    QDoubleSpinBox* sigma = nullptr;
-    switch (t) {
-      case 0:
-        sigma = bind_double(spin(0.01, 100, 0.1, 2, tr("px")), "/triangulation/tie_sigma_px");
-        break;
-      case 1:
-        sigma = bind_double(spin(0, 100, 0.01, 3, tr("m"), tr("per image")), "/block/gps_sigma_m",
-                            true, true);
-        break;
-      case 2:
-        sigma = bind_double(spin(0, 10, 0.001, 4, tr("°"), tr("per image")),
-                            "/block/attitude_sigma_deg", true, true);
-        break;
-      case 4:
-        sigma = bind_double(spin(0.0001, 10, 0.001, 4, tr("m")), "/adjustment/group_sigma_m");
-        break;
-      case 5:
-        sigma = bind_double(spin(0.01, 1000, 0.5, 2, tr("m")), "/adjustment/scene_sigma_m");
-        break;
-      default:
-        break;
-    }
-    if (sigma) {
-      tg->addWidget(sigma, t + 1, 1);
-    } else {
-      auto* l = new QLabel(t == 3 ? tr("see free parameters") : tr("point sigmas"));
-      l->setStyleSheet(QStringLiteral("color: gray"));
-      tg->addWidget(l, t + 1, 1);
-    }
-    auto* loss = new QComboBox;
-    loss->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    loss->setMinimumContentsLength(7);
-    for (int k = 0; k < 6; ++k) loss->addItem(loss_names[k], QString::fromLatin1(kLossKeys[k]));
-    bind_combo(loss, base + "/loss/type");
-    tg->addWidget(loss, t + 1, 2);
-    auto* scale = bind_double(spin(0.01, 100, 0.5, 2), base + "/loss/scale");
-    scale->setToolTip(tr("Loss scale in sigmas of the whitened residual"));
-    tg->addWidget(scale, t + 1, 3);
-  }
-  v->addWidget(terms);
-
-  // ---- free parameters
-  auto* free = new QGroupBox(tr("Free parameters"), body);
-  auto* fg = new QGridLayout(free);
-  int row = 0;
-  auto* bias = new QComboBox;
-  bias->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-  bias->setMinimumContentsLength(8);
-  bias->addItem(tr("fixed"), QStringLiteral("none"));
-  bias->addItem(tr("one per block"), QStringLiteral("block"));
-  bias->addItem(tr("one per flight"), QStringLiteral("per-flight"));
-  bind_combo(bias, "/adjustment/gps_bias");
-  fg->addWidget(new QLabel(tr("GPS bias")), row, 0);
-  fg->addWidget(bias, row, 1);
-  fg->addWidget(bind_double(spin(0.001, 1000, 1, 3, tr("m")), "/adjustment/gps_bias_sigma_m", true),
-                row++, 2);
-  fg->addWidget(bind_check(new QCheckBox(tr("GPS drift")), "/adjustment/estimate_gps_drift"), row,
-                0, 1, 2);
-  fg->addWidget(
-      bind_double(spin(0.00001, 10, 0.001, 5, tr("m/s")), "/adjustment/gps_drift_sigma_m_s", true),
-      row++, 2);
-  fg->addWidget(
-      bind_check(new QCheckBox(tr("Bias and drift per image group")), "/block/gps_bias_per_group"),
-      row++, 0, 1, 3);
-  fg->addWidget(bind_check(new QCheckBox(tr("Lever arm")), "/adjustment/estimate_lever_arm"), row,
-                0, 1, 2);
-  fg->addWidget(
-      bind_double(spin(0.0001, 10, 0.01, 4, tr("m")), "/adjustment/lever_arm_sigma_m", true), row++,
-      2);
-  fg->addWidget(bind_check(new QCheckBox(tr("Boresight")), "/adjustment/estimate_boresight"), row,
-                0, 1, 2);
-  fg->addWidget(
-      bind_double(spin(0.0001, 10, 0.05, 4, tr("°")), "/adjustment/boresight_sigma_deg", true),
-      row++, 2);
-  // The scene term's DEM offsets: one per cell, 0 = none (a DEM known exactly).
-  fg->addWidget(new QLabel(tr("DEM offset per cell")), row, 0);
-  auto* cell =
-      bind_double(spin(0, 100000, 100, 0, tr("m"), tr("none")), "/adjustment/scene_cell_m");
-  cell->setToolTip(
-      tr("Scene term: estimate one vertical DEM offset per cell of this size "
-         "(SRTM errors are correlated over hundreds of metres)"));
-  fg->addWidget(cell, row, 1);
-  fg->addWidget(bind_double(spin(0.01, 1000, 0.5, 2, tr("m")), "/adjustment/scene_cell_sigma_m"),
-                row++, 2);
-  fg->addWidget(bind_check(new QCheckBox(tr("Focal length")), "/block/estimate_focal"), row, 0);
-  fg->addWidget(bind_check(new QCheckBox(tr("Principal point")), "/block/estimate_principal_point"),
-                row, 1);
-  fg->addWidget(bind_check(new QCheckBox(tr("Distortion")), "/block/estimate_distortion"), row++,
-                2);
-  auto* autosys =
-      bind_check(new QCheckBox(tr("Add GPS bias and boresight when >= 3 GCPs carry them")),
-                 "/run/auto_systematics");
-  fg->addWidget(autosys, row++, 0, 1, 3);
-  v->addWidget(free);
-
-  // ---- outliers
-  auto* outl = new QGroupBox(tr("Outlier removal"), body);
-  auto* of = new QFormLayout(outl);
-  auto* rounds = new QSpinBox;
-  rounds->setRange(0, 20);
-  of->addRow(tr("Rounds"), bind_int(rounds, "/adjustment/outliers/rounds"));
-  of->addRow(tr("Max reprojection error"), bind_double(spin(0.1, 1000, 0.5, 2, tr("px")),
-                                                       "/adjustment/outliers/max_reprojection_px"));
-  of->addRow(tr("Max scene distance"), bind_double(spin(0, 10000, 1, 2, tr("m"), tr("off")),
-                                                   "/adjustment/outliers/max_scene_distance_m"));
-  auto* minobs = new QSpinBox;
-  minobs->setRange(2, 100);
-  of->addRow(tr("Min observations per point"),
-             bind_int(minobs, "/adjustment/outliers/min_observations"));
-  v->addWidget(outl);
+  v->addWidget(BuildWhatGroup(body));
+  v->addWidget(BuildTermsGroup(body));
+  v->addWidget(BuildFreeGroup(body));
+  v->addWidget(BuildOutlierGroup(body));
+  v->addWidget(BuildAllSettingsGroup(body));
 
   error_label_ = new QLabel(body);
   error_label_->setWordWrap(true);
   error_label_->setStyleSheet(QStringLiteral("color: #b00"));
   error_label_->hide();
   v->addWidget(error_label_);
+  BuildRunControls(body, v);
+  // The dock never gets narrower than the form (which has no sideways scrolling).
+  setMinimumWidth(body->minimumSizeHint().width() +
+                  scroll->verticalScrollBar()->sizeHint().width() + 2 * scroll->frameWidth() + 2);
+  UpdateButtons();
+}
 
+void RunPanel::BuildRunControls(QWidget* body, QVBoxLayout* v) {
   // ---- run / cancel + per-stage progress
   auto* buttons = new QHBoxLayout;
   run_button_ = new QPushButton(tr("&Run"), body);
@@ -459,9 +544,6 @@ void RunPanel::BuildForm() {
   rv->addLayout(rb);
   v->addWidget(runs_box);
   v->addStretch(1);
-  // The dock never gets narrower than the form (which has no sideways scrolling).
-  setMinimumWidth(body->minimumSizeHint().width() +
-                  scroll->verticalScrollBar()->sizeHint().width() + 2 * scroll->frameWidth() + 2);
   auto selected_ids = [this] {
     std::vector<int64_t> ids;
     for (QTreeWidgetItem* it : runs_->selectedItems())
@@ -493,7 +575,6 @@ void RunPanel::BuildForm() {
       LogError(e.what());
     }
   });
-  UpdateButtons();
 }
 
 void RunPanel::LoadForm() {
@@ -504,10 +585,20 @@ void RunPanel::LoadForm() {
 
 void RunPanel::StoreForm() {
   if (loading_form_) return;
+  const json::json_pointer truth("/run/correspondences_from_truth");
+  const bool from_truth = settings_.contains(truth) && settings_.at(truth).is_boolean() &&
+                          settings_.at(truth).get<bool>();
+  text_problem_.clear();
   for (const Binding& b : bindings_) b.store(settings_);
   // Validate now, so a bad combination shows before Run.
   try {
-    (void)pipeline::RunOptionsFromJson(settings_);
+    if (!text_problem_.empty()) throw InputError(text_problem_);
+    pipeline::RunOptions o = pipeline::RunOptionsFromJson(settings_);
+    if (!from_truth && o.correspondences_from_truth) {  // switched on: the CLI's tie sigma
+      pipeline::UseTruthCorrespondences(&o);
+      settings_ = pipeline::RunOptionsToJson(o);
+      LoadForm();
+    }
     error_label_->hide();
   } catch (const std::exception& e) {
     error_label_->setText(Q(e.what()));

@@ -7,7 +7,10 @@
 // project's defaults (RunOptionsFromProject -> RunOptionsToJson), every control edits one key
 // of that JSON, and a run parses it back with RunOptionsFromJson, so what the panel runs is
 // exactly what the stored run documents (and what `aerotri-cli run` would read from a project's
-// "settings").
+// "settings"). Controls are bound to keys of pipeline::RunSchema() (objectName = the key): the
+// ranges and choices come from the schema, and every key the laid-out groups do not show is in
+// the generated "All other settings" group. Switching on the test-only correspondences from
+// truth sets the tie sigma by the CLI's policy (pipeline::UseTruthCorrespondences).
 //
 // Threading: the pipeline runs in QtConcurrent on a copy of the project with its own Workspace
 // connection. Progress is a core Progress whose latest fraction/message the GUI polls at 10 Hz
@@ -23,6 +26,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -34,6 +38,8 @@ class QComboBox;
 class QDoubleSpinBox;
 class QSpinBox;
 class QLabel;
+class QLineEdit;
+class QVBoxLayout;
 class QProgressBar;
 class QPushButton;
 class QTimer;
@@ -104,6 +110,25 @@ class RunPanel : public QWidget {
 
  private:
   void BuildForm();
+  QWidget* BuildWhatGroup(QWidget* parent);
+  QWidget* BuildTermsGroup(QWidget* parent);
+  QWidget* BuildFreeGroup(QWidget* parent);
+  QWidget* BuildOutlierGroup(QWidget* parent);
+  QWidget* BuildAllSettingsGroup(QWidget* parent);
+  void BuildRunControls(QWidget* body, QVBoxLayout* v);
+  // Controls bound to a key of pipeline::RunSchema() ("adjustment.outliers.rounds").
+  void AddBinding(QWidget* widget, const std::string& key,
+                  std::function<void(const nlohmann::ordered_json&)> load,
+                  std::function<void(nlohmann::ordered_json&)> store);
+  QCheckBox* BindCheck(QCheckBox* box, const std::string& key);
+  // A number; a vector key holds [a, a, a] (one spin box sets all three), an optional vector's
+  // minimum (shown as `special`) means null ("each image's own sigma").
+  QDoubleSpinBox* BindDouble(const std::string& key, int decimals, const QString& suffix = {},
+                             const QString& special = {});
+  QSpinBox* BindInt(const std::string& key);
+  // Items: the schema's choices, labelled from `labels` (else the name).
+  QComboBox* BindCombo(const std::string& key, const std::map<std::string, QString>& labels);
+  QLineEdit* BindText(const std::string& key);
   void LoadForm();   // settings_ -> widgets
   void StoreForm();  // widgets -> settings_
   void OnProjectChanged();
@@ -116,13 +141,14 @@ class RunPanel : public QWidget {
   std::string settings_for_;  // project file the settings were initialised for
   bool loading_form_ = false;
 
-  // Bindings between widgets and JSON pointers ("/adjustment/terms/gps/enabled").
+  // Bindings between widgets and settings keys ("adjustment.terms.gps.enabled").
   struct Binding {
-    std::string pointer;
+    std::string key;
     std::function<void(const nlohmann::ordered_json&)> load;
     std::function<void(nlohmann::ordered_json&)> store;
   };
   std::vector<Binding> bindings_;
+  std::string text_problem_;  // a text field the schema rejected (StoreForm shows it)
 
   QCheckBox* stage_matching_ = nullptr;
   QCheckBox* stage_adjustment_ = nullptr;

@@ -105,3 +105,14 @@ add_test(NAME test_gui_jobs
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(test_gui_jobs PROPERTIES LABELS gui TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
+
+# The run panel's form from the option schema (issue 16 item 1): every key round-trips.
+add_executable(test_gui_run_form test_gui_run_form.cc)
+set_target_properties(test_gui_run_form PROPERTIES AUTOMOC ON)
+target_link_libraries(test_gui_run_form PRIVATE aerotri_gui_lib Qt6::Test aerotri_warnings)
+target_include_directories(test_gui_run_form PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME test_gui_run_form
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:test_gui_run_form>
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(test_gui_run_form PROPERTIES LABELS gui TIMEOUT 120
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
