@@ -26,6 +26,7 @@
 // the key path, e.g. "project.json: settings.matching.max_ratoi: unknown key".
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -415,6 +416,38 @@ nlohmann::ordered_json Write(const Schema<S>& schema, const S& s) {
 
 namespace detail {
 
+inline size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// " (did you mean 'x'?)" for the known key of this object nearest to `key`, else "".
+template <typename S>
+std::string Suggestion(const Schema<S>& schema, const std::string& prefix, const std::string& key) {
+  std::string best;
+  size_t best_distance = std::max<size_t>(2, key.size() / 3) + 1;
+  const std::string head = prefix.empty() ? "" : prefix + ".";
+  for (const Field<S>& f : schema.fields) {
+    if (f.key.compare(0, head.size(), head) != 0) continue;
+    const std::string name = f.key.substr(head.size(), f.key.find('.', head.size()) - head.size());
+    if (const size_t d = EditDistance(key, name); d < best_distance) {
+      best_distance = d;
+      best = name;
+    }
+  }
+  return best.empty() ? "" : " (did you mean '" + best + "'?)";
+}
+
 template <typename S>
 void ReadObject(const Schema<S>& schema, const nlohmann::json& j, const std::string& prefix, S* out,
                 const std::string& file, const std::string& path) {
@@ -434,7 +467,9 @@ void ReadObject(const Schema<S>& schema, const nlohmann::json& j, const std::str
       if (f.key.size() > key.size() && f.key.compare(0, key.size(), key) == 0 &&
           f.key[key.size()] == '.')
         object = true;
-    if (!object) throw InputError(where, "unknown key (docs/settings.md lists the known ones)");
+    if (!object)
+      throw InputError(where, "unknown key" + Suggestion(schema, prefix, it.key()) +
+                                  " (docs/settings.md lists the known ones)");
     if (!it->is_null()) ReadObject(schema, *it, key, out, file, path);
   }
 }

@@ -289,6 +289,13 @@ TEST(OptionSchema, AnUnknownKeyInAnySectionOfAProjectIsAnErrorNamingItsPath) {
     EXPECT_NE(err.find("settings." + object + ".no_such_key"), std::string::npos) << err;
     EXPECT_NE(err.find("unknown key"), std::string::npos) << err;
   }
+  // A near miss names the key it probably meant.
+  EXPECT_NE(ProjectError(json::parse(R"({"matching":{"max_ratoi":0.5}})"))
+                .find("settings.matching.max_ratoi: unknown key (did you mean 'max_ratio'?)"),
+            std::string::npos);
+  EXPECT_NE(ProjectError(json::parse(R"({"adjustment":{"outliers":{"round":2}}})"))
+                .find("(did you mean 'rounds'?)"),
+            std::string::npos);
   // An unknown section too.
   const std::string err = ProjectError(json::parse(R"({"adjustmnet": {}})"));
   EXPECT_NE(err.find("settings.adjustmnet"), std::string::npos) << err;
