@@ -338,8 +338,20 @@ QTableWidgetItem* RightAligned(double v, int decimals) {
 }
 
 // Per-image list, worst RMS first (pipeline::EvaluateImages).
-void FillImageList(QTableWidget* t, const StoredRun& run, const adjust::Block& block) {
-  const std::vector<pipeline::ImageResiduals> images = pipeline::EvaluateImages(block);
+// The observations worst first (|r|, not finite counts as worst; ties in stored order).
+std::vector<int> WorstFirst(const StoredRun& run) {
+  std::vector<int> rows(run.residuals.size());
+  std::iota(rows.begin(), rows.end(), 0);
+  auto key = [&run](int i) {
+    const double n = run.residuals[size_t(i)].norm();
+    return std::isfinite(n) ? n : std::numeric_limits<double>::infinity();
+  };
+  std::stable_sort(rows.begin(), rows.end(), [&](int a, int b) { return key(a) > key(b); });
+  return rows;
+}
+
+void FillImageList(QTableWidget* t, const StoredRun& run,
+                   const std::vector<pipeline::ImageResiduals>& images) {
   t->setColumnCount(7);
   t->setHorizontalHeaderLabels({AdjustmentTab::tr("Image"), AdjustmentTab::tr("Observations"),
                                 AdjustmentTab::tr("RMS [px]"), AdjustmentTab::tr("Max [px]"),
@@ -466,19 +478,11 @@ class ObservationModel : public QAbstractTableModel {
  public:
   explicit ObservationModel(QObject* parent) : QAbstractTableModel(parent) {}
 
-  void SetRun(const StoredRun* run) {
+  // order: indices into run->residuals (WorstFirst).
+  void SetRun(const StoredRun* run, std::vector<int> order) {
     beginResetModel();
     run_ = run;
-    rows_.clear();
-    if (run) {
-      rows_.resize(run->residuals.size());
-      std::iota(rows_.begin(), rows_.end(), 0);
-      auto key = [run](int i) {
-        const double n = run->residuals[size_t(i)].norm();
-        return std::isfinite(n) ? n : std::numeric_limits<double>::infinity();
-      };
-      std::stable_sort(rows_.begin(), rows_.end(), [&](int a, int b) { return key(a) > key(b); });
-    }
+    rows_ = run ? std::move(order) : std::vector<int>{};
     endResetModel();
   }
   const pipeline::StoredResidual* At(int row) const {
@@ -687,14 +691,38 @@ AdjustmentTab::AdjustmentTab(QWidget* parent) : QWidget(parent) {
       }
     }
   });
-  Refresh();
+  Refresh(AdjustmentView{});
 }
 
 AdjustmentTab::~AdjustmentTab() = default;
 
+AdjustmentView AdjustmentTab::Prepare(std::shared_ptr<const pipeline::StoredRun> run) {
+  AdjustmentView view;
+  view.run = std::move(run);
+  if (!view.run) return view;
+  const StoredRun& r = *view.run;
+  const adjust::Block block = pipeline::BlockFromStoredRun(r);
+  const pipeline::ReprojectionEvaluation ev = pipeline::EvaluateReprojection(block);
+  const QStringList labels = {tr("observations"), tr("residuals"), tr("Gauss σ=%1"),
+                              tr("Laplace b=%1"), tr("log-likelihood: Gauss %1, Laplace %2")};
+  view.plots = {HistogramPlot(ev.dx, tr("Reprojection residual x"), tr("dx [px]"), labels),
+                HistogramPlot(ev.dy, tr("Reprojection residual y"), tr("dy [px]"), labels),
+                ScatterPlot(ev),
+                TilePlot(ev, r),
+                RadialPlot(ev),
+                ControlPlanPlot(r)};
+  view.images = pipeline::EvaluateImages(block);
+  view.residual_order = WorstFirst(r);
+  return view;
+}
+
 void AdjustmentTab::SetRun(std::shared_ptr<const pipeline::StoredRun> run) {
-  run_ = std::move(run);
-  Refresh();
+  SetView(Prepare(std::move(run)));
+}
+
+void AdjustmentTab::SetView(AdjustmentView view) {
+  run_ = view.run;
+  Refresh(view);
 }
 
 QStringList AdjustmentTab::SavePlots(const QString& dir) const {
@@ -709,13 +737,13 @@ QStringList AdjustmentTab::SavePlots(const QString& dir) const {
   return out;
 }
 
-void AdjustmentTab::Refresh() {
+void AdjustmentTab::Refresh(const AdjustmentView& view) {
   const json empty = json::object();
   const json& report = run_ ? run_->report : empty;
   FillReprojectionTable(reprojection_, report);
   FillControlTable(check_points_, report, "/adjustment/check_points");
   FillControlTable(gcps_, report, "/adjustment/gcps");
-  model_->SetRun(run_.get());
+  model_->SetRun(run_.get(), view.residual_order);
   images_->clear();
   const QStringList warnings = RunBiasWarnings(run_.get());
   bias_warning_->setText(warnings.join(QLatin1Char('\n')));
@@ -740,17 +768,9 @@ void AdjustmentTab::Refresh() {
                        .arg(info.sigma0, 0, 'f', 3)
                        .arg(Q(info.matcher), Q(info.scene)));
 
-  const adjust::Block block = pipeline::BlockFromStoredRun(*run_);
-  const pipeline::ReprojectionEvaluation ev = pipeline::EvaluateReprojection(block);
-  const QStringList labels = {tr("observations"), tr("residuals"), tr("Gauss σ=%1"),
-                              tr("Laplace b=%1"), tr("log-likelihood: Gauss %1, Laplace %2")};
-  plots_[0]->SetPlot(HistogramPlot(ev.dx, tr("Reprojection residual x"), tr("dx [px]"), labels));
-  plots_[1]->SetPlot(HistogramPlot(ev.dy, tr("Reprojection residual y"), tr("dy [px]"), labels));
-  plots_[2]->SetPlot(ScatterPlot(ev));
-  plots_[3]->SetPlot(TilePlot(ev, *run_));
-  plots_[4]->SetPlot(RadialPlot(ev));
-  plots_[5]->SetPlot(ControlPlanPlot(*run_));
-  FillImageList(images_, *run_, block);
+  for (size_t k = 0; k < plots_.size() && k < view.plots.size(); ++k)
+    plots_[k]->SetPlot(view.plots[k]);
+  FillImageList(images_, *run_, view.images);
 }
 
 // ---- CompareRunsDialog ---------------------------------------------------------------------

@@ -21,7 +21,7 @@
 // CompareRunsDialog: two runs side by side (CP table, reprojection statistics, pose
 // differences per image).
 //
-// GUI-thread only.
+// GUI-thread only, except AdjustmentTab::Prepare.
 
 #include <QDialog>
 #include <QWidget>
@@ -29,17 +29,27 @@
 #include <string>
 #include <vector>
 
+#include "core/pipeline/evaluation.h"
 #include "core/pipeline/run_store.h"
+#include "widgets/plot_view.h"
 
 class QLabel;
 class QTableView;
 class QTableWidget;
 
 namespace aerotri {
-namespace widgets {
-class PlotView;
-}
 namespace gui {
+
+// What the tab shows of a run that takes time to compute on a big run (the block, the residual
+// evaluation, the plots, the per-image list and the worst-first order of every observation:
+// about 0.7 s for 500,000 observations). AdjustmentTab::Prepare builds it on any thread, so
+// that the window's review job does the work and SetView only fills the widgets.
+struct AdjustmentView {
+  std::shared_ptr<const pipeline::StoredRun> run;  // null: no run
+  std::vector<widgets::Plot> plots;                // display order, see plots()
+  std::vector<pipeline::ImageResiduals> images;
+  std::vector<int> residual_order;  // indices into run->residuals, worst first
+};
 
 class AdjustmentTab : public QWidget {
   Q_OBJECT
@@ -47,7 +57,11 @@ class AdjustmentTab : public QWidget {
   explicit AdjustmentTab(QWidget* parent = nullptr);
   ~AdjustmentTab() override;
 
+  // Thread-safe (no widgets; tr() is reentrant).
+  static AdjustmentView Prepare(std::shared_ptr<const pipeline::StoredRun> run);
+  // SetView(Prepare(run)) on the GUI thread.
   void SetRun(std::shared_ptr<const pipeline::StoredRun> run);
+  void SetView(AdjustmentView view);
   const std::shared_ptr<const pipeline::StoredRun>& run() const { return run_; }
 
   // The summary tables (reprojection, check points, GCPs).
@@ -69,7 +83,7 @@ class AdjustmentTab : public QWidget {
   void openObservation(const QString& image, QPointF px, const QString& point);
 
  private:
-  void Refresh();
+  void Refresh(const AdjustmentView& view);
 
   std::shared_ptr<const pipeline::StoredRun> run_;
   QLabel* header_;

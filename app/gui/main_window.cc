@@ -310,10 +310,14 @@ bool MainWindow::ShowView(const QString& name) {
 }
 
 void MainWindow::SetCurrentRun(std::shared_ptr<const pipeline::StoredRun> run) {
-  current_run_ = std::move(run);
+  SetCurrentRun(AdjustmentTab::Prepare(std::move(run)));
+}
+
+void MainWindow::SetCurrentRun(AdjustmentView prepared) {
+  current_run_ = prepared.run;
   graph_tab_->SetRun(current_run_);
   pair_tab_->SetRun(current_run_);
-  adjustment_tab_->SetRun(current_run_);
+  adjustment_tab_->SetView(std::move(prepared));
   // Suggestions and Scene 3D follow the adjusted poses of the run under review.
   doc_->SetRun(current_run_);
 }
@@ -347,14 +351,16 @@ bool MainWindow::ReviewRun(qint64 id, std::function<void()> then) {
       "review run",
       [db, id](Progress&) {
         // LoadRun cannot observe a cancel; a cancelled load ends on its worker, unseen.
+        // The Adjustment tab's evaluation and plots are prepared here too (Prepare).
         const Workspace ws(db, Workspace::Mode::kReadOnly);
-        return std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, id));
+        return AdjustmentTab::Prepare(
+            std::make_shared<const pipeline::StoredRun>(pipeline::LoadRun(ws, id)));
       },
-      [this, id, file, then = std::move(then)](std::shared_ptr<const pipeline::StoredRun> run) {
+      [this, id, file, then = std::move(then)](AdjustmentView view) {
         UpdateLoading();
         if (doc_->project().file != file) return;  // another project by now
         emit runArrived(id);
-        SetCurrentRun(std::move(run));
+        SetCurrentRun(std::move(view));
         ShowStatus(tr("Reviewing run %1").arg(id));
         if (then) then();
       },

@@ -16,6 +16,7 @@
 #include <string>
 #include <utility>
 
+#include "app/gui/adjustment_tab.h"
 #include "app/gui/job_runner.h"
 
 class QTabWidget;
@@ -68,6 +69,9 @@ class MainWindow : public QMainWindow {
   // The run under review (null: none). Opening a project selects its latest stored run.
   std::shared_ptr<const pipeline::StoredRun> currentRun() const { return current_run_; }
   void SetCurrentRun(std::shared_ptr<const pipeline::StoredRun> run);
+  // The same with the Adjustment tab's data prepared already (AdjustmentTab::Prepare, off the
+  // GUI thread: for a big run the tab's own work would block the GUI for about a second).
+  void SetCurrentRun(AdjustmentView prepared);
   // Starts loading a stored run of the project's workspace (a job: the window stays usable) and
   // reviews it when it has arrived, then calls `then`. A newer review request, or opening
   // another project, cancels the load. false when the project has no file; a run that cannot

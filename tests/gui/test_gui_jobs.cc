@@ -9,8 +9,11 @@
 //    review: from the request until the run arrives, the longest gap between the ticks of a
 //    10 ms timer stays under 100 ms, while a synchronous LoadRun of that run takes longer than
 //    that (so the same measurement fails when LoadRun runs on the GUI thread, as before issue
-//    16: checked, see the commit). What the review tabs then do with the run on the GUI thread
-//    is printed, not asserted here (AdjustmentTab::SetRun, see the issue 16 notes).
+//    16: checked, see the commit). Handing the arrived run to the review tabs stays short too
+//    (asserted < 250 ms; measured 42-91 ms on 2 loaded cores, most of it Document::SetRun and
+//    the listeners of its change, the 3D scene among them, which must touch VTK on the GUI
+//    thread): the Adjustment tab's evaluation, plots and sorted lists are prepared in the job
+//    (AdjustmentTab::Prepare; on the GUI thread they took 0.6-1.4 s, which fails here).
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -371,6 +374,8 @@ class GuiJobsTest : public QObject {
     QCOMPARE(window.currentRun()->info.id, id);
     QCOMPARE(window.currentRun()->residuals.size(), kObservations);
     QVERIFY2(max_gap < 100, qPrintable(QString::number(max_gap)));
+    const qint64 handover = probe.NextTickAfter(arrived);
+    QVERIFY2(handover < 250, qPrintable(QString::number(handover)));
     // The load took several timer periods, so the gaps were sampled during it.
     QVERIFY(probe.TicksBetween(requested, arrived) >= 5);
   }
