@@ -30,12 +30,3 @@ foreach(t test_e2e_pipeline)
     aerotri_sanitizer_set(${t})
   endif()
 endforeach()
-# Not in the sanitizer run: the oblique group-term case. core/synth draws its survey noise as
-# function arguments (survey.cc Vector3d(nav_rng.Normal(..), ..), scene.cc add_tree(..,
-# rng.Uniform(..), rng.Uniform(..))), whose order is unspecified: a clang build renders another
-# survey than GCC (camera RMSE 0.196 m without the term instead of 0.767 m) on which the term
-# does not improve the poses. No sanitizer report; it runs in the GCC job.
-if(AEROTRI_SANITIZE AND TEST test_e2e_pipeline)
-  set_property(TEST test_e2e_pipeline PROPERTY ENVIRONMENT
-    "GTEST_FILTER=-AdjustmentUnitWithTruthCorrespondences.ObliqueCameraGroupTermImprovesThePoses")
-endif()
