@@ -250,8 +250,7 @@ void PairTab::SetRun(std::shared_ptr<const pipeline::StoredRun> run) {
   method_->clear();
   std::vector<std::string> methods;
   if (run_ && !run_->info.matcher.empty()) methods.push_back(run_->info.matcher);
-  for (const char* m :
-       {"flann-kdtree", "flann-kmeans", "flann-auto", "homography", "dem", "reconstructing"})
+  for (const std::string& m : matching::MatcherNames())  // the one matcher table
     if (std::find(methods.begin(), methods.end(), m) == methods.end()) methods.push_back(m);
   for (const auto& m : methods) method_->addItem(Q(m), Q(m));
 }

@@ -570,7 +570,7 @@ void RunPanel::BuildRunControls(QWidget* body, QVBoxLayout* v) {
     try {
       const Workspace ws(Workspace::PathForProject(doc_->project().file),
                          Workspace::Mode::kReadOnly);
-      SetSettings(pipeline::LoadRun(ws, ids.back()).settings);
+      SetSettings(pipeline::LoadRunSettings(ws, ids.back()));  // the settings alone: cheap
     } catch (const std::exception& e) {
       LogError(e.what());
     }
