@@ -25,9 +25,9 @@
 // the runner's unprocessed events, if it was already on its way). Waiting on the GUI thread for
 // the second kind would block the window for as long as that call takes, without a bound the
 // GUI controls, so it is never done; the destructor only takes the mutex a worker holds while
-// it posts a result (microseconds). The one wait left is Qt's own: the QCoreApplication
-// destructor waits for the global thread pool at process exit, after every window is gone,
-// bounded by the longest uncancellable call still running.
+// it posts a result (microseconds). The one wait left is at process exit: app/gui/main.cc
+// waits for the global thread pool after the window is gone and before the QApplication is
+// destroyed, bounded by the longest uncancellable call still running.
 
 #include <QObject>
 #include <QString>

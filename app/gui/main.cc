@@ -5,9 +5,11 @@
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QRegularExpression>
+#include <QThreadPool>
 #include <QTranslator>
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 
 #include "app/gui/automation.h"
 #include "app/gui/docks.h"
@@ -137,9 +139,10 @@ int main(int argc, char** argv) {
                       QStringLiteral(":/i18n")))
     QApplication::installTranslator(&translator);
 
-  aerotri::gui::MainWindow window;
+  // Destroyed before the QApplication, and then the workers are waited for (see the end).
+  auto window = std::make_unique<aerotri::gui::MainWindow>();
   // Core logs go to the log dock (queued: core may log from worker threads) and stderr.
-  aerotri::gui::LogView* log_view = window.logView();
+  aerotri::gui::LogView* log_view = window->logView();
   aerotri::SetLogSink([log_view](aerotri::LogLevel level, const std::string& message) {
     std::fprintf(stderr, "%s\n", message.c_str());
     QMetaObject::invokeMethod(log_view, "Append", Qt::QueuedConnection,
@@ -159,30 +162,37 @@ int main(int argc, char** argv) {
     }
     QSize size;
     if (!ParseWindowSize(parser.value(size_opt), &size)) return 1;
-    window.resize(size);
-    window.show();
+    window->resize(size);
+    window->show();
     aerotri::gui::AutomationOptions o;
     o.project = project;
     o.view = parser.value(view_opt);
     o.screenshot = parser.value(shot_opt);
     o.image = parser.value(image_opt);
     o.point = parser.value(point_opt);
-    aerotri::gui::StartAutomation(&window, o);
+    aerotri::gui::StartAutomation(window.get(), o);
     code = app.exec();
   } else {
-    window.show();
-    if (!project.isEmpty() && window.OpenProject(project)) {
-      if (parser.isSet(view_opt)) window.ShowView(parser.value(view_opt));
+    window->show();
+    if (!project.isEmpty() && window->OpenProject(project)) {
+      if (parser.isSet(view_opt)) window->ShowView(parser.value(view_opt));
       if (parser.isSet(point_opt)) {
         // Same navigation as a double-click on the point in the problems dock.
-        window.Navigate({"control point", parser.value(point_opt).toStdString()});
-        window.ShowView(QStringLiteral("image"));
+        window->Navigate({"control point", parser.value(point_opt).toStdString()});
+        window->ShowView(QStringLiteral("image"));
       }
       if (parser.isSet(image_opt))
-        window.Navigate({"image", parser.value(image_opt).toStdString()});
+        window->Navigate({"image", parser.value(image_opt).toStdString()});
     }
     code = app.exec();
   }
   aerotri::SetLogSink(nullptr);
+  // The window's job runners cancel their jobs and wait for none (app/gui/job_runner.h); the
+  // jobs still running (an uncancellable LoadRun, a pyramid build about to notice the cancel)
+  // end here, while the QApplication (fonts, the platform connection, the translators) is still
+  // whole. Qt's own wait in ~QCoreApplication comes only after ~QGuiApplication has torn those
+  // down, when a job that still used them could crash the process at exit.
+  window.reset();
+  QThreadPool::globalInstance()->waitForDone();
   return code;
 }
