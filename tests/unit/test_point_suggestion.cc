@@ -129,7 +129,8 @@ TEST(PointSuggestion, SingleRayCutPrecision) {
   EXPECT_NEAR(std::sqrt((*pos.covariance)(0, 0)), s * kHeight / kFocalPx, 1e-6);
   EXPECT_NEAR(std::sqrt((*pos.covariance)(1, 1)), s * kHeight / kFocalPx, 1e-6);
   EXPECT_NEAR(std::sqrt((*pos.covariance)(2, 2)), sz, 1e-6);
-  const Suggestion& other = In(SuggestInImages(cams, pos, in.observations), "other");
+  const std::vector<Suggestion> all = SuggestInImages(cams, pos, in.observations);
+  const Suggestion& other = In(all, "other");  // a reference into `all`: keep it alive
   const double fcs = kFocalPx * c * sz / (kHeight * kHeight);
   EXPECT_NEAR((*other.covariance_px)(0, 0), s * s + fcs * fcs, 1e-4);
   EXPECT_NEAR((*other.covariance_px)(1, 1), s * s, 1e-4);
