@@ -206,33 +206,6 @@ MatchingInputs PrepareMatching(const Project& project, const Workspace& workspac
   return in;
 }
 
-std::vector<std::pair<int, int>> OverlappingPairs(const std::vector<MatchImage>& images,
-                                                  double plane_height, double min_overlap) {
-  auto fraction = [plane_height](const MatchImage& a, const MatchImage& b) {
-    // Grid of image a intersected with the plane, projected into b (rays that miss the plane
-    // in front of a count as outside).
-    int inside = 0, total = 0;
-    for (int gy = 0; gy < 12; ++gy)
-      for (int gx = 0; gx < 16; ++gx) {
-        ++total;
-        const Eigen::Vector2d x((gx + 0.5) * a.intrinsics.width / 16.0,
-                                (gy + 0.5) * a.intrinsics.height / 12.0);
-        const Eigen::Vector3d ray = UndistortedPixelRay(a.K_inv, a.pose, x);
-        if (!(ray.z() < 0) || a.pose.C.z() <= plane_height) continue;
-        const Eigen::Vector3d X = a.pose.C + (plane_height - a.pose.C.z()) / ray.z() * ray;
-        const auto y = ProjectUndistorted(b.K, b.pose, X);
-        if (y && b.Contains(*y)) ++inside;
-      }
-    return static_cast<double>(inside) / total;
-  };
-  std::vector<std::pair<int, int>> pairs;
-  for (int i = 0; i < static_cast<int>(images.size()); ++i)
-    for (int j = i + 1; j < static_cast<int>(images.size()); ++j)
-      if (std::min(fraction(images[i], images[j]), fraction(images[j], images[i])) >= min_overlap)
-        pairs.emplace_back(i, j);
-  return pairs;
-}
-
 nlohmann::json StatisticsToJson(const MatchingStatistics& s) {
   auto num = [](double v) { return v < 0 ? nlohmann::json(nullptr) : nlohmann::json(v); };
   return {{"method", s.method},

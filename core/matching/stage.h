@@ -65,12 +65,6 @@ MatchingInputs PrepareMatching(const Project& project, const Workspace& workspac
                                std::unique_ptr<SceneModel> scene, double plane_height,
                                Progress& progress, double camera_group_max_span_s = 2.0);
 
-// Fallback pair selection until core/selection provides O_ij: pairs (i < j) for which at least
-// min_overlap of a 16 x 12 grid over image i lands inside image j through the ground-plane
-// homography of the measured poses (in both directions, the smaller value counts).
-std::vector<std::pair<int, int>> OverlappingPairs(const std::vector<MatchImage>& images,
-                                                  double plane_height, double min_overlap);
-
 // DESIGN.md §6 "matching" object (+ timings and pair counts).
 nlohmann::json StatisticsToJson(const MatchingStatistics& s);
 
