@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "core/camera/attitude.h"
-#include "core/project/json_text.h"
+#include "core/project/truth_file.h"
 #include "core/util/error.h"
 
 namespace aerotri::pipeline {
@@ -23,37 +23,9 @@ const TruthPoint* Truth::FindPoint(const std::string& id) const {
   return nullptr;
 }
 
-namespace {
-
-double Number(const nlohmann::json& j, const char* key, const std::string& file,
-              const std::string& item) {
-  if (!j.contains(key) || !j[key].is_number())
-    throw InputError(Location{file, 0, item + "." + key}, "missing or not a number");
-  return j[key].get<double>();
-}
-
-Eigen::Vector3d Vec3(const nlohmann::json& j, const std::string& file, const std::string& item) {
-  if (!j.is_array() || j.size() != 3)
-    throw InputError(Location{file, 0, item}, "expected an array of 3 numbers");
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) {
-    if (!j[i].is_number()) throw InputError(Location{file, 0, item}, "expected numbers");
-    v[i] = j[i].get<double>();
-  }
-  return v;
-}
-
-}  // namespace
-
 Truth LoadTruth(const std::filesystem::path& file, const geo::Georeference& georef) {
   const std::string f = file.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(Location{f, 0, ""}, "cannot open the truth file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(Location{f, 0, ""}, "cannot read the truth file");
-  // Bad syntax and numbers beyond a double (1e400) name the line, column and item.
-  const nlohmann::json j = json_text::ParseJsonText(text.str(), f);
+  const truth_file::TruthFile tf = truth_file::ReadTruthFile(file);
   // Map -> ENU; a point the CRS cannot take (outside its area of use) names the item.
   auto to_enu = [&](const Eigen::Vector3d& map, const std::string& item) {
     try {
@@ -64,59 +36,32 @@ Truth LoadTruth(const std::filesystem::path& file, const geo::Georeference& geor
   };
   Truth t;
   t.file = file;
-  if (!j.is_object() || !j.contains("cameras") || !j["cameras"].is_array())
-    throw InputError(Location{f, 0, "cameras"}, "missing array");
-  for (size_t i = 0; i < j["cameras"].size(); ++i) {
-    const auto& c = j["cameras"][i];
-    const std::string item = "cameras[" + std::to_string(i) + "]";
-    if (!c.contains("name") || !c["name"].is_string())
-      throw InputError(Location{f, 0, item + ".name"}, "missing or not a string");
-    const Eigen::Vector3d map(Number(c, "x", f, item), Number(c, "y", f, item),
-                              Number(c, "z", f, item));
-    const OmegaPhiKappa opk{Number(c, "omega", f, item), Number(c, "phi", f, item),
-                            Number(c, "kappa", f, item)};
+  for (size_t i = 0; i < tf.cameras.size(); ++i) {
+    const truth_file::Camera& c = tf.cameras[i];
     TruthCamera tc;
-    tc.name = c["name"].get<std::string>();
-    tc.pose.C = to_enu(map, item);
-    tc.pose.R_cam_from_world = CameraRotationFromOpk(opk, georef.R_enu_from_grid(map));
+    tc.name = c.name;
+    tc.pose.C = to_enu(c.xyz, "cameras[" + std::to_string(i) + "]");
+    tc.pose.R_cam_from_world =
+        CameraRotationFromOpk({c.omega_deg, c.phi_deg, c.kappa_deg}, georef.R_enu_from_grid(c.xyz));
     t.cameras.push_back(tc);
   }
-  if (j.contains("points") && j["points"].is_array())
-    for (size_t i = 0; i < j["points"].size(); ++i) {
-      const auto& p = j["points"][i];
-      const std::string item = "points[" + std::to_string(i) + "]";
-      TruthPoint tp;
-      if (p.contains("id") && p["id"].is_string())
-        tp.id = p["id"].get<std::string>();
-      else if (p.contains("id") && p["id"].is_number_integer())
-        tp.id = std::to_string(p["id"].get<long long>());
-      else
-        throw InputError(Location{f, 0, item + ".id"}, "missing");
-      tp.X =
-          to_enu({Number(p, "x", f, item), Number(p, "y", f, item), Number(p, "z", f, item)}, item);
-      t.points.push_back(tp);
-    }
-  if (j.contains("gsd_m") && j["gsd_m"].is_number()) t.gsd_m = j["gsd_m"].get<double>();
-  if (j.contains("mounting") && j["mounting"].is_object()) {
-    const auto& m = j["mounting"];
+  for (size_t i = 0; i < tf.points.size(); ++i)
+    t.points.push_back(
+        {tf.points[i].id, to_enu(tf.points[i].xyz, "points[" + std::to_string(i) + "]")});
+  t.gsd_m = tf.gsd_m;
+  if (tf.mounting) {
     Mounting mt;
-    if (m.contains("lever_arm_gps_ins"))
-      mt.lever_arm_gps_ins = Vec3(m["lever_arm_gps_ins"], f, "mounting.lever_arm_gps_ins");
-    if (m.contains("lever_arm_ins_cam"))
-      mt.lever_arm_ins_cam = Vec3(m["lever_arm_ins_cam"], f, "mounting.lever_arm_ins_cam");
-    if (m.contains("boresight_deg"))
-      mt.boresight_deg = Vec3(m["boresight_deg"], f, "mounting.boresight_deg");
+    if (tf.mounting->lever_arm_gps_ins) mt.lever_arm_gps_ins = *tf.mounting->lever_arm_gps_ins;
+    if (tf.mounting->lever_arm_ins_cam) mt.lever_arm_ins_cam = *tf.mounting->lever_arm_ins_cam;
+    if (tf.mounting->boresight_deg) mt.boresight_deg = *tf.mounting->boresight_deg;
     t.mounting = mt;
-    if (m.contains("gps_bias")) t.gps_bias = Vec3(m["gps_bias"], f, "mounting.gps_bias");
+    t.gps_bias = tf.mounting->gps_bias;
   }
-  for (const char* key : {"gps_bias", "gps_bias_m"})
-    if (j.contains(key) && j[key].is_array()) t.gps_bias = Vec3(j[key], f, key);
-  if (j.contains("sensor") && j["sensor"].is_object()) {
-    const auto& s = j["sensor"];
-    std::array<double, kIntrinsicsParams> p{};
-    const char* names[kIntrinsicsParams] = {"f_px", "cx", "cy", "k1", "k2", "k3", "p1", "p2"};
-    for (int i = 0; i < kIntrinsicsParams; ++i) p[i] = Number(s, names[i], f, "sensor");
-    t.sensor_params = p;
+  if (tf.gps_bias_m) t.gps_bias = tf.gps_bias_m;
+  if (tf.sensor) {
+    const truth_file::Sensor& s = *tf.sensor;
+    t.sensor_params =
+        std::array<double, kIntrinsicsParams>{s.f_px, s.cx, s.cy, s.k1, s.k2, s.k3, s.p1, s.p2};
   }
   return t;
 }

@@ -2,10 +2,8 @@
 // Ground truth of synthetic surveys (truth.json, DESIGN.md §4) and the test-only
 // correspondence source that projects known points into the true cameras.
 //
-// truth.json (project CRS, cameras.csv conventions):
-//   {"cameras":[{"name","x","y","z","omega","phi","kappa"}], "points":[{"id","x","y","z"}],
-//    "gsd_m":.., optional "mounting":{"lever_arm_gps_ins","lever_arm_ins_cam","boresight_deg",
-//    "gps_bias"}}
+// truth.json is read through its one schema (core/project/truth_file.h, which the generator
+// writes with); the members the pipeline uses are kept here.
 // Everything is converted into the computation frame (ENU) on load.
 
 #include <Eigen/Core>

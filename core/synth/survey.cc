@@ -15,6 +15,7 @@
 #include "core/dem/raster.h"
 #include "core/geo/geodesy.h"
 #include "core/project/project.h"
+#include "core/project/truth_file.h"
 #include "core/synth/noise.h"
 #include "core/synth/survey_io.h"
 #include "core/util/atomic_file.h"
@@ -83,10 +84,6 @@ void ExtendByFootprint(const Intrinsics& k, const Pose& pose, double z_plane, do
       box->ymin = std::min(box->ymin, p.y());
       box->ymax = std::max(box->ymax, p.y());
     }
-}
-
-nlohmann::ordered_json Vec(const Eigen::Vector3d& v) {
-  return nlohmann::ordered_json::array({v.x(), v.y(), v.z()});
 }
 
 }  // namespace
@@ -587,7 +584,7 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
   const bool sweeps = o.flight.sweep_frames > 0;
   std::string sweep_group;
   RollPitchHeading attitude_error;
-  nlohmann::ordered_json truth_cameras = nlohmann::ordered_json::array();
+  truth_file::TruthFile truth;  // truth.json
   for (const Exposure& e : plan.exposures) {
     const bool same_sweep = sweeps && !first && e.group == sweep_group;
     sweep_group = e.group;
@@ -645,29 +642,14 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
     const OmegaPhiKappa opk =
         OpkFromCameraRotation(e.pose.R_cam_from_world, georef.R_enu_from_grid(c_map));
     const RollPitchHeading rph_true = RollPitchHeadingFrom(m.R_ned_from_body);
-    nlohmann::ordered_json cam;
-    cam["name"] = e.name;
-    cam["x"] = c_map.x();
-    cam["y"] = c_map.y();
-    cam["z"] = c_map.z();
-    cam["omega"] = opk.omega_deg;
-    cam["phi"] = opk.phi_deg;
-    cam["kappa"] = opk.kappa_deg;
-    cam["time"] = e.time;
-    cam["group"] = e.group;
-    cam["strip"] = e.strip;
-    cam["flight"] = strip_flight[e.strip];
-    cam["sweep_deg"] = e.sweep_deg;
-    cam["antenna"] = Vec(georef.EnuToMap(antenna_true));
-    cam["roll"] = rph_true.roll_deg;
-    cam["pitch"] = rph_true.pitch_deg;
-    cam["heading"] = rph_true.heading_deg;
-    truth_cameras.push_back(cam);
+    truth.cameras.push_back({e.name, c_map, opk.omega_deg, opk.phi_deg, opk.kappa_deg, e.time,
+                             e.group, e.strip, strip_flight[e.strip], e.sweep_deg,
+                             georef.EnuToMap(antenna_true), rph_true.roll_deg, rph_true.pitch_deg,
+                             rph_true.heading_deg});
   }
 
   // Control points: surveyed coordinates and manual image measurements.
   Rng cp_rng(o.seed, 0xc11c);
-  nlohmann::ordered_json truth_points = nlohmann::ordered_json::array();
   std::vector<double> click_sigma(plan.exposures.size());
   for (auto& s : click_sigma) s = cp_rng.Uniform(o.click_sigma_min_px, o.click_sigma_max_px);
   const double margin_px = 0.5 * o.target_size_m / report.gsd_m + 2.0;
@@ -679,7 +661,7 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
     const Eigen::Vector3d err = NormalVector3(
         cp_rng, Eigen::Vector3d(o.survey_sigma_h_m, o.survey_sigma_h_m, o.survey_sigma_v_m));
     cp.xyz = georef.EnuToMap(s.true_enu + err);
-    nlohmann::ordered_json true_obs = nlohmann::ordered_json::array();
+    std::vector<truth_file::Observation> true_obs;
     for (size_t i = 0; i < plan.exposures.size(); ++i) {
       const Exposure& e = plan.exposures[i];
       const auto px = ProjectPoint(k, e.pose, s.true_enu);
@@ -696,7 +678,7 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
       ob.px = *px + click_sigma[i] * Eigen::Vector2d(cp_rng.Normal(), ny);
       ob.sigma_px = click_sigma[i];
       cp.observations.push_back(ob);
-      true_obs.push_back({{"image", e.name}, {"x", px->x()}, {"y", px->y()}});
+      true_obs.push_back({e.name, *px});
       ++report.observations;
     }
     // A check point seen in fewer than two images cannot be intersected, a GCP in none is
@@ -709,12 +691,7 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
     }
     project.control_points.push_back(cp);
     const Eigen::Vector3d t_map = georef.EnuToMap(s.true_enu);
-    truth_points.push_back({{"id", s.id},
-                            {"type", s.gcp ? "gcp" : "cp"},
-                            {"x", t_map.x()},
-                            {"y", t_map.y()},
-                            {"z", t_map.z()},
-                            {"observations", true_obs}});
+    truth.points.push_back({s.id, s.gcp ? "gcp" : "cp", t_map, std::move(true_obs)});
   }
 
   // ---- DEMs ---------------------------------------------------------------------------------
@@ -755,49 +732,34 @@ SurveyReport GenerateSurvey(const SurveyOptions& o, const std::filesystem::path&
   project.truth = "truth.json";
 
   // ---- Files --------------------------------------------------------------------------------
-  nlohmann::ordered_json truth;
-  truth["format"] = "aerotri-truth";
-  truth["version"] = 1;
-  truth["preset"] = o.preset;
-  truth["seed"] = o.seed;
-  truth["scale"] = o.scale;
-  truth["crs"] = crs;
-  truth["gsd_m"] = report.gsd_m;
-  truth["flying_height_m"] = plan.flying_height_m;
-  truth["cameras"] = truth_cameras;
-  truth["points"] = truth_points;
-  truth["mounting"] = {{"lever_arm_gps_ins", Vec(o.mounting.lever_arm_gps_ins)},
-                       {"lever_arm_ins_cam", Vec(o.mounting.lever_arm_ins_cam)},
-                       {"boresight_deg", Vec(o.mounting.boresight_deg)}};
-  truth["gps_bias_m"] = Vec(gps_truth.bias);
-  truth["gps_drift_mps"] = Vec(gps_truth.drift);
-  truth["gps_t0"] = gps_truth.t0;
-  {
-    nlohmann::ordered_json fl = nlohmann::ordered_json::array();
-    for (int f = 0; f < flights; ++f) {
-      nlohmann::ordered_json members = nlohmann::ordered_json::array();
-      for (int s = 0; s < strips; ++s)
-        if (strip_flight[s] == f) members.push_back(s);
-      fl.push_back({{"flight", f}, {"strips", members}, {"bias_m", Vec(flight_bias[f])}});
-    }
-    truth["gps_flights"] = fl;
-    nlohmann::ordered_json st = nlohmann::ordered_json::array();
+  truth.format = "aerotri-truth";
+  truth.version = 1;
+  truth.preset = o.preset;
+  truth.seed = o.seed;
+  truth.scale = o.scale;
+  truth.crs = crs;
+  truth.gsd_m = report.gsd_m;
+  truth.flying_height_m = plan.flying_height_m;
+  truth.mounting = truth_file::Mounting{o.mounting.lever_arm_gps_ins, o.mounting.lever_arm_ins_cam,
+                                        o.mounting.boresight_deg, std::nullopt};
+  truth.gps_bias_m = gps_truth.bias;
+  truth.gps_drift_mps = gps_truth.drift;
+  truth.gps_t0 = gps_truth.t0;
+  for (int f = 0; f < flights; ++f) {
+    truth_file::Flight fl{f, {}, flight_bias[f]};
     for (int s = 0; s < strips; ++s)
-      st.push_back({{"strip", s},
-                    {"group", strip_group[s]},
-                    {"flight", strip_flight[s]},
-                    {"t0", strip_gps[s].t0},
-                    {"drift_mps", Vec(strip_gps[s].drift)}});
-    truth["gps_strips"] = st;
+      if (strip_flight[s] == f) fl.strips.push_back(s);
+    truth.gps_flights.push_back(fl);
   }
-  truth["gps_error_frame"] = "enu";
-  truth["nav_grade"] = ToString(o.nav.grade);
-  truth["dem"] = {
-      {"path", "truth/dtm.tif"}, {"vertical", "ellipsoidal"}, {"surface", "bare earth"}};
-  if (scene) truth["dsm"] = {{"path", "truth/dsm.tif"}, {"vertical", "ellipsoidal"}};
-  truth["sensor"] = {{"id", sensor.id}, {"f_px", k.f}, {"cx", k.cx}, {"cy", k.cy}, {"k1", k.k1},
-                     {"k2", k.k2},      {"k3", k.k3},  {"p1", k.p1}, {"p2", k.p2}};
-  WriteFileAtomically(out_dir / "truth.json", truth.dump(1) + "\n");
+  for (int s = 0; s < strips; ++s)
+    truth.gps_strips.push_back(
+        {s, strip_group[s], strip_flight[s], strip_gps[s].t0, strip_gps[s].drift});
+  truth.gps_error_frame = "enu";
+  truth.nav_grade = ToString(o.nav.grade);
+  truth.dem = truth_file::Raster{"truth/dtm.tif", "ellipsoidal", "bare earth"};
+  if (scene) truth.dsm = truth_file::Raster{"truth/dsm.tif", "ellipsoidal", std::nullopt};
+  truth.sensor = truth_file::Sensor{sensor.id, k.f, k.cx, k.cy, k.k1, k.k2, k.k3, k.p1, k.p2};
+  truth_file::WriteTruthFile(truth, out_dir / "truth.json");
   project.file = out_dir / "project.json";
   SaveProject(project, out_dir / "project.json");
   report.seconds_total = Since(t_start);
