@@ -70,6 +70,108 @@ bool NoDisplay() {
          qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
 }
 
+// The command-line options (constructed after the QApplication: their help is translated).
+struct CommandLine {
+  QCommandLineOption project{QStringLiteral("project"),
+                             QApplication::translate("main", "Project file to open."),
+                             QStringLiteral("file")};
+  QCommandLineOption view{
+      QStringLiteral("view"),
+      QApplication::translate("main",
+                              "View to show: image, scene, points, adjacency, pair, adjustment."),
+      QStringLiteral("name")};
+  QCommandLineOption shot{
+      QStringLiteral("screenshot"),
+      QApplication::translate("main", "Render the view into this PNG and exit."),
+      QStringLiteral("file")};
+  QCommandLineOption image{QStringLiteral("image"),
+                           QApplication::translate("main", "Image to show in the image view."),
+                           QStringLiteral("name")};
+  QCommandLineOption point{
+      QStringLiteral("point"),
+      QApplication::translate("main", "Control point to select and centre on."),
+      QStringLiteral("id")};
+  QCommandLineOption lang{
+      QStringLiteral("lang"),
+      QApplication::translate("main",
+                              "User interface language (e.g. de, en); default: system locale."),
+      QStringLiteral("code")};
+  QCommandLineOption size{
+      QStringLiteral("size"),
+      QApplication::translate("main", "Window size for screenshots, WIDTHxHEIGHT."),
+      QStringLiteral("size"), QStringLiteral("1600x1000")};
+  QCommandLineParser parser;
+
+  void Process(const QApplication& app) {
+    parser.setApplicationDescription(
+        QApplication::translate("main", "Aerial triangulation workstation"));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addOptions({project, view, shot, image, point, lang, size});
+    parser.addPositionalArgument(QStringLiteral("project"),
+                                 QApplication::translate("main", "Project file to open."),
+                                 QStringLiteral("[project]"));
+    parser.process(app);
+  }
+  // --project, else the first positional argument.
+  QString Project() const {
+    QString p = parser.value(project);
+    if (p.isEmpty() && !parser.positionalArguments().isEmpty())
+      p = parser.positionalArguments().front();
+    return p;
+  }
+};
+
+// Language: --lang, else the system locale. English is the source language (no file).
+void InstallTranslators(const QLocale& locale, QTranslator& qt_translator,
+                        QTranslator& translator) {
+  QLocale::setDefault(locale);
+  if (qt_translator.load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
+                         QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+    QApplication::installTranslator(&qt_translator);
+  if (translator.load(locale, QStringLiteral("aerotri"), QStringLiteral("_"),
+                      QStringLiteral(":/i18n")))
+    QApplication::installTranslator(&translator);
+}
+
+// --screenshot: render the view through the automation and exit with its code.
+int RunScreenshot(QApplication& app, aerotri::gui::MainWindow* window, const CommandLine& cl,
+                  const QString& project) {
+  if (project.isEmpty()) {
+    std::fprintf(stderr, "aerotri: --screenshot needs --project\n");
+    return 1;
+  }
+  QSize size;
+  if (!ParseWindowSize(cl.parser.value(cl.size), &size)) return 1;
+  window->resize(size);
+  window->show();
+  aerotri::gui::AutomationOptions o;
+  o.project = project;
+  o.view = cl.parser.value(cl.view);
+  o.screenshot = cl.parser.value(cl.shot);
+  o.image = cl.parser.value(cl.image);
+  o.point = cl.parser.value(cl.point);
+  aerotri::gui::StartAutomation(window, o);
+  return app.exec();
+}
+
+// The interactive workstation, with the project, view, point and image of the command line.
+int RunInteractive(QApplication& app, aerotri::gui::MainWindow* window, const CommandLine& cl,
+                   const QString& project) {
+  window->show();
+  if (!project.isEmpty() && window->OpenProject(project)) {
+    if (cl.parser.isSet(cl.view)) window->ShowView(cl.parser.value(cl.view));
+    if (cl.parser.isSet(cl.point)) {
+      // Same navigation as a double-click on the point in the problems dock.
+      window->Navigate({"control point", cl.parser.value(cl.point).toStdString()});
+      window->ShowView(QStringLiteral("image"));
+    }
+    if (cl.parser.isSet(cl.image))
+      window->Navigate({"image", cl.parser.value(cl.image).toStdString()});
+  }
+  return app.exec();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -88,56 +190,12 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName(QStringLiteral("Aerotri"));
   QApplication::setApplicationVersion(QStringLiteral(AEROTRI_VERSION));
 
-  QCommandLineParser parser;
-  parser.setApplicationDescription(
-      QApplication::translate("main", "Aerial triangulation workstation"));
-  parser.addHelpOption();
-  parser.addVersionOption();
-  const QCommandLineOption project_opt(QStringLiteral("project"),
-                                       QApplication::translate("main", "Project file to open."),
-                                       QStringLiteral("file"));
-  const QCommandLineOption view_opt(
-      QStringLiteral("view"),
-      QApplication::translate("main",
-                              "View to show: image, scene, points, adjacency, pair, adjustment."),
-      QStringLiteral("name"));
-  const QCommandLineOption shot_opt(
-      QStringLiteral("screenshot"),
-      QApplication::translate("main", "Render the view into this PNG and exit."),
-      QStringLiteral("file"));
-  const QCommandLineOption image_opt(
-      QStringLiteral("image"), QApplication::translate("main", "Image to show in the image view."),
-      QStringLiteral("name"));
-  const QCommandLineOption point_opt(
-      QStringLiteral("point"),
-      QApplication::translate("main", "Control point to select and centre on."),
-      QStringLiteral("id"));
-  const QCommandLineOption lang_opt(
-      QStringLiteral("lang"),
-      QApplication::translate("main",
-                              "User interface language (e.g. de, en); default: system locale."),
-      QStringLiteral("code"));
-  const QCommandLineOption size_opt(
-      QStringLiteral("size"),
-      QApplication::translate("main", "Window size for screenshots, WIDTHxHEIGHT."),
-      QStringLiteral("size"), QStringLiteral("1600x1000"));
-  parser.addOptions({project_opt, view_opt, shot_opt, image_opt, point_opt, lang_opt, size_opt});
-  parser.addPositionalArgument(QStringLiteral("project"),
-                               QApplication::translate("main", "Project file to open."),
-                               QStringLiteral("[project]"));
-  parser.process(app);
-
-  // Language: --lang, else the system locale. English is the source language (no file).
-  const QLocale locale =
-      parser.isSet(lang_opt) ? QLocale(parser.value(lang_opt)) : QLocale::system();
-  QLocale::setDefault(locale);
+  CommandLine cl;
+  cl.Process(app);
   QTranslator qt_translator, translator;
-  if (qt_translator.load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
-                         QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-    QApplication::installTranslator(&qt_translator);
-  if (translator.load(locale, QStringLiteral("aerotri"), QStringLiteral("_"),
-                      QStringLiteral(":/i18n")))
-    QApplication::installTranslator(&translator);
+  InstallTranslators(
+      cl.parser.isSet(cl.lang) ? QLocale(cl.parser.value(cl.lang)) : QLocale::system(),
+      qt_translator, translator);
 
   // Destroyed before the QApplication, and then the workers are waited for (see the end).
   auto window = std::make_unique<aerotri::gui::MainWindow>();
@@ -150,42 +208,9 @@ int main(int argc, char** argv) {
                               Q_ARG(QString, QString::fromStdString(message)));
   });
 
-  QString project = parser.value(project_opt);
-  if (project.isEmpty() && !parser.positionalArguments().isEmpty())
-    project = parser.positionalArguments().front();
-
-  int code;
-  if (parser.isSet(shot_opt)) {
-    if (project.isEmpty()) {
-      std::fprintf(stderr, "aerotri: --screenshot needs --project\n");
-      return 1;
-    }
-    QSize size;
-    if (!ParseWindowSize(parser.value(size_opt), &size)) return 1;
-    window->resize(size);
-    window->show();
-    aerotri::gui::AutomationOptions o;
-    o.project = project;
-    o.view = parser.value(view_opt);
-    o.screenshot = parser.value(shot_opt);
-    o.image = parser.value(image_opt);
-    o.point = parser.value(point_opt);
-    aerotri::gui::StartAutomation(window.get(), o);
-    code = app.exec();
-  } else {
-    window->show();
-    if (!project.isEmpty() && window->OpenProject(project)) {
-      if (parser.isSet(view_opt)) window->ShowView(parser.value(view_opt));
-      if (parser.isSet(point_opt)) {
-        // Same navigation as a double-click on the point in the problems dock.
-        window->Navigate({"control point", parser.value(point_opt).toStdString()});
-        window->ShowView(QStringLiteral("image"));
-      }
-      if (parser.isSet(image_opt))
-        window->Navigate({"image", parser.value(image_opt).toStdString()});
-    }
-    code = app.exec();
-  }
+  const QString project = cl.Project();
+  const int code = cl.parser.isSet(cl.shot) ? RunScreenshot(app, window.get(), cl, project)
+                                            : RunInteractive(app, window.get(), cl, project);
   aerotri::SetLogSink(nullptr);
   // The window's job runners cancel their jobs and wait for none (app/gui/job_runner.h); the
   // jobs still running (an uncancellable LoadRun, a pyramid build about to notice the cancel)

@@ -57,30 +57,16 @@ double GroundPlaneZ(const Project& project, const geo::Georeference& georef) {
   return georef.MapToEnu({centre_map.x(), centre_map.y(), ground_h}).z();
 }
 
-}  // namespace
+struct PosedImage {
+  size_t image;  // project index
+  CoverageCamera cam;
+};
 
-std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageCameraFn& camera) {
-  std::vector<Problem> out;
-  if (!project.dem) return out;
-  std::unique_ptr<geo::Georeference> georef;  // not movable (PROJ handle)
-  try {
-    georef = std::make_unique<geo::Georeference>(project.crs, ProjectOrigin(project));
-  } catch (const InputError&) {
-    return out;  // the CRS problem is reported by ValidateProject
-  }
-  const auto vertical = project.dem->vertical == DemRef::Vertical::kEgm96
-                            ? dem::VerticalDatum::kEgm96
-                            : dem::VerticalDatum::kEllipsoidal;
-  const std::string dem_path = project.Resolve(project.dem->path).string();
-
-  // The posed images first: without a stated ground height or control points, the plane is the
-  // DEM's terrain under the cameras (as the run's scene finds it), not the ENU origin's height,
-  // which would put an oblique footprint twice as far out.
-  struct Posed {
-    size_t image;
-    CoverageCamera cam;
-  };
-  std::vector<Posed> posed;
+// The images with a pose and intrinsics to cut footprints with (`camera`, else the measured
+// GPS/INS pose and the sensor's intrinsics).
+std::vector<PosedImage> PosedImages(const Project& project, const geo::Georeference& georef,
+                                    const CoverageCameraFn& camera) {
+  std::vector<PosedImage> posed;
   for (size_t i = 0; i < project.images.size(); ++i) {
     const Image& im = project.images[i];
     CoverageCamera cam;
@@ -91,7 +77,7 @@ std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageC
       if (!sensor || !sensor->intrinsics.Check().empty()) continue;
       cam.intrinsics = &sensor->intrinsics;
       try {
-        cam.pose = MeasuredPose(project, im, *georef);
+        cam.pose = MeasuredPose(project, im, georef);
       } catch (const InputError&) {
         continue;  // reported by the GPS checks
       }
@@ -99,30 +85,46 @@ std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageC
     if (!cam.pose || !cam.intrinsics) continue;
     posed.push_back({i, cam});
   }
-  double plane_z = GroundPlaneZ(project, *georef);
+  return posed;
+}
+
+// The plane the footprints are cut with (checks.h): without a stated ground height or control
+// points, the DEM's terrain under the cameras (as the run's scene finds it), not the ENU
+// origin's height, which would put an oblique footprint twice as far out.
+double FootprintPlaneZ(const Project& project, const geo::Georeference& georef,
+                       const std::string& dem_path, dem::VerticalDatum vertical,
+                       const std::vector<PosedImage>& posed) {
+  double plane_z = GroundPlaneZ(project, georef);
   if (!project.ground_plane_height && !posed.empty() &&
       std::none_of(project.control_points.begin(), project.control_points.end(),
                    [](const ControlPoint& cp) { return cp.xyz.allFinite(); })) {
     std::vector<Eigen::Vector3d> centres;
-    for (const Posed& p : posed) centres.push_back(p.cam.pose->C);
+    for (const PosedImage& p : posed) centres.push_back(p.cam.pose->C);
     try {
       if (const auto z =
-              TerrainUnderCameras(dem_path, vertical, georef->frame(), centres, Progress::Null()))
+              TerrainUnderCameras(dem_path, vertical, georef.frame(), centres, Progress::Null()))
         plane_z = *z;
     } catch (const InputError&) {
-      // Not under the block: the coverage check below names the images.
+      // Not under the block: the coverage check names the images.
     }
   }
-  // The run's horizon cut (pipeline::SceneOptions).
-  const double horizon = SceneOptions{}.horizon_range_factor;
+  return plane_z;
+}
 
-  // Per image: its four corners and centre (named in the "not covered" error), then a 9 x 9
-  // lattice over the image (the fraction of the footprint outside the DEM).
-  constexpr int kLattice = 9;
+// The ground points of the footprints: per image its four corners and centre (named in the
+// "not covered" error), then a 9 x 9 lattice over the image (the fraction outside the DEM).
+struct FootprintSamples {
   std::vector<Eigen::Vector3d> points;
   std::vector<size_t> image_of_point;
   std::vector<bool> is_corner;
-  for (const Posed& posed_image : posed) {
+};
+
+FootprintSamples SampleFootprints(const std::vector<PosedImage>& posed, double plane_z) {
+  // The run's horizon cut (pipeline::SceneOptions).
+  const double horizon = SceneOptions{}.horizon_range_factor;
+  constexpr int kLattice = 9;
+  FootprintSamples out;
+  for (const PosedImage& posed_image : posed) {
     const size_t i = posed_image.image;
     const CoverageCamera& cam = posed_image.cam;
     const Intrinsics& k = *cam.intrinsics;
@@ -141,39 +143,38 @@ std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageC
     for (const auto& [p, corner] : px)
       // Oblique corners above the horizon or very far away are not part of the footprint.
       if (auto g = dem::BackProjectToPlane(k, *cam.pose, p, plane_z, horizon * height)) {
-        points.push_back(*g);
-        image_of_point.push_back(i);
-        is_corner.push_back(corner);
+        out.points.push_back(*g);
+        out.image_of_point.push_back(i);
+        out.is_corner.push_back(corner);
       }
   }
-  if (points.empty()) return out;
-  dem::DemCoverage cov;
-  try {
-    cov = dem::CheckDemCoverage(dem_path, georef->frame(), points, vertical);
-  } catch (const std::exception& e) {
-    out.push_back(
-        MakeProblem(Problem::Severity::kError, "dem", project.dem->path, kUnreadable, {e.what()}));
-    return out;
-  }
-  // An image whose footprint does not touch the DEM is an error; one partly outside it is a
-  // warning with the fraction (LoadDem continues the terrain there as a plane).
-  std::map<size_t, int> samples, samples_outside, corners_outside, in_void;
-  for (size_t k = 0; k < points.size(); ++k) ++samples[image_of_point[k]];
-  std::vector<bool> outside(points.size(), false);
+  return out;
+}
+
+// An image whose footprint does not touch the DEM is an error; one partly outside it is a
+// warning with the fraction (LoadDem continues the terrain there as a plane); one touching voids
+// is a warning with their number.
+std::vector<Problem> CoverageProblems(const Project& project, const FootprintSamples& samples,
+                                      const dem::DemCoverage& cov) {
+  std::vector<Problem> out;
+  const size_t n_points = samples.points.size();
+  std::map<size_t, int> per_image, samples_outside, corners_outside, in_void;
+  for (size_t k = 0; k < n_points; ++k) ++per_image[samples.image_of_point[k]];
+  std::vector<bool> outside(n_points, false);
   for (size_t k : cov.outside) outside[k] = true;
-  for (size_t k = 0; k < points.size(); ++k) {
+  for (size_t k = 0; k < n_points; ++k) {
     if (!outside[k]) continue;
-    ++samples_outside[image_of_point[k]];
-    if (is_corner[k]) ++corners_outside[image_of_point[k]];
+    ++samples_outside[samples.image_of_point[k]];
+    if (samples.is_corner[k]) ++corners_outside[samples.image_of_point[k]];
   }
-  for (size_t k : cov.in_void) ++in_void[image_of_point[k]];
+  for (size_t k : cov.in_void) ++in_void[samples.image_of_point[k]];
   for (const auto& [i, n] : samples_outside) {
-    if (n == samples[i]) {
+    if (n == per_image[i]) {
       out.push_back(MakeProblem(Problem::Severity::kError, "image", project.images[i].name,
                                 kOutside, {project.dem->path, std::to_string(corners_outside[i])}));
     } else {
       char pct[32];
-      std::snprintf(pct, sizeof pct, "%.0f %%", 100.0 * n / samples[i]);
+      std::snprintf(pct, sizeof pct, "%.0f %%", 100.0 * n / per_image[i]);
       out.push_back(MakeProblem(Problem::Severity::kWarning, "image", project.images[i].name,
                                 kPartlyOutside, {project.dem->path, pct}));
     }
@@ -182,6 +183,34 @@ std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageC
     out.push_back(MakeProblem(Problem::Severity::kWarning, "image", project.images[i].name, kVoids,
                               {project.dem->path, std::to_string(n)}));
   return out;
+}
+
+}  // namespace
+
+std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageCameraFn& camera) {
+  if (!project.dem) return {};
+  std::unique_ptr<geo::Georeference> georef;  // not movable (PROJ handle)
+  try {
+    georef = std::make_unique<geo::Georeference>(project.crs, ProjectOrigin(project));
+  } catch (const InputError&) {
+    return {};  // the CRS problem is reported by ValidateProject
+  }
+  const auto vertical = project.dem->vertical == DemRef::Vertical::kEgm96
+                            ? dem::VerticalDatum::kEgm96
+                            : dem::VerticalDatum::kEllipsoidal;
+  const std::string dem_path = project.Resolve(project.dem->path).string();
+  const std::vector<PosedImage> posed = PosedImages(project, *georef, camera);
+  const double plane_z = FootprintPlaneZ(project, *georef, dem_path, vertical, posed);
+  const FootprintSamples samples = SampleFootprints(posed, plane_z);
+  if (samples.points.empty()) return {};
+  dem::DemCoverage cov;
+  try {
+    cov = dem::CheckDemCoverage(dem_path, georef->frame(), samples.points, vertical);
+  } catch (const std::exception& e) {
+    return {
+        MakeProblem(Problem::Severity::kError, "dem", project.dem->path, kUnreadable, {e.what()})};
+  }
+  return CoverageProblems(project, samples, cov);
 }
 
 const std::vector<std::string_view>& CheckTexts() {

@@ -198,6 +198,117 @@ std::optional<double> TerrainUnderCameras(const std::string& dem_path, dem::Vert
   return Median(nadir);
 }
 
+namespace {
+
+// The mean height of the DEM's real samples (not the plane continuation); fallback without any.
+double MeanCoveredHeight(const dem::DemGrid& grid, double fallback) {
+  double sum = 0;
+  size_t n = 0;
+  for (int r = 0; r < grid.rows(); ++r)
+    for (int c = 0; c < grid.cols(); ++c)
+      if (grid.Covered(c, r)) {
+        sum += grid.z(c, r);
+        ++n;
+      }
+  return n == 0 ? fallback : sum / double(n);
+}
+
+// Steps 1 and 2 of the DEM load (scene.h): a coarse look for the lowest terrain the cameras can
+// see, then the grid over every frustum cut with it. Sets s.dem_path, s.region, s.dem_report and
+// s.grid; sets plane (and s.plane_source) from the DEM when it is not yet known.
+void LoadSceneDem(const Project& project, const geo::Georeference& georef,
+                  const std::vector<SceneCamera>& cams, const SceneOptions& options,
+                  Progress& progress, std::optional<double>& plane, ProjectScene& s) {
+  s.dem_path = project.Resolve(project.dem->path).string();
+  const dem::VerticalDatum vertical = VerticalOf(*project.dem);
+  // 1. Coarse: the terrain under the block, for the lowest height the cameras can see.
+  std::vector<Eigen::Vector3d> centres;
+  for (const auto& c : cams) centres.push_back(c.pose.C);
+  auto sub_block = progress.Sub(0.0, 0.05, "DEM (block): ");
+  const double z0 = plane.value_or(
+      TerrainUnderCameras(s.dem_path, vertical, georef.frame(), centres, *sub_block).value_or(0));
+  dem::EnuBox first;
+  for (const auto& c : cams) first.extend(FootprintBox(c, z0, options));
+  auto sub_feet = progress.Sub(0.05, 0.1, "DEM (footprints): ");
+  const double z_low =
+      std::min(z0, CoarseLook(s.dem_path, vertical, georef.frame(), first, *sub_feet).min_z());
+  // 2. The region: every frustum cut with the lowest terrain it can meet.
+  for (const auto& c : cams) s.region.extend(FootprintBox(c, z_low, options));
+  dem::DemLoadOptions lo;
+  lo.margin_m = options.margin_m;
+  lo.spacing_m = options.spacing_m;
+  auto sub_dem = progress.Sub(0.1, 0.5, "DEM: ");
+  auto grid = std::make_shared<dem::DemGrid>(
+      dem::LoadDem(s.dem_path, vertical, georef.frame(), s.region, lo, *sub_dem, &s.dem_report));
+  if (!plane) {
+    plane = MeanCoveredHeight(*grid, z0);
+    s.plane_source = "the mean height of the DEM under the block";
+  }
+  s.grid = grid;
+  LogInfo("scene: DEM " + s.dem_path + " over " + Fmt("%.0f", s.region.sizes().x()) + " x " +
+          Fmt("%.0f", s.region.sizes().y()) + " m, " + std::to_string(grid->cols()) + " x " +
+          std::to_string(grid->rows()) + " nodes at " + Fmt("%.2f", grid->spacing()) + " m, " +
+          Fmt("%.1f", 100.0 * grid->uncovered_nodes() / double(grid->values().size())) +
+          "% plane continuation");
+}
+
+// The full TIN of s.grid and the one for view selection (simplified per options.selection_tin,
+// or the same object). Sets s.surface and s.selection_surface.
+void BuildSceneTins(const SceneOptions& options, Progress& progress, ProjectScene& s) {
+  const dem::DemGrid& grid = *s.grid;
+  auto sub_tin = progress.Sub(0.5, 0.85, "TIN: ");
+  auto surface = std::make_shared<const dem::DemSurface>(
+      dem::DemSurface::FromGrid(grid, dem::TinOptions{}, *sub_tin));
+  s.surface = surface;
+  const dem::TinOptions& st = options.selection_tin;
+  if ((st.max_faces > 0 && surface->num_faces() > st.max_faces) || st.max_error_m > 0) {
+    // Edge-collapse simplification of a million faces takes minutes; a grid of every k-th
+    // node first brings it near the target, and the collapse does the rest.
+    int k = 1;
+    while (st.max_faces > 0 &&
+           2.0 * std::ceil(grid.cols() / double(k)) * std::ceil(grid.rows() / double(k)) >
+               2.0 * double(st.max_faces))
+      ++k;
+    const dem::DemGrid coarse = k > 1 ? Decimate(grid, k) : grid;
+    auto sub_sel = progress.Sub(0.85, 0.95, "TIN (view selection): ");
+    s.selection_surface =
+        std::make_shared<const dem::DemSurface>(dem::DemSurface::FromGrid(coarse, st, *sub_sel));
+  } else {
+    s.selection_surface = surface;
+  }
+}
+
+// Step 3: how much of each footprint the DEM covers (the rest is the plane continuation), a
+// 12 x 9 lattice of rays per image. Sets s.outside_fraction and warns per options.
+void MeasureFootprintCoverage(const Project& project, const std::vector<SceneCamera>& cams,
+                              const SceneOptions& options, Progress& progress, ProjectScene& s) {
+  auto sub = progress.Sub(0.95, 1.0, "coverage: ");
+  ProgressCounter counter(*sub, cams.size(), "footprints");
+  for (const auto& c : cams) {
+    progress.ThrowIfCancelled();
+    int total = 0, outside = 0;
+    for (int gy = 0; gy < 9; ++gy)
+      for (int gx = 0; gx < 12; ++gx) {
+        const Eigen::Vector2d px((gx + 0.5) * c.k.width / 12.0, (gy + 0.5) * c.k.height / 9.0);
+        const Eigen::Vector3d d = c.pose.R_cam_from_world.transpose() * c.k.Unproject(px);
+        ++total;
+        const auto hit = s.surface->IntersectRay(c.pose.C, d);
+        if (!hit || !s.grid->CoveredAt(hit->point.x(), hit->point.y())) ++outside;
+      }
+    const double f = double(outside) / total;
+    s.outside_fraction[c.image] = f;
+    if (f > options.warn_outside_fraction) {
+      s.warnings.push_back("image '" + project.images[c.image].name + "': " + Fmt("%.0f", 100 * f) +
+                           "% of its footprint lies outside the DEM; the scene continues "
+                           "there as a plane fitted to the DEM's edge");
+      LogWarning("scene: " + s.warnings.back());
+    }
+    counter.Tick();
+  }
+}
+
+}  // namespace
+
 ProjectScene BuildProjectScene(const Project& project, const geo::Georeference& georef,
                                selection::SceneKind kind, const SceneOptions& options,
                                Progress& progress, std::optional<double> estimated_plane_z) {
@@ -226,67 +337,8 @@ ProjectScene BuildProjectScene(const Project& project, const geo::Georeference& 
                      "--scene plane otherwise");
   // A plane scene of a project with a DEM takes its height from the DEM when none is given.
   if (project.dem && (want_dem || (!plane && !estimated_plane_z))) {
-    s.dem_path = project.Resolve(project.dem->path).string();
-    const dem::VerticalDatum vertical = VerticalOf(*project.dem);
-    // 1. Coarse: the terrain under the block, for the lowest height the cameras can see.
-    std::vector<Eigen::Vector3d> centres;
-    for (const auto& c : cams) centres.push_back(c.pose.C);
-    auto sub_block = progress.Sub(0.0, 0.05, "DEM (block): ");
-    const double z0 = plane.value_or(
-        TerrainUnderCameras(s.dem_path, vertical, georef.frame(), centres, *sub_block).value_or(0));
-    dem::EnuBox first;
-    for (const auto& c : cams) first.extend(FootprintBox(c, z0, options));
-    auto sub_feet = progress.Sub(0.05, 0.1, "DEM (footprints): ");
-    const double z_low =
-        std::min(z0, CoarseLook(s.dem_path, vertical, georef.frame(), first, *sub_feet).min_z());
-    // 2. The region: every frustum cut with the lowest terrain it can meet.
-    for (const auto& c : cams) s.region.extend(FootprintBox(c, z_low, options));
-    dem::DemLoadOptions lo;
-    lo.margin_m = options.margin_m;
-    lo.spacing_m = options.spacing_m;
-    auto sub_dem = progress.Sub(0.1, 0.5, "DEM: ");
-    auto grid = std::make_shared<dem::DemGrid>(
-        dem::LoadDem(s.dem_path, vertical, georef.frame(), s.region, lo, *sub_dem, &s.dem_report));
-    if (!plane) {
-      double sum = 0;
-      size_t n = 0;
-      for (int r = 0; r < grid->rows(); ++r)
-        for (int c = 0; c < grid->cols(); ++c)
-          if (grid->Covered(c, r)) {
-            sum += grid->z(c, r);
-            ++n;
-          }
-      plane = n == 0 ? z0 : sum / double(n);
-      s.plane_source = "the mean height of the DEM under the block";
-    }
-    s.grid = grid;
-    LogInfo("scene: DEM " + s.dem_path + " over " + Fmt("%.0f", s.region.sizes().x()) + " x " +
-            Fmt("%.0f", s.region.sizes().y()) + " m, " + std::to_string(grid->cols()) + " x " +
-            std::to_string(grid->rows()) + " nodes at " + Fmt("%.2f", grid->spacing()) + " m, " +
-            Fmt("%.1f", 100.0 * grid->uncovered_nodes() / double(grid->values().size())) +
-            "% plane continuation");
-    if (want_dem) {
-      auto sub_tin = progress.Sub(0.5, 0.85, "TIN: ");
-      auto surface = std::make_shared<const dem::DemSurface>(
-          dem::DemSurface::FromGrid(*grid, dem::TinOptions{}, *sub_tin));
-      s.surface = surface;
-      const dem::TinOptions& st = options.selection_tin;
-      if ((st.max_faces > 0 && surface->num_faces() > st.max_faces) || st.max_error_m > 0) {
-        // Edge-collapse simplification of a million faces takes minutes; a grid of every k-th
-        // node first brings it near the target, and the collapse does the rest.
-        int k = 1;
-        while (st.max_faces > 0 &&
-               2.0 * std::ceil(grid->cols() / double(k)) * std::ceil(grid->rows() / double(k)) >
-                   2.0 * double(st.max_faces))
-          ++k;
-        const dem::DemGrid coarse = k > 1 ? Decimate(*grid, k) : *grid;
-        auto sub_sel = progress.Sub(0.85, 0.95, "TIN (view selection): ");
-        s.selection_surface = std::make_shared<const dem::DemSurface>(
-            dem::DemSurface::FromGrid(coarse, st, *sub_sel));
-      } else {
-        s.selection_surface = surface;
-      }
-    }
+    LoadSceneDem(project, georef, cams, options, progress, plane, s);
+    if (want_dem) BuildSceneTins(options, progress, s);
   }
   if (!plane && estimated_plane_z) {
     plane = *estimated_plane_z;
@@ -299,34 +351,7 @@ ProjectScene BuildProjectScene(const Project& project, const geo::Georeference& 
                      "project.json, or add a DEM (--dem FILE --dem-vertical egm96|ellipsoidal)");
   s.plane_z = *plane;
   if (!want_dem) s.grid.reset();
-
-  // 3. How much of each footprint the DEM covers (the rest is the plane continuation).
-  if (s.surface) {
-    auto sub = progress.Sub(0.95, 1.0, "coverage: ");
-    ProgressCounter counter(*sub, cams.size(), "footprints");
-    for (const auto& c : cams) {
-      progress.ThrowIfCancelled();
-      int total = 0, outside = 0;
-      for (int gy = 0; gy < 9; ++gy)
-        for (int gx = 0; gx < 12; ++gx) {
-          const Eigen::Vector2d px((gx + 0.5) * c.k.width / 12.0, (gy + 0.5) * c.k.height / 9.0);
-          const Eigen::Vector3d d = c.pose.R_cam_from_world.transpose() * c.k.Unproject(px);
-          ++total;
-          const auto hit = s.surface->IntersectRay(c.pose.C, d);
-          if (!hit || !s.grid->CoveredAt(hit->point.x(), hit->point.y())) ++outside;
-        }
-      const double f = double(outside) / total;
-      s.outside_fraction[c.image] = f;
-      if (f > options.warn_outside_fraction) {
-        s.warnings.push_back("image '" + project.images[c.image].name +
-                             "': " + Fmt("%.0f", 100 * f) +
-                             "% of its footprint lies outside the DEM; the scene continues "
-                             "there as a plane fitted to the DEM's edge");
-        LogWarning("scene: " + s.warnings.back());
-      }
-      counter.Tick();
-    }
-  }
+  if (s.surface) MeasureFootprintCoverage(project, cams, options, progress, s);
   progress.Report(1.0, "scene ready");
   return s;
 }
