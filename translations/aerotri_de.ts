@@ -2796,9 +2796,16 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <translation>Rest %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/run_panel.cc" line="669"/>
-        <source>Cancelled. The workspace is as it was before the cancelled stage.</source>
-        <translation>Abgebrochen. Der Arbeitsbereich ist wie vor dem abgebrochenen Schritt.</translation>
+        <source>Cancelled; %1.</source>
+        <translation>Abgebrochen; %1.</translation>
+    </message>
+    <message>
+        <source>the workspace is unchanged</source>
+        <translation>der Arbeitsbereich ist unverändert</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>Bericht</translation>
     </message>
     <message>
         <location filename="../app/gui/run_panel.cc" line="671"/>

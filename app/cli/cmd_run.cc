@@ -1,9 +1,11 @@
-// aerotri-cli run PROJECT [--out DIR] [--settings FILE] [flags of the settings schema]:
+// aerotri-cli run PROJECT [--out DIR] [--settings FILE] [--until STAGE] [flags of the schema]:
 // chains the stages (core/pipeline/run.h) with the project's settings
 // (core/pipeline/settings.h: project.json "settings" sections run, block, triangulation,
 // adjustment), then a settings file and the flags on top; writes report.json, report.html and
 // cameras.csv into the output folder (default: <project dir>/run) and stores the run in the
-// project's workspace (run_store.h).
+// project's workspace (run_store.h). --until STAGE stops after that stage of the stage table
+// (core/pipeline/stage_table.h; e.g. "matching": features, view selection and matching into the
+// workspace, no report and no stored run), the same subset the GUI runs with its adjustment off.
 
 #include <cstdio>
 #include <filesystem>
@@ -30,14 +32,34 @@ namespace aerotri::cli {
 namespace {
 
 // The flags that set settings come from the schema (settings.h RunSchema; docs/settings.md).
-const std::string kUsage = "run PROJECT [--out DIR] [--settings FILE.json] [--label TEXT]" +
-                           pipeline::RunFlagsUsage() +
-                           "\n\nflags (each sets one settings key, after the project's "
-                           "settings and the settings file):\n" +
-                           pipeline::RunFlagsHelp();
+const std::string kUsage =
+    "run PROJECT [--out DIR] [--settings FILE.json] [--label TEXT] "
+    "[--until STAGE]" +
+    pipeline::RunFlagsUsage() +
+    "\n\nflags (each sets one settings key, after the project's "
+    "settings and the settings file):\n" +
+    pipeline::RunFlagsHelp() + "\n--until STAGE  stop after this stage (" +
+    pipeline::StageNameList() + "); before the report nothing is stored as a run";
+
+// A run stopped after `last`: what its stages did (nothing is stored as a run).
+int PrintPartialRun(const pipeline::RunReport& r, pipeline::Stage last) {
+  std::printf("run until %s: %d images", pipeline::StageInfoOf(last).name, r.images);
+  if (r.pairs) std::printf(", %zu pairs selected", *r.pairs);
+  if (!r.matching_method.empty())
+    std::printf(", %zu verified correspondences (%s)", r.correspondences_verified,
+                r.matching_method.c_str());
+  std::printf("; timings:");
+  for (const auto& [name, t] : {std::pair{"features", r.timings.features},
+                                {"view selection", r.timings.view_selection},
+                                {"matching", r.timings.matching}})
+    if (t) std::printf(" %s %.1f s", name, *t);
+  std::printf("\n");
+  std::printf("no run stored (it stops before the report)\n");
+  return 0;
+}
 
 int RunRun(const Argv& argv, Progress& progress) {
-  std::set<std::string> value_flags = {"out", "settings", "label"};
+  std::set<std::string> value_flags = {"out", "settings", "label", "until"};
   for (const std::string& f : pipeline::RunValueFlags()) value_flags.insert(f);
   const std::vector<std::string> switches = pipeline::RunSwitches();
   Args args("run", argv, value_flags, {switches.begin(), switches.end()});
@@ -61,6 +83,10 @@ int RunRun(const Argv& argv, Progress& progress) {
   for (const std::string& f : switches)
     if (args.Has(f)) given.insert(f);
   pipeline::ApplyRunFlags(values, given, &o);
+  pipeline::Stage last = pipeline::Stage::kReport;
+  if (const auto until = args.Get("until"); until && !pipeline::ParseStage(*until, &last))
+    throw InputError(Location{"", 0, "--until '" + *until + "'"},
+                     "unknown stage (" + pipeline::StageNameList() + ")");
   if (const auto p = o.Check(); !p.empty()) throw InputError("aerotri-cli run: " + p.front());
   // The gate: what `check` reports as an error stops the run before any stage (exit 1).
   for (const Problem& w : pipeline::GateBeforeRun(project, o, &progress))
@@ -70,7 +96,8 @@ int RunRun(const Argv& argv, Progress& progress) {
   // One writer per workspace for the whole run ("workspace in use by PID n" otherwise).
   const WorkspaceLock lock(Workspace::PathForProject(project.file));
   Workspace workspace(Workspace::PathForProject(project.file));
-  const pipeline::RunResult r = pipeline::RunPipeline(project, workspace, o, progress);
+  const pipeline::RunResult r = pipeline::RunPipeline(project, workspace, o, progress, last);
+  if (last != pipeline::Stage::kReport) return PrintPartialRun(r.report, last);
   if (const auto failed = pipeline::FailedRunReason(r.report)) throw InputError(*failed);
   pipeline::WriteReport(r.report, r.state, out);
   const int64_t run_id = pipeline::SaveRun(workspace, project, o, r, args.GetOr("label", ""));

@@ -11,18 +11,22 @@ namespace aerotri::gui {
 
 double JobProgress::latestFraction() const {
   std::lock_guard lock(mutex_);
-  return fraction_;
+  return latest_.fraction;
 }
 
 std::string JobProgress::latestMessage() const {
   std::lock_guard lock(mutex_);
-  return message_;
+  return latest_.message;
 }
 
-void JobProgress::OnReport(double root_fraction, const std::string& message) {
+ProgressUpdate JobProgress::latest() const {
   std::lock_guard lock(mutex_);
-  fraction_ = root_fraction;
-  message_ = message;
+  return latest_;
+}
+
+void JobProgress::OnReport(const ProgressUpdate& update) {
+  std::lock_guard lock(mutex_);
+  latest_ = update;
 }
 
 JobRunner::JobRunner(QObject* parent) : QObject(parent), mailbox_(std::make_shared<Mailbox>()) {
@@ -120,7 +124,8 @@ void JobRunner::CancelAll() {
 std::optional<JobStatus> JobRunner::Status(const std::string& kind) const {
   const auto it = jobs_.find(kind);
   if (it == jobs_.end()) return std::nullopt;
-  return JobStatus{it->second.progress->latestFraction(), it->second.progress->latestMessage()};
+  const ProgressUpdate u = it->second.progress->latest();
+  return JobStatus{u.fraction, u.message, u.stage, u.stage_fraction};
 }
 
 }  // namespace aerotri::gui

@@ -52,6 +52,7 @@ class JobProgress : public Progress {
  public:
   double latestFraction() const;
   std::string latestMessage() const;
+  ProgressUpdate latest() const;
   // Cancelled and its result unwanted (JobRunner::Cancel): a job not started yet never starts.
   void Drop() {
     dropped_.store(true);
@@ -60,12 +61,11 @@ class JobProgress : public Progress {
   bool dropped() const { return dropped_.load(); }
 
  protected:
-  void OnReport(double root_fraction, const std::string& message) override;
+  void OnReport(const ProgressUpdate& update) override;
 
  private:
   mutable std::mutex mutex_;
-  double fraction_ = 0;
-  std::string message_;
+  ProgressUpdate latest_;
   std::atomic<bool> dropped_{false};
 };
 
@@ -73,6 +73,8 @@ class JobProgress : public Progress {
 struct JobStatus {
   double fraction = 0;  // root fraction in [0, 1]
   std::string message;  // latest progress message
+  int stage = -1;       // the reporting stage's tag (ProgressUpdate::stage), -1: none
+  double stage_fraction = 0;
 };
 
 class JobRunner : public QObject {

@@ -1,6 +1,7 @@
 #include "app/gui/run_panel.h"
 
 #include <QCheckBox>
+#include <QCoreApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -19,15 +20,14 @@
 #include <QTimer>
 #include <QTreeWidget>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 #include <algorithm>
 #include <cmath>
 #include <set>
 
 #include "app/gui/document.h"
+#include "app/gui/job_runner.h"
 #include "app/gui/problem_text.h"
 #include "core/pipeline/checks.h"
-#include "core/pipeline/matching_stage.h"
 #include "core/pipeline/run.h"
 #include "core/pipeline/run_store.h"
 #include "core/pipeline/settings.h"
@@ -66,49 +66,26 @@ QString Q(const std::string& s) {
   return QString::fromStdString(s);
 }
 
-// The stage ranges of the root progress, as RunPipeline (core/pipeline/run.cc) and run_matching
-// (matching_stage.cc) split it: the scene 0..0.05 (first: selection, matching and the
-// adjustment share it), matching 0.05..0.65 of which features 0..0.4, prepare + view selection
-// 0.4..0.5, matching 0.5..1; triangulation 0.65..0.7, adjustment 0.7..0.98, the report up to 1.
-// A matching-only run (no adjustment) maps the scene and run_matching's own [0, 1] onto the
-// same ranges (see the worker), so the bars mean the same in both.
-struct StageRange {
-  const char* name;
-  double begin, end;
-};
-constexpr StageRange kStageRanges[] = {
-    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Scene"), 0.0, 0.05},
-    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Features"), 0.05, 0.29},
-    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "View selection"), 0.29, 0.35},
-    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Matching"), 0.35, 0.65},
-    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Triangulation"), 0.65, 0.70},
-    {QT_TRANSLATE_NOOP("aerotri::gui::RunPanel", "Adjustment"), 0.70, 1.0},
-};
-
-// A Progress whose latest report the GUI polls.
-class PolledProgress : public Progress {
- public:
-  PolledProgress(std::shared_ptr<void> owner, std::mutex* mutex, double* fraction,
-                 std::string* message)
-      : owner_(std::move(owner)), mutex_(mutex), fraction_(fraction), message_(message) {}
-
- protected:
-  void OnReport(double root_fraction, const std::string& message) override {
-    std::lock_guard<std::mutex> lock(*mutex_);
-    *fraction_ = root_fraction;
-    *message_ = message;
+// The stage table's names, translated (a stage added to the table without a title here is a
+// -Wswitch error).
+QString StageTitle(pipeline::Stage stage) {
+  switch (stage) {
+    case pipeline::Stage::kFeatures:
+      return RunPanel::tr("Features");
+    case pipeline::Stage::kScene:
+      return RunPanel::tr("Scene");
+    case pipeline::Stage::kViewSelection:
+      return RunPanel::tr("View selection");
+    case pipeline::Stage::kMatching:
+      return RunPanel::tr("Matching");
+    case pipeline::Stage::kTriangulation:
+      return RunPanel::tr("Triangulation");
+    case pipeline::Stage::kAdjustment:
+      return RunPanel::tr("Adjustment");
+    case pipeline::Stage::kReport:
+      return RunPanel::tr("Report");
   }
-
- private:
-  std::shared_ptr<void> owner_;  // keeps the shared state alive
-  std::mutex* mutex_;
-  double* fraction_;
-  std::string* message_;
-};
-
-// Maps [0, 1] of a child onto [begin, end] of the parent (the matching-only run).
-std::unique_ptr<Progress> SubOf(Progress& p, double begin, double end) {
-  return p.Sub(begin, end, "");
+  return {};
 }
 
 QString FormatEta(double seconds) {
@@ -270,7 +247,7 @@ QLineEdit* RunPanel::BindText(const std::string& key) {
 }
 
 RunPanel::RunPanel(Document* doc, QWidget* parent)
-    : QWidget(parent), doc_(doc), shared_(std::make_shared<Shared>()) {
+    : QWidget(parent), doc_(doc), jobs_(new JobRunner(this)) {
   BuildForm();
   poll_ = new QTimer(this);
   poll_->setInterval(100);
@@ -280,13 +257,9 @@ RunPanel::RunPanel(Document* doc, QWidget* parent)
   OnProjectChanged();
 }
 
-RunPanel::~RunPanel() {
-  // A running worker must not outlive the panel's progress: cancel and wait.
-  if (watcher_ && watcher_->isRunning()) {
-    progress_->RequestCancel();
-    watcher_->waitForFinished();
-  }
-}
+// The job runner (a child) cancels a running run and waits for none: the run's work owns its
+// inputs, and the workspace lock it holds goes with it (job_runner.h).
+RunPanel::~RunPanel() = default;
 
 QWidget* RunPanel::BuildWhatGroup(QWidget* parent) {
   auto* what = new QGroupBox(tr("What to run"), parent);
@@ -501,11 +474,10 @@ void RunPanel::BuildRunControls(QWidget* body, QVBoxLayout* v) {
   connect(cancel_button_, &QPushButton::clicked, this, &RunPanel::CancelRun);
   auto* pg = new QGridLayout;
   int r = 0;
-  for (const StageRange& s : kStageRanges) {
+  for (const pipeline::StageInfo& s : pipeline::StageTable()) {
     RunStage st;
-    st.name = tr(s.name);
-    st.begin = s.begin;
-    st.end = s.end;
+    st.id = s.id;
+    st.name = StageTitle(s.id);
     st.bar = new QProgressBar(body);
     st.bar->setRange(0, 1000);
     st.bar->setValue(0);
@@ -632,7 +604,7 @@ void RunPanel::OnProjectChanged() {
 }
 
 bool RunPanel::IsRunning() const {
-  return watcher_ && watcher_->isRunning();
+  return jobs_->IsRunning("run");
 }
 
 void RunPanel::UpdateButtons() {
@@ -640,6 +612,42 @@ void RunPanel::UpdateButtons() {
   run_button_->setEnabled(!running && error_label_->isHidden());
   cancel_button_->setEnabled(running);
 }
+
+namespace {
+// The run's work, on a worker thread: exactly the CLI's pipeline (RunPipeline) over the stages
+// up to `last`, then the run stored as `run` stores it. Owns its inputs (job_runner.h).
+RunOutcome RunJob(const Project& project, const pipeline::RunOptions& options, pipeline::Stage last,
+                  Progress& progress) {
+  RunOutcome o;
+  try {
+    const std::filesystem::path db = Workspace::PathForProject(project.file);
+    const WorkspaceLock lock(db);  // one writer per workspace ("in use by PID n")
+    Workspace ws(db);
+    const pipeline::RunResult result = pipeline::RunPipeline(project, ws, options, progress, last);
+    const pipeline::RunReport& r = result.report;
+    if (last != pipeline::Stage::kReport) {
+      o.summary = r.matching_method.empty() ? "matching: " : r.matching_method + ": ";
+      o.summary += std::to_string(r.pairs.value_or(0)) + " pairs, " +
+                   std::to_string(r.correspondences_verified) + " verified correspondences";
+    } else {
+      if (const auto failed = pipeline::FailedRunReason(r)) throw InputError(*failed);
+      o.run_id = pipeline::SaveRun(ws, project, options, result);
+      const auto& a = r.adjustment;
+      o.summary = "run " + std::to_string(o.run_id) + ": " + std::to_string(a.points) +
+                  " points, reprojection RMS " + std::to_string(a.reprojection.rms) + " px";
+    }
+    o.ok = true;
+  } catch (const pipeline::RunCancelled& e) {
+    o.cancelled = true;
+    o.kept = e.kept();
+  } catch (const Cancelled&) {
+    o.cancelled = true;
+  } catch (const std::exception& e) {
+    o.error = e.what();
+  }
+  return o;
+}
+}  // namespace
 
 bool RunPanel::StartRun() {
   if (IsRunning()) return false;
@@ -667,67 +675,26 @@ bool RunPanel::StartRun() {
     emit status(blocked);
     return false;
   }
-  const bool adjust = stage_adjustment_->isChecked();
-  const json settings = settings_;
-  {
-    std::lock_guard<std::mutex> lock(shared_->mutex);
-    shared_->fraction = 0;
-    shared_->message.clear();
-  }
-  progress_ = std::make_shared<PolledProgress>(shared_, &shared_->mutex, &shared_->fraction,
-                                               &shared_->message);
+  // Without triangulation and adjustment the run ends after matching (nothing is stored).
+  const pipeline::Stage last =
+      stage_adjustment_->isChecked() ? pipeline::Stage::kReport : pipeline::Stage::kMatching;
+  const pipeline::StagePlan plan = pipeline::PlanStages(options, last);
   for (RunStage& s : stages_) {
+    std::tie(s.begin, s.end) = plan.Range(s.id);
     s.bar->setValue(0);
     s.eta->clear();
     s.started_set = false;
-    s.bar->setEnabled(true);
+    s.bar->setEnabled(plan.Has(s.id));
+    if (plan.Has(s.id)) continue;
+    // Not run: the matching part when the matches are stored, the rest when matching only.
+    s.eta->setText(s.id < pipeline::Stage::kTriangulation ? tr("stored") : tr("off"));
   }
-  if (!options.run_matching)
-    for (int i = 1; i < 4; ++i) {
-      stages_[i].bar->setEnabled(false);
-      stages_[i].eta->setText(tr("stored"));
-    }
-  if (!adjust)
-    for (size_t i = 4; i < stages_.size(); ++i) {
-      stages_[i].bar->setEnabled(false);
-      stages_[i].eta->setText(tr("off"));
-    }
-  const std::filesystem::path db = Workspace::PathForProject(project.file);
-  std::shared_ptr<Progress> progress = progress_;
-  watcher_ = std::make_unique<QFutureWatcher<RunOutcome>>();
-  connect(watcher_.get(), &QFutureWatcherBase::finished, this, &RunPanel::OnFinished);
-  watcher_->setFuture(QtConcurrent::run([project, options, settings, adjust, db, progress] {
-    RunOutcome o;
-    try {
-      const WorkspaceLock lock(db);  // one writer per workspace ("in use by PID n")
-      Workspace ws(db);
-      if (!adjust) {
-        auto p_scene = SubOf(*progress, 0.0, 0.05);
-        const pipeline::ProjectScene scene =
-            pipeline::BuildProjectScene(project, options.scene, *p_scene);
-        pipeline::MatchingStageOptions mo;
-        mo.method = pipeline::ResolveMatcher(options.matcher, scene.kind);
-        auto sub = SubOf(*progress, 0.05, 0.65);
-        const auto m = pipeline::run_matching(project, ws, scene, mo, *sub);
-        o.summary = m.method + ": " + std::to_string(m.pairs) + " pairs, " +
-                    std::to_string(m.correspondences_verified) + " verified correspondences";
-      } else {
-        const pipeline::RunResult result = pipeline::RunPipeline(project, ws, options, *progress);
-        if (const auto failed = pipeline::FailedRunReason(result.report)) throw InputError(*failed);
-        o.run_id = pipeline::SaveRun(ws, project, options, result);
-        const auto& a = result.report.adjustment;
-        o.summary = "run " + std::to_string(o.run_id) + ": " + std::to_string(a.points) +
-                    " points, reprojection RMS " + std::to_string(a.reprojection.rms) + " px";
-      }
-      o.ok = true;
-    } catch (const Cancelled&) {
-      o.cancelled = true;
-    } catch (const std::exception& e) {
-      o.error = e.what();
-    }
-    (void)settings;
-    return o;
-  }));
+  jobs_->Start(
+      "run",
+      [project, options, last](Progress& progress) {
+        return RunJob(project, options, last, progress);
+      },
+      [this](RunOutcome o) { OnFinished(std::move(o)); });
   message_->setText(tr("Running..."));
   poll_->start();
   UpdateButtons();
@@ -736,38 +703,35 @@ bool RunPanel::StartRun() {
 
 void RunPanel::CancelRun() {
   if (!IsRunning()) return;
-  progress_->RequestCancel();
+  // Interrupt, not Cancel: the run's outcome (what the completed stages kept) still arrives.
+  jobs_->Interrupt("run");
   message_->setText(tr("Cancelling..."));
   cancel_button_->setEnabled(false);
 }
 
 double RunPanel::CurrentFraction() const {
-  if (!IsRunning()) return 0;
-  std::lock_guard<std::mutex> lock(shared_->mutex);
-  return shared_->fraction;
+  const auto st = jobs_->Status("run");
+  return st ? st->fraction : 0.0;
 }
 
 QString RunPanel::CurrentStage() const {
-  if (!IsRunning()) return QString();
-  const double f = CurrentFraction();
-  for (const RunStage& s : stages_)
-    if (f < s.end) return s.name;
-  return stages_.back().name;
+  const auto st = jobs_->Status("run");
+  if (!st || st->stage < 0) return QString();
+  return StageTitle(pipeline::Stage(st->stage));
 }
 
 void RunPanel::PollProgress() {
-  double f;
-  std::string msg;
-  {
-    std::lock_guard<std::mutex> lock(shared_->mutex);
-    f = shared_->fraction;
-    msg = shared_->message;
-  }
+  const auto st = jobs_->Status("run");
+  if (!st) return;
+  const double f = st->fraction;
   const auto now = std::chrono::steady_clock::now();
   for (RunStage& s : stages_) {
-    if (!s.bar->isEnabled()) continue;
-    const double local = std::clamp((f - s.begin) / (s.end - s.begin), 0.0, 1.0);
-    if (f > s.begin && !s.started_set) {
+    if (!s.bar->isEnabled() || s.end <= s.begin) continue;
+    // The reporting stage's own fraction; the stages before it in the plan are done.
+    const double local = st->stage == int(s.id)
+                             ? st->stage_fraction
+                             : std::clamp((f - s.begin) / (s.end - s.begin), 0.0, 1.0);
+    if ((f > s.begin || st->stage == int(s.id)) && !s.started_set) {
       s.started = now;
       s.started_set = true;
     }
@@ -779,13 +743,12 @@ void RunPanel::PollProgress() {
       s.eta->setText(tr("ETA %1").arg(FormatEta(elapsed / local * (1 - local))));
     }
   }
-  if (!msg.empty()) message_->setText(Q(msg));
+  if (!st->message.empty()) message_->setText(Q(st->message));
 }
 
-void RunPanel::OnFinished() {
+void RunPanel::OnFinished(RunOutcome outcome) {
   poll_->stop();
-  PollProgress();
-  last_ = watcher_->result();
+  last_ = std::move(outcome);
   if (last_.ok) {
     for (RunStage& s : stages_)
       if (s.bar->isEnabled()) {
@@ -795,10 +758,12 @@ void RunPanel::OnFinished() {
     message_->setText(Q(last_.summary));
     LogInfo(last_.summary);
   } else if (last_.cancelled) {
-    message_->setText(tr("Cancelled. The workspace is as it was before the cancelled stage."));
+    message_->setText(
+        tr("Cancelled; %1.")
+            .arg(last_.kept.empty() ? tr("the workspace is unchanged") : Q(last_.kept)));
     for (RunStage& s : stages_)
       if (s.bar->isEnabled() && s.bar->value() < 1000) s.eta->setText(tr("cancelled"));
-    LogWarning("run cancelled");
+    LogWarning("run cancelled" + (last_.kept.empty() ? std::string() : "; " + last_.kept));
   } else {
     message_->setText(tr("Run failed: %1").arg(Q(last_.error)));
     LogError("run failed: " + last_.error);

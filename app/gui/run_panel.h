@@ -20,7 +20,6 @@
 //
 // GUI-thread only (except the worker lambda).
 
-#include <QFutureWatcher>
 #include <QPointer>
 #include <QWidget>
 #include <chrono>
@@ -28,10 +27,11 @@
 #include <functional>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "core/pipeline/stage_table.h"
 
 class QCheckBox;
 class QComboBox;
@@ -51,20 +51,25 @@ namespace gui {
 
 class Document;
 
-// One stage bar of the panel: the root-fraction range the stage occupies in RunPipeline.
+class JobRunner;
+
+// One stage bar of the panel, one per row of the stage table (core/pipeline/stage_table.h); the
+// range is the stage's share of the running run's progress (StagePlan::Range).
 struct RunStage {
+  pipeline::Stage id = pipeline::Stage::kFeatures;
   QString name;
-  double begin = 0, end = 1;
+  double begin = 0, end = 0;
   QProgressBar* bar = nullptr;
   QLabel* eta = nullptr;
   std::chrono::steady_clock::time_point started;
   bool started_set = false;
 };
 
-// What the worker hands back (GUI thread reads it after the future finished).
+// What the run's job delivers to the GUI thread.
 struct RunOutcome {
   bool ok = false;
   bool cancelled = false;
+  std::string kept;  // cancelled: what the completed stages kept (pipeline::RunCancelled)
   std::string error;
   int64_t run_id = 0;   // stored run (0: not stored, e.g. matching only)
   std::string summary;  // one line for the log / status bar
@@ -133,7 +138,7 @@ class RunPanel : public QWidget {
   void StoreForm();  // widgets -> settings_
   void OnProjectChanged();
   void PollProgress();
-  void OnFinished();
+  void OnFinished(RunOutcome outcome);
   void UpdateButtons();
 
   Document* doc_;
@@ -163,15 +168,7 @@ class RunPanel : public QWidget {
   QTreeWidget* runs_ = nullptr;
   QTimer* poll_ = nullptr;
 
-  // Shared with the worker.
-  struct Shared {
-    std::mutex mutex;
-    double fraction = 0;
-    std::string message;
-  };
-  std::shared_ptr<Shared> shared_;
-  std::shared_ptr<Progress> progress_;
-  std::unique_ptr<QFutureWatcher<RunOutcome>> watcher_;
+  JobRunner* jobs_ = nullptr;  // the run's job ("run"), owned by the panel
   RunOutcome last_;
 };
 

@@ -379,7 +379,7 @@ ExtractionSummary ExtractFeatures(const std::vector<ImageToExtract>& images, Wor
         features += count;
         const size_t n = ++done;
         progress.Report(static_cast<double>(n) / todo.size(),
-                        "features: " + todo[i]->name + " (" + std::to_string(count) + ")");
+                        todo[i]->name + " (" + std::to_string(count) + " keypoints)");
       } catch (...) {
         std::lock_guard lock(error_mutex);
         if (!error) error = std::current_exception();

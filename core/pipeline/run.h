@@ -1,15 +1,11 @@
 #pragma once
-// `aerotri-cli run`: the stages that exist, chained (DESIGN.md §2, §5).
-//
-//   correspondences  matches from the workspace (written by the matching stage), or — test
-//                    only — synthesized from truth.json (RunOptions::correspondences_from_truth)
-//   triangulation    tracks + DLT (run_triangulation)
-//   scene            ground plane or DEM, built once (BuildProjectScene, scene.h) and shared by
-//                    view selection, matching and the adjustment
-//   adjustment       outlier loop, check points, precision, evaluation (run_adjustment)
-//   report           report.json / report.html / cameras.csv (WriteReport)
-// Features, view selection and matching come from their modules (matching_stage.h); with
-// run_matching = false the matches already in the workspace are used.
+// `aerotri-cli run`: the stages of the stage table (stage_table.h: features, scene, view
+// selection, matching, triangulation, adjustment, report), chained by RunPipeline (DESIGN.md
+// §2, §5). The scene (ground plane or DEM, BuildProjectScene, scene.h) is built once and shared
+// by view selection, matching and the adjustment. With run_matching = false the matches already
+// in the workspace are used; test-only correspondences (RunOptions::correspondences_from_truth)
+// are synthesized from truth.json instead. report.json / report.html / cameras.csv are written
+// from the result by WriteReport (report.h).
 
 #include <filesystem>
 #include <optional>
@@ -17,6 +13,7 @@
 #include <vector>
 
 #include "core/pipeline/report.h"
+#include "core/pipeline/stage_table.h"
 #include "core/pipeline/stages.h"
 #include "core/project/project.h"
 #include "core/selection/project_selection.h"
@@ -85,10 +82,12 @@ class RunCancelled : public Cancelled {
   std::string kept_, what_;
 };
 
-// Runs the chain and fills the report (does not write files: see WriteReport). Writes only the
-// caches of features and matching (each in its stage's transaction); everything else of the run
-// is stored by SaveRun. Cancelled: RunCancelled.
+// Runs the stages of PlanStages(options, last) and fills the report (does not write files: see
+// WriteReport). Writes only the caches of features and matching (each in its stage's
+// transaction); everything else of the run is stored by SaveRun. A run that stops before the
+// report stage (last < Stage::kReport, e.g. matching only) is not a run to store: SaveRun needs
+// the adjustment. Cancelled: RunCancelled, its kept() from the stages that completed.
 RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOptions& options,
-                      Progress& progress);
+                      Progress& progress, Stage last = Stage::kReport);
 
 }  // namespace aerotri::pipeline

@@ -30,7 +30,7 @@ AdjustmentSummary run_adjustment(const Project& project, Workspace& workspace,
 
   // Work on a copy: a cancelled adjustment leaves the state as it was.
   adjust::Block block = state.block;
-  auto sub = progress.Sub(0.0, 0.75, "adjustment ");
+  auto sub = progress.Sub(0.0, 0.75, "");
   out.loop = adjust::AdjustWithOutlierRemoval(block, ao, oo, *sub);
   auto vsub = progress.Sub(0.75, 0.85, "variance components ");
   out.variance =
@@ -59,7 +59,7 @@ AdjustmentSummary run_adjustment(const Project& project, Workspace& workspace,
                         {"precision", out.precision.message},
                         {"time_s", out.time_s}};
   state.stage_log.emplace_back("adjustment", rec.dump());
-  progress.Report(1.0, "adjustment done");
+  progress.Report(1.0, "done");
   return out;
 }
 

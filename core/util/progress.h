@@ -18,6 +18,17 @@
 
 namespace aerotri {
 
+// One report as the root progress sees it.
+struct ProgressUpdate {
+  double fraction = 0;  // of the root, in [0, 1]
+  std::string message;  // with the prefixes of every Sub on the way up
+  // The stage the report comes from: the tag of the nearest Sub(..., stage) on the way up (a
+  // pipeline::Stage for runs, core/pipeline/stage_table.h), -1 when none is tagged; and the
+  // fraction of that stage done.
+  int stage = -1;
+  double stage_fraction = 0;
+};
+
 class Progress {
  public:
   virtual ~Progress() = default;
@@ -32,15 +43,16 @@ class Progress {
   double fraction() const { return fraction_.load(); }
 
   // A child that maps its [0, 1] onto [begin, end] of this one, sharing the cancel flag.
-  // The child must not outlive its parent.
-  std::unique_ptr<Progress> Sub(double begin, double end, std::string prefix = {});
+  // The child must not outlive its parent. A stage >= 0 tags the reports from the child and its
+  // descendants (ProgressUpdate::stage).
+  std::unique_ptr<Progress> Sub(double begin, double end, std::string prefix = {}, int stage = -1);
 
   // A progress that reports nowhere and is never cancelled unless asked to be.
   static Progress& Null();
 
  protected:
-  // Called with the fraction of the ROOT progress (after mapping) and the message.
-  virtual void OnReport(double root_fraction, const std::string& message);
+  // Called on the ROOT progress with the report mapped into its range.
+  virtual void OnReport(const ProgressUpdate& update);
 
  private:
   const Progress* cancel_root() const { return parent_ ? parent_->cancel_root() : this; }
@@ -49,6 +61,7 @@ class Progress {
   Progress* parent_ = nullptr;
   double begin_ = 0.0, end_ = 1.0;
   std::string prefix_;
+  int stage_ = -1;
   std::atomic<double> fraction_{0.0};
   std::atomic<bool> cancelled_{false};
 };
@@ -57,24 +70,27 @@ class Progress {
 class CallbackProgress : public Progress {
  public:
   using Callback = std::function<void(double fraction, const std::string& message)>;
-  explicit CallbackProgress(Callback cb) : cb_(std::move(cb)) {}
+  using UpdateCallback = std::function<void(const ProgressUpdate&)>;
+  explicit CallbackProgress(Callback cb);
+  explicit CallbackProgress(UpdateCallback cb) : cb_(std::move(cb)) {}
 
  protected:
-  void OnReport(double root_fraction, const std::string& message) override;
+  void OnReport(const ProgressUpdate& update) override;
 
  private:
   std::mutex mutex_;
-  Callback cb_;
+  UpdateCallback cb_;
 };
 
-// Prints "[ 42%] message" lines to stderr, rate-limited to a few per second, with an ETA.
-// Used by aerotri-cli.
+// Prints "[ 42%] message" lines to stderr, rate-limited to a few per second, with an ETA; a
+// report from a tagged stage adds how much of the stage is done: "[ 42%] matching: pair 3/40
+// (stage 35%, ETA 20 s)". Used by aerotri-cli.
 class ConsoleProgress : public Progress {
  public:
   explicit ConsoleProgress(bool enabled = true);
 
  protected:
-  void OnReport(double root_fraction, const std::string& message) override;
+  void OnReport(const ProgressUpdate& update) override;
 
  private:
   bool enabled_;

@@ -13,18 +13,24 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/pipeline/run.h"
 #include "core/pipeline/run_store.h"
 #include "core/pipeline/settings.h"
+#include "core/pipeline/stage_table.h"
 #include "core/project/project.h"
 #include "core/store/workspace.h"
 #include "core/store/workspace_lock.h"
@@ -102,27 +108,54 @@ Dump Without(Dump d, std::initializer_list<const char*> tables) {
   return d;
 }
 
-// Cancels when a progress message contains `stage` (the stages' progress prefixes).
+// Cancels when the first report of `stage` arrives (ProgressUpdate::stage, the stage table's
+// ids), and records every report's stage and root fraction.
 class CancelAt : public Progress {
  public:
-  explicit CancelAt(std::string stage) : stage_(std::move(stage)) {}
+  explicit CancelAt(pipeline::Stage stage) : stage_(stage) {}
   bool hit() const { return hit_; }
+  std::vector<std::pair<int, double>> seen() const {
+    std::lock_guard lock(mutex_);
+    return seen_;
+  }
 
  protected:
-  void OnReport(double, const std::string& message) override {
-    if (message.find(stage_) != std::string::npos) {
+  void OnReport(const ProgressUpdate& u) override {
+    {
+      std::lock_guard lock(mutex_);  // the stages report from their worker threads
+      seen_.emplace_back(u.stage, u.fraction);
+    }
+    if (u.stage == int(stage_)) {
       hit_ = true;
       RequestCancel();
     }
   }
 
  private:
-  std::string stage_;
+  pipeline::Stage stage_;
   std::atomic<bool> hit_{false};
+  mutable std::mutex mutex_;
+  std::vector<std::pair<int, double>> seen_;
 };
 
+// Every report came from a stage of the plan, in the plan's order, within the stage's range.
+void ExpectStagesInPlanOrder(const CancelAt& progress, const pipeline::StagePlan& plan) {
+  size_t at = 0;  // index into plan.stages of the current stage
+  for (const auto& [stage, fraction] : progress.seen()) {
+    if (stage < 0) continue;  // before the first stage (the block, the truth)
+    const auto it = std::find(plan.stages.begin(), plan.stages.end(), pipeline::Stage(stage));
+    ASSERT_NE(it, plan.stages.end()) << "a report of stage " << stage << " not in the plan";
+    const size_t k = size_t(it - plan.stages.begin());
+    EXPECT_GE(k, at) << "stage " << stage << " reported after a later stage";
+    at = std::max(at, k);
+    const auto [begin, end] = plan.Range(pipeline::Stage(stage));
+    EXPECT_GE(fraction, begin - 1e-12) << pipeline::StageInfoOf(pipeline::Stage(stage)).name;
+    EXPECT_LE(fraction, end + 1e-12) << pipeline::StageInfoOf(pipeline::Stage(stage)).name;
+  }
+}
+
 // Runs the pipeline on the project and expects RunCancelled; returns its kept().
-std::string RunAndCancel(const fs::path& project_file, const std::string& stage, bool matching) {
+std::string RunAndCancel(const fs::path& project_file, pipeline::Stage stage, bool matching) {
   const Project project = LoadProject(project_file);
   pipeline::RunOptions o = pipeline::RunOptionsFromProject(project);
   o.run_matching = matching;
@@ -131,9 +164,10 @@ std::string RunAndCancel(const fs::path& project_file, const std::string& stage,
   try {
     const pipeline::RunResult r = pipeline::RunPipeline(project, ws, o, cancel);
     (void)pipeline::SaveRun(ws, project, o, r);  // what a caller does when the run returns
-    ADD_FAILURE() << "the run was not cancelled at '" << stage << "'";
+    ADD_FAILURE() << "the run was not cancelled at '" << pipeline::StageInfoOf(stage).name << "'";
   } catch (const pipeline::RunCancelled& e) {
-    EXPECT_TRUE(cancel.hit()) << stage;
+    EXPECT_TRUE(cancel.hit()) << pipeline::StageInfoOf(stage).name;
+    ExpectStagesInPlanOrder(cancel, pipeline::PlanStages(o));
     EXPECT_EQ(std::string(e.what()), "cancelled; " + e.kept());
     return e.kept();
   } catch (const Cancelled&) {
@@ -168,13 +202,13 @@ const StageDumps& Stages() {
     { Workspace ws(db); }
     s.fresh = DumpTables(db);
     // 1. In the features stage: its transaction rolls back.
-    s.kept_features_cancel = RunAndCancel(project, "features: ", true);
+    s.kept_features_cancel = RunAndCancel(project, pipeline::Stage::kFeatures, true);
     s.after_features_cancel = DumpTables(db);
     // 2. In matching (after the features committed): the features stay.
-    s.kept_matching_cancel = RunAndCancel(project, "dem: ", true);
+    s.kept_matching_cancel = RunAndCancel(project, pipeline::Stage::kMatching, true);
     s.after_matching_cancel = DumpTables(db);
     // 3. In triangulation (features cached, matching committed its matches and statistics).
-    s.kept_triangulation_cancel = RunAndCancel(project, "triangulation: ", true);
+    s.kept_triangulation_cancel = RunAndCancel(project, pipeline::Stage::kTriangulation, true);
     s.after_triangulation_cancel = DumpTables(db);
     return s;
   }();
@@ -217,7 +251,8 @@ TEST(Cancel, EveryStageLeavesTheTablesAsTheyWereExceptTheCommittedCaches) {
   const fs::path db = Workspace::PathForProject(dir / "project.json");
   const Dump before = DumpTables(db);
   EXPECT_EQ(before, s.after_triangulation_cancel);
-  EXPECT_EQ(RunAndCancel(dir / "project.json", "adjustment", false), "the workspace is unchanged");
+  EXPECT_EQ(RunAndCancel(dir / "project.json", pipeline::Stage::kAdjustment, false),
+            "the workspace is unchanged");
   EXPECT_EQ(DumpTables(db), before);
   fs::remove_all(dir);
 }

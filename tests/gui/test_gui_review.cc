@@ -144,9 +144,12 @@ class GuiReviewTest : public QObject {
     QVERIFY(panel()->runButton()->isEnabled());
     QTest::mouseClick(panel()->runButton(), Qt::LeftButton);
     QVERIFY(panel()->IsRunning());
-    // Matching is [0.35, 0.65) of the run's progress (run_panel.cc).
-    QVERIFY(WaitFor([&] { return !panel()->IsRunning() || panel()->CurrentFraction() > 0.355; },
-                    120000));
+    // The reports carry the stage (core/pipeline/stage_table.h): wait for matching.
+    QVERIFY(WaitFor(
+        [&] {
+          return !panel()->IsRunning() || panel()->CurrentStage() == gui::RunPanel::tr("Matching");
+        },
+        120000));
     QVERIFY2(panel()->IsRunning(), "the run finished before matching could be cancelled");
     QCOMPARE(panel()->CurrentStage(), gui::RunPanel::tr("Matching"));
     QTest::mouseClick(panel()->cancelButton(), Qt::LeftButton);

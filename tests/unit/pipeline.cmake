@@ -16,3 +16,9 @@ if(TARGET aerotri_synth)
 endif()
 # Issue 16: the per-image list and plot scales shared by the Adjustment tab and report.html.
 aerotri_add_gtest(test_evaluation_plots SOURCES test_evaluation_plots.cc LINK aerotri_pipeline LABELS unit)
+# Issue 16: the stage table (stages of a run, their progress ranges, stage-tagged reports).
+aerotri_add_gtest(test_stage_table SOURCES test_stage_table.cc LINK aerotri_pipeline LABELS unit)
+# Issue 16 item 5: typed codecs of stored runs (every field, key-path errors) and truth.json.
+if(TARGET aerotri_synth)
+  aerotri_add_gtest(test_run_codec SOURCES test_run_codec.cc LINK aerotri_pipeline aerotri_synth LABELS unit)
+endif()

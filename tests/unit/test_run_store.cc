@@ -433,8 +433,8 @@ class CancelAt : public Progress {
   explicit CancelAt(std::string stage) : stage_(std::move(stage)) {}
 
  protected:
-  void OnReport(double, const std::string& message) override {
-    if (message.find(stage_) != std::string::npos) RequestCancel();
+  void OnReport(const ProgressUpdate& u) override {
+    if (u.message.find(stage_) != std::string::npos) RequestCancel();
   }
 
  private:
