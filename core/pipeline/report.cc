@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/camera/attitude.h"
+#include "core/project/json_codec.h"
 #include "core/util/atomic_file.h"
 #include "core/util/error.h"
 
@@ -16,10 +17,6 @@ using ojson = nlohmann::ordered_json;
 template <typename T>
 ojson Opt(const std::optional<T>& v) {
   return v ? ojson(*v) : ojson(nullptr);
-}
-
-ojson Vec(const Eigen::Vector3d& v) {
-  return ojson::array({v.x(), v.y(), v.z()});
 }
 
 ojson Finite(double v) {
@@ -37,10 +34,11 @@ ojson Component(const Stats& s) {
 ojson Control(const ControlEvaluation& e) {
   ojson points = ojson::array();
   for (const PointError& p : e.points)
-    points.push_back({{"id", p.id},
-                      {"observations", p.observations},
-                      {"error_m", Vec(p.error)},
-                      {"predicted_sigma_m", p.sigma ? Vec(*p.sigma) : ojson(nullptr)}});
+    points.push_back(
+        {{"id", p.id},
+         {"observations", p.observations},
+         {"error_m", json_codec::ToJson(p.error)},
+         {"predicted_sigma_m", p.sigma ? json_codec::ToJson(*p.sigma) : ojson(nullptr)}});
   return {{"count", e.count},
           {"x", Component(e.x)},
           {"y", Component(e.y)},
@@ -50,9 +48,10 @@ ojson Control(const ControlEvaluation& e) {
             {"median", e.norm.median},
             {"max", e.norm.max},
             {"rms", e.norm.rms}}},
-          {"predicted_sigma_m", e.predicted_sigma ? Vec(*e.predicted_sigma) : ojson(nullptr)},
+          {"predicted_sigma_m",
+           e.predicted_sigma ? json_codec::ToJson(*e.predicted_sigma) : ojson(nullptr)},
           {"mean_predicted_sigma_m",
-           e.mean_predicted_sigma ? Vec(*e.mean_predicted_sigma) : ojson(nullptr)},
+           e.mean_predicted_sigma ? json_codec::ToJson(*e.mean_predicted_sigma) : ojson(nullptr)},
           {"points", points}};
 }
 
@@ -117,9 +116,9 @@ nlohmann::ordered_json ReportToJson(const RunReport& r) {
                    {"mean_observations_per_point", r.triangulation.mean_observations_per_point}};
   ojson bias = ojson::array();
   if (r.gps_bias_m.size() == 1)
-    bias = Vec(r.gps_bias_m[0]);
+    bias = json_codec::ToJson(r.gps_bias_m[0]);
   else
-    for (const auto& b : r.gps_bias_m) bias.push_back(Vec(b));
+    for (const auto& b : r.gps_bias_m) bias.push_back(json_codec::ToJson(b));
   j["adjustment"] = {{"iterations", a.loop.final.iterations},
                      {"points", a.points},
                      {"observations", a.observations},
@@ -137,8 +136,8 @@ nlohmann::ordered_json ReportToJson(const RunReport& r) {
                      {"check_points", Control(a.check_points)},
                      {"gcps", Control(a.gcps)},
                      {"gps_bias_m", bias},
-                     {"lever_arm_m", Vec(r.lever_arm_m)},
-                     {"boresight_deg", Vec(r.boresight_deg)}};
+                     {"lever_arm_m", json_codec::ToJson(r.lever_arm_m)},
+                     {"boresight_deg", json_codec::ToJson(r.boresight_deg)}};
   if (r.ground_truth)
     j["ground_truth"] = {{"camera_position_rmse_m", r.ground_truth->camera_position_rmse_m},
                          {"camera_rotation_rmse_deg", r.ground_truth->camera_rotation_rmse_deg},

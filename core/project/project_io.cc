@@ -13,6 +13,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/project/json_codec.h"
 #include "core/project/json_text.h"
 #include "core/project/project.h"
 #include "core/util/atomic_file.h"
@@ -368,9 +369,6 @@ ordered_json Num(double v) {
   // JSON has no NaN; null is what the reader turns back into NaN.
   return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr);
 }
-ordered_json Vec(const Eigen::Vector3d& v) {
-  return ordered_json::array({Num(v[0]), Num(v[1]), Num(v[2])});
-}
 
 // A stored path rewritten relative to `dir` (the folder the file is being written to).
 std::string RebasePath(const Project& project, const std::string& stored, const fs::path& dir) {
@@ -479,12 +477,13 @@ ordered_json ProjectToJson(const Project& p, const fs::path& dir) {
   }
   root["sensors"] = std::move(sensors);
 
-  ordered_json mounting = {{"lever_arm_gps_ins", Vec(p.mounting.lever_arm_gps_ins)},
-                           {"lever_arm_ins_cam", Vec(p.mounting.lever_arm_ins_cam)},
-                           {"boresight_deg", Vec(p.mounting.boresight_deg)}};
+  ordered_json mounting = {{"lever_arm_gps_ins", json_codec::ToJson(p.mounting.lever_arm_gps_ins)},
+                           {"lever_arm_ins_cam", json_codec::ToJson(p.mounting.lever_arm_ins_cam)},
+                           {"boresight_deg", json_codec::ToJson(p.mounting.boresight_deg)}};
   if (p.mounting.R_cam_from_ins_nominal != Mounting::DefaultNominal()) {
     ordered_json rows = ordered_json::array();
-    for (int r = 0; r < 3; ++r) rows.push_back(Vec(p.mounting.R_cam_from_ins_nominal.row(r)));
+    for (int r = 0; r < 3; ++r)
+      rows.push_back(json_codec::ToJson(Eigen::Vector3d(p.mounting.R_cam_from_ins_nominal.row(r))));
     mounting["R_cam_from_ins_nominal"] = std::move(rows);
   }
   root["mounting"] = std::move(mounting);
@@ -500,7 +499,7 @@ ordered_json ProjectToJson(const Project& p, const fs::path& dir) {
       ji["gps"] = {{"x", Num(im.gps->xyz.x())},
                    {"y", Num(im.gps->xyz.y())},
                    {"z", Num(im.gps->xyz.z())},
-                   {"sigma", Vec(im.gps->sigma)}};
+                   {"sigma", json_codec::ToJson(im.gps->sigma)}};
     else
       ji["gps"] = nullptr;
     if (im.attitude && (im.attitude->rph || im.attitude->opk)) {
@@ -509,7 +508,7 @@ ordered_json ProjectToJson(const Project& p, const fs::path& dir) {
         ji["attitude"] = {{"roll", Num(a[0])}, {"pitch", Num(a[1])}, {"heading", Num(a[2])}};
       else
         ji["attitude"] = {{"omega", Num(a[0])}, {"phi", Num(a[1])}, {"kappa", Num(a[2])}};
-      ji["attitude"]["sigma_deg"] = Vec(im.attitude->sigma_deg);
+      ji["attitude"]["sigma_deg"] = json_codec::ToJson(im.attitude->sigma_deg);
       if (!im.attitude->source.empty()) ji["attitude"]["source"] = im.attitude->source;
     } else {
       ji["attitude"] = nullptr;
@@ -531,7 +530,7 @@ ordered_json ProjectToJson(const Project& p, const fs::path& dir) {
                    {"x", Num(cp.xyz.x())},
                    {"y", Num(cp.xyz.y())},
                    {"z", Num(cp.xyz.z())},
-                   {"sigma", Vec(cp.sigma)},
+                   {"sigma", json_codec::ToJson(cp.sigma)},
                    {"observations", std::move(obs)}});
   }
   root["control_points"] = std::move(cps);

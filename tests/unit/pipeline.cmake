@@ -22,3 +22,7 @@ aerotri_add_gtest(test_stage_table SOURCES test_stage_table.cc LINK aerotri_pipe
 if(TARGET aerotri_synth)
   aerotri_add_gtest(test_run_codec SOURCES test_run_codec.cc LINK aerotri_pipeline aerotri_synth LABELS unit)
 endif()
+# Issue 16 item 5: typed codecs of stored runs (every field, key-path errors) and truth.json.
+if(TARGET aerotri_synth)
+  aerotri_add_gtest(test_run_codec SOURCES test_run_codec.cc LINK aerotri_pipeline aerotri_synth LABELS unit)
+endif()
