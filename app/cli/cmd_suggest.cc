@@ -1,7 +1,7 @@
 // aerotri-cli suggest PROJECT POINT [--run ID] [--all]
 // Where a control point should appear in every image (core/pipeline/suggestions.h): the point
-// located from its observations (intersection, or one ray cut at the surveyed height, or the
-// surveyed coordinates), projected with the measured GPS/INS poses, or with the adjusted poses
+// located from its observations (intersection, or one ray cut with the DEM, or with the plane
+// at the surveyed height without a DEM or where the ray misses it, or the surveyed coordinates), projected with the measured GPS/INS poses, or with the adjusted poses
 // of the stored run ID. One line per image, best ranked first: image, predicted pixel x y,
 // sigma_px (semi-major axis of the 1-sigma prediction ellipse, cameras taken as exact; "nan"
 // when unknown), inside (1/0), observed (1/0). Images where the prediction falls outside are
@@ -56,8 +56,9 @@ int RunSuggest(const Argv& argv, Progress&) {
   const pipeline::PointSuggestions s =
       pipeline::SuggestControlPoint(project, run.get(), args.positional()[1]);
   const Eigen::Vector3d& X = s.position.enu;
-  std::printf("# point %s: %s, ENU %.3f %.3f %.3f; poses: %s\n", args.positional()[1].c_str(),
-              SourceName(s.position.source), X.x(), X.y(), X.z(),
+  const std::string note = s.position.note.empty() ? "" : " (" + s.position.note + ")";
+  std::printf("# point %s: %s%s, ENU %.3f %.3f %.3f; poses: %s\n", args.positional()[1].c_str(),
+              SourceName(s.position.source), note.c_str(), X.x(), X.y(), X.z(),
               run ? ("run " + std::to_string(run->info.id)).c_str() : "measured");
   std::printf("%-24s %10s %10s %9s %6s %8s\n", "image", "x", "y", "sigma_px", "inside", "observed");
   for (const sfm::Suggestion& g : s.images)

@@ -1,6 +1,11 @@
 #include "core/pipeline/suggestions.h"
 
+#include <cmath>
+
+#include "core/pipeline/run.h"
 #include "core/pipeline/run_store.h"
+#include "core/pipeline/scene.h"
+#include "core/pipeline/settings.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
 
@@ -71,9 +76,34 @@ std::optional<Eigen::Vector3d> SurveyedEnu(const geo::Georeference& georef,
   }
 }
 
+sfm::CutSurface DemCutSurface(std::shared_ptr<const dem::DemSurface> surface, double sigma_z) {
+  sfm::CutSurface s;
+  s.intersect = [surface = std::move(surface)](
+                    const Eigen::Vector3d& C,
+                    const Eigen::Vector3d& d) -> std::optional<sfm::SurfaceHit> {
+    const std::optional<dem::RayHit> hit = surface->IntersectRay(C, d);
+    if (!hit) return std::nullopt;
+    return sfm::SurfaceHit{hit->point, surface->FaceNormal(hit->face)};
+  };
+  s.sigma_z = sigma_z;
+  s.name = "the DEM";
+  return s;
+}
+
+double DemSigmaZ(const Project& project) {
+  adjust::AdjustOptions a;
+  try {
+    a = RunOptionsFromProject(project).adjustment.adjust;
+  } catch (const InputError&) {
+    // The settings problem is reported by `check` and `run`; the defaults serve here.
+  }
+  return std::hypot(a.scene_sigma_m, a.scene_cell_sigma_m);
+}
+
 sfm::PointInput SuggestionInput(const ControlPoint& point,
                                 const std::vector<sfm::SuggestionCamera>& cameras,
-                                const std::optional<Eigen::Vector3d>& surveyed_enu) {
+                                const std::optional<Eigen::Vector3d>& surveyed_enu,
+                                const sfm::CutSurface* dem) {
   sfm::PointInput in;
   for (const Observation& o : point.observations)
     for (size_t c = 0; c < cameras.size(); ++c)
@@ -83,8 +113,16 @@ sfm::PointInput SuggestionInput(const ControlPoint& point,
       }
   in.surveyed = surveyed_enu;
   in.surveyed_sigma = point.sigma;
-  // One ray cut at the surveyed height removes most of the pose error along the image.
-  if (surveyed_enu) in.surface = sfm::CutSurface::Plane(surveyed_enu->z(), point.sigma.z());
+  // One ray cut with the terrain removes most of the pose error along the image.
+  const bool with_dem = dem && !dem->empty();
+  if (with_dem) in.surface = *dem;
+  if (surveyed_enu) {
+    sfm::CutSurface plane =
+        sfm::CutSurface::Plane(surveyed_enu->z(), point.sigma.z(),
+                               with_dem ? "the plane at the surveyed height"
+                                        : "the plane at the surveyed height (no DEM)");
+    (with_dem ? in.fallback : in.surface) = std::move(plane);
+  }
   return in;
 }
 
@@ -95,9 +133,18 @@ PointSuggestions SuggestControlPoint(const Project& project, const StoredRun* ru
     throw InputError(project.file.string() + ": control_points: no point '" + point_id + "'");
   const geo::Georeference georef = MakeGeoreference(project);
   const std::vector<sfm::SuggestionCamera> cameras = SuggestionCameras(project, georef, run);
-  const sfm::PointInput in = SuggestionInput(*cp, cameras, SurveyedEnu(georef, *cp));
+  const std::optional<Eigen::Vector3d> surveyed = SurveyedEnu(georef, *cp);
+  sfm::PointInput in = SuggestionInput(*cp, cameras, surveyed);
   PointSuggestions out;
   out.position = sfm::LocatePoint(cameras, in);
+  if (out.position.source == sfm::PointSource::kSingleRay && project.dem) {
+    // One ray: cut it with the scene's DEM, which the run's stages see as the terrain.
+    const ProjectScene scene =
+        BuildProjectScene(project, selection::SceneKind::kDem, Progress::Null());
+    const sfm::CutSurface dem = DemCutSurface(scene.surface, DemSigmaZ(project));
+    in = SuggestionInput(*cp, cameras, surveyed, &dem);
+    out.position = sfm::LocatePoint(cameras, in);
+  }
   out.images = sfm::SuggestInImages(cameras, out.position, in.observations);
   return out;
 }

@@ -1,3 +1,3 @@
 aerotri_core_module(sfm
   SOURCES tracks.cc triangulation.cc point_suggestion.cc
-  DEPENDS aerotri_camera aerotri_util Eigen3::Eigen)
+  DEPENDS aerotri_camera aerotri_util Ceres::ceres Eigen3::Eigen)

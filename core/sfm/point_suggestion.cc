@@ -1,52 +1,98 @@
 #include "core/sfm/point_suggestion.h"
 
+#include <ceres/jet.h>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace aerotri::sfm {
 
-CutSurface CutSurface::Plane(double z, double sigma_z) {
+CutSurface CutSurface::Plane(double z, double sigma_z, std::string name) {
   CutSurface s;
-  s.height = [z](double, double) -> std::optional<double> { return z; };
+  s.intersect = [z](const Eigen::Vector3d& C,
+                    const Eigen::Vector3d& d) -> std::optional<SurfaceHit> {
+    if (std::abs(d.z()) <= 1e-9) return std::nullopt;
+    const double t = (z - C.z()) / d.z();
+    if (!(t > 0)) return std::nullopt;
+    return SurfaceHit{C + t * d, Eigen::Vector3d::UnitZ()};
+  };
   s.sigma_z = sigma_z;
+  s.name = std::move(name);
   return s;
 }
 
-std::optional<Eigen::Vector3d> CutRay(const Eigen::Vector3d& C, const Eigen::Vector3d& d,
-                                      const CutSurface& surface, double dz) {
-  if (!surface.height || std::abs(d.z()) <= 1e-9) return std::nullopt;
-  // Start under the camera centre, then follow the height under the current cut: a plane
-  // converges in the first step, a DEM in a few when the ray is steeper than the terrain.
-  std::optional<double> h = surface.height(C.x(), C.y());
+namespace {
+
+// A height field's cut: start under the camera centre, then follow the height under the current
+// cut (a plane converges in the first step, a DEM in a few when the ray is steeper than the
+// terrain).
+std::optional<Eigen::Vector3d> CutHeightField(
+    const Eigen::Vector3d& C, const Eigen::Vector3d& d,
+    const std::function<std::optional<double>(double, double)>& height) {
+  if (std::abs(d.z()) <= 1e-9) return std::nullopt;
+  std::optional<double> h = height(C.x(), C.y());
   std::optional<Eigen::Vector3d> X;
   for (int it = 0; it < 50 && h; ++it) {
-    const double t = (*h + dz - C.z()) / d.z();
+    const double t = (*h - C.z()) / d.z();
     if (!(t > 0)) return std::nullopt;
     const Eigen::Vector3d next = C + t * d;
     const bool converged = X && (next - *X).norm() < 1e-6;
     X = next;
     if (converged) return X;
-    const std::optional<double> h_next = surface.height(X->x(), X->y());
+    const std::optional<double> h_next = height(X->x(), X->y());
     if (h_next && std::abs(*h_next - *h) < 1e-9) return X;
     h = h_next;
   }
   return std::nullopt;
 }
 
+// The upward unit normal of a height field at (x, y) from its slope (central differences of a
+// black-box height over +-0.1 m); straight up where a neighbour has no height.
+Eigen::Vector3d HeightFieldNormal(
+    const std::function<std::optional<double>(double, double)>& height, double x, double y) {
+  const double h = 0.1;
+  const auto xe = height(x + h, y), xw = height(x - h, y);
+  const auto yn = height(x, y + h), ys = height(x, y - h);
+  if (!xe || !xw || !yn || !ys) return Eigen::Vector3d::UnitZ();
+  return Eigen::Vector3d(-(*xe - *xw) / (2 * h), -(*yn - *ys) / (2 * h), 1.0).normalized();
+}
+
+}  // namespace
+
+std::optional<SurfaceHit> IntersectSurface(const Eigen::Vector3d& C, const Eigen::Vector3d& d,
+                                           const CutSurface& surface) {
+  if (surface.intersect) return surface.intersect(C, d);
+  if (!surface.height) return std::nullopt;
+  const std::optional<Eigen::Vector3d> X = CutHeightField(C, d, surface.height);
+  if (!X) return std::nullopt;
+  return SurfaceHit{*X, HeightFieldNormal(surface.height, X->x(), X->y())};
+}
+
+std::optional<Eigen::Vector3d> CutRay(const Eigen::Vector3d& C, const Eigen::Vector3d& d,
+                                      const CutSurface& surface) {
+  const std::optional<SurfaceHit> hit = IntersectSurface(C, d, surface);
+  if (!hit) return std::nullopt;
+  return hit->X;
+}
+
 std::optional<Eigen::Matrix<double, 2, 3>> ProjectionJacobian(const Intrinsics& k, const Pose& pose,
-                                                              const Eigen::Vector3d& X, double h) {
+                                                              const Eigen::Vector3d& X) {
+  using Jet = ceres::Jet<double, 3>;
+  if (!(pose.WorldToCamera(X).z() > 0)) return std::nullopt;
+  Eigen::Matrix<Jet, 3, 1> Xj;
+  for (int a = 0; a < 3; ++a) Xj[a] = Jet(X[a], a);
+  const Eigen::Matrix<Jet, 3, 1> x = pose.R_cam_from_world.cast<Jet>() * (Xj - pose.C.cast<Jet>());
+  const std::array<double, kIntrinsicsParams> p = k.ToParams();
+  std::array<Jet, kIntrinsicsParams> pj;
+  for (int i = 0; i < kIntrinsicsParams; ++i) pj[size_t(i)] = Jet(p[size_t(i)]);
+  Jet u, v;
+  NormalizedToPixel(pj.data(), k.skew, Jet(x.x() / x.z()), Jet(x.y() / x.z()), &u, &v);
   Eigen::Matrix<double, 2, 3> J;
-  for (int a = 0; a < 3; ++a) {
-    Eigen::Vector3d lo = X, hi = X;
-    lo[a] -= h;
-    hi[a] += h;
-    const auto p_lo = ProjectPoint(k, pose, lo);
-    const auto p_hi = ProjectPoint(k, pose, hi);
-    if (!p_lo || !p_hi) return std::nullopt;
-    J.col(a) = (*p_hi - *p_lo) / (2 * h);
-  }
+  J.row(0) = u.v.transpose();
+  J.row(1) = v.v.transpose();
   return J;
 }
 
@@ -67,32 +113,22 @@ std::optional<Eigen::Matrix3d> IntersectionCovariance(const std::vector<ViewObse
 
 namespace {
 
-// The single-ray cut and its covariance (header comment): central differences of the cut
-// over the two pixel coordinates and the surface height.
+// The single-ray cut's covariance (header comment): the pixel and the surface height through
+// the linearised system [project(X); n.X] = [u; n.X0 + n_z h].
 std::optional<Eigen::Matrix3d> SingleRayCovariance(const SuggestionCamera& cam,
-                                                   const PixelObservation& o,
-                                                   const CutSurface& surface) {
-  const double du = 0.01, dh = 0.01;  // pixels, metres
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (int a = 0; a < 3; ++a) {
-    Eigen::Vector2d lo = o.px, hi = o.px;
-    double z_lo = 0, z_hi = 0;
-    const double step = a < 2 ? du : dh;
-    if (a < 2) {
-      lo[a] -= du;
-      hi[a] += du;
-    } else {
-      z_lo = -dh;
-      z_hi = dh;
-    }
-    const auto X_lo = CutRay(cam.pose.C, PixelRay(cam.intrinsics, cam.pose, lo), surface, z_lo);
-    const auto X_hi = CutRay(cam.pose.C, PixelRay(cam.intrinsics, cam.pose, hi), surface, z_hi);
-    if (!X_lo || !X_hi) return std::nullopt;
-    const Eigen::Vector3d dX = (*X_hi - *X_lo) / (2 * step);
-    const double sigma = a < 2 ? o.sigma_px : surface.sigma_z;
-    cov += sigma * sigma * dX * dX.transpose();
-  }
-  return cov;
+                                                   const PixelObservation& o, const SurfaceHit& hit,
+                                                   double sigma_z) {
+  const auto J = ProjectionJacobian(cam.intrinsics, cam.pose, hit.X);
+  if (!J) return std::nullopt;
+  Eigen::Matrix3d A;
+  A.topRows<2>() = *J;
+  A.row(2) = hit.normal.transpose();
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(A);
+  if (!lu.isInvertible()) return std::nullopt;
+  const Eigen::Matrix3d A_inv = lu.inverse();
+  const double sz = hit.normal.z() * sigma_z;
+  const Eigen::Vector3d var(o.sigma_px * o.sigma_px, o.sigma_px * o.sigma_px, sz * sz);
+  return Eigen::Matrix3d(A_inv * var.asDiagonal() * A_inv.transpose());
 }
 
 bool Usable(const std::vector<SuggestionCamera>& cameras, const PixelObservation& o) {
@@ -128,10 +164,19 @@ PointPosition LocatePoint(const std::vector<SuggestionCamera>& cameras, const Po
   if (!usable.empty() && point.surveyed && point.surveyed->allFinite()) {
     const PixelObservation& o = *usable.front();
     const SuggestionCamera& c = cameras[size_t(o.camera)];
-    if (auto X = CutRay(c.pose.C, PixelRay(c.intrinsics, c.pose, o.px), point.surface)) {
+    const Eigen::Vector3d d = PixelRay(c.intrinsics, c.pose, o.px);
+    const CutSurface* used = &point.surface;
+    std::optional<SurfaceHit> hit = IntersectSurface(c.pose.C, d, point.surface);
+    if (!hit && !point.fallback.empty()) {
+      used = &point.fallback;
+      hit = IntersectSurface(c.pose.C, d, point.fallback);
+    }
+    if (hit) {
       out.source = PointSource::kSingleRay;
-      out.enu = *X;
-      out.covariance = SingleRayCovariance(c, o, point.surface);
+      out.enu = hit->X;
+      out.covariance = SingleRayCovariance(c, o, *hit, used->sigma_z);
+      out.note = "1 observation, its ray cut with " + used->name;
+      if (used == &point.fallback) out.note += " (the ray misses " + point.surface.name + ")";
       return out;
     }
   }

@@ -22,7 +22,5 @@ aerotri_add_gtest(test_stage_table SOURCES test_stage_table.cc LINK aerotri_pipe
 if(TARGET aerotri_synth)
   aerotri_add_gtest(test_run_codec SOURCES test_run_codec.cc LINK aerotri_pipeline aerotri_synth LABELS unit)
 endif()
-# Issue 16 item 5: typed codecs of stored runs (every field, key-path errors) and truth.json.
-if(TARGET aerotri_synth)
-  aerotri_add_gtest(test_run_codec SOURCES test_run_codec.cc LINK aerotri_pipeline aerotri_synth LABELS unit)
-endif()
+# Issue 16: the single-ray cut of a suggestion with the DEM, against closed-form geometry.
+aerotri_add_gtest(test_suggestions_dem SOURCES test_suggestions_dem.cc LINK aerotri_pipeline LABELS unit)

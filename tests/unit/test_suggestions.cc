@@ -135,3 +135,39 @@ TEST(Suggestions, CliPrintsTheTable) {
   EXPECT_NE(bad.out.find("no-such-point"), std::string::npos) << bad.out;
   EXPECT_NE(bad.out.find("project.json"), std::string::npos) << bad.out;
 }
+
+// A point seen in one image of a project with a DEM: SuggestControlPoint cuts the ray with the
+// scene's DEM (the survey's SRTM-like user DEM, metres off the true terrain) and says so; the
+// predictions in the images that really see the point agree with truth.json's projections
+// within the stated precision, which now carries the DEM's vertical sigma.
+TEST(Suggestions, OneObservationIsCutWithTheProjectDem) {
+  const Survey& s = ExactNavSurvey();
+  ASSERT_TRUE(s.project.dem);
+  Project project = s.project;
+  const nlohmann::json* tp = nullptr;
+  for (const auto& t : s.truth["points"])
+    if (t["observations"].size() >= 3) tp = &t;
+  ASSERT_TRUE(tp);
+  ControlPoint* cp = project.FindControlPoint((*tp)["id"].get<std::string>());
+  ASSERT_TRUE(cp);
+  ASSERT_FALSE(cp->observations.empty());
+  cp->observations.resize(1);
+  const pipeline::PointSuggestions sug = pipeline::SuggestControlPoint(project, nullptr, cp->id);
+  ASSERT_EQ(sug.position.source, sfm::PointSource::kSingleRay);
+  EXPECT_EQ(sug.position.note, "1 observation, its ray cut with the DEM");
+  ASSERT_TRUE(sug.position.covariance);
+  // The DEM's vertical sigma (default settings: hypot(5, 5) m) enters the cut's precision.
+  EXPECT_GT(std::sqrt((*sug.position.covariance)(2, 2)), 1.0);
+  size_t compared = 0;
+  for (const auto& ob : (*tp)["observations"]) {
+    for (const sfm::Suggestion& g : sug.images) {
+      if (g.image != ob["image"].get<std::string>() || g.observed) continue;
+      ASSERT_TRUE(g.covariance_px);
+      const Eigen::Vector2d e = g.px - Eigen::Vector2d(ob["x"], ob["y"]);
+      EXPECT_LT(e.dot(g.covariance_px->inverse() * e), 30.0)
+          << cp->id << " in " << g.image << ": error " << e.transpose() << " px";
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 0u);
+}
