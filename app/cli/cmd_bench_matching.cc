@@ -16,6 +16,8 @@
 #include "app/cli/overwrite.h"
 #include "core/features/sift.h"
 #include "core/matching/stage.h"
+#include "core/pipeline/feature_store.h"
+#include "core/pipeline/matching_inputs.h"
 #include "core/pipeline/matching_stage.h"
 #include "core/pipeline/scene.h"
 #include "core/pipeline/settings.h"
@@ -83,21 +85,21 @@ int RunBenchMatching(const Argv& argv, Progress& progress) {
 
   const WorkspaceLock lock(Workspace::PathForProject(project.file));
   Workspace workspace(Workspace::PathForProject(project.file));
-  SiftOptions sift = matching::SiftOptionsFromProject(project);
-  matching::MatchingOptions options = matching::MatchingOptionsFromProject(project);
+  SiftOptions sift = pipeline::SiftOptionsFromProject(project);
+  matching::MatchingOptions options = pipeline::MatchingOptionsFromProject(project);
   if (const auto t = args.GetInt("threads")) {
     if (*t < 0) throw InputError("aerotri-cli bench-matching: --threads must be >= 0");
     sift.num_threads = options.num_threads = static_cast<int>(*t);
   }
   auto p_features = progress.Sub(0.0, 0.3, "features: ");
-  const ExtractionSummary extraction =
-      ExtractFeatures(matching::ImagesToExtract(project), workspace, sift, *p_features);
+  const pipeline::ExtractionSummary extraction =
+      pipeline::ExtractFeatures(pipeline::ImagesToExtract(project), workspace, sift, *p_features);
   auto p_scene = progress.Sub(0.3, 0.33, "scene: ");
   const pipeline::ProjectScene scene =
       pipeline::BuildProjectScene(project, scene_kind, *p_scene, &workspace);
   auto p_prepare = progress.Sub(0.33, 0.35, "prepare: ");
-  const matching::MatchingInputs in =
-      matching::PrepareMatching(project, workspace, scene.ForMatching(), scene.plane_z, *p_prepare);
+  const pipeline::MatchingInputs in =
+      pipeline::PrepareMatching(project, workspace, scene.ForMatching(), scene.plane_z, *p_prepare);
   auto p_select = progress.Sub(0.35, 0.4, "view selection: ");
   const selection::ProjectSelection sel =
       selection::SelectViewsForProject(project, scene.ForSelection(), selection_options, *p_select);
@@ -125,7 +127,7 @@ int RunBenchMatching(const Argv& argv, Progress& progress) {
                             std::string(matching::MatcherName(methods[m])) + ": ");
     const matching::MatchingRun run = matching::MatchPairs(
         in.images, pairs, methods[m], in.scene.get(), in.plane_height, options, *sub);
-    matching::StoreMatches(workspace, run);
+    pipeline::StoreMatches(workspace, run);
     stats.push_back(run.statistics);
     out["methods"].push_back(matching::StatisticsToJson(run.statistics));
   }

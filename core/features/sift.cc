@@ -16,7 +16,6 @@
 #include <thread>
 
 #include "core/util/error.h"
-#include "core/util/log.h"
 
 namespace aerotri {
 namespace {
@@ -321,65 +320,46 @@ FeatureSet ExtractSiftFromFile(const std::filesystem::path& path, const SiftOpti
       options, progress);
 }
 
-ExtractionSummary ExtractFeatures(const std::vector<ImageToExtract>& images, Workspace& workspace,
-                                  const SiftOptions& options, Progress& progress) {
+void ExtractSiftFiles(const std::vector<ImageToExtract>& images, const SiftOptions& options,
+                      Progress& progress,
+                      const std::function<void(size_t index, ExtractedImage&& image)>& sink) {
   const auto problems = options.Check();
   if (!problems.empty()) throw InputError("feature settings: " + problems.front());
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::string hash = options.Hash();
-  ExtractionSummary summary;
-  std::vector<const ImageToExtract*> todo;
-  for (const auto& im : images) {
-    if (workspace.HasFeatures(im.name, hash))
-      ++summary.skipped;
-    else
-      todo.push_back(&im);
-  }
-  Workspace::Transaction tx(workspace);
-  std::atomic<size_t> next{0}, done{0}, features{0};
+  std::atomic<size_t> next{0}, done{0};
   std::mutex error_mutex;
   std::exception_ptr error;
-  // Images are written in input order, whatever order the workers finish in: the workspace
-  // gives an image its id when it is first written, and later stages read matches in id order,
-  // so completion order would make the image ids (and through them the run) depend on thread
-  // timing. A finished image waits in `ready` until every image before it is written.
-  struct Extracted {
-    int width = 0, height = 0;
-    FeatureSet features;
-  };
-  std::mutex write_mutex;
-  std::vector<std::optional<Extracted>> ready(todo.size());
-  size_t next_write = 0;
+  // A finished image waits in `ready` until every image before it went to the sink.
+  std::mutex sink_mutex;
+  std::vector<std::optional<ExtractedImage>> ready(images.size());
+  size_t next_sink = 0;
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const size_t nthreads = std::min<size_t>(
-      todo.size(), options.num_threads > 0 ? static_cast<size_t>(options.num_threads) : hw);
+      images.size(), options.num_threads > 0 ? static_cast<size_t>(options.num_threads) : hw);
   auto worker = [&] {
     for (;;) {
       const size_t i = next++;
-      if (i >= todo.size()) return;
+      if (i >= images.size()) return;
       {
         std::lock_guard lock(error_mutex);
         if (error) return;
       }
       try {
         progress.ThrowIfCancelled();
-        Extracted e;
+        ExtractedImage e;
         e.features =
-            ExtractSiftFromFile(todo[i]->path, options, Progress::Null(), &e.width, &e.height);
+            ExtractSiftFromFile(images[i].path, options, Progress::Null(), &e.width, &e.height);
         const size_t count = e.features.size();
         {
-          std::lock_guard lock(write_mutex);
+          std::lock_guard lock(sink_mutex);
           ready[i] = std::move(e);
-          for (; next_write < todo.size() && ready[next_write]; ++next_write) {
-            const Extracted& w = *ready[next_write];
-            workspace.WriteFeatures(todo[next_write]->name, w.width, w.height, hash, w.features);
-            ready[next_write].reset();
+          for (; next_sink < images.size() && ready[next_sink]; ++next_sink) {
+            sink(next_sink, std::move(*ready[next_sink]));
+            ready[next_sink].reset();
           }
         }
-        features += count;
         const size_t n = ++done;
-        progress.Report(static_cast<double>(n) / todo.size(),
-                        todo[i]->name + " (" + std::to_string(count) + " keypoints)");
+        progress.Report(static_cast<double>(n) / images.size(),
+                        images[i].name + " (" + std::to_string(count) + " keypoints)");
       } catch (...) {
         std::lock_guard lock(error_mutex);
         if (!error) error = std::current_exception();
@@ -391,15 +371,8 @@ ExtractionSummary ExtractFeatures(const std::vector<ImageToExtract>& images, Wor
   for (size_t t = 1; t < nthreads; ++t) threads.emplace_back(worker);
   if (nthreads > 0) worker();
   for (auto& th : threads) th.join();
-  if (error) std::rethrow_exception(error);  // tx rolls back
+  if (error) std::rethrow_exception(error);
   progress.ThrowIfCancelled();
-  tx.Commit();
-  summary.extracted = todo.size();
-  summary.features = features;
-  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  LogInfo("features: " + std::to_string(summary.extracted) + " images extracted, " +
-          std::to_string(summary.skipped) + " already done");
-  return summary;
 }
 
 }  // namespace aerotri

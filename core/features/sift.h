@@ -27,10 +27,11 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
-#include "core/store/workspace.h"
+#include "core/store/workspace.h"  // FeatureSet, Keypoint (the stored value types)
 #include "core/util/progress.h"
 
 namespace aerotri {
@@ -90,23 +91,26 @@ FeatureSet ExtractSiftFromFile(const std::filesystem::path& path, const SiftOpti
                                int* height = nullptr);
 
 struct ImageToExtract {
-  std::string name;            // workspace image name (project image name)
+  std::string name;            // image name (progress messages; the caller's key)
   std::filesystem::path path;  // file on disk
 };
 
-struct ExtractionSummary {
-  size_t extracted = 0;  // images processed now
-  size_t skipped = 0;    // images already in the workspace with the same settings hash
-  size_t features = 0;   // keypoints written now
-  double seconds = 0.0;  // wall clock
+// One image's features as ExtractSiftFiles hands them over.
+struct ExtractedImage {
+  int width = 0, height = 0;
+  FeatureSet features;
 };
 
-// The features stage: extracts every image not yet stored with options.Hash(), in parallel
-// (options.num_threads images at a time), and writes them to the workspace inside one
-// transaction. On cancellation or error nothing is written (the workspace is unchanged) and the
-// exception propagates (Cancelled, InputError naming the image file).
-ExtractionSummary ExtractFeatures(const std::vector<ImageToExtract>& images, Workspace& workspace,
-                                  const SiftOptions& options, Progress& progress);
+// Extracts every image in parallel (options.num_threads images at a time) and calls
+// sink(i, image) for images[i] in input order, whatever order the workers finish in (a store
+// that numbers images as they come thus numbers them in input order, independent of thread
+// timing). The sink is called under a lock, from the worker threads. One progress report per
+// image. On cancellation or error the workers stop, the sink sees no further image, and the
+// exception propagates (Cancelled, InputError naming the image file). The store of the
+// features stage is pipeline::ExtractFeatures (core/pipeline/feature_store.h).
+void ExtractSiftFiles(const std::vector<ImageToExtract>& images, const SiftOptions& options,
+                      Progress& progress,
+                      const std::function<void(size_t index, ExtractedImage&& image)>& sink);
 
 // Converts one float SIFT descriptor (128 values) to the stored uint8 form.
 void QuantizeDescriptor(const float* descriptor, DescriptorNormalization normalization,

@@ -206,8 +206,4 @@ MatchingRun MatchPairs(const std::vector<MatchImage>& images,
                        const SceneModel* scene, double plane_height, const MatchingOptions& options,
                        Progress& progress);
 
-// Writes the verified matches of a run (method = MatcherName) in one transaction, replacing
-// earlier matches of that method.
-void StoreMatches(Workspace& workspace, const MatchingRun& run);
-
 }  // namespace aerotri::matching

@@ -234,15 +234,4 @@ MatchingRun MatchPairs(const std::vector<MatchImage>& images,
   return run;
 }
 
-void StoreMatches(Workspace& workspace, const MatchingRun& run) {
-  Workspace::Transaction tx(workspace);
-  workspace.DeleteMatches(run.statistics.method);
-  for (const PairResult& r : run.pairs)
-    if (r.ok) workspace.WriteMatches(r.matches);
-  // The statistics go with the matches: a later run on the stored matches reports the
-  // correspondences before verification and the prediction errors only the matcher knew.
-  workspace.AddRun("matching", StatisticsToJson(run.statistics).dump());
-  tx.Commit();
-}
-
 }  // namespace aerotri::matching

@@ -6,7 +6,6 @@
 
 #include "core/dem/surface.h"
 #include "core/util/error.h"
-#include "core/util/log.h"
 
 namespace aerotri::matching {
 namespace {
@@ -116,15 +115,6 @@ schema::Schema<MatchingOptions> MakeMatchingSchema() {
   return s;
 }
 
-template <typename S>
-S FromSection(const Project& p, const char* section, const schema::Schema<S>& s) {
-  S o;
-  if (p.settings.is_object())
-    if (const auto it = p.settings.find(section); it != p.settings.end() && !it->is_null())
-      schema::Read(s, *it, &o, p.file.string(), std::string("settings.") + section);
-  return o;
-}
-
 }  // namespace
 
 const schema::Schema<SiftOptions>& SiftSchema() {
@@ -135,20 +125,6 @@ const schema::Schema<SiftOptions>& SiftSchema() {
 const schema::Schema<MatchingOptions>& MatchingSchema() {
   static const schema::Schema<MatchingOptions> s = MakeMatchingSchema();
   return s;
-}
-
-SiftOptions SiftOptionsFromProject(const Project& p) {
-  return FromSection(p, "features", SiftSchema());
-}
-
-MatchingOptions MatchingOptionsFromProject(const Project& p) {
-  return FromSection(p, "matching", MatchingSchema());
-}
-
-std::vector<ImageToExtract> ImagesToExtract(const Project& project) {
-  std::vector<ImageToExtract> out;
-  for (const Image& im : project.images) out.push_back({im.name, project.Resolve(im.path)});
-  return out;
 }
 
 DemScene::DemScene(std::shared_ptr<const dem::DemSurface> surface) : surface_(std::move(surface)) {}
@@ -162,48 +138,6 @@ std::optional<Eigen::Vector3d> DemScene::Intersect(const Eigen::Vector3d& origin
 
 std::optional<double> DemScene::Height(double x, double y) const {
   return surface_->HeightAt(x, y);
-}
-
-MatchingInputs PrepareMatching(const Project& project, const Workspace& workspace,
-                               std::unique_ptr<SceneModel> scene, double plane_height,
-                               Progress& progress, double camera_group_max_span_s) {
-  if (!scene) throw InternalError("PrepareMatching: no scene");
-  MatchingInputs in;
-  const geo::Georeference georef = MakeGeoreference(project);
-  struct Cam {
-    int index;
-    Intrinsics k;
-    Pose pose;
-  };
-  std::vector<Cam> cams;
-  for (size_t i = 0; i < project.images.size(); ++i) {
-    const Image& im = project.images[i];
-    const Sensor* sensor = project.FindSensor(im.sensor);
-    const auto pose = MeasuredPose(project, im, georef);
-    if (!sensor || !pose) {
-      LogWarning("matching: image '" + im.name + "' skipped (" +
-                 (sensor ? "no measured pose: GPS and attitude" : "no sensor") + ")");
-      continue;
-    }
-    if (workspace.FeatureCount(im.name) == 0 && !workspace.FeatureSettingsHash(im.name)) {
-      LogWarning("matching: image '" + im.name + "' skipped (no features; run features first)");
-      continue;
-    }
-    cams.push_back({static_cast<int>(i), sensor->intrinsics, *pose});
-  }
-  in.plane_height = plane_height;
-  in.scene = std::move(scene);
-  const std::vector<int> groups = CameraGroupIndices(project, camera_group_max_span_s);
-  for (size_t k = 0; k < cams.size(); ++k) {
-    progress.ThrowIfCancelled();
-    const Image& im = project.images[cams[k].index];
-    in.images.push_back(
-        MatchImage::Make(im.name, cams[k].k, cams[k].pose, workspace.ReadFeatures(im.name)));
-    in.images.back().group = groups[cams[k].index];
-    in.project_index.push_back(cams[k].index);
-    progress.Report(double(k + 1) / cams.size(), "loading features");
-  }
-  return in;
 }
 
 nlohmann::json StatisticsToJson(const MatchingStatistics& s) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/matching/stage.h"
+#include "core/pipeline/matching_inputs.h"
 #include "core/project/project.h"
 #include "core/selection/project_selection.h"
 
@@ -15,7 +16,7 @@ namespace aerotri::pipeline {
 // InputError naming the project when no selected pair has features in both images. Shared by
 // the view selection stage and aerotri-cli bench-matching.
 std::vector<std::pair<int, int>> MatchingPairsFromSelection(const Project& project,
-                                                            const matching::MatchingInputs& in,
+                                                            const MatchingInputs& in,
                                                             const selection::ProjectSelection& sel);
 
 }  // namespace aerotri::pipeline

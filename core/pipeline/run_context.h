@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/matching/stage.h"
+#include "core/pipeline/matching_inputs.h"
 #include "core/pipeline/run.h"
 #include "core/pipeline/stage_table.h"
 
@@ -29,8 +30,8 @@ struct RunContext {
 
   SceneKind scene_kind = SceneKind::kPlane;
   std::string method;  // the matching method (stored name once matching ran)
-  std::optional<matching::MatchingInputs> matching_inputs;  // view selection -> matching
-  std::vector<std::pair<int, int>> pairs;                   // indices into matching_inputs
+  std::optional<MatchingInputs> matching_inputs;  // view selection -> matching
+  std::vector<std::pair<int, int>> pairs;         // indices into matching_inputs
   std::optional<size_t> matched_all;  // correspondences before verification, when matched now
   Correspondences correspondences;
   AdjustmentStageOptions adjustment;  // the run's adjustment options after auto-systematics

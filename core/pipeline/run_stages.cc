@@ -10,6 +10,8 @@
 #include "core/features/sift.h"
 #include "core/matching/matcher.h"
 #include "core/matching/stage.h"
+#include "core/pipeline/feature_store.h"
+#include "core/pipeline/matching_inputs.h"
 #include "core/pipeline/matching_stage.h"
 #include "core/pipeline/run_context.h"
 #include "core/selection/project_selection.h"
@@ -45,9 +47,8 @@ std::optional<nlohmann::json> LatestMatchingStatistics(const Workspace& workspac
 
 void RunFeatures(RunContext& c) {
   const auto t = Clock::now();
-  const ExtractionSummary s =
-      ExtractFeatures(matching::ImagesToExtract(c.project), c.workspace,
-                      matching::SiftOptionsFromProject(c.project), *c.progress);
+  const ExtractionSummary s = ExtractFeatures(ImagesToExtract(c.project), c.workspace,
+                                              SiftOptionsFromProject(c.project), *c.progress);
   if (s.extracted)
     c.kept.push_back("features of " + std::to_string(s.extracted) +
                      (s.extracted == 1 ? " image" : " images"));
@@ -113,8 +114,8 @@ void RunViewSelection(RunContext& c) {
   const auto t = Clock::now();
   const ProjectScene& scene = *c.result.scene;
   auto p_prepare = c.progress->Sub(0.0, 0.5, "prepare: ");
-  c.matching_inputs = matching::PrepareMatching(c.project, c.workspace, scene.ForMatching(),
-                                                scene.plane_z, *p_prepare);
+  c.matching_inputs =
+      PrepareMatching(c.project, c.workspace, scene.ForMatching(), scene.plane_z, *p_prepare);
   const auto options = selection::ProjectSelectionOptions::FromProject(c.project);
   auto p_select = c.progress->Sub(0.5, 1.0, "");
   selection::ProjectSelection sel =
@@ -137,11 +138,11 @@ void RunMatching(RunContext& c) {
     throw InputError(Location{"", 0, "matcher '" + c.method + "'"},
                      "unknown matcher (" + matching::MatcherNameList() + ")");
   c.method = matching::MatcherName(*kind);
-  const matching::MatchingInputs& in = *c.matching_inputs;
+  const MatchingInputs& in = *c.matching_inputs;
   const matching::MatchingRun run =
       matching::MatchPairs(in.images, c.pairs, *kind, in.scene.get(), in.plane_height,
-                           matching::MatchingOptionsFromProject(c.project), *c.progress);
-  matching::StoreMatches(c.workspace, run);
+                           MatchingOptionsFromProject(c.project), *c.progress);
+  StoreMatches(c.workspace, run);
   c.kept.push_back("matches (method " + c.method + ")");
   RunReport& r = c.result.report;
   r.timings.matching = Since(t);

@@ -7,6 +7,8 @@
 #include "core/dem/view.h"
 #include "core/features/sift.h"
 #include "core/matching/stage.h"
+#include "core/pipeline/feature_store.h"
+#include "core/pipeline/matching_inputs.h"
 #include "core/selection/project_selection.h"
 #include "core/sfm/triangulation.h"
 #include "core/util/error.h"
@@ -375,11 +377,11 @@ std::optional<GroundEstimate> EstimateGroundFromMatches(const Project& project,
                                                         Workspace& workspace, Progress& progress,
                                                         int max_pairs, size_t min_points) {
   auto p_features = progress.Sub(0.0, 0.7, "features: ");
-  ExtractFeatures(matching::ImagesToExtract(project), workspace,
-                  matching::SiftOptionsFromProject(project), *p_features);
+  ExtractFeatures(ImagesToExtract(project), workspace, SiftOptionsFromProject(project),
+                  *p_features);
   // The scene is not used by the unguided matcher; the plane only satisfies the interface.
   auto p_prepare = progress.Sub(0.7, 0.75, "prepare: ");
-  const matching::MatchingInputs in = matching::PrepareMatching(
+  const MatchingInputs in = PrepareMatching(
       project, workspace, std::make_unique<matching::PlaneScene>(0.0), 0.0, *p_prepare);
   const int n = int(in.images.size());
   std::vector<std::tuple<double, int, int>> by_distance;
@@ -396,7 +398,7 @@ std::optional<GroundEstimate> EstimateGroundFromMatches(const Project& project,
   auto p_match = progress.Sub(0.75, 1.0, "ground height: ");
   const matching::MatchingRun run =
       matching::MatchPairs(in.images, pairs, matching::MatcherKind::kFlannKdTree, nullptr, 0.0,
-                           matching::MatchingOptionsFromProject(project), *p_match);
+                           MatchingOptionsFromProject(project), *p_match);
   std::vector<double> zs;
   sfm::TriangulationOptions to;
   to.min_angle_deg = 1.0;

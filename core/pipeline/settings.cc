@@ -8,6 +8,7 @@
 #include "core/adjust/losses.h"
 #include "core/matching/matcher.h"
 #include "core/matching/stage.h"
+#include "core/pipeline/matching_inputs.h"
 #include "core/util/error.h"
 
 namespace aerotri::pipeline {
@@ -460,8 +461,8 @@ RunOptions RunOptionsFromJson(const nlohmann::json& settings, const RunOptions& 
 RunOptions RunOptionsFromProject(const Project& project) {
   // The earlier stages' sections are read (and so checked) here too, so that a typo there is
   // reported before any stage runs.
-  (void)matching::SiftOptionsFromProject(project);
-  (void)matching::MatchingOptionsFromProject(project);
+  (void)SiftOptionsFromProject(project);
+  (void)MatchingOptionsFromProject(project);
   (void)selection::ProjectSelectionOptions::FromProject(project);
   return RunOptionsFromJson(project.settings, RunOptions{}, project.file.string(), "settings.",
                             true);

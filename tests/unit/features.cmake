@@ -1,2 +1,2 @@
 aerotri_add_gtest(test_features SOURCES test_features.cc
-  LINK aerotri_features aerotri::opencv LABELS unit)
+  LINK aerotri_features aerotri_pipeline aerotri::opencv LABELS unit)

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/features/sift.h"
+#include "core/pipeline/feature_store.h"
 #include "core/util/error.h"
 #include "tests/unit/test_features_support.h"
 
@@ -236,20 +237,20 @@ TEST(Features, StageIsIncrementalAndCancellable) {
   {
     Progress cancelled;
     cancelled.RequestCancel();
-    EXPECT_THROW(ExtractFeatures(images, ws, o, cancelled), Cancelled);
+    EXPECT_THROW(pipeline::ExtractFeatures(images, ws, o, cancelled), Cancelled);
     EXPECT_TRUE(ws.ImageNames().empty());  // rolled back
   }
-  const auto s1 = ExtractFeatures(images, ws, o, Progress::Null());
+  const auto s1 = pipeline::ExtractFeatures(images, ws, o, Progress::Null());
   EXPECT_EQ(s1.extracted, 3u);
   EXPECT_EQ(s1.skipped, 0u);
   EXPECT_GT(ws.FeatureCount("img1.tif"), 100u);
-  const auto s2 = ExtractFeatures(images, ws, o, Progress::Null());
+  const auto s2 = pipeline::ExtractFeatures(images, ws, o, Progress::Null());
   EXPECT_EQ(s2.extracted, 0u);
   EXPECT_EQ(s2.skipped, 3u);
   o.contrast_threshold = 0.03;  // new settings -> re-extract
-  EXPECT_EQ(ExtractFeatures(images, ws, o, Progress::Null()).extracted, 3u);
+  EXPECT_EQ(pipeline::ExtractFeatures(images, ws, o, Progress::Null()).extracted, 3u);
   images.push_back({"bad.tif", dir / "bad.tif"});
-  EXPECT_THROW(ExtractFeatures(images, ws, o, Progress::Null()), InputError);
+  EXPECT_THROW(pipeline::ExtractFeatures(images, ws, o, Progress::Null()), InputError);
 }
 
 }  // namespace

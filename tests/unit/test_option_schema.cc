@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "core/matching/stage.h"
+#include "core/pipeline/matching_inputs.h"
 #include "core/pipeline/settings.h"
 #include "core/project/option_schema.h"
 #include "core/selection/project_selection.h"
@@ -240,9 +241,9 @@ void ExpectSectionRoundTrips(const char* section, const schema::Schema<S>& s, Fr
 }
 
 TEST(OptionSchema, EveryEarlierStageKeyRoundTripsThroughAProject) {
-  ExpectSectionRoundTrips("features", matching::SiftSchema(), matching::SiftOptionsFromProject);
+  ExpectSectionRoundTrips("features", matching::SiftSchema(), pipeline::SiftOptionsFromProject);
   ExpectSectionRoundTrips("matching", matching::MatchingSchema(),
-                          matching::MatchingOptionsFromProject);
+                          pipeline::MatchingOptionsFromProject);
   ExpectSectionRoundTrips("selection", selection::ProjectSelectionSchema(),
                           selection::ProjectSelectionOptions::FromProject);
 }
