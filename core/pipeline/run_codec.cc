@@ -11,25 +11,30 @@ using json_codec::In;
 using json_codec::ToJson;
 using ojson = nlohmann::ordered_json;
 
+namespace {
+constexpr auto kPoseFields = [](auto& p, auto&& f) {
+  f("C", p.C);
+  f("R_cam_from_world", p.R_cam_from_world);
+};
+constexpr auto kMountingFields = [](auto& m, auto&& f) {
+  f("lever_arm_gps_ins", m.lever_arm_gps_ins);
+  f("lever_arm_ins_cam", m.lever_arm_ins_cam);
+  f("boresight_deg", m.boresight_deg);
+  f("R_cam_from_ins_nominal", m.R_cam_from_ins_nominal);
+};
+}  // namespace
+
 void to_json(ojson& j, const Pose& p) {
-  j = {{"C", ToJson(p.C)}, {"R_cam_from_world", ToJson(p.R_cam_from_world)}};
+  json_codec::WriteFields(j, p, kPoseFields);
 }
 void from_json(const In& in, Pose& p) {
-  in.Get("C", p.C);
-  in.Get("R_cam_from_world", p.R_cam_from_world);
+  json_codec::ReadFields(in, p, kPoseFields);
 }
-
 void to_json(ojson& j, const Mounting& m) {
-  j = {{"lever_arm_gps_ins", ToJson(m.lever_arm_gps_ins)},
-       {"lever_arm_ins_cam", ToJson(m.lever_arm_ins_cam)},
-       {"boresight_deg", ToJson(m.boresight_deg)},
-       {"R_cam_from_ins_nominal", ToJson(m.R_cam_from_ins_nominal)}};
+  json_codec::WriteFields(j, m, kMountingFields);
 }
 void from_json(const In& in, Mounting& m) {
-  in.Get("lever_arm_gps_ins", m.lever_arm_gps_ins);
-  in.Get("lever_arm_ins_cam", m.lever_arm_ins_cam);
-  in.Get("boresight_deg", m.boresight_deg);
-  in.Get("R_cam_from_ins_nominal", m.R_cam_from_ins_nominal);
+  json_codec::ReadFields(in, m, kMountingFields);
 }
 
 }  // namespace aerotri
@@ -50,38 +55,89 @@ adjust::PointKind KindFromCode(uint8_t c) {
                   : adjust::PointKind::kTie;
 }
 
-// The info row's keys and members, once for both directions (Info: RunInfo or const RunInfo).
-template <typename Info, typename F>
-void InfoFields(Info& i, F&& field) {
-  field("project", i.project);
-  field("matcher", i.matcher);
-  field("scene", i.scene);
-  field("matching_from_truth", i.matching_from_truth);
-  field("images", i.images);
-  field("points", i.points);
-  field("observations", i.observations);
-  field("outliers_removed", i.outliers_removed);
-  field("reprojection_rms_px", i.reprojection_rms_px);
-  field("sigma0", i.sigma0);
-  field("check_points", i.check_points);
-  field("cp_rmse_horizontal_m", i.cp_rmse_horizontal_m);
-  field("cp_rmse_vertical_m", i.cp_rmse_vertical_m);
-  field("total_time_s", i.total_time_s);
-}
+using json_codec::Absent;
+using json_codec::Missing;
+using json_codec::ReadFields;
+using json_codec::WriteFields;
 
-// The intrinsics members of a stored sensor, in the order of the model JSON.
-template <typename K, typename F>
-void IntrinsicsNumbers(K& k, F&& field) {
-  field("f", k.f);
-  field("cx", k.cx);
-  field("cy", k.cy);
-  field("skew", k.skew);
-  field("k1", k.k1);
-  field("k2", k.k2);
-  field("k3", k.k3);
-  field("p1", k.p1);
-  field("p2", k.p2);
-}
+// Each type's members, once for both directions, in the order of the model JSON.
+constexpr auto kInfoFields = [](auto& i, auto&& f) {
+  f("project", i.project);
+  f("matcher", i.matcher);
+  f("scene", i.scene);
+  f("matching_from_truth", i.matching_from_truth);
+  f("images", i.images);
+  f("points", i.points);
+  f("observations", i.observations);
+  f("outliers_removed", i.outliers_removed);
+  f("reprojection_rms_px", i.reprojection_rms_px);
+  f("sigma0", i.sigma0);
+  f("check_points", i.check_points);
+  f("cp_rmse_horizontal_m", i.cp_rmse_horizontal_m);
+  f("cp_rmse_vertical_m", i.cp_rmse_vertical_m);
+  f("total_time_s", i.total_time_s);
+};
+constexpr auto kSensorFields = [](auto& s, auto&& f) {
+  f("id", s.id);
+  f("width", s.intrinsics.width);
+  f("height", s.intrinsics.height);
+  f("f", s.intrinsics.f);
+  f("cx", s.intrinsics.cx);
+  f("cy", s.intrinsics.cy);
+  f("skew", s.intrinsics.skew);
+  f("k1", s.intrinsics.k1);
+  f("k2", s.intrinsics.k2);
+  f("k3", s.intrinsics.k3);
+  f("p1", s.intrinsics.p1);
+  f("p2", s.intrinsics.p2);
+  f("estimated", s.estimated);
+};
+constexpr auto kCameraFields = [](auto& c, auto&& f) {
+  f("name", c.name);
+  f("sensor", c.sensor);
+  f("adjusted", c.adjusted);
+  f("pose", c.pose);
+  f("time", c.time);
+  f("group", c.group);
+  f("measured", c.measured);
+  f("cov_C", c.cov_C);
+  f("cov_rotation", c.cov_rotation);
+  f("sigma_C_m", c.sigma_C_m);
+  f("sigma_rotation_deg", c.sigma_rotation_deg);
+};
+// (The kind, stored as its code, comes second.)
+constexpr auto kControlFields = [](auto& e, auto&& f) {
+  f("id", e.id);
+  f("observations", e.observations);
+  f("known", e.known);
+  f("error", e.error);
+  f("sigma", e.sigma);
+  f("covariance", e.covariance);
+};
+constexpr auto kRoundFields = [](auto& r, auto&& f) {
+  f("round", r.round);
+  f("removed_reprojection", r.removed_reprojection);
+  f("removed_scene", r.removed_scene);
+  f("rms_px", r.rms_px);
+  f("iterations", r.iterations);
+  f("sigma0", r.sigma0);
+};
+constexpr auto kAdjustmentFields = [](auto& a, auto&& f) {
+  f("termination", a.termination);
+  f("solver", a.solver);
+  f("usable", a.usable);
+  f("iterations", a.iterations);
+  f("sigma0", a.sigma0);
+  f("initial_cost", a.initial_cost);
+  f("final_cost", a.final_cost);
+  f("time_s", a.time_s);
+  f("rounds", a.rounds);
+  f("precision_available", a.precision_available);
+  f("precision_message", a.precision_message);
+  f("sigma_lever_arm_m", a.sigma_lever_arm_m);
+  f("sigma_boresight_deg", a.sigma_boresight_deg);
+  f("sigma_gps_bias_m", a.sigma_gps_bias_m);
+};
 
 // Fixed-size binary records (see run_codec.h).
 constexpr size_t kPointRecord = 4 * 8 + 4 + 1 + 1;
@@ -138,122 +194,48 @@ class ByteReader {
 
 // ---- JSON of the types --------------------------------------------------------------------
 
+// The info row: every key is written; an absent or null key keeps its default (older rows).
 void to_json(ojson& j, const RunInfo& info) {
-  j = ojson::object();
-  InfoFields(info, [&](const char* key, const auto& v) { j[key] = v; });
+  WriteFields(j, info, kInfoFields);
 }
 void from_json(const In& in, RunInfo& info) {
-  if (!in.json().is_object()) in.Fail("an object");
-  InfoFields(info, [&](const char* key, auto& v) { in.GetIfPresent(key, v); });
+  ReadFields(in, info, kInfoFields, Missing::kKeep);
 }
-
 void to_json(ojson& j, const StoredSensor& s) {
-  j = {{"id", s.id}, {"width", s.intrinsics.width}, {"height", s.intrinsics.height}};
-  IntrinsicsNumbers(s.intrinsics, [&](const char* key, double v) { j[key] = v; });
-  j["estimated"] = s.estimated;
+  WriteFields(j, s, kSensorFields);
 }
 void from_json(const In& in, StoredSensor& s) {
-  in.Get("id", s.id);
-  in.Get("width", s.intrinsics.width);
-  in.Get("height", s.intrinsics.height);
-  IntrinsicsNumbers(s.intrinsics, [&](const char* key, double& v) { in.Get(key, v); });
-  const In est = in["estimated"];
-  est.Size(kIntrinsicsParams);
-  for (size_t e = 0; e < size_t(kIntrinsicsParams); ++e) s.estimated[e] = est[e].Get<bool>();
+  ReadFields(in, s, kSensorFields);
 }
-
+// Absent optionals are written as null (the model's format since its first version).
 void to_json(ojson& j, const StoredCamera& c) {
-  j = {{"name", c.name}, {"sensor", c.sensor}, {"adjusted", c.adjusted},
-       {"pose", c.pose}, {"time", c.time},     {"group", c.group}};
-  j["measured"] = c.measured ? ojson(*c.measured) : ojson(nullptr);
-  j["cov_C"] = ToJson(c.cov_C);
-  j["cov_rotation"] = ToJson(c.cov_rotation);
-  j["sigma_C_m"] = ToJson(c.sigma_C_m);
-  j["sigma_rotation_deg"] = ToJson(c.sigma_rotation_deg);
+  WriteFields(j, c, kCameraFields, Absent::kNull);
 }
 void from_json(const In& in, StoredCamera& c) {
-  in.Get("name", c.name);
-  in.Get("sensor", c.sensor);
-  in.Get("adjusted", c.adjusted);
-  in.Get("group", c.group);
-  in.Get("pose", c.pose);
-  in.Opt("measured", c.measured);
-  in.Get("time", c.time);
-  in.Opt("cov_C", c.cov_C);
-  in.Opt("cov_rotation", c.cov_rotation);
-  in.Opt("sigma_C_m", c.sigma_C_m);
-  in.Opt("sigma_rotation_deg", c.sigma_rotation_deg);
+  ReadFields(in, c, kCameraFields);
 }
-
 void to_json(ojson& j, const StoredControlError& e) {
-  j = {{"point", e.point},
-       {"kind", KindCode(e.kind)},
-       {"id", e.id},
-       {"observations", e.observations},
-       {"known", ToJson(e.known)},
-       {"error", ToJson(e.error)},
-       {"sigma", ToJson(e.sigma)},
-       {"covariance", ToJson(e.covariance)}};
+  ojson rest;
+  WriteFields(rest, e, kControlFields, Absent::kNull);
+  j = {{"point", e.point}, {"kind", KindCode(e.kind)}};
+  j.update(rest);
 }
 void from_json(const In& in, StoredControlError& e) {
   in.Get("point", e.point);
   e.kind = KindFromCode(in["kind"].Get<uint8_t>());
-  in.Get("id", e.id);
-  in.Get("observations", e.observations);
-  in.Get("known", e.known);
-  in.Get("error", e.error);
-  in.Opt("sigma", e.sigma);
-  in.Opt("covariance", e.covariance);
+  ReadFields(in, e, kControlFields);
 }
-
 void to_json(ojson& j, const StoredOutlierRound& r) {
-  j = {{"round", r.round},
-       {"removed_reprojection", r.removed_reprojection},
-       {"removed_scene", r.removed_scene},
-       {"rms_px", r.rms_px},
-       {"iterations", r.iterations},
-       {"sigma0", r.sigma0}};
+  WriteFields(j, r, kRoundFields);
 }
 void from_json(const In& in, StoredOutlierRound& r) {
-  in.Get("round", r.round);
-  in.Get("removed_reprojection", r.removed_reprojection);
-  in.Get("removed_scene", r.removed_scene);
-  in.Get("rms_px", r.rms_px);
-  in.Get("iterations", r.iterations);
-  in.Get("sigma0", r.sigma0);
+  ReadFields(in, r, kRoundFields);
 }
-
 void to_json(ojson& j, const StoredAdjustment& a) {
-  j = {{"termination", a.termination},
-       {"solver", a.solver},
-       {"usable", a.usable},
-       {"iterations", a.iterations},
-       {"sigma0", a.sigma0},
-       {"initial_cost", a.initial_cost},
-       {"final_cost", a.final_cost},
-       {"time_s", a.time_s},
-       {"rounds", a.rounds},
-       {"precision_available", a.precision_available},
-       {"precision_message", a.precision_message},
-       {"sigma_lever_arm_m", ToJson(a.sigma_lever_arm_m)},
-       {"sigma_boresight_deg", ToJson(a.sigma_boresight_deg)},
-       {"sigma_gps_bias_m", ToJson(a.sigma_gps_bias_m)}};
+  WriteFields(j, a, kAdjustmentFields, Absent::kNull);
 }
 void from_json(const In& in, StoredAdjustment& a) {
-  in.Get("termination", a.termination);
-  in.Get("solver", a.solver);
-  in.Get("usable", a.usable);
-  in.Get("iterations", a.iterations);
-  in.Get("sigma0", a.sigma0);
-  in.Get("initial_cost", a.initial_cost);
-  in.Get("final_cost", a.final_cost);
-  in.Get("time_s", a.time_s);
-  in.Get("rounds", a.rounds);
-  in.Get("precision_available", a.precision_available);
-  in.Get("precision_message", a.precision_message);
-  in.Opt("sigma_lever_arm_m", a.sigma_lever_arm_m);
-  in.Opt("sigma_boresight_deg", a.sigma_boresight_deg);
-  in.Get("sigma_gps_bias_m", a.sigma_gps_bias_m);
+  ReadFields(in, a, kAdjustmentFields);
 }
 
 void to_json(ojson& j, const StoredViewPair& p) {

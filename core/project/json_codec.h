@@ -6,6 +6,8 @@
 // are written through ToJson below: a Vector3d as [x, y, z], a Matrix3d as its 9 elements row
 // by row, a Vector2d as [x, y]; an absent optional as null. NaN is written as null by dump().
 //
+// Most types list their members once for both directions (WriteFields / ReadFields below).
+//
 // Reading: each type has `void from_json(const json_codec::In&, T&)`. In is a JSON value with
 // its place: the file it came from and the key path inside it ("cameras[3].pose.C[1]"). Every
 // malformed value throws one kind of error, InputError at that file and key path, saying what
@@ -19,6 +21,7 @@
 // and Eigen; core/util links neither).
 
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -226,6 +229,12 @@ void from_json(const In& in, std::vector<T>& out) {
   for (size_t i = 0; i < n; ++i) out.push_back(in[i].template Get<T>());
 }
 
+template <typename T, size_t N>
+void from_json(const In& in, std::array<T, N>& out) {
+  in.Size(N);
+  for (size_t i = 0; i < N; ++i) from_json(in[i], out[i]);
+}
+
 inline void from_json(const In& in, Eigen::Vector3d& v) {
   in.Size(3);
   for (int i = 0; i < 3; ++i) from_json(in[size_t(i)], v[i]);
@@ -238,6 +247,95 @@ inline void from_json(const In& in, Eigen::Vector2d& v) {
 inline void from_json(const In& in, Eigen::Matrix3d& m) {
   in.Size(9);
   for (int k = 0; k < 9; ++k) from_json(in[size_t(k)], m(k / 3, k % 3));
+}
+
+// ---- one field list for both directions ---------------------------------------------------
+//
+// A type's members are listed once, in the order of the file, by a generic function
+//   constexpr auto kFields = [](auto& v, auto&& field) { field("key", v.member); ... };
+// that calls `field(key, member)` (or `field(key, member, Missing::kKeep)`); WriteFields and
+// ReadFields run it with a writer and a reader. An optional member is written when present
+// (or as null, Absent::kNull) and read as nullopt when absent or null; any other member must be
+// present unless marked Missing::kKeep (absent or null keeps its value).
+
+enum class Absent { kOmit, kNull };
+enum class Missing { kRequired, kKeep };
+
+namespace detail {
+template <typename T>
+inline constexpr bool kIsEigen = std::is_base_of_v<Eigen::MatrixBase<T>, T>;
+template <typename T>
+struct Traits {
+  static constexpr bool optional = false, eigen_list = false;
+};
+template <typename T>
+struct Traits<std::optional<T>> {
+  static constexpr bool optional = true, eigen_list = false;
+};
+template <typename T, typename A>
+struct Traits<std::vector<T, A>> {
+  static constexpr bool optional = false, eigen_list = kIsEigen<T>;
+};
+template <typename T>
+ojson Encode(const T& v) {
+  if constexpr (kIsEigen<T> || Traits<T>::eigen_list)
+    return ToJson(v);
+  else
+    return ojson(v);
+}
+}  // namespace detail
+
+class FieldWriter {
+ public:
+  FieldWriter(ojson& j, Absent absent) : j_(&j), absent_(absent) {}
+  template <typename T>
+  void operator()(const char* key, const T& v, Missing = Missing::kRequired) const {
+    if constexpr (detail::Traits<T>::optional) {
+      if (v)
+        (*j_)[key] = detail::Encode(*v);
+      else if (absent_ == Absent::kNull)
+        (*j_)[key] = nullptr;
+    } else {
+      (*j_)[key] = detail::Encode(v);
+    }
+  }
+
+ private:
+  ojson* j_;
+  Absent absent_;
+};
+
+class FieldReader {
+ public:
+  explicit FieldReader(const In& in, Missing missing = Missing::kRequired)
+      : in_(&in), missing_(missing) {}
+  template <typename T>
+  void operator()(const char* key, T& v, Missing missing = Missing::kRequired) const {
+    if constexpr (detail::Traits<T>::optional)
+      in_->Opt(key, v);
+    else if (missing == Missing::kKeep || missing_ == Missing::kKeep)
+      in_->GetIfPresent(key, v);
+    else
+      in_->Get(key, v);
+  }
+
+ private:
+  const In* in_;
+  Missing missing_;
+};
+
+// j = an object with the listed members.
+template <typename T, typename Fields>
+void WriteFields(ojson& j, const T& value, const Fields& fields, Absent absent = Absent::kOmit) {
+  j = ojson::object();
+  fields(value, FieldWriter(j, absent));
+}
+// Reads the listed members of an object (`missing`: kKeep for every member).
+template <typename T, typename Fields>
+void ReadFields(const In& in, T& value, const Fields& fields,
+                Missing missing = Missing::kRequired) {
+  if (!in.json().is_object()) in.Fail("an object");
+  fields(value, FieldReader(in, missing));
 }
 
 }  // namespace aerotri::json_codec
