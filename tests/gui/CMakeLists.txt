@@ -116,3 +116,17 @@ add_test(NAME test_gui_run_form
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(test_gui_run_form PROPERTIES LABELS gui TIMEOUT 120
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
+
+# Issue 16: the Adjustment tab's per-image list and summary tables equal report.html's for the
+# same run (both from core/pipeline/evaluation).
+add_executable(test_gui_report_parity test_gui_report_parity.cc)
+set_target_properties(test_gui_report_parity PROPERTIES AUTOMOC ON)
+target_link_libraries(test_gui_report_parity PRIVATE aerotri_gui_lib Qt6::Test aerotri_warnings)
+target_include_directories(test_gui_report_parity PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_gui_report_parity PRIVATE AEROTRI_CLI="$<TARGET_FILE:aerotri-cli>")
+add_dependencies(test_gui_report_parity aerotri-cli)
+add_test(NAME test_gui_report_parity
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:test_gui_report_parity>
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(test_gui_report_parity PROPERTIES LABELS gui TIMEOUT 600
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
