@@ -19,10 +19,10 @@
 #include "core/pipeline/feature_store.h"
 #include "core/pipeline/matching_inputs.h"
 #include "core/pipeline/matching_stage.h"
+#include "core/pipeline/project_selection.h"
 #include "core/pipeline/scene.h"
 #include "core/pipeline/settings.h"
 #include "core/project/project.h"
-#include "core/selection/project_selection.h"
 #include "core/store/workspace.h"
 #include "core/store/workspace_lock.h"
 #include "core/util/atomic_file.h"
@@ -72,7 +72,7 @@ int RunBenchMatching(const Argv& argv, Progress& progress) {
   if (out_file) CheckOverwrite(*out_file, project.file, args.Has("force"));  // before any work
   const auto methods = ParseMethods(
       args.GetOr("methods", "flann-kdtree,flann-kmeans,homography,dem,reconstructing"));
-  auto selection_options = selection::ProjectSelectionOptions::FromProject(project);
+  auto selection_options = pipeline::ProjectSelectionOptions::FromProject(project);
   if (const auto v = args.GetDouble("min-overlap")) {
     if (!(*v >= 0 && *v < 1))
       throw InputError("aerotri-cli bench-matching: --min-overlap must be in [0, 1)");
@@ -101,8 +101,8 @@ int RunBenchMatching(const Argv& argv, Progress& progress) {
   const pipeline::MatchingInputs in =
       pipeline::PrepareMatching(project, workspace, scene.ForMatching(), scene.plane_z, *p_prepare);
   auto p_select = progress.Sub(0.35, 0.4, "view selection: ");
-  const selection::ProjectSelection sel =
-      selection::SelectViewsForProject(project, scene.ForSelection(), selection_options, *p_select);
+  const pipeline::ProjectSelection sel =
+      pipeline::SelectViewsForProject(project, scene.ForSelection(), selection_options, *p_select);
   const std::vector<std::pair<int, int>> pairs =
       pipeline::MatchingPairsFromSelection(project, in, sel);
   size_t total_features = 0;

@@ -12,11 +12,11 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/overwrite.h"
+#include "core/pipeline/project_selection.h"
 #include "core/pipeline/run_store.h"
 #include "core/pipeline/scene.h"
 #include "core/pipeline/settings.h"
 #include "core/project/project.h"
-#include "core/selection/project_selection.h"
 #include "core/store/workspace.h"
 #include "core/store/workspace_lock.h"
 #include "core/util/atomic_file.h"
@@ -44,15 +44,15 @@ int RunSelect(const Argv& argv, Progress& progress) {
   const auto out = args.Get("out");
   if (out) CheckOverwrite(*out, project.file, args.Has("force"));  // before any work
   const WorkspaceLock lock(Workspace::PathForProject(project.file));
-  const auto options = selection::ProjectSelectionOptions::FromProject(project);
+  const auto options = pipeline::ProjectSelectionOptions::FromProject(project);
   auto p_scene = progress.Sub(0.0, 0.4, "scene: ");
   Workspace scene_workspace(Workspace::PathForProject(project.file));
   const pipeline::ProjectScene scene =
       pipeline::BuildProjectScene(project, kind, *p_scene, &scene_workspace);
   auto p_select = progress.Sub(0.4, 1.0, "view selection: ");
-  const selection::ProjectSelection s =
-      selection::SelectViewsForProject(project, scene.ForSelection(), options, *p_select);
-  const nlohmann::ordered_json j = selection::SelectionToJson(s, options.selection);
+  const pipeline::ProjectSelection s =
+      pipeline::SelectViewsForProject(project, scene.ForSelection(), options, *p_select);
+  const nlohmann::ordered_json j = pipeline::SelectionToJson(s, options.selection);
   WriteJson(project.dir() / "workspace" / "selection.json", j);
   {
     Workspace workspace(Workspace::PathForProject(project.file));

@@ -18,8 +18,8 @@
 #include <set>
 
 #include "app/gui/document.h"
+#include "core/pipeline/project_selection.h"
 #include "core/pipeline/scene.h"
-#include "core/selection/project_selection.h"
 #include "core/util/log.h"
 #include "widgets/plot_view.h"
 
@@ -439,12 +439,12 @@ void ViewGraphTab::Compute(const std::string& scene) {
   const auto kind = scene == "dem" ? selection::SceneKind::kDem : selection::SceneKind::kPlane;
   const auto db = Workspace::PathForProject(project.file);
   auto work = [project, kind, db](Progress& progress) {
-    const auto options = selection::ProjectSelectionOptions::FromProject(project);
+    const auto options = pipeline::ProjectSelectionOptions::FromProject(project);
     // No workspace: estimating a missing ground height extracts features, which is the run's
     // (cancellable) work; a project without DEM or height gets the message naming the fix.
     const pipeline::ProjectScene run_scene = pipeline::BuildProjectScene(project, kind, progress);
     const auto sel =
-        selection::SelectViewsForProject(project, run_scene.ForSelection(), options, progress);
+        pipeline::SelectViewsForProject(project, run_scene.ForSelection(), options, progress);
     pipeline::StoredSelection stored =
         pipeline::MakeStoredSelection(project, sel, options.selection);
     Workspace ws(db);

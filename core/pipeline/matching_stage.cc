@@ -2,13 +2,14 @@
 
 #include "core/matching/stage.h"
 #include "core/pipeline/matching_inputs.h"
-#include "core/selection/project_selection.h"
+#include "core/pipeline/project_selection.h"
 #include "core/util/error.h"
 
 namespace aerotri::pipeline {
 
-std::vector<std::pair<int, int>> MatchingPairsFromSelection(
-    const Project& project, const MatchingInputs& in, const selection::ProjectSelection& sel) {
+std::vector<std::pair<int, int>> MatchingPairsFromSelection(const Project& project,
+                                                            const MatchingInputs& in,
+                                                            const pipeline::ProjectSelection& sel) {
   std::vector<int> match_of_project(project.images.size(), -1);
   for (size_t k = 0; k < in.project_index.size(); ++k)
     match_of_project[in.project_index[k]] = int(k);

@@ -7,8 +7,8 @@
 
 #include "core/matching/stage.h"
 #include "core/pipeline/matching_inputs.h"
+#include "core/pipeline/project_selection.h"
 #include "core/project/project.h"
-#include "core/selection/project_selection.h"
 
 namespace aerotri::pipeline {
 
@@ -17,6 +17,6 @@ namespace aerotri::pipeline {
 // the view selection stage and aerotri-cli bench-matching.
 std::vector<std::pair<int, int>> MatchingPairsFromSelection(const Project& project,
                                                             const MatchingInputs& in,
-                                                            const selection::ProjectSelection& sel);
+                                                            const pipeline::ProjectSelection& sel);
 
 }  // namespace aerotri::pipeline

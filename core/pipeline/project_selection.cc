@@ -1,4 +1,4 @@
-#include "core/selection/project_selection.h"
+#include "core/pipeline/project_selection.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,28 +6,30 @@
 #include "core/util/error.h"
 #include "core/util/log.h"
 
-namespace aerotri::selection {
+namespace aerotri::pipeline {
 namespace {
 
 schema::Schema<ProjectSelectionOptions> MakeSchema() {
-  const char* T = "SelectionOptions";
-  schema::Schema<SelectionOptions> sel;
-  sel.Add(schema::Value("min_overlap", &SelectionOptions::min_overlap,
+  const char* T = "selection::SelectionOptions";
+  schema::Schema<selection::SelectionOptions> sel;
+  sel.Add(schema::Value("min_overlap", &selection::SelectionOptions::min_overlap,
                         "pairs with an overlap O_ij of at least this are matched", T));
-  sel.Add(schema::Value("max_angle_deg", &SelectionOptions::max_angle_deg,
+  sel.Add(schema::Value("max_angle_deg", &selection::SelectionOptions::max_angle_deg,
                         "and a viewing-direction angle of at most this", T)
               .Unit("deg"));
-  sel.Add(schema::Value("min_partners", &SelectionOptions::min_partners,
+  sel.Add(schema::Value("min_partners", &selection::SelectionOptions::min_partners,
                         "partners every image keeps (from the pool), >= 0", T));
-  sel.Add(schema::Value("floor_overlap", &SelectionOptions::floor_overlap,
+  sel.Add(schema::Value("floor_overlap", &selection::SelectionOptions::floor_overlap,
                         "pool: O_ij > floor_overlap, in [0, 1)", T));
-  sel.Add(schema::Value("connect_max_angle_deg", &SelectionOptions::connect_max_angle_deg,
+  sel.Add(schema::Value("connect_max_angle_deg",
+                        &selection::SelectionOptions::connect_max_angle_deg,
                         "pool: angle <= this, in (0, 180]", T)
               .Unit("deg"));
-  sel.Add(schema::Value("connect_components", &SelectionOptions::connect_components,
+  sel.Add(schema::Value("connect_components", &selection::SelectionOptions::connect_components,
                         "join components by their best pool pair", T));
-  sel.Add(schema::Value("threads", &SelectionOptions::threads, "threads (0 = hardware)", T));
-  sel.Internal(&SelectionOptions::view, T);  // view geometry (dem/view.h): not a setting
+  sel.Add(
+      schema::Value("threads", &selection::SelectionOptions::threads, "threads (0 = hardware)", T));
+  sel.Internal(&selection::SelectionOptions::view, T);  // view geometry (dem/view.h): not a setting
   schema::Schema<dem::TinOptions> tin;
   tin.Add(schema::Value("dem_max_faces", &dem::TinOptions::max_faces,
                         "TIN of the DEM for view selection: faces at most (0 = no limit)",
@@ -84,7 +86,7 @@ std::vector<std::string> ProjectSelectionOptions::Check() const {
   return p;
 }
 
-ProjectSelection SelectViewsForProject(const Project& project, const Scene& scene,
+ProjectSelection SelectViewsForProject(const Project& project, const selection::Scene& scene,
                                        const ProjectSelectionOptions& options, Progress& progress) {
   if (const auto problems = options.Check(); !problems.empty())
     throw InputError(Location{project.file.string(), 0, "settings.selection"}, problems.front());
@@ -100,14 +102,15 @@ ProjectSelection SelectViewsForProject(const Project& project, const Scene& scen
   out.image_index = pc.image_index;
   for (int k : pc.image_index) out.image_names.push_back(project.images[k].name);
   out.plane_z = scene.plane_z;
-  if (scene.kind == SceneKind::kDem && scene.dem) out.dem_faces = scene.dem->num_faces();
-  out.result = SelectViews(pc.cameras, scene, options.selection, progress);
+  if (scene.kind == selection::SceneKind::kDem && scene.dem) out.dem_faces = scene.dem->num_faces();
+  out.result = selection::SelectViews(pc.cameras, scene, options.selection, progress);
   return out;
 }
 
-nlohmann::ordered_json SelectionToJson(const ProjectSelection& s, const SelectionOptions& o) {
+nlohmann::ordered_json SelectionToJson(const ProjectSelection& s,
+                                       const selection::SelectionOptions& o) {
   nlohmann::ordered_json j;
-  j["scene"] = SceneKindName(s.result.scene);
+  j["scene"] = selection::SceneKindName(s.result.scene);
   j["min_overlap"] = o.min_overlap;
   j["max_angle_deg"] = o.max_angle_deg;
   j["min_partners"] = o.min_partners;
@@ -117,7 +120,7 @@ nlohmann::ordered_json SelectionToJson(const ProjectSelection& s, const Selectio
   j["cameras"] = s.result.cameras;
   j["candidates"] = s.result.candidates;
   j["evaluated"] = s.result.evaluated;
-  if (s.result.scene == SceneKind::kDem)
+  if (s.result.scene == selection::SceneKind::kDem)
     j["dem_faces"] = s.dem_faces;
   else
     j["plane_z_enu"] = s.plane_z;
@@ -138,11 +141,11 @@ nlohmann::ordered_json SelectionToJson(const ProjectSelection& s, const Selectio
     e["overlap_ij"] = p.overlap_ij;
     e["overlap_ji"] = p.overlap_ji;
     e["angle_deg"] = p.angle_deg;
-    e["reason"] = PairReasonName(p.reason);
+    e["reason"] = selection::PairReasonName(p.reason);
     pairs.push_back(std::move(e));
   }
   j["skipped"] = s.skipped;
   return j;
 }
 
-}  // namespace aerotri::selection
+}  // namespace aerotri::pipeline

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "core/pipeline/project_selection.h"
 #include "core/pipeline/report.h"
 #include "core/pipeline/stage_table.h"
 #include "core/pipeline/stages.h"
 #include "core/project/project.h"
-#include "core/selection/project_selection.h"
 #include "core/store/workspace.h"
 #include "core/util/error.h"
 #include "core/util/progress.h"
@@ -52,7 +52,7 @@ struct RunResult {
   std::shared_ptr<const ProjectScene> scene;  // the run's scene
   // The view selection the matching ran on (nullopt: matching not run, e.g. stored matches or
   // test-only correspondences), with the thresholds it used.
-  std::optional<selection::ProjectSelection> selection;
+  std::optional<pipeline::ProjectSelection> selection;
   selection::SelectionOptions selection_options;
 };
 

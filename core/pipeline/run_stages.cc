@@ -13,8 +13,8 @@
 #include "core/pipeline/feature_store.h"
 #include "core/pipeline/matching_inputs.h"
 #include "core/pipeline/matching_stage.h"
+#include "core/pipeline/project_selection.h"
 #include "core/pipeline/run_context.h"
-#include "core/selection/project_selection.h"
 #include "core/util/error.h"
 
 namespace aerotri::pipeline {
@@ -103,7 +103,7 @@ void RunScene(RunContext& c) {
   c.scene_kind = ResolveScene(c.options.scene, c.project);
   const std::optional<double> estimated_z = EstimatedGroundZ(c);
   SceneOptions so = c.options.scene_options;
-  so.selection_tin = selection::ProjectSelectionOptions::FromProject(c.project).tin;
+  so.selection_tin = pipeline::ProjectSelectionOptions::FromProject(c.project).tin;
   auto sub = c.progress->Sub(0.8, 1.0, "");
   c.result.scene = std::make_shared<const ProjectScene>(
       BuildProjectScene(c.project, *c.result.state.georef, c.scene_kind, so, *sub, estimated_z));
@@ -116,10 +116,10 @@ void RunViewSelection(RunContext& c) {
   auto p_prepare = c.progress->Sub(0.0, 0.5, "prepare: ");
   c.matching_inputs =
       PrepareMatching(c.project, c.workspace, scene.ForMatching(), scene.plane_z, *p_prepare);
-  const auto options = selection::ProjectSelectionOptions::FromProject(c.project);
+  const auto options = pipeline::ProjectSelectionOptions::FromProject(c.project);
   auto p_select = c.progress->Sub(0.5, 1.0, "");
-  selection::ProjectSelection sel =
-      selection::SelectViewsForProject(c.project, scene.ForSelection(), options, *p_select);
+  pipeline::ProjectSelection sel =
+      pipeline::SelectViewsForProject(c.project, scene.ForSelection(), options, *p_select);
   c.pairs = MatchingPairsFromSelection(c.project, *c.matching_inputs, sel);
   RunReport& r = c.result.report;
   r.timings.view_selection = Since(t);

@@ -363,7 +363,7 @@ StoredRun LoadRun(const Workspace& workspace, int64_t id) {
 
 // ---- view selection -----------------------------------------------------------------------
 
-StoredSelection MakeStoredSelection(const Project& project, const selection::ProjectSelection& sel,
+StoredSelection MakeStoredSelection(const Project& project, const pipeline::ProjectSelection& sel,
                                     const selection::SelectionOptions& options) {
   StoredSelection s;
   s.scene = selection::SceneKindName(sel.result.scene);

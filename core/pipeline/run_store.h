@@ -30,11 +30,11 @@
 #include "core/camera/pose.h"
 #include "core/geo/geodesy.h"
 #include "core/pipeline/evaluation.h"
+#include "core/pipeline/project_selection.h"
 #include "core/pipeline/run.h"
 #include "core/pipeline/run_comparison.h"
 #include "core/pipeline/run_types.h"
 #include "core/project/project.h"
-#include "core/selection/project_selection.h"
 #include "core/store/workspace.h"
 
 namespace aerotri::pipeline {
@@ -70,7 +70,7 @@ void DeleteRun(Workspace& workspace, int64_t id);
 // View selection results: converted from the selection module's result (image indices become
 // indices into the project's images), and stored as the latest selection of their scene.
 StoredSelection MakeStoredSelection(const Project& project,
-                                    const selection::ProjectSelection& selection,
+                                    const pipeline::ProjectSelection& selection,
                                     const selection::SelectionOptions& options);
 void SaveSelection(Workspace& workspace, const StoredSelection& selection);
 std::optional<StoredSelection> LoadSelection(const Workspace& workspace, SceneKind scene);

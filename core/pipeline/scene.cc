@@ -9,7 +9,7 @@
 #include "core/matching/stage.h"
 #include "core/pipeline/feature_store.h"
 #include "core/pipeline/matching_inputs.h"
-#include "core/selection/project_selection.h"
+#include "core/pipeline/project_selection.h"
 #include "core/sfm/triangulation.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
@@ -25,10 +25,10 @@ struct SceneCamera {
   double sigma_att_rad = 0;
 };
 
-// The cameras view selection uses (selection::CamerasOf), with their pose sigmas.
+// The cameras view selection uses (pipeline::CamerasOf), with their pose sigmas.
 std::vector<SceneCamera> CamerasOf(const Project& project, const geo::Georeference& georef,
                                    const SceneOptions& o) {
-  const selection::ProjectCameras pc = selection::CamerasOf(project, georef);
+  const pipeline::ProjectCameras pc = pipeline::CamerasOf(project, georef);
   std::vector<SceneCamera> out;
   for (size_t k = 0; k < pc.cameras.size(); ++k) {
     const Image& im = project.images[pc.image_index[k]];
@@ -362,7 +362,7 @@ ProjectScene BuildProjectScene(const Project& project, std::optional<selection::
                                Progress& progress, Workspace* workspace) {
   const geo::Georeference georef = MakeGeoreference(project);
   SceneOptions o;
-  o.selection_tin = selection::ProjectSelectionOptions::FromProject(project).tin;
+  o.selection_tin = pipeline::ProjectSelectionOptions::FromProject(project).tin;
   std::optional<double> estimated;
   if (workspace && !project.dem && !project.ground_plane_height) {
     auto sub = progress.Sub(0.0, 0.9, "ground height: ");

@@ -418,7 +418,7 @@ std::string SettingsReference() {
        "A flag is the `aerotri-cli run` option that sets the key.\n";
   s << "\n## features\n\n" << schema::MarkdownTable(schema::Rows(matching::SiftSchema()));
   s << "\n## selection\n\n"
-    << schema::MarkdownTable(schema::Rows(selection::ProjectSelectionSchema()));
+    << schema::MarkdownTable(schema::Rows(pipeline::ProjectSelectionSchema()));
   s << "\n## matching\n\n" << schema::MarkdownTable(schema::Rows(matching::MatchingSchema()));
   const std::vector<schema::Row> rows = schema::Rows(RunSchema());
   for (const char* section : {"run", "block", "triangulation", "adjustment"}) {
@@ -463,7 +463,7 @@ RunOptions RunOptionsFromProject(const Project& project) {
   // reported before any stage runs.
   (void)SiftOptionsFromProject(project);
   (void)MatchingOptionsFromProject(project);
-  (void)selection::ProjectSelectionOptions::FromProject(project);
+  (void)pipeline::ProjectSelectionOptions::FromProject(project);
   return RunOptionsFromJson(project.settings, RunOptions{}, project.file.string(), "settings.",
                             true);
 }

@@ -42,8 +42,8 @@
 // (CGAL box_intersection_d, O(n log n + k)), then the k candidates evaluated on all cores.
 //
 // The scene is either the ground plane z = h (ENU) or a DEM TIN. Inputs are plain cameras
-// (intrinsics + pose in the computation frame); SelectViewsForProject() in project_selection.h
-// builds them from a project.
+// (intrinsics + pose in the computation frame); pipeline::SelectViewsForProject()
+// (core/pipeline/project_selection.h) builds them from a project.
 
 #include <Eigen/Core>
 #include <string>

@@ -13,9 +13,9 @@
 
 #include "core/matching/stage.h"
 #include "core/pipeline/matching_inputs.h"
+#include "core/pipeline/project_selection.h"
 #include "core/pipeline/settings.h"
 #include "core/project/option_schema.h"
-#include "core/selection/project_selection.h"
 #include "core/util/error.h"
 
 namespace aerotri {
@@ -60,7 +60,7 @@ TEST(OptionSchema, EveryMemberOfEveryOptionsStructHasAnEntry) {
   ExpectEveryMemberCovered(pipeline::RunSchema());
   ExpectEveryMemberCovered(matching::SiftSchema());
   ExpectEveryMemberCovered(matching::MatchingSchema());
-  ExpectEveryMemberCovered(selection::ProjectSelectionSchema());
+  ExpectEveryMemberCovered(pipeline::ProjectSelectionSchema());
   // The structs reached: the test means nothing if a schema reached none of them.
   std::set<std::string> names;
   for (const auto& l : pipeline::RunSchema().Coverage()) names.insert(l.type_name);
@@ -244,8 +244,8 @@ TEST(OptionSchema, EveryEarlierStageKeyRoundTripsThroughAProject) {
   ExpectSectionRoundTrips("features", matching::SiftSchema(), pipeline::SiftOptionsFromProject);
   ExpectSectionRoundTrips("matching", matching::MatchingSchema(),
                           pipeline::MatchingOptionsFromProject);
-  ExpectSectionRoundTrips("selection", selection::ProjectSelectionSchema(),
-                          selection::ProjectSelectionOptions::FromProject);
+  ExpectSectionRoundTrips("selection", pipeline::ProjectSelectionSchema(),
+                          pipeline::ProjectSelectionOptions::FromProject);
 }
 
 // The object paths of a schema ("" = the section, "terms", "terms.gps", ...).
@@ -276,7 +276,7 @@ TEST(OptionSchema, AnUnknownKeyInAnySectionOfAProjectIsAnErrorNamingItsPath) {
     if (!o.empty()) objects.push_back(o);
   for (const auto& o : ObjectPaths(matching::SiftSchema())) objects.push_back("features" + o);
   for (const auto& o : ObjectPaths(matching::MatchingSchema())) objects.push_back("matching" + o);
-  for (const auto& o : ObjectPaths(selection::ProjectSelectionSchema()))
+  for (const auto& o : ObjectPaths(pipeline::ProjectSelectionSchema()))
     objects.push_back("selection" + o);
   EXPECT_GT(objects.size(), 15u);
   for (const std::string& object : objects) {

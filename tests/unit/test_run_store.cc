@@ -468,8 +468,8 @@ TEST(RunStore, CancelledRunOrRolledBackSaveStoresNothing) {
 
 TEST(RunStore, ViewSelectionIsStoredPerSceneWithProjectImageIndices) {
   const test::DemoRun& demo = test::SharedDemoRun();
-  const auto opts = selection::ProjectSelectionOptions::FromProject(demo.project);
-  const selection::ProjectSelection plane = selection::SelectViewsForProject(
+  const auto opts = pipeline::ProjectSelectionOptions::FromProject(demo.project);
+  const pipeline::ProjectSelection plane = pipeline::SelectViewsForProject(
       demo.project,
       BuildProjectScene(demo.project, selection::SceneKind::kPlane, Progress::Null())
           .ForSelection(),
@@ -513,7 +513,7 @@ TEST(RunStore, ViewSelectionIsStoredPerSceneWithProjectImageIndices) {
     EXPECT_EQ(back->pairs[k].overlap_ji, s.pairs[k].overlap_ji);
   }
   // Both scenes side by side: the DEM result is a separate entry.
-  const selection::ProjectSelection dem = selection::SelectViewsForProject(
+  const pipeline::ProjectSelection dem = pipeline::SelectViewsForProject(
       demo.project,
       BuildProjectScene(demo.project, selection::SceneKind::kDem, Progress::Null()).ForSelection(),
       opts, Progress::Null());

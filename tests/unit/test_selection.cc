@@ -13,7 +13,7 @@
 
 #include "core/dem/raster.h"
 #include "core/dem/surface.h"
-#include "core/selection/project_selection.h"
+#include "core/pipeline/project_selection.h"
 #include "core/selection/selection.h"
 #include "core/util/error.h"
 
@@ -445,20 +445,22 @@ TEST(SelectionConnectivity, OptionsAreValidatedWithMessagesNamingTheKey) {
                                    {"floor_overlap", 0.05},
                                    {"connect_max_angle_deg", 50.0},
                                    {"connect_components", false}};
-  const ProjectSelectionOptions po = ProjectSelectionOptions::FromProject(project);
+  const pipeline::ProjectSelectionOptions po =
+      pipeline::ProjectSelectionOptions::FromProject(project);
   EXPECT_EQ(po.selection.min_partners, 3);
   EXPECT_DOUBLE_EQ(po.selection.floor_overlap, 0.05);
   EXPECT_DOUBLE_EQ(po.selection.connect_max_angle_deg, 50.0);
   EXPECT_FALSE(po.selection.connect_components);
   project.settings["selection"]["min_partners"] = -2;
-  EXPECT_NE(ProjectSelectionOptions::FromProject(project).Check().front().find("min_partners"),
-            std::string::npos);
+  EXPECT_NE(
+      pipeline::ProjectSelectionOptions::FromProject(project).Check().front().find("min_partners"),
+      std::string::npos);
   for (const auto& [key, bad] : {std::pair<std::string, nlohmann::json>{"connect_components", 1},
                                  {"floor_overlap", "0.1"}}) {
     Project q = project;
     q.settings["selection"] = {{key, bad}};
     try {
-      ProjectSelectionOptions::FromProject(q);
+      pipeline::ProjectSelectionOptions::FromProject(q);
       ADD_FAILURE() << key;
     } catch (const InputError& e) {
       const std::string w = e.what();
