@@ -7,7 +7,6 @@
 // differently fails.
 
 #include <QDir>
-#include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
 #include <QRegularExpression>
@@ -15,7 +14,6 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
-#include <functional>
 #include <memory>
 
 #include "app/gui/adjustment_tab.h"
@@ -26,16 +24,6 @@
 using namespace aerotri;
 
 namespace {
-
-bool WaitFor(const std::function<bool()>& done, int timeout_ms) {
-  QElapsedTimer t;
-  t.start();
-  while (!done()) {
-    if (t.elapsed() > timeout_ms) return false;
-    QTest::qWait(5);
-  }
-  return true;
-}
 
 bool RunCli(const QStringList& args, QString* error) {
   QProcess p;
@@ -109,7 +97,7 @@ class GuiReportParityTest : public QObject {
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
     QVERIFY(window_->OpenProject(project, false));
-    QVERIFY(WaitFor([&] { return !window_->IsLoadingRun(); }, 120000));
+    QVERIFY(QTest::qWaitFor([&] { return !window_->IsLoadingRun(); }, 120000));
     QVERIFY(window_->currentRun());
     window_->ShowView(QStringLiteral("adjustment"));
     QVERIFY(gui::WaitUntilDrawn(window_.get(), 60000));
