@@ -1,11 +1,12 @@
 // aerotri-cli suggest PROJECT POINT [--run ID] [--all]
 // Where a control point should appear in every image (core/pipeline/suggestions.h): the point
-// located from its observations (intersection, or one ray cut with the DEM, or with the plane
-// at the surveyed height without a DEM or where the ray misses it, or the surveyed coordinates), projected with the measured GPS/INS poses, or with the adjusted poses
-// of the stored run ID. One line per image, best ranked first: image, predicted pixel x y,
-// sigma_px (semi-major axis of the 1-sigma prediction ellipse, cameras taken as exact; "nan"
-// when unknown), inside (1/0), observed (1/0). Images where the prediction falls outside are
-// listed only with --all.
+// located from its observations (intersection; or one ray cut with the DEM, or with the plane at
+// the surveyed height without a DEM or where the ray misses it; or the surveyed coordinates),
+// projected with the measured GPS/INS poses, or with the adjusted poses of the stored run ID.
+// The first line names the source (and for one ray the surface it was cut with), then one line
+// per image, best ranked first: image, predicted pixel x y, sigma_px (semi-major axis of the
+// 1-sigma prediction ellipse, cameras taken as exact; "nan" when unknown), inside (1/0),
+// observed (1/0). Images where the prediction falls outside are listed only with --all.
 
 #include <cstdio>
 #include <filesystem>

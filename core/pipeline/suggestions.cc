@@ -137,13 +137,20 @@ PointSuggestions SuggestControlPoint(const Project& project, const StoredRun* ru
   sfm::PointInput in = SuggestionInput(*cp, cameras, surveyed);
   PointSuggestions out;
   out.position = sfm::LocatePoint(cameras, in);
-  if (out.position.source == sfm::PointSource::kSingleRay && project.dem) {
+  if (project.dem && out.position.source != sfm::PointSource::kTriangulated &&
+      !in.observations.empty()) {
     // One ray: cut it with the scene's DEM, which the run's stages see as the terrain.
-    const ProjectScene scene =
-        BuildProjectScene(project, selection::SceneKind::kDem, Progress::Null());
-    const sfm::CutSurface dem = DemCutSurface(scene.surface, DemSigmaZ(project));
-    in = SuggestionInput(*cp, cameras, surveyed, &dem);
-    out.position = sfm::LocatePoint(cameras, in);
+    try {
+      const ProjectScene scene =
+          BuildProjectScene(project, selection::SceneKind::kDem, Progress::Null());
+      const sfm::CutSurface dem = DemCutSurface(scene.surface, DemSigmaZ(project));
+      in = SuggestionInput(*cp, cameras, surveyed, &dem);
+      out.position = sfm::LocatePoint(cameras, in);
+    } catch (const InputError& e) {
+      // The plane's answer stands; `check` names the DEM's problem.
+      LogWarning(std::string("suggest: the DEM is not used: ") + e.what());
+      if (!out.position.note.empty()) out.position.note += " (the DEM cannot be used)";
+    }
   }
   out.images = sfm::SuggestInImages(cameras, out.position, in.observations);
   return out;

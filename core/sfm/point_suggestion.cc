@@ -161,7 +161,7 @@ PointPosition LocatePoint(const std::vector<SuggestionCamera>& cameras, const Po
       return out;
     }
   }
-  if (!usable.empty() && point.surveyed && point.surveyed->allFinite()) {
+  if (!usable.empty()) {  // a DEM needs no surveyed height
     const PixelObservation& o = *usable.front();
     const SuggestionCamera& c = cameras[size_t(o.camera)];
     const Eigen::Vector3d d = PixelRay(c.intrinsics, c.pose, o.px);

@@ -101,6 +101,12 @@ TEST(SuggestionsDem, SingleRayIsCutWithTheDemNotThePlane) {
   EXPECT_LT((second->px - *want).norm(), 0.05)
       << second->px.transpose() << " vs " << want->transpose();
 
+  // The DEM needs no surveyed height.
+  const sfm::PointPosition unsurveyed =
+      sfm::LocatePoint(f.cams, pipeline::SuggestionInput(cp, f.cams, std::nullopt, &dem));
+  ASSERT_EQ(unsurveyed.source, sfm::PointSource::kSingleRay);
+  EXPECT_LT((unsurveyed.enu - X).norm(), 1e-4);
+
   // The plane at the surveyed height (no DEM given) puts the point elsewhere.
   const sfm::PointInput plane_in = pipeline::SuggestionInput(cp, f.cams, surveyed);
   const sfm::PointPosition plane_pos = sfm::LocatePoint(f.cams, plane_in);
