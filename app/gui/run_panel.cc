@@ -1,8 +1,8 @@
 #include "app/gui/run_panel.h"
 
 #include <QCheckBox>
-#include <QCoreApplication>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -707,6 +707,12 @@ void RunPanel::CancelRun() {
   jobs_->Interrupt("run");
   message_->setText(tr("Cancelling..."));
   cancel_button_->setEnabled(false);
+}
+
+QString RunPanel::StageNote(pipeline::Stage stage) const {
+  for (const RunStage& s : stages_)
+    if (s.id == stage) return s.eta->text();
+  return {};
 }
 
 double RunPanel::CurrentFraction() const {

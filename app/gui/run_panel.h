@@ -103,6 +103,10 @@ class RunPanel : public QWidget {
   QTreeWidget* runList() const { return runs_; }
   QPushButton* runButton() const { return run_button_; }
   QPushButton* cancelButton() const { return cancel_button_; }
+  // Off: the run ends after matching (RunPipeline up to pipeline::Stage::kMatching).
+  QCheckBox* adjustmentStage() const { return stage_adjustment_; }
+  // The note beside a stage's bar ("done", "off", "stored", an ETA).
+  QString StageNote(pipeline::Stage stage) const;
 
  signals:
   // A run finished (ok, cancelled or failed); runId > 0 when it was stored.

@@ -539,6 +539,49 @@ class GuiReviewTest : public QObject {
     QVERIFY(dlg.grab().save(OutputDir() + QStringLiteral("/compare.png")));
   }
 
+  // With triangulation and adjustment off, the GUI runs the CLI's pipeline up to matching
+  // (`aerotri-cli run --until matching`): the same stages, the same matches, no stored run.
+  void matchingOnlyRunIsTheCliPipelineAndStoresNoRun() {
+    const auto runs_before = panel()->RunIds();
+    auto settings = panel()->Settings();
+    settings["run"]["matcher"] = matcher_;
+    panel()->SetSettings(settings);
+    panel()->adjustmentStage()->setChecked(false);
+    QTest::mouseClick(panel()->runButton(), Qt::LeftButton);
+    QVERIFY(WaitFor([&] { return !panel()->IsRunning(); }, 300000));
+    QTest::qWait(50);
+    panel()->adjustmentStage()->setChecked(true);
+    QVERIFY2(panel()->lastOutcome().ok, panel()->lastOutcome().error.c_str());
+    QCOMPARE(panel()->lastOutcome().run_id, int64_t(0));
+    QCOMPARE(panel()->RunIds(), runs_before);
+    for (const auto s : {pipeline::Stage::kFeatures, pipeline::Stage::kScene,
+                         pipeline::Stage::kViewSelection, pipeline::Stage::kMatching})
+      QCOMPARE(panel()->StageNote(s), gui::RunPanel::tr("done"));
+    for (const auto s :
+         {pipeline::Stage::kTriangulation, pipeline::Stage::kAdjustment, pipeline::Stage::kReport})
+      QCOMPARE(panel()->StageNote(s), gui::RunPanel::tr("off"));
+    auto matches_of = [&] {
+      std::map<std::pair<std::string, std::string>, size_t> m;
+      Workspace ws = OpenWorkspace();
+      for (const auto& pm : ws.ReadAllMatches(matcher_))
+        m[{pm.image1, pm.image2}] = pm.verified ? pm.matches.size() : 0;
+      return m;
+    };
+    const auto gui_matches = matches_of();
+    QVERIFY(!gui_matches.empty());
+    QProcess run;
+    run.start(
+        QStringLiteral(AEROTRI_CLI),
+        {QStringLiteral("run"), project_, QStringLiteral("--matcher"),
+         QString::fromStdString(matcher_), QStringLiteral("--until"), QStringLiteral("matching")});
+    QVERIFY(run.waitForFinished(300000));
+    QVERIFY2(run.exitCode() == 0, run.readAllStandardError().constData());
+    QVERIFY(run.readAllStandardOutput().contains("no run stored"));
+    QCOMPARE(matches_of(), gui_matches);
+    Workspace ws = OpenWorkspace();
+    QCOMPARE(pipeline::ListRuns(ws).size(), runs_before.size());
+  }
+
   // `aerotri --project P --view adjacency|pair|adjustment --screenshot F.png` on the finished
   // run (the acceptance command of issue #8).
   void screenshotCommandRendersReviewViews() {
