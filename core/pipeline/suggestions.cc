@@ -1,6 +1,7 @@
 #include "core/pipeline/suggestions.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/pipeline/run.h"
 #include "core/pipeline/run_store.h"
@@ -137,9 +138,13 @@ PointSuggestions SuggestControlPoint(const Project& project, const StoredRun* ru
   sfm::PointInput in = SuggestionInput(*cp, cameras, surveyed);
   PointSuggestions out;
   out.position = sfm::LocatePoint(cameras, in);
-  if (project.dem && out.position.source != sfm::PointSource::kTriangulated &&
+  // One ray: cut it with the surface that knows the point's height better. A point surveyed in
+  // height (a GCP: centimetres) keeps the plane at its surveyed height; the DEM (metres, and a
+  // DSM sees roofs and trees) serves a point without a usable height or with a looser one. On
+  // the demo survey a GCP seen once lands 2.9 px from truth with the plane, 4.9 px with the DEM.
+  const bool height_known = surveyed && cp->sigma.z() <= DemSigmaZ(project);
+  if (project.dem && !height_known && out.position.source != sfm::PointSource::kTriangulated &&
       !in.observations.empty()) {
-    // One ray: cut it with the scene's DEM, which the run's stages see as the terrain.
     try {
       const ProjectScene scene =
           BuildProjectScene(project, selection::SceneKind::kDem, Progress::Null());
@@ -151,6 +156,14 @@ PointSuggestions SuggestControlPoint(const Project& project, const StoredRun* ru
       LogWarning(std::string("suggest: the DEM is not used: ") + e.what());
       if (!out.position.note.empty()) out.position.note += " (the DEM cannot be used)";
     }
+  }
+  if (project.dem && height_known && out.position.source == sfm::PointSource::kSingleRay) {
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "1 observation, its ray cut with the plane at the surveyed height (sigma_z "
+                  "%.2f m; the DEM's %.1f m)",
+                  cp->sigma.z(), DemSigmaZ(project));
+    out.position.note = why;
   }
   out.images = sfm::SuggestInImages(cameras, out.position, in.observations);
   return out;

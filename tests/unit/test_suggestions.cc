@@ -136,11 +136,13 @@ TEST(Suggestions, CliPrintsTheTable) {
   EXPECT_NE(bad.out.find("project.json"), std::string::npos) << bad.out;
 }
 
-// A point seen in one image of a project with a DEM: SuggestControlPoint cuts the ray with the
-// scene's DEM (the survey's SRTM-like user DEM, metres off the true terrain) and says so; the
+// A point seen in one image of a project with a DEM: a point surveyed in height keeps the plane
+// at its surveyed height (centimetres beat the DEM's metres); one whose height is looser than
+// the DEM's (here sigma_z 50 m, a point surveyed in plan) is cut with the scene's DEM (the
+// survey's SRTM-like user DEM, metres off the true terrain), and the note says which. The
 // predictions in the images that really see the point agree with truth.json's projections
-// within the stated precision, which now carries the DEM's vertical sigma.
-TEST(Suggestions, OneObservationIsCutWithTheProjectDem) {
+// within the stated precision, which for the DEM carries its vertical sigma.
+TEST(Suggestions, OneObservationIsCutWithTheSurfaceThatKnowsItsHeightBetter) {
   const Survey& s = ExactNavSurvey();
   ASSERT_TRUE(s.project.dem);
   Project project = s.project;
@@ -152,6 +154,16 @@ TEST(Suggestions, OneObservationIsCutWithTheProjectDem) {
   ASSERT_TRUE(cp);
   ASSERT_FALSE(cp->observations.empty());
   cp->observations.resize(1);
+  const pipeline::PointSuggestions surveyed =
+      pipeline::SuggestControlPoint(project, nullptr, cp->id);
+  ASSERT_EQ(surveyed.position.source, sfm::PointSource::kSingleRay);
+  EXPECT_EQ(surveyed.position.note.rfind(
+                "1 observation, its ray cut with the plane at the surveyed height (sigma_z", 0),
+            0u)
+      << surveyed.position.note;
+  ASSERT_TRUE(surveyed.position.covariance);
+  EXPECT_LT(std::sqrt((*surveyed.position.covariance)(2, 2)), 0.1);
+  cp->sigma.z() = 50.0;
   const pipeline::PointSuggestions sug = pipeline::SuggestControlPoint(project, nullptr, cp->id);
   ASSERT_EQ(sug.position.source, sfm::PointSource::kSingleRay);
   EXPECT_EQ(sug.position.note, "1 observation, its ray cut with the DEM");
