@@ -320,9 +320,8 @@ StagePlan PlanStages(const RunOptions& options, Stage last) {
   for (const StageInfo& s : kStages) {
     const bool matching_part =
         s.id == Stage::kFeatures || s.id == Stage::kViewSelection || s.id == Stage::kMatching;
-    if (matching_part && !matches) continue;
-    plan.stages.push_back(s.id);
-    if (s.id == last) break;
+    if (!matching_part || matches) plan.stages.push_back(s.id);
+    if (s.id == last) break;  // also when `last` itself is skipped
   }
   return plan;
 }

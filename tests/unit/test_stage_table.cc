@@ -72,6 +72,8 @@ TEST(StageTable, ThePlanFollowsTheOptions) {
   const std::vector<Stage> stored = {Stage::kScene, Stage::kTriangulation, Stage::kAdjustment,
                                      Stage::kReport};
   EXPECT_EQ(Plan(o), stored);
+  // Stopping after a skipped stage stops there, not at the end.
+  EXPECT_EQ(Plan(o, Stage::kMatching), std::vector<Stage>{Stage::kScene});
   // Test-only correspondences skip them too, whatever run_matching says.
   o.run_matching = true;
   o.correspondences_from_truth = true;
