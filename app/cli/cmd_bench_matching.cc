@@ -18,7 +18,6 @@
 #include "core/matching/stage.h"
 #include "core/pipeline/feature_store.h"
 #include "core/pipeline/matching_inputs.h"
-#include "core/pipeline/matching_stage.h"
 #include "core/pipeline/project_selection.h"
 #include "core/pipeline/scene.h"
 #include "core/pipeline/settings.h"

@@ -48,11 +48,14 @@ int PrintPartialRun(const pipeline::RunReport& r, pipeline::Stage last) {
   if (!r.matching_method.empty())
     std::printf(", %zu verified correspondences (%s)", r.correspondences_verified,
                 r.matching_method.c_str());
-  std::printf("; timings:");
+  const char* sep = "; timings: ";
   for (const auto& [name, t] : {std::pair{"features", r.timings.features},
                                 {"view selection", r.timings.view_selection},
                                 {"matching", r.timings.matching}})
-    if (t) std::printf(" %s %.1f s", name, *t);
+    if (t) {
+      std::printf("%s%s %.1f s", sep, name, *t);
+      sep = ", ";
+    }
   std::printf("\n");
   std::printf("no run stored (it stops before the report)\n");
   return 0;

@@ -9,16 +9,6 @@
 
 namespace aerotri::gui {
 
-double JobProgress::latestFraction() const {
-  std::lock_guard lock(mutex_);
-  return latest_.fraction;
-}
-
-std::string JobProgress::latestMessage() const {
-  std::lock_guard lock(mutex_);
-  return latest_.message;
-}
-
 ProgressUpdate JobProgress::latest() const {
   std::lock_guard lock(mutex_);
   return latest_;

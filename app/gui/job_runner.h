@@ -50,8 +50,6 @@ namespace aerotri::gui {
 // to poll (no signal per report: a stage reports thousands of times).
 class JobProgress : public Progress {
  public:
-  double latestFraction() const;
-  std::string latestMessage() const;
   ProgressUpdate latest() const;
   // Cancelled and its result unwanted (JobRunner::Cancel): a job not started yet never starts.
   void Drop() {

@@ -8,11 +8,13 @@
 // "settings.<stage>.<key>" (option_schema.h).
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/features/sift.h"
 #include "core/matching/matcher.h"
 #include "core/matching/stage.h"
+#include "core/pipeline/project_selection.h"
 #include "core/project/project.h"
 #include "core/store/workspace.h"
 #include "core/util/progress.h"
@@ -44,5 +46,12 @@ MatchingInputs PrepareMatching(const Project& project, const Workspace& workspac
 // Writes the verified matches of a run (method = MatcherName) in one transaction, replacing
 // earlier matches of that method, with the run's statistics in the stage log.
 void StoreMatches(Workspace& workspace, const matching::MatchingRun& run);
+
+// The selected view pairs as indices into in.images (the images with features). Throws
+// InputError naming the project when no selected pair has features in both images. Shared by
+// the view selection stage and aerotri-cli bench-matching.
+std::vector<std::pair<int, int>> MatchingPairsFromSelection(const Project& project,
+                                                            const MatchingInputs& in,
+                                                            const pipeline::ProjectSelection& sel);
 
 }  // namespace aerotri::pipeline

@@ -12,7 +12,6 @@
 #include "core/matching/stage.h"
 #include "core/pipeline/feature_store.h"
 #include "core/pipeline/matching_inputs.h"
-#include "core/pipeline/matching_stage.h"
 #include "core/pipeline/project_selection.h"
 #include "core/pipeline/run_context.h"
 #include "core/util/error.h"

@@ -104,7 +104,7 @@ double DemSigmaZ(const Project& project) {
 sfm::PointInput SuggestionInput(const ControlPoint& point,
                                 const std::vector<sfm::SuggestionCamera>& cameras,
                                 const std::optional<Eigen::Vector3d>& surveyed_enu,
-                                const sfm::CutSurface* dem) {
+                                const sfm::CutSurface* dem, const std::string& plane_name) {
   sfm::PointInput in;
   for (const Observation& o : point.observations)
     for (size_t c = 0; c < cameras.size(); ++c)
@@ -118,10 +118,10 @@ sfm::PointInput SuggestionInput(const ControlPoint& point,
   const bool with_dem = dem && !dem->empty();
   if (with_dem) in.surface = *dem;
   if (surveyed_enu) {
-    sfm::CutSurface plane =
-        sfm::CutSurface::Plane(surveyed_enu->z(), point.sigma.z(),
-                               with_dem ? "the plane at the surveyed height"
-                                        : "the plane at the surveyed height (no DEM)");
+    const std::string name = !plane_name.empty() ? plane_name
+                             : with_dem          ? "the plane at the surveyed height"
+                                                 : "the plane at the surveyed height (no DEM)";
+    sfm::CutSurface plane = sfm::CutSurface::Plane(surveyed_enu->z(), point.sigma.z(), name);
     (with_dem ? in.fallback : in.surface) = std::move(plane);
   }
   return in;
@@ -135,20 +135,29 @@ PointSuggestions SuggestControlPoint(const Project& project, const StoredRun* ru
   const geo::Georeference georef = MakeGeoreference(project);
   const std::vector<sfm::SuggestionCamera> cameras = SuggestionCameras(project, georef, run);
   const std::optional<Eigen::Vector3d> surveyed = SurveyedEnu(georef, *cp);
-  sfm::PointInput in = SuggestionInput(*cp, cameras, surveyed);
-  PointSuggestions out;
-  out.position = sfm::LocatePoint(cameras, in);
   // One ray: cut it with the surface that knows the point's height better. A point surveyed in
   // height (a GCP: centimetres) keeps the plane at its surveyed height; the DEM (metres, and a
   // DSM sees roofs and trees) serves a point without a usable height or with a looser one. On
   // the demo survey a GCP seen once lands 2.9 px from truth with the plane, 4.9 px with the DEM.
-  const bool height_known = surveyed && cp->sigma.z() <= DemSigmaZ(project);
+  const double dem_sigma_z = project.dem ? DemSigmaZ(project) : 0.0;
+  const bool height_known = surveyed && cp->sigma.z() <= dem_sigma_z;
+  std::string plane_name;
+  if (project.dem && height_known) {
+    char why[120];
+    std::snprintf(why, sizeof why,
+                  "the plane at the surveyed height (sigma_z %.2f m; the DEM's %.1f m)",
+                  cp->sigma.z(), dem_sigma_z);
+    plane_name = why;
+  }
+  sfm::PointInput in = SuggestionInput(*cp, cameras, surveyed, nullptr, plane_name);
+  PointSuggestions out;
+  out.position = sfm::LocatePoint(cameras, in);
   if (project.dem && !height_known && out.position.source != sfm::PointSource::kTriangulated &&
       !in.observations.empty()) {
     try {
       const ProjectScene scene =
           BuildProjectScene(project, selection::SceneKind::kDem, Progress::Null());
-      const sfm::CutSurface dem = DemCutSurface(scene.surface, DemSigmaZ(project));
+      const sfm::CutSurface dem = DemCutSurface(scene.surface, dem_sigma_z);
       in = SuggestionInput(*cp, cameras, surveyed, &dem);
       out.position = sfm::LocatePoint(cameras, in);
     } catch (const InputError& e) {
@@ -156,14 +165,6 @@ PointSuggestions SuggestControlPoint(const Project& project, const StoredRun* ru
       LogWarning(std::string("suggest: the DEM is not used: ") + e.what());
       if (!out.position.note.empty()) out.position.note += " (the DEM cannot be used)";
     }
-  }
-  if (project.dem && height_known && out.position.source == sfm::PointSource::kSingleRay) {
-    char why[160];
-    std::snprintf(why, sizeof why,
-                  "1 observation, its ray cut with the plane at the surveyed height (sigma_z "
-                  "%.2f m; the DEM's %.1f m)",
-                  cp->sigma.z(), DemSigmaZ(project));
-    out.position.note = why;
   }
   out.images = sfm::SuggestInImages(cameras, out.position, in.observations);
   return out;

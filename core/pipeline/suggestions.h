@@ -56,10 +56,12 @@ double DemSigmaZ(const Project& project);
 // The input of sfm::LocatePoint for a control point: its observations of images among the
 // cameras, the surveyed position, and the surface for a single ray: `dem` (may be null or
 // empty) with the plane at the surveyed height as the fallback, else that plane alone.
+// `plane_name` names that plane in the position's note (default: why there is no DEM cut).
 sfm::PointInput SuggestionInput(const ControlPoint& point,
                                 const std::vector<sfm::SuggestionCamera>& cameras,
                                 const std::optional<Eigen::Vector3d>& surveyed_enu,
-                                const sfm::CutSurface* dem = nullptr);
+                                const sfm::CutSurface* dem = nullptr,
+                                const std::string& plane_name = {});
 
 struct PointSuggestions {
   sfm::PointPosition position;
