@@ -109,10 +109,13 @@ int RunRun(const Argv& argv, Progress& progress) {
   std::printf("run: %d images, %zu points, %d observations, %d outliers removed, sigma0 %.3f\n",
               r.report.images, size_t(a.points), a.observations, a.loop.removed_total,
               a.loop.final.sigma0);
-  std::printf("reprojection rms %.3f px; check points %zu: rmse horizontal %.4f m, vertical %.4f m",
-              a.reprojection.rms, a.check_points.count, a.check_points.rmse_horizontal,
-              a.check_points.rmse_vertical);
-  if (a.check_points.predicted_horizontal)
+  std::printf("reprojection rms %.3f px; ", a.reprojection.rms);
+  if (a.check_points.count == 0)  // no zeros that read as a perfect result
+    std::printf("no check points: the accuracy is not verified against independent points");
+  else
+    std::printf("check points %zu: rmse horizontal %.4f m, vertical %.4f m", a.check_points.count,
+                a.check_points.rmse_horizontal, a.check_points.rmse_vertical);
+  if (a.check_points.count > 0 && a.check_points.predicted_horizontal)
     std::printf(" (predicted %.4f / %.4f m)", *a.check_points.predicted_horizontal,
                 *a.check_points.predicted_vertical);
   std::printf("\n");

@@ -165,6 +165,11 @@ TEST(RealBlock, DjiObliqueCrossMatchesOpenDroneMapsOrientation) {
   const auto& adj = guided.report["adjustment"];
   // The DSM covers only part of the oblique footprints: the run warns per image and goes on.
   EXPECT_NE(guided.log.find("outside the DEM"), std::string::npos) << guided.log;
+  // The block has no check points: the run says its accuracy is unverified instead of printing
+  // an RMSE of zero.
+  EXPECT_NE(guided.log.find("no check points: the accuracy is not verified"), std::string::npos)
+      << guided.log;
+  EXPECT_EQ(guided.log.find("check points 0:"), std::string::npos) << guided.log;
   // All four frames oriented, sub-pixel.
   ASSERT_EQ(guided.cameras.size(), 4u) << guided.log;
   EXPECT_LT(adj["reprojection_px"]["rms"].get<double>(), 1.0);
