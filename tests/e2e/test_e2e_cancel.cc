@@ -258,15 +258,16 @@ TEST(Cancel, EveryStageLeavesTheTablesAsTheyWereExceptTheCommittedCaches) {
 }
 
 // Starts aerotri-cli with progress output on a pipe; when `trigger` first appears in its output,
-// calls on_trigger(pid). As root, user >= 0 runs it as that user. Returns the exit status
-// (-signal when killed) and the output.
+// calls on_trigger(pid). As root, user >= 0 runs it as that user (`cli`: a binary that user can
+// execute). Returns the exit status (-signal when killed) and the output.
 struct CliRun {
   int status = 0;
   std::string out;
   bool triggered = false;
 };
 CliRun RunCliUntil(const std::vector<std::string>& args, const std::string& trigger,
-                   const std::function<void(pid_t)>& on_trigger, int user = -1) {
+                   const std::function<void(pid_t)>& on_trigger, int user = -1,
+                   const std::string& cli = AEROTRI_CLI) {
   int fds[2];
   CliRun r;
   if (::pipe(fds) != 0) return r;
@@ -279,10 +280,10 @@ CliRun RunCliUntil(const std::vector<std::string>& args, const std::string& trig
     ::unsetenv("AEROTRI_QUIET");  // the progress lines are the trigger
     if (user >= 0 && ::geteuid() == 0 && (::setgid(gid_t(user)) != 0 || ::setuid(uid_t(user)) != 0))
       ::_exit(126);
-    std::vector<char*> argv{const_cast<char*>(AEROTRI_CLI)};
+    std::vector<char*> argv{const_cast<char*>(cli.c_str())};
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    ::execv(AEROTRI_CLI, argv.data());
+    ::execv(cli.c_str(), argv.data());
     ::_exit(127);
   }
   ::close(fds[1]);
@@ -410,6 +411,10 @@ TEST(Cancel, ASecondWriterIsRefusedNamingThePidAndReadersWriteNothing) {
   for (const fs::path& p :
        {db.parent_path() / "aerotri.db-wal", db.parent_path() / "aerotri.db-shm"})
     fs::remove(p);
+  // The build tree may sit where that user cannot enter (a clone in a 0700 `mktemp -d`): the
+  // user runs a copy of the CLI from the test's folder (the CLI links its own code statically).
+  const fs::path cli = dir / "aerotri-cli";
+  fs::copy_file(AEROTRI_CLI, cli, fs::copy_options::overwrite_existing);
   ASSERT_EQ(std::system(("chmod -R a+rX " + dir.string() + " && chmod a-w " + db.string() + " " +
                          db.parent_path().string() + " && chmod a+w " + dir.string())
                             .c_str()),
@@ -419,7 +424,7 @@ TEST(Cancel, ASecondWriterIsRefusedNamingThePidAndReadersWriteNothing) {
     std::istringstream in(args);
     for (std::string a; in >> a;) argv.push_back(a);
     const CliRun c = RunCliUntil(
-        argv, "\x01 (no trigger)", [](pid_t) {}, 65534);
+        argv, "\x01 (no trigger)", [](pid_t) {}, 65534, cli.string());
     return test::CliOutput{c.status, c.out};
   };
   r = run_as_user("runs " + project);
