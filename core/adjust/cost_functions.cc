@@ -1,5 +1,6 @@
-// All autodiff cost functors of the bundle adjustment live in this one file: Ceres template
-// instantiation is slow to compile, so it happens once here.
+// All cost functions of the bundle adjustment live in this one file: Ceres template
+// instantiation is slow to compile, so it happens once here. The reprojection, evaluated for
+// every observation in every iteration, has analytic Jacobians; the others use autodiff.
 
 #include "core/adjust/cost_functions.h"
 
@@ -8,6 +9,7 @@
 #include <ceres/sized_cost_function.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 
 #include "core/camera/intrinsics.h"
@@ -48,25 +50,99 @@ void WhitenedRotationVector(const Mat3<T>& dR, const Eigen::Vector3d& inv_sigma_
   for (int i = 0; i < 3; ++i) residual[i] = d[i] * inv_sigma_rad[i];
 }
 
-struct ReprojectionFunctor {
-  ReprojectionFunctor(const Eigen::Vector2d& pixel, double sigma, double skew)
+// Reprojection with analytic Jacobians. The bundle adjustment spends most of its time here:
+// autodiff carries 17-dimensional jets (8 intrinsics + C + rotation + X) through the whole
+// projection, about 10x the work of the chain rule below, and Ceres asks for no Jacobian of a
+// constant block (fixed intrinsics), which autodiff computes anyway. test_cost_functions checks
+// every block against autodiff of NormalizedToPixel (core/camera/intrinsics.h).
+//   d = X - C, x = R(aa) d, (xn, yn) = (x0 / x2, x1 / x2), (u, v) = NormalizedToPixel(p, xn, yn)
+//   dx/dX = R, dx/dC = -R, dx/daa = -[x]_x J_l(aa) (J_l: left Jacobian of SO(3), since
+//   R(aa + e) = Exp(J_l(aa) e) R(aa) to first order).
+class ReprojectionCost : public ceres::SizedCostFunction<2, kIntrinsicsParams, 3, 3, 3> {
+ public:
+  ReprojectionCost(const Eigen::Vector2d& pixel, double sigma, double skew)
       : pixel_(pixel), inv_sigma_(1.0 / sigma), skew_(skew) {}
 
-  template <typename T>
-  bool operator()(const T* intrinsics, const T* C, const T* aa, const T* X, T* residual) const {
-    const T d[3] = {X[0] - C[0], X[1] - C[1], X[2] - C[2]};
-    T x_cam[3];
-    ceres::AngleAxisRotatePoint(aa, d, x_cam);
-    if (!(x_cam[2] > T(0))) {
-      residual[0] = residual[1] = T(0);
+  bool Evaluate(double const* const* p, double* residuals, double** jacobians) const override {
+    const double* k = p[0];
+    const Eigen::Map<const Eigen::Vector3d> C(p[1]), aa(p[2]), X(p[3]);
+    Eigen::Matrix3d R;
+    ceres::AngleAxisToRotationMatrix(aa.data(), ceres::ColumnMajorAdapter3x3(R.data()));
+    const Eigen::Vector3d x = R * (X - C);
+    if (!(x.z() > 0)) {  // behind the camera: zero residual, zero Jacobian (STYLE E.21)
+      residuals[0] = residuals[1] = 0;
+      if (jacobians)
+        for (int b = 0; b < 4; ++b)
+          if (jacobians[b]) std::fill_n(jacobians[b], 2 * (b == 0 ? kIntrinsicsParams : 3), 0.0);
       return true;
     }
-    const T xn = x_cam[0] / x_cam[2], yn = x_cam[1] / x_cam[2];
-    T u, v;
-    NormalizedToPixel(intrinsics, skew_, xn, yn, &u, &v);
-    residual[0] = (u - pixel_.x()) * inv_sigma_;
-    residual[1] = (v - pixel_.y()) * inv_sigma_;
+    const double iz = 1.0 / x.z(), xn = x.x() * iz, yn = x.y() * iz;
+    double u, v;
+    NormalizedToPixel(k, skew_, xn, yn, &u, &v);
+    residuals[0] = (u - pixel_.x()) * inv_sigma_;
+    residuals[1] = (v - pixel_.y()) * inv_sigma_;
+    if (!jacobians) return true;
+
+    const double r2 = xn * xn + yn * yn;
+    const double s = 1 + r2 * (k[kK1] + r2 * (k[kK2] + r2 * k[kK3]));
+    const double ds = k[kK1] + r2 * (2 * k[kK2] + 3 * r2 * k[kK3]);  // ds / d(r2)
+    // Distorted coordinates and their derivatives w.r.t. (xn, yn).
+    const double xd = xn * s + 2 * k[kP1] * xn * yn + k[kP2] * (r2 + 2 * xn * xn);
+    const double yd = yn * s + k[kP1] * (r2 + 2 * yn * yn) + 2 * k[kP2] * xn * yn;
+    Eigen::Matrix2d Dd;  // d(xd, yd) / d(xn, yn)
+    Dd << s + 2 * xn * xn * ds + 2 * k[kP1] * yn + 6 * k[kP2] * xn,
+        2 * xn * yn * ds + 2 * k[kP1] * xn + 2 * k[kP2] * yn,
+        2 * xn * yn * ds + 2 * k[kP1] * xn + 2 * k[kP2] * yn,
+        s + 2 * yn * yn * ds + 6 * k[kP1] * yn + 2 * k[kP2] * xn;
+    Eigen::Matrix2d Dp;  // d(u, v) / d(xd, yd), whitened
+    Dp << k[kF], skew_, 0, k[kF];
+    Dp *= inv_sigma_;
+
+    if (jacobians[0]) {
+      Eigen::Map<Eigen::Matrix<double, 2, kIntrinsicsParams, Eigen::RowMajor>> J(jacobians[0]);
+      Eigen::Matrix<double, 2, 5> Dk;  // d(xd, yd) / d(k1, k2, k3, p1, p2)
+      const double r4 = r2 * r2;
+      Dk << xn * r2, xn * r4, xn * r4 * r2, 2 * xn * yn, r2 + 2 * xn * xn,  //
+          yn * r2, yn * r4, yn * r4 * r2, r2 + 2 * yn * yn, 2 * xn * yn;
+      J.col(kF) = Eigen::Vector2d(xd, yd) * inv_sigma_;
+      J.col(kCx) = Eigen::Vector2d(inv_sigma_, 0);
+      J.col(kCy) = Eigen::Vector2d(0, inv_sigma_);
+      J.middleCols<5>(kK1) = Dp * Dk;
+      // The column order of IntrinsicsIndex is k1 k2 k3 p1 p2 from kK1 on.
+      static_assert(kK2 == kK1 + 1 && kK3 == kK1 + 2 && kP1 == kK1 + 3 && kP2 == kK1 + 4);
+    }
+    Eigen::Matrix<double, 2, 3> Dx;  // d(xn, yn) / dx
+    Dx << iz, 0, -xn * iz, 0, iz, -yn * iz;
+    const Eigen::Matrix<double, 2, 3> A = Dp * Dd * Dx;  // d residual / dx
+    const Eigen::Matrix<double, 2, 3> AR = A * R;        // d residual / dX
+    using Block23 = Eigen::Map<Eigen::Matrix<double, 2, 3, Eigen::RowMajor>>;
+    if (jacobians[1]) Block23{jacobians[1]} = -AR;
+    if (jacobians[3]) Block23{jacobians[3]} = AR;
+    if (jacobians[2]) {
+      Eigen::Matrix3d xx;
+      xx << 0, -x.z(), x.y(), x.z(), 0, -x.x(), -x.y(), x.x(), 0;
+      Block23{jacobians[2]} = -A * xx * LeftJacobianSO3(aa);
+    }
     return true;
+  }
+
+ private:
+  // J_l(w) = I + (1 - cos t) / t^2 [w]_x + (t - sin t) / t^3 [w]_x^2, t = |w|; below t = 1e-3
+  // the coefficients come from their Taylor series (the closed forms cancel there).
+  static Eigen::Matrix3d LeftJacobianSO3(const Eigen::Vector3d& w) {
+    const double t2 = w.squaredNorm();
+    double a, b;
+    if (t2 < 1e-6) {
+      a = 0.5 - t2 / 24;
+      b = 1.0 / 6 - t2 / 120;
+    } else {
+      const double t = std::sqrt(t2);
+      a = (1 - std::cos(t)) / t2;
+      b = (t - std::sin(t)) / (t2 * t);
+    }
+    Eigen::Matrix3d W;
+    W << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
+    return Eigen::Matrix3d::Identity() + a * W + b * W * W;
   }
 
   Eigen::Vector2d pixel_;
@@ -269,8 +345,7 @@ class ScalarPrior : public ceres::SizedCostFunction<1, 1> {
 
 ceres::CostFunction* CreateReprojectionCost(const Eigen::Vector2d& pixel, double sigma_px,
                                             double skew) {
-  return new ceres::AutoDiffCostFunction<ReprojectionFunctor, 2, kIntrinsicsParams, 3, 3, 3>(
-      new ReprojectionFunctor(pixel, sigma_px, skew));
+  return new ReprojectionCost(pixel, sigma_px, skew);
 }
 
 ceres::CostFunction* CreateGpsCost(const Eigen::Vector3d& antenna, const Eigen::Vector3d& sigma,

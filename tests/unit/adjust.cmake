@@ -1,1 +1,2 @@
 aerotri_add_gtest(test_adjust SOURCES test_adjust.cc LINK aerotri_adjust LABELS unit)
+aerotri_add_gtest(test_cost_functions SOURCES test_cost_functions.cc LINK aerotri_adjust LABELS unit)
