@@ -5,3 +5,5 @@ foreach(module project store dem selection features matching sfm adjust pipeline
     include(${CMAKE_CURRENT_SOURCE_DIR}/${module}.cmake)
   endif()
 endforeach()
+# The peer benchmark against COLMAP (peer.cmake), after the module benches.
+include(${CMAKE_CURRENT_SOURCE_DIR}/peer.cmake)
