@@ -4,8 +4,7 @@
 // Tiling: an image larger than tile_size in either dimension is cut into a grid of "cores" that
 // partition it; each tile reads its core plus tile_overlap pixels on every side (clipped at the
 // image border) through GDAL RasterIO windows, so neither the image nor its scale space is ever
-// held whole in memory (a 14430x9420 image at tile_size 1536 peaks at ~0.4 GB per thread, the
-// 2x-upsampled first octave of one tile). A keypoint is kept only by the tile whose core contains
+// held whole in memory. A keypoint is kept only by the tile whose core contains
 // it, which removes the duplicates in the overlaps; exact duplicates (same position, size and
 // angle) are removed afterwards. Keypoints whose descriptor window (radius ~5.3 x size) reaches
 // past the overlap are computed on a window that OpenCV pads by reflection: features up to size
@@ -22,6 +21,19 @@
 // vectors, the scale on which the matchers' absolute (0.5) and ratio (0.6) tests are defined.
 // Components above 255/512 = 0.498 saturate; after SIFT's 0.2 clipping this does not occur for
 // L2 and is rare for RootSIFT.
+//
+// Threads: the tiles of all images are the work items (handed out image by image), so every
+// thread stays busy to the end of the stage, also for a single huge image. The result does not
+// depend on the thread count: each tile's features are a function of its pixels, and an image's
+// features are merged from its tiles in a total order.
+//
+// Memory: a thread holds one tile at a time. OpenCV's scale space of a tile of edge T (2x
+// upsampled first octave: (n_octave_layers + 3) Gaussian and (n_octave_layers + 2) DoG float
+// images of 2T x 2T, the other octaves a third of that again, plus the gradient of the
+// descriptors) is about 4 * 4T^2 * (2 n_octave_layers + 5) * 4/3 bytes: at tile_size 1536 and
+// 3 layers 0.55 GB. That is the peak per thread, independent of the image size; add the
+// features of the images in flight (~150 bytes per keypoint). Measured by the bench
+// bench_features (a 14,000 x 9,700 image): see tests/bench/features.cmake.
 //
 // Pixel convention: (0,0) is the centre of the top-left pixel (as OpenCV reports keypoints).
 
@@ -61,7 +73,8 @@ struct SiftOptions {
   int tile_size = 1536;
   int tile_overlap = 96;  // pixels read beyond each side of a tile's core
   DescriptorNormalization normalization = DescriptorNormalization::kL2;
-  // Worker threads for ExtractFeatures (one image per thread); 0 = hardware concurrency.
+  // Worker threads for extraction (tiles of all images shared among them); 0 = hardware
+  // concurrency. The output does not depend on it.
   int num_threads = 0;
 
   std::vector<std::string> Check() const;
@@ -85,10 +98,17 @@ FeatureSet ExtractSift(const GrayImageView& image, const SiftOptions& options,
 // Reads the image through GDAL tile windows (any GDAL raster: TIFF, JPEG, ...; RGB is
 // converted to grey with Rec. 601 weights; 16-bit and float data are scaled linearly from the
 // band's min..max to 0..255). Throws InputError naming the file if it cannot be read.
-// width/height receive the image size when non-null.
+// width/height receive the image size when non-null. Tiles in parallel (options.num_threads).
 FeatureSet ExtractSiftFromFile(const std::filesystem::path& path, const SiftOptions& options,
                                Progress& progress = Progress::Null(), int* width = nullptr,
                                int* height = nullptr);
+
+// The grey levels extraction sees in a window of the image: grey = round(sum_b w_b * 255 *
+// (v_b - min_b) / (max_b - min_b)) in double precision (w = Rec. 601 for RGB, 1 for grey; Byte
+// bands have min 0 and max 255 and are read 8-bit through tables), row-major, width x height.
+// Throws InputError naming the file if it cannot be read or the window leaves the image.
+std::vector<uint8_t> ReadGray(const std::filesystem::path& path, int x, int y, int width,
+                              int height);
 
 struct ImageToExtract {
   std::string name;            // image name (progress messages; the caller's key)
@@ -101,7 +121,7 @@ struct ExtractedImage {
   FeatureSet features;
 };
 
-// Extracts every image in parallel (options.num_threads images at a time) and calls
+// Extracts every image in parallel (options.num_threads tiles at a time) and calls
 // sink(i, image) for images[i] in input order, whatever order the workers finish in (a store
 // that numbers images as they come thus numbers them in input order, independent of thread
 // timing). The sink is called under a lock, from the worker threads. One progress report per

@@ -223,6 +223,99 @@ TEST(Features, GdalTilesEqualInMemoryTiles) {
   EXPECT_THROW(ExtractSiftFromFile(dir / "missing.tif", o), InputError);
 }
 
+// Tiles in parallel: the same features, in the same order, as one thread (the in-memory path
+// and the file path, several tiles per image and several images).
+TEST(Features, TileParallelOutputEqualsSequential) {
+  const auto dir = TempDir("parallel");
+  const cv::Mat a = testing::MakeTexture(1300, 900, 21), b = testing::MakeTexture(700, 500, 22);
+  ASSERT_TRUE(cv::imwrite((dir / "a.tif").string(), a));
+  ASSERT_TRUE(cv::imwrite((dir / "b.tif").string(), b));
+  SiftOptions seq;
+  seq.tile_size = 480;
+  seq.tile_overlap = 64;
+  seq.max_features = 2500;  // the per-tile caps bite
+  seq.num_threads = 1;
+  SiftOptions par = seq;
+  par.num_threads = 3;
+  const FeatureSet ms = ExtractSift(View(a), seq), mp = ExtractSift(View(a), par);
+  ASSERT_GT(ms.size(), 1000u);
+  EXPECT_EQ(ms.descriptors, mp.descriptors);
+  ASSERT_EQ(ms.keypoints.size(), mp.keypoints.size());
+  for (size_t i = 0; i < ms.keypoints.size(); ++i) {
+    EXPECT_EQ(ms.keypoints[i].x, mp.keypoints[i].x);
+    EXPECT_EQ(ms.keypoints[i].y, mp.keypoints[i].y);
+    EXPECT_EQ(ms.keypoints[i].scale, mp.keypoints[i].scale);
+    EXPECT_EQ(ms.keypoints[i].orientation, mp.keypoints[i].orientation);
+  }
+  const std::vector<ImageToExtract> images = {{"a", dir / "a.tif"}, {"b", dir / "b.tif"}};
+  std::vector<FeatureSet> files_seq, files_par;
+  ExtractSiftFiles(images, seq, Progress::Null(), [&](size_t i, ExtractedImage&& e) {
+    EXPECT_EQ(i, files_seq.size());
+    files_seq.push_back(std::move(e.features));
+  });
+  ExtractSiftFiles(images, par, Progress::Null(), [&](size_t i, ExtractedImage&& e) {
+    EXPECT_EQ(i, files_par.size());
+    files_par.push_back(std::move(e.features));
+  });
+  ASSERT_EQ(files_seq.size(), 2u);
+  ASSERT_EQ(files_par.size(), 2u);
+  EXPECT_EQ(files_seq[0].descriptors, ms.descriptors);  // grey file = the in-memory image
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(files_seq[i].descriptors, files_par[i].descriptors);
+    ASSERT_EQ(files_seq[i].keypoints.size(), files_par[i].keypoints.size());
+    for (size_t k = 0; k < files_seq[i].keypoints.size(); ++k) {
+      EXPECT_EQ(files_seq[i].keypoints[k].x, files_par[i].keypoints[k].x);
+      EXPECT_EQ(files_seq[i].keypoints[k].y, files_par[i].keypoints[k].y);
+    }
+  }
+}
+
+// The grey levels read from RGB and 16-bit files, pixel for pixel, against the conversion
+// computed here exactly (long double): Rec. 601 weights, 16-bit bands scaled from their
+// min..max to 0..255, rounded to the nearest level.
+TEST(Features, GreyReadMatchesExactConversion) {
+  const auto dir = TempDir("grey");
+  const int w = 300, h = 200;
+  std::vector<cv::Mat> channels;  // R, G, B
+  for (unsigned seed : {31u, 32u, 33u}) channels.push_back(testing::MakeTexture(w, h, seed));
+  // Full range in every band (so the 16-bit scaling below is exactly known).
+  for (auto& c : channels) {
+    c.at<uint8_t>(0, 0) = 0;
+    c.at<uint8_t>(0, 1) = 255;
+  }
+  cv::Mat bgr8, bgr16, grey16;
+  cv::merge(std::vector<cv::Mat>{channels[2], channels[1], channels[0]}, bgr8);
+  bgr8.convertTo(bgr16, CV_16U, 200.0, 1000.0);  // 1000 .. 52000
+  channels[0].convertTo(grey16, CV_16U, 100.0, 7.0);
+  ASSERT_TRUE(cv::imwrite((dir / "rgb8.tif").string(), bgr8));
+  ASSERT_TRUE(cv::imwrite((dir / "rgb16.tif").string(), bgr16));
+  ASSERT_TRUE(cv::imwrite((dir / "grey16.tif").string(), grey16));
+  const long double wt[3] = {0.299L, 0.587L, 0.114L};
+  auto check = [&](const std::string& file, int x0, int y0, int ww, int hh, auto exact) {
+    const std::vector<uint8_t> g = ReadGray(dir / file, x0, y0, ww, hh);
+    ASSERT_EQ(g.size(), static_cast<size_t>(ww) * hh) << file;
+    int bad = 0;
+    for (int y = 0; y < hh; ++y)
+      for (int x = 0; x < ww; ++x) {
+        const long double e = exact(x0 + x, y0 + y);
+        bad += std::abs(g[y * ww + x] - e) > 0.5L + 1e-9L;
+      }
+    EXPECT_EQ(bad, 0) << file;
+  };
+  auto rgb = [&](int x, int y) {
+    long double s = 0;
+    for (int b = 0; b < 3; ++b) s += wt[b] * channels[b].at<uint8_t>(y, x);
+    return s;
+  };
+  check("rgb8.tif", 0, 0, w, h, rgb);
+  check("rgb8.tif", 37, 21, 101, 77, rgb);  // a window
+  check("rgb16.tif", 0, 0, w, h, rgb);      // (200 v + 1000 - 1000) * 255 / (200 * 255) = v
+  check("grey16.tif", 5, 9, 200, 150,
+        [&](int x, int y) { return static_cast<long double>(channels[0].at<uint8_t>(y, x)); });
+  EXPECT_THROW(ReadGray(dir / "rgb8.tif", 250, 0, 100, 10), InputError);
+  EXPECT_THROW(ReadGray(dir / "missing.tif", 0, 0, 10, 10), InputError);
+}
+
 TEST(Features, StageIsIncrementalAndCancellable) {
   const auto dir = TempDir("stage");
   std::vector<ImageToExtract> images;
