@@ -6,6 +6,7 @@
 // Run: ctest -L bench -R bench_matching --output-on-failure   (or the binary directly)
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "core/matching/matcher.h"
@@ -13,6 +14,24 @@
 
 namespace aerotri::matching {
 namespace {
+
+// The wavy terrain intersected by IntersectNear's height-field iteration (accepted within 1 cm
+// of the surface; WavyScene's 1 m ray march as the fallback). At 85k features the test
+// scene's ray march (about 500 steps with a sin and a cos each per feature) is most of the DEM
+// matcher's time; this scene separates the matcher's own cost from the test scene's.
+class HeightFieldWavy final : public SceneModel {
+ public:
+  explicit HeightFieldWavy(const testing::WavyScene& s) : s_(s) {}
+  std::optional<Eigen::Vector3d> Intersect(const Eigen::Vector3d& o,
+                                           const Eigen::Vector3d& d) const override {
+    return IntersectNear(s_, o, d.normalized(), Eigen::Vector3d(0, 0, s_.H(o.x(), o.y())));
+  }
+  std::optional<double> Height(double x, double y) const override { return s_.Height(x, y); }
+  std::string Name() const override { return "wavy (height-field iteration)"; }
+
+ private:
+  const testing::WavyScene& s_;
+};
 
 TEST(BenchMatching, GuidedVersusFlannAt20kFeatures) {
   const testing::WavyScene scene(20, 15, 60);
@@ -56,6 +75,76 @@ TEST(BenchMatching, GuidedVersusFlannAt20kFeatures) {
   EXPECT_GE(flann.matching_s / dem.matching_s, 15.0);
   EXPECT_GE(dem.correspondences_verified, flann.correspondences_verified);
   EXPECT_LE(dem.prediction_after_median_px, 0.25 * dem.prediction_before_median_px);
+}
+
+// Issue 17 item 3, at the seed's scale: 85,000 features per image (the UltraCamX figure) in
+// images of the UltraCamX's size. The 1000 x 750 px synthetic views are scaled by 13.5 to
+// 13500 x 10125 px (f 13,500 px; every pixel coordinate x -> 13.5 (x + 0.5) - 0.5, the same
+// camera with finer pixels), so that 85k features have the seed's density (one per 1,600 px^2)
+// instead of one per 9 px^2. Keypoint noise (0.3 px) and the measured poses' errors keep their
+// size in pixels (poses 3 m / 13.5 = 0.22 m and 0.3 / 13.5 = 0.022 deg: a DGPS/INS-class
+// survey at this GSD, 3.7 cm). One strip of 3 views, 3 pairs (FLANN per pair at this size
+// takes tens of seconds). Prints the table and the acceptance's two ratios (DEM matcher >= 50x
+// faster than flann-kdtree in matching time with >= 1.2x its verified correspondences); asserts
+// only the guided matcher's sanity (at least FLANN's verified correspondences, a refined
+// prediction), since timings on a shared machine are noisy.
+TEST(BenchMatching, GuidedVersusFlannAt85kFeatures) {
+  const testing::WavyScene scene(20, 15, 60);
+  constexpr double kScale = 13.5;
+  testing::SynthOptions so;
+  so.views = 3;
+  so.spacing_m = 120;
+  so.points = 165000;      // ~ 64,000 observed per image
+  so.distractors = 21000;  // -> ~ 85,000 features per image
+  so.keypoint_noise_px = 0.3 / kScale;
+  so.position_noise_m = 3.0 / kScale;
+  so.rotation_noise_deg = 0.3 / kScale;
+  so.seed = 17;
+  std::vector<MatchImage> images;
+  auto views = testing::MakeSurvey(scene, so);
+  for (size_t v = 0; v < views.size(); ++v) {
+    testing::SynthView& sv = views[v];
+    sv.intrinsics = Intrinsics::Ideal(static_cast<int>(std::lround(1000 * kScale)),
+                                      static_cast<int>(std::lround(750 * kScale)), 1000 * kScale);
+    for (auto& k : sv.features.keypoints) {
+      k.x = static_cast<float>(kScale * (k.x + 0.5) - 0.5);
+      k.y = static_cast<float>(kScale * (k.y + 0.5) - 0.5);
+    }
+    images.push_back(testing::ToMatchImage(sv, "v" + std::to_string(v)));
+  }
+  const std::vector<std::pair<int, int>> pairs = {{0, 1}, {1, 2}, {0, 2}};
+  size_t features = 0;
+  for (const auto& im : images) features += im.features.size();
+  std::printf("%zu images, %zu features/image, %zu pairs\n", images.size(),
+              features / images.size(), pairs.size());
+  EXPECT_GE(features / images.size(), 85000u);
+  MatchingOptions o;
+  std::vector<MatchingStatistics> stats;
+  for (MatcherKind kind : {MatcherKind::kFlannKdTree, MatcherKind::kDem})
+    stats.push_back(MatchPairs(images, pairs, kind, &scene, 20, o, Progress::Null()).statistics);
+  const HeightFieldWavy fast_scene(scene);
+  stats.push_back(MatchPairs(images, pairs, MatcherKind::kDem, &fast_scene, 20, o, Progress::Null())
+                      .statistics);
+  stats.back().method = "dem (h-field)";
+  std::printf("%-13s %9s %8s %8s %7s %9s %9s %8s %8s\n", "method", "match_s", "adjust_s",
+              "verify_s", "wall_s", "all", "verified", "pred_bef", "pred_aft");
+  for (const auto& s : stats)
+    std::printf("%-13s %9.3f %8.3f %8.3f %7.2f %9zu %9zu %8.2f %8.2f\n", s.method.c_str(),
+                s.matching_s, s.adjustment_s, s.verification_s, s.wall_s, s.correspondences_all,
+                s.correspondences_verified, s.prediction_before_median_px,
+                s.prediction_after_median_px);
+  const MatchingStatistics& flann = stats[0];
+  const MatchingStatistics& dem = stats[1];
+  const MatchingStatistics* guided[] = {&dem, &stats[2]};
+  for (const MatchingStatistics* d : guided) {
+    std::printf(
+        "%s at 85k: %.1fx faster than flann-kdtree in matching time, %.2fx its verified "
+        "correspondences (issue 17: >= 50x, >= 1.2x)\n",
+        d->method.c_str(), flann.matching_s / d->matching_s,
+        double(d->correspondences_verified) / double(flann.correspondences_verified));
+    EXPECT_GE(d->correspondences_verified, flann.correspondences_verified);
+    EXPECT_LE(d->prediction_after_median_px, 0.25 * d->prediction_before_median_px);
+  }
 }
 
 }  // namespace
