@@ -15,6 +15,17 @@
 namespace aerotri::matching {
 namespace {
 
+// One row per method.
+void PrintTable(const std::vector<MatchingStatistics>& stats) {
+  std::printf("%-13s %9s %8s %8s %7s %9s %9s %8s %8s\n", "method", "match_s", "adjust_s",
+              "verify_s", "wall_s", "all", "verified", "pred_bef", "pred_aft");
+  for (const auto& s : stats)
+    std::printf("%-13s %9.3f %8.3f %8.3f %7.2f %9zu %9zu %8.2f %8.2f\n", s.method.c_str(),
+                s.matching_s, s.adjustment_s, s.verification_s, s.wall_s, s.correspondences_all,
+                s.correspondences_verified, s.prediction_before_median_px,
+                s.prediction_after_median_px);
+}
+
 // The wavy terrain intersected by IntersectNear's height-field iteration (accepted within 1 cm
 // of the surface; WavyScene's 1 m ray march as the fallback). At 85k features the test
 // scene's ray march (about 500 steps with a sin and a cos each per feature) is most of the DEM
@@ -61,13 +72,7 @@ TEST(BenchMatching, GuidedVersusFlannAt20kFeatures) {
   for (MatcherKind kind : {MatcherKind::kFlannKdTree, MatcherKind::kFlannKMeans,
                            MatcherKind::kHomography, MatcherKind::kDem})
     stats.push_back(MatchPairs(images, pairs, kind, &scene, 20, o, Progress::Null()).statistics);
-  std::printf("%-13s %9s %8s %8s %7s %9s %9s %8s %8s\n", "method", "match_s", "adjust_s",
-              "verify_s", "wall_s", "all", "verified", "pred_bef", "pred_aft");
-  for (const auto& s : stats)
-    std::printf("%-13s %9.3f %8.3f %8.3f %7.2f %9zu %9zu %8.2f %8.2f\n", s.method.c_str(),
-                s.matching_s, s.adjustment_s, s.verification_s, s.wall_s, s.correspondences_all,
-                s.correspondences_verified, s.prediction_before_median_px,
-                s.prediction_after_median_px);
+  PrintTable(stats);
   const MatchingStatistics& flann = stats[0];
   const MatchingStatistics& dem = stats[3];
   std::printf("DEM matcher: %.1fx faster than flann-kdtree in matching time\n",
@@ -126,13 +131,7 @@ TEST(BenchMatching, GuidedVersusFlannAt85kFeatures) {
   stats.push_back(MatchPairs(images, pairs, MatcherKind::kDem, &fast_scene, 20, o, Progress::Null())
                       .statistics);
   stats.back().method = "dem (h-field)";
-  std::printf("%-13s %9s %8s %8s %7s %9s %9s %8s %8s\n", "method", "match_s", "adjust_s",
-              "verify_s", "wall_s", "all", "verified", "pred_bef", "pred_aft");
-  for (const auto& s : stats)
-    std::printf("%-13s %9.3f %8.3f %8.3f %7.2f %9zu %9zu %8.2f %8.2f\n", s.method.c_str(),
-                s.matching_s, s.adjustment_s, s.verification_s, s.wall_s, s.correspondences_all,
-                s.correspondences_verified, s.prediction_before_median_px,
-                s.prediction_after_median_px);
+  PrintTable(stats);
   const MatchingStatistics& flann = stats[0];
   const MatchingStatistics& dem = stats[1];
   const MatchingStatistics* guided[] = {&dem, &stats[2]};
