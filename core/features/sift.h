@@ -32,8 +32,9 @@
 // images of 2T x 2T, the other octaves a third of that again, plus the gradient of the
 // descriptors) is about 4 * 4T^2 * (2 n_octave_layers + 5) * 4/3 bytes: at tile_size 1536 and
 // 3 layers 0.55 GB. That is the peak per thread, independent of the image size; add the
-// features of the images in flight (~150 bytes per keypoint). Measured by the bench
-// bench_features (a 14,000 x 9,700 image): see tests/bench/features.cmake.
+// features of the images in flight (~150 bytes per keypoint) and GDAL's block cache. Measured
+// by bench_features (tests/bench, label bench) on a 14,000 x 9,700 grey GeoTIFF at the
+// defaults: peak RSS of the whole process 640 MB with 1 thread, 1306 MB with 2 (2026-12-17).
 //
 // Pixel convention: (0,0) is the centre of the top-left pixel (as OpenCV reports keypoints).
 

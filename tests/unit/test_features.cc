@@ -223,6 +223,18 @@ TEST(Features, GdalTilesEqualInMemoryTiles) {
   EXPECT_THROW(ExtractSiftFromFile(dir / "missing.tif", o), InputError);
 }
 
+// Same keypoints (bit for bit, in the same order) and descriptors.
+void ExpectSameFeatures(const FeatureSet& a, const FeatureSet& b) {
+  EXPECT_EQ(a.descriptors, b.descriptors);
+  ASSERT_EQ(a.keypoints.size(), b.keypoints.size());
+  for (size_t i = 0; i < a.keypoints.size(); ++i) {
+    EXPECT_EQ(a.keypoints[i].x, b.keypoints[i].x);
+    EXPECT_EQ(a.keypoints[i].y, b.keypoints[i].y);
+    EXPECT_EQ(a.keypoints[i].scale, b.keypoints[i].scale);
+    EXPECT_EQ(a.keypoints[i].orientation, b.keypoints[i].orientation);
+  }
+}
+
 // Tiles in parallel: the same features, in the same order, as one thread (the in-memory path
 // and the file path, several tiles per image and several images).
 TEST(Features, TileParallelOutputEqualsSequential) {
@@ -237,37 +249,24 @@ TEST(Features, TileParallelOutputEqualsSequential) {
   seq.num_threads = 1;
   SiftOptions par = seq;
   par.num_threads = 3;
-  const FeatureSet ms = ExtractSift(View(a), seq), mp = ExtractSift(View(a), par);
+  const FeatureSet ms = ExtractSift(View(a), seq);
   ASSERT_GT(ms.size(), 1000u);
-  EXPECT_EQ(ms.descriptors, mp.descriptors);
-  ASSERT_EQ(ms.keypoints.size(), mp.keypoints.size());
-  for (size_t i = 0; i < ms.keypoints.size(); ++i) {
-    EXPECT_EQ(ms.keypoints[i].x, mp.keypoints[i].x);
-    EXPECT_EQ(ms.keypoints[i].y, mp.keypoints[i].y);
-    EXPECT_EQ(ms.keypoints[i].scale, mp.keypoints[i].scale);
-    EXPECT_EQ(ms.keypoints[i].orientation, mp.keypoints[i].orientation);
-  }
+  ExpectSameFeatures(ms, ExtractSift(View(a), par));
   const std::vector<ImageToExtract> images = {{"a", dir / "a.tif"}, {"b", dir / "b.tif"}};
-  std::vector<FeatureSet> files_seq, files_par;
-  ExtractSiftFiles(images, seq, Progress::Null(), [&](size_t i, ExtractedImage&& e) {
-    EXPECT_EQ(i, files_seq.size());
-    files_seq.push_back(std::move(e.features));
-  });
-  ExtractSiftFiles(images, par, Progress::Null(), [&](size_t i, ExtractedImage&& e) {
-    EXPECT_EQ(i, files_par.size());
-    files_par.push_back(std::move(e.features));
-  });
+  auto from_files = [&images](const SiftOptions& o) {
+    std::vector<FeatureSet> out;
+    ExtractSiftFiles(images, o, Progress::Null(), [&out](size_t i, ExtractedImage&& e) {
+      EXPECT_EQ(i, out.size());  // input order
+      out.push_back(std::move(e.features));
+    });
+    return out;
+  };
+  const auto files_seq = from_files(seq), files_par = from_files(par);
   ASSERT_EQ(files_seq.size(), 2u);
   ASSERT_EQ(files_par.size(), 2u);
-  EXPECT_EQ(files_seq[0].descriptors, ms.descriptors);  // grey file = the in-memory image
-  for (size_t i = 0; i < 2; ++i) {
-    EXPECT_EQ(files_seq[i].descriptors, files_par[i].descriptors);
-    ASSERT_EQ(files_seq[i].keypoints.size(), files_par[i].keypoints.size());
-    for (size_t k = 0; k < files_seq[i].keypoints.size(); ++k) {
-      EXPECT_EQ(files_seq[i].keypoints[k].x, files_par[i].keypoints[k].x);
-      EXPECT_EQ(files_seq[i].keypoints[k].y, files_par[i].keypoints[k].y);
-    }
-  }
+  ExpectSameFeatures(files_seq[0], ms);  // the grey file is the in-memory image
+  ExpectSameFeatures(files_seq[0], files_par[0]);
+  ExpectSameFeatures(files_seq[1], files_par[1]);
 }
 
 // The grey levels read from RGB and 16-bit files, pixel for pixel, against the conversion
