@@ -441,6 +441,8 @@ json Report(const Survey& s, double scale, uint64_t seed, const Side& colmap, co
               {"check_points", ToJson(ours.cps)}}}};
   j["commit"] = Shell("git -C " AEROTRI_SOURCE_DIR " rev-parse --short HEAD");
   j["date_utc"] = Shell("date -u +%Y-%m-%dT%H:%MZ");
+  // HEAD need not be what aerotri-cli was built from: its build time says which tree ran.
+  j["aerotri_cli_built_utc"] = Shell("date -u -r " AEROTRI_CLI " +%Y-%m-%dT%H:%MZ");
   if (colmap.centres_best_fit)
     j["colmap"]["camera_centres_best_similarity_to_truth"] = ToJson(*colmap.centres_best_fit);
   j["ratios"] = {
@@ -456,8 +458,9 @@ void PrintTable(const json& j) {
   auto stage = [&](const json& side, const char* k) {
     return side["stage_s"].contains(k) ? side["stage_s"][k].get<double>() : 0.0;
   };
-  std::printf("\ncommit %s, %s\n", j["commit"].get<std::string>().c_str(),
-              j["date_utc"].get<std::string>().c_str());
+  std::printf("\ncommit %s, %s (aerotri-cli built %s)\n", j["commit"].get<std::string>().c_str(),
+              j["date_utc"].get<std::string>().c_str(),
+              j["aerotri_cli_built_utc"].get<std::string>().c_str());
   std::printf("\n| stage | COLMAP 3.8 CPU | Aerotri | COLMAP / Aerotri |\n|---|---|---|---|\n");
   const std::pair<const char*, const char*> rows[] = {
       {"features", "features"}, {"matching", "matching"}, {"mapper / adjustment", "mapper"}};
