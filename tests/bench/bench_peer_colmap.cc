@@ -24,7 +24,7 @@
 // measurements; the acceptance of issue 17 is read from the table).
 // Environment: AEROTRI_PEER_SCALE (default 0.2), AEROTRI_PEER_SEED (11), AEROTRI_PEER_DIR (work
 // folder, default <tmp>/aerotri_bench_peer_<pid>; kept).
-// Run: ctest --test-dir build -L bench -R peer -V   (about 15 min on 2 cores)
+// Run: ctest --test-dir build -L bench -R peer -V   (30 min on the shared 2-core machine)
 
 #include <gtest/gtest.h>
 
