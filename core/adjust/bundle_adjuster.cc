@@ -157,7 +157,7 @@ AdjustSummary Adjust(Block& block, const AdjustOptions& options, Progress& progr
   // sensors, biases, ...) depends on the allocation history of the whole run, i.e. on thread
   // timing in the earlier stages: bit-different results from identical input. So every group
   // holds blocks of one contiguous array only: points, cameras, sensors, mounting, GPS biases,
-  // drifts, DEM offsets; anything else gets a group of its own, in the problem's order.
+  // drifts, DEM offsets, GCPs; anything else gets a group of its own, in the problem's order.
   auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
   std::vector<double*> blocks;
   problem.GetParameterBlocks(&blocks);
@@ -166,14 +166,26 @@ AdjustSummary Adjust(Block& block, const AdjustOptions& options, Progress& progr
     return !less(b, first) && less(b, first + n);
   };
   const auto& offsets = builder.scene_offsets();
-  int next_group = 7;
+  int next_group = 8;
   bool any_point = false;
+  // A point with a residual of its own (a GCP's coordinate prior, 3 rows) stays in the reduced
+  // system: then every row that holds an eliminated point is a 2-row reprojection, and Ceres
+  // picks its specialised <2, 3, 3> Schur eliminator (fixed intrinsics) or <2, 3, d> instead of
+  // the dynamic one (the demo's linear solver 0.115 -> 0.08 s per iteration). A block has a few
+  // dozen GCPs, so the reduced system barely grows.
+  const auto is_gcp = [&](const double* b) {
+    const auto offset =
+        reinterpret_cast<const char*>(b) - reinterpret_cast<const char*>(block.points.data());
+    return block.points[size_t(offset) / sizeof(Point)].kind == PointKind::kGcp;
+  };
+  auto points = std::make_shared<ceres::ParameterBlockOrdering>();  // the inner iterations'
   for (double* b : blocks) {
     int group = -1;
     if (within(b, block.points.data(), block.points.size()) &&
         !problem.IsParameterBlockConstant(b)) {
-      group = 0;
-      any_point = true;
+      group = is_gcp(b) ? 7 : 0;
+      any_point |= group == 0;
+      if (group == 0) points->AddElementToGroup(b, 0);
     } else if (within(b, block.cameras.data(), block.cameras.size())) {
       group = 1;
     } else if (within(b, block.sensors.data(), block.sensors.size())) {
@@ -191,7 +203,18 @@ AdjustSummary Adjust(Block& block, const AdjustOptions& options, Progress& progr
     }
     ordering->AddElementToGroup(b, group);
   }
-  if (any_point) so.linear_solver_ordering = ordering;
+  if (any_point) {
+    so.linear_solver_ordering = ordering;
+    // Inner iterations: after every step each tie point is re-optimised alone for the new
+    // cameras (coordinate descent on the independent points, Ceres' variable projection).
+    // Without them the robust loss makes Ceres reweight like IRLS, which converges linearly:
+    // on the demo the outlier-laden points crept on for ~60 iterations per solve after the
+    // cameras had settled (cost -1e-8 per iteration), 150 iterations in all; with them the
+    // solves take 4, 1, 3, 7 and 4 iterations and reach a lower cost, and the cameras agree
+    // with the crept results to 1.3e-5 m.
+    so.use_inner_iterations = true;
+    so.inner_iteration_ordering = points;
+  }
   if (!any_point) {
     so.linear_solver_type = ceres::DENSE_QR;
     out.solver = "dense QR";

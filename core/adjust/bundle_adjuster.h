@@ -89,7 +89,9 @@ struct AdjustOptions {
   // Stopping rules. 1e-8 relative cost change (Ceres' default is 1e-6): on the demo block the
   // cost still creeps down by ~1e-8 per iteration long after the estimates have settled
   // (camera and check point results agree to 1e-4 m with 1e-12), so a tighter tolerance only
-  // runs every round to max_iterations (adjustment 28 s -> 16 s at scale 0.05).
+  // runs every round to max_iterations (adjustment 28 s -> 16 s at scale 0.05). That creep
+  // came from the tie points under the robust loss; the inner iterations (bundle_adjuster.cc)
+  // now remove it, so each solve reaches this tolerance in a few iterations.
   double function_tolerance = 1e-8;
   double parameter_tolerance = 1e-10;  // relative step size to stop
   double gradient_tolerance = 1e-12;   // max-norm of the projected gradient to stop

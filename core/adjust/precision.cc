@@ -1,9 +1,8 @@
-// A-posteriori precision of an adjusted block (ceres::Covariance) and its propagation to the
-// check points, which are not part of the adjusted problem.
-
-#include <ceres/covariance.h>
+// A-posteriori precision of an adjusted block (the reduced camera system, schur_covariance.h)
+// and its propagation to the check points, which are not part of the adjusted problem.
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -11,6 +10,7 @@
 #include "core/adjust/bundle_adjuster.h"
 #include "core/adjust/cost_functions.h"
 #include "core/adjust/problem_builder.h"
+#include "core/adjust/schur_covariance.h"
 #include "core/util/log.h"
 
 namespace aerotri::adjust {
@@ -59,9 +59,9 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
   }
   progress.Report(0.0, "covariance");
   Block block = block_in;  // the builder needs mutable storage; values are not changed
-  // Packed: Ceres's covariance orders the parameter blocks by address (problem_builder.h).
-  // The code below names blocks by their pointers into `block`; builder.packed() translates
-  // them for every Ceres call.
+  // Packed (problem_builder.h): the covariance's own order below never depends on addresses,
+  // and one buffer keeps it that way for anything Ceres orders by address. The code below
+  // names blocks by their pointers into `block`; builder.packed() translates them.
   internal::ProblemBuilder builder(block, options, /*packed=*/true);
   ceres::Problem& problem = builder.problem();
 
@@ -83,30 +83,6 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
   const auto by_rank = [&rank](const double* a, const double* b) {
     return rank.at(a) < rank.at(b);
   };
-
-  // Requested blocks: camera poses, mounting, and every pair of parameters a CP depends on.
-  std::vector<std::pair<const double*, const double*>> pairs;
-  std::set<std::pair<const double*, const double*>> seen;
-  auto request = [&](const double* a, const double* b) {
-    if (!problem.HasParameterBlock(builder.packed(a)) ||
-        !problem.HasParameterBlock(builder.packed(b)))
-      return;
-    if (by_rank(b, a)) std::swap(a, b);
-    if (seen.insert({a, b}).second) pairs.push_back({a, b});
-  };
-  if (popt.cameras)
-    for (size_t c = 0; c < block.cameras.size(); ++c)
-      if (builder.camera_in_problem(int(c))) {
-        const Camera& cam = block.cameras[c];
-        request(cam.C.data(), cam.C.data());
-        request(cam.angle_axis.data(), cam.angle_axis.data());
-        request(cam.C.data(), cam.angle_axis.data());
-      }
-  if (options.estimate_lever_arm && builder.lever_arm_used())
-    request(block.mounting.lever_arm_gps_ins.data(), block.mounting.lever_arm_gps_ins.data());
-  if (options.estimate_boresight && builder.boresight_used())
-    request(block.mounting.boresight_deg.data(), block.mounting.boresight_deg.data());
-  for (double* b : builder.estimated_bias_blocks()) request(b, b);
 
   // Check points: parameters of every observing camera (and its sensor).
   struct CpInfo {
@@ -134,8 +110,6 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
             info.params.push_back(q);
       }
       if (info.obs.size() < 2) continue;
-      for (size_t i = 0; i < info.params.size(); ++i)
-        for (size_t j = i; j < info.params.size(); ++j) request(info.params[i], info.params[j]);
       cps.push_back(std::move(info));
     }
   }
@@ -149,25 +123,39 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
     cp_blocks.assign(all.begin(), all.end());
   }
   const bool mean_wanted = cps.size() >= 2 && cp_blocks.size() <= kMaxMeanBlocks;
-  if (mean_wanted)
-    for (size_t i = 0; i < cp_blocks.size(); ++i)
-      for (size_t j = i; j < cp_blocks.size(); ++j) request(cp_blocks[i], cp_blocks[j]);
-  // Constant blocks have no covariance; drop them from the request.
-  std::vector<std::pair<const double*, const double*>> live;
-  for (const auto& [a, b] : pairs)
-    if (!problem.IsParameterBlockConstant(builder.packed(a)) &&
-        !problem.IsParameterBlockConstant(builder.packed(b)))
-      live.push_back({builder.packed(a), builder.packed(b)});
 
-  ceres::Covariance::Options co;
-  co.algorithm_type = ceres::SPARSE_QR;
-  co.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
-  co.num_threads = options.num_threads;
-  co.apply_loss_function = true;
-  ceres::Covariance covariance(co);
-  if (!covariance.Compute(live, &problem)) {
-    out.message = "covariance computation failed (rank-deficient normal matrix: the datum " +
-                  datum + " does not fix all parameters)";
+  // The points are eliminated; everything else is kept, in the fixed order above and then in
+  // the problem's order (DEM offsets and whatever has no rank).
+  std::vector<double*> eliminated, kept;
+  std::set<const double*> is_point;
+  for (size_t p = 0; p < block.points.size(); ++p) {
+    double* x = builder.packed(block.points[p].X.data());
+    if (builder.point_in_problem(int(p)) && problem.HasParameterBlock(x) &&
+        !problem.IsParameterBlockConstant(x) && is_point.insert(x).second)
+      eliminated.push_back(x);
+  }
+  {
+    std::vector<std::pair<int, double*>> ranked;
+    for (const auto& [q, r] : rank) {
+      double* x = builder.packed(q);
+      if (problem.HasParameterBlock(x) && !problem.IsParameterBlockConstant(x))
+        ranked.emplace_back(r, x);
+    }
+    std::sort(ranked.begin(), ranked.end());
+    std::set<const double*> have;
+    for (const auto& [r, x] : ranked)
+      if (have.insert(x).second) kept.push_back(x);
+    std::vector<double*> all;
+    problem.GetParameterBlocks(&all);
+    for (double* x : all)
+      if (!problem.IsParameterBlockConstant(x) && !is_point.count(x) && have.insert(x).second)
+        kept.push_back(x);
+  }
+  internal::SchurCovariance covariance;
+  std::string why;
+  if (!covariance.Compute(problem, eliminated, kept, options.num_threads, &why)) {
+    out.message = "covariance computation failed (" + why + ": the datum " + datum +
+                  " does not fix all parameters)";
     LogWarning("precision: " + out.message);
     return out;
   }
