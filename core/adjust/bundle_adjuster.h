@@ -255,8 +255,9 @@ struct Precision {
   std::vector<Eigen::Vector3d> sigma_gps_bias_m;  // per estimated bias
 };
 
-// Covariance (ceres::Covariance, sparse QR) at the current state of an adjusted block. Every
-// Compute result is checked; a rank-deficient problem (no datum) returns available = false.
+// Covariance at the current state of an adjusted block, through the reduced camera system
+// (schur_covariance.h; checked against ceres::Covariance in test_schur_covariance). A
+// rank-deficient problem (no datum) returns available = false with the reason.
 Precision ComputePrecision(const Block& block, const AdjustOptions& options,
                            const PrecisionOptions& precision_options, double sigma0,
                            Progress& progress);

@@ -40,7 +40,8 @@ schema::Schema<SiftOptions> MakeSiftSchema() {
         n = v.get<bool>() ? DescriptorNormalization::kL1Root : DescriptorNormalization::kL2;
       },
       "RootSIFT descriptors (false: unit L2 norm)", T));
-  s.Add(schema::Value("num_threads", &O::num_threads, "images in parallel (0 = hardware)", T));
+  s.Add(schema::Value("num_threads", &O::num_threads,
+                      "threads over the tiles of all images (0 = hardware)", T));
   s.Check("", [](const O& o) { return o.Check(); });
   return s;
 }
