@@ -17,11 +17,26 @@
 namespace aerotri::adjust {
 namespace {
 
-// Progress + cancel for the Ceres iterations (STYLE D.18).
+// Progress + cancel for the Ceres iterations (STYLE D.18), and the stopping rule on the
+// cameras (AdjustOptions::step_tolerance_px).
 class ProgressCallback : public ceres::IterationCallback {
  public:
-  ProgressCallback(Progress& progress, int max_iterations)
-      : progress_(progress), max_iterations_(std::max(1, max_iterations)) {}
+  // Per camera: f (px) and f / depth (px/m), which turn a rotation step (rad) and a centre
+  // step (m) into an image displacement; 0 for a camera the problem does not move.
+  struct CameraScale {
+    double f_px = 0, f_over_depth = 0;
+  };
+  // cameras: the block's cameras, which Ceres updates after every iteration
+  // (update_state_every_iteration).
+  ProgressCallback(Progress& progress, int max_iterations, const std::vector<Camera>& cameras,
+                   std::vector<CameraScale> scale, double step_tolerance_px)
+      : progress_(progress),
+        max_iterations_(std::max(1, max_iterations)),
+        cameras_(cameras),
+        scale_(std::move(scale)),
+        tolerance_px_(step_tolerance_px) {
+    Remember();
+  }
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     progress_.Report(
         std::min(1.0, double(s.iteration) / max_iterations_),
@@ -30,15 +45,69 @@ class ProgressCallback : public ceres::IterationCallback {
       cancelled_ = true;
       return ceres::SOLVER_ABORT;
     }
+    // A rejected step leaves the cameras where they were: no evidence of convergence.
+    if (s.iteration == 0 || !s.step_is_successful) return ceres::SOLVER_CONTINUE;
+    last_step_px_ = 0;
+    for (size_t c = 0; c < cameras_.size(); ++c)
+      last_step_px_ = std::max(last_step_px_,
+                               scale_[c].f_px * (cameras_[c].angle_axis - angle_axis_[c]).norm() +
+                                   scale_[c].f_over_depth * (cameras_[c].C - C_[c]).norm());
+    Remember();
+    if (tolerance_px_ > 0 && last_step_px_ < tolerance_px_) {
+      settled_ = true;
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
     return ceres::SOLVER_CONTINUE;
   }
   bool cancelled() const { return cancelled_; }
+  bool settled() const { return settled_; }
+  double last_step_px() const { return last_step_px_; }
 
  private:
+  void Remember() {
+    C_.resize(cameras_.size());
+    angle_axis_.resize(cameras_.size());
+    for (size_t c = 0; c < cameras_.size(); ++c) {
+      C_[c] = cameras_[c].C;
+      angle_axis_[c] = cameras_[c].angle_axis;
+    }
+  }
+
   Progress& progress_;
   int max_iterations_;
-  bool cancelled_ = false;
+  const std::vector<Camera>& cameras_;
+  std::vector<CameraScale> scale_;
+  double tolerance_px_;
+  std::vector<Eigen::Vector3d> C_, angle_axis_;  // the cameras after the last accepted step
+  bool cancelled_ = false, settled_ = false;
+  double last_step_px_ = 0;
 };
+
+// The callback's CameraScale of every camera of the problem; depth is the median distance to
+// the camera's active points.
+std::vector<ProgressCallback::CameraScale> CameraScales(const Block& block,
+                                                        const internal::ProblemBuilder& builder) {
+  std::vector<std::vector<double>> depths(block.cameras.size());
+  for (const Observation& ob : block.observations) {
+    if (!ob.active || !block.points[ob.point].active) continue;
+    depths[ob.camera].push_back((block.points[ob.point].X - block.cameras[ob.camera].C).norm());
+  }
+  std::vector<ProgressCallback::CameraScale> out(block.cameras.size());
+  for (size_t c = 0; c < block.cameras.size(); ++c) {
+    auto& d = depths[c];
+    if (!builder.camera_in_problem(int(c)) || d.empty()) continue;
+    std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+    const double f = block.sensors[block.cameras[c].sensor].params[kF];
+    out[c] = {f, d[d.size() / 2] > 0 ? f / d[d.size() / 2] : 0.0};
+  }
+  return out;
+}
+
+std::string Fixed(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g", v);
+  return buf;
+}
 
 void AppendChecks(std::vector<std::string>& out, const std::string& prefix,
                   const std::vector<std::string>& in) {
@@ -68,6 +137,8 @@ std::vector<std::string> AdjustOptions::Check() const {
                 ")");
   if (!(function_tolerance > 0 && function_tolerance < 1))
     p.push_back("function_tolerance must be in (0, 1)");
+  if (!(step_tolerance_px >= 0 && step_tolerance_px < 1))
+    p.push_back("step_tolerance_px must be in [0, 1) (0 = off)");
   if (!(parameter_tolerance > 0 && parameter_tolerance < 1))
     p.push_back("parameter_tolerance must be in (0, 1)");
   if (!(gradient_tolerance > 0 && gradient_tolerance < 1))
@@ -94,6 +165,8 @@ std::vector<std::string> OutlierOptions::Check() const {
                 ")");
   if (!(removal_function_tolerance > 0 && removal_function_tolerance < 1))
     p.push_back("removal_function_tolerance must be in (0, 1)");
+  if (!(removal_step_tolerance_px >= 0 && removal_step_tolerance_px < 1))
+    p.push_back("removal_step_tolerance_px must be in [0, 1) (0 = off)");
   return p;
 }
 
@@ -220,7 +293,9 @@ AdjustSummary Adjust(Block& block, const AdjustOptions& options, Progress& progr
     out.solver = "dense QR";
   }
 
-  ProgressCallback callback(progress, options.max_iterations);
+  ProgressCallback callback(progress, options.max_iterations, block.cameras,
+                            CameraScales(block, builder), options.step_tolerance_px);
+  so.update_state_every_iteration = true;  // the callback measures the cameras' steps
   so.callbacks.push_back(&callback);
   std::string why;
   if (!so.IsValid(&why)) throw InternalError("adjust: invalid Ceres options: " + why);
@@ -232,7 +307,10 @@ AdjustSummary Adjust(Block& block, const AdjustOptions& options, Progress& progr
     throw Cancelled();
   }
   out.usable = summary.IsSolutionUsable();
-  out.termination = summary.message;
+  out.termination = callback.settled()
+                        ? "cameras settled: largest image step " + Fixed(callback.last_step_px()) +
+                              " px < " + Fixed(options.step_tolerance_px) + " px"
+                        : summary.message;
   out.iterations = int(summary.iterations.size()) - 1;
   out.initial_cost = summary.initial_cost;
   out.final_cost = summary.final_cost;
@@ -318,6 +396,8 @@ OutlierLoopResult AdjustWithOutlierRemoval(Block& block, const AdjustOptions& op
   AdjustOptions removal_options = options;
   removal_options.function_tolerance =
       std::max(options.function_tolerance, outliers.removal_function_tolerance);
+  removal_options.step_tolerance_px =
+      std::max(options.step_tolerance_px, outliers.removal_step_tolerance_px);
   bool final_round = total == 1;
   try {
     for (int round = 1;; ++round) {

@@ -93,6 +93,16 @@ struct AdjustOptions {
   // came from the tie points under the robust loss; the inner iterations (bundle_adjuster.cc)
   // now remove it, so each solve reaches this tolerance in a few iterations.
   double function_tolerance = 1e-8;
+  // Stopping rule on what the adjustment is for, the cameras: stop after the first accepted
+  // step that moves no camera's image by step_tolerance_px or more, measured as
+  // f * |delta rotation| + f * |delta C| / depth (depth: the median distance to its points).
+  // With the tie points re-optimised exactly (inner iterations), the robust loss's
+  // reweighting still lets the cost creep by ~1e-8 per iteration on the camera side: 42
+  // iterations in one solve of the peer-benchmark survey after the cameras had settled.
+  // That tail converges linearly, so the distance left exceeds the last step: 1.6e-3 px for
+  // 1e-3 in test_adjust. 1e-3 px is 1/200 of the demo's tie sigma; 0 = off (only the
+  // tolerances below stop).
+  double step_tolerance_px = 1e-3;
   double parameter_tolerance = 1e-10;  // relative step size to stop
   double gradient_tolerance = 1e-12;   // max-norm of the projected gradient to stop
   // Threads of the covariance (precision). The solver itself runs on one thread: Ceres's
@@ -152,6 +162,9 @@ struct OutlierOptions {
   // from the rest; converging it to 1e-8 spent most of the demo adjustment on the slow creep of
   // the very points it then removes (100 iterations instead of ~50, 39 -> 25 s).
   double removal_function_tolerance = 1e-6;
+  // Camera step at which a removal round stops (AdjustOptions::step_tolerance_px; the larger
+  // of the two applies).
+  double removal_step_tolerance_px = 0.01;
 
   std::vector<std::string> Check() const;
 };

@@ -190,6 +190,9 @@ schema::Schema<adjust::AdjustOptions> AdjustSchema() {
   s.Internal(&A::scene_surface, T);  // set by the pipeline from the run's scene
   s.Add(Value("max_iterations", &A::max_iterations, "Levenberg-Marquardt iterations", T));
   s.Add(Value("function_tolerance", &A::function_tolerance, "relative cost change to stop", T));
+  s.Add(Value("step_tolerance_px", &A::step_tolerance_px,
+              "stop when no camera's step moves its image by this much (0 = off)", T)
+            .Unit("px"));
   s.Add(Value("parameter_tolerance", &A::parameter_tolerance, "relative step size to stop", T));
   s.Add(Value("gradient_tolerance", &A::gradient_tolerance,
               "max-norm of the projected gradient to stop", T));
@@ -231,6 +234,9 @@ schema::Schema<AdjustmentStageOptions> AdjustmentSchema() {
                 "tie points need at least this many active observations", L));
   out.Add(Value("removal_function_tolerance", &OutlierOptions::removal_function_tolerance,
                 "function tolerance of the adjustments between removals", L));
+  out.Add(Value("removal_step_tolerance_px", &OutlierOptions::removal_step_tolerance_px,
+                "camera step tolerance of the adjustments between removals (0 = off)", L)
+              .Unit("px"));
   out.Check("", [](const OutlierOptions& o) { return o.Check(); });
   using adjust::PrecisionOptions;
   const char* P = "PrecisionOptions";

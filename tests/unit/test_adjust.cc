@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "core/adjust/bundle_adjuster.h"
@@ -532,4 +533,43 @@ TEST(Adjust, SparseAndIterativeSchurAgreeWithDenseSchur) {
     EXPECT_LT((dense.cameras[i].C - sparse.cameras[i].C).norm(), 1e-5);
     EXPECT_LT((dense.cameras[i].C - iterative.cameras[i].C).norm(), 1e-3);
   }
+}
+
+// The camera-step stopping rule (AdjustOptions::step_tolerance_px): with gross outliers under
+// the Huber loss the cost creeps on after the cameras have settled. Stopping at a 1e-3 px image
+// step leaves every camera within 5e-3 px (as an image displacement; 1/100 of the 0.5 px noise)
+// of the solution converged to a 1e-14 cost change without the rule, in fewer iterations. The
+// creep converges linearly, so the distance left exceeds the last step (1.6e-3 px measured).
+TEST(Adjust, CameraStepRuleStopsWhereTheCamerasHaveSettled) {
+  test::SynthOptions so;
+  so.noise_px = 0.5;
+  so.outlier_fraction = 0.05;
+  so.seed = 61;
+  test::Synth s = test::MakeSynth(so);
+  test::InitialiseFromPriors(s.block);
+  Block ruled = s.block, converged = s.block;
+  AdjustOptions o;
+  const AdjustSummary a = Adjust(ruled, o, Progress::Null());
+  o.step_tolerance_px = 0;
+  o.function_tolerance = 1e-14;
+  o.parameter_tolerance = 1e-16;
+  o.max_iterations = 1000;
+  const AdjustSummary b = Adjust(converged, o, Progress::Null());
+  ASSERT_TRUE(a.usable);
+  ASSERT_TRUE(b.usable);
+  EXPECT_NE(a.termination.find("cameras settled"), std::string::npos) << a.termination;
+  EXPECT_LT(a.iterations, b.iterations);
+  std::printf("camera-step rule: %d iterations (%s), converged: %d iterations\n", a.iterations,
+              a.termination.c_str(), b.iterations);
+  const double f = s.block.sensors[0].params[kF];
+  for (size_t c = 0; c < ruled.cameras.size(); ++c) {
+    const double depth = so.height;  // nadir block over ground at ~so.height below
+    const double image_px =
+        f * (ruled.cameras[c].angle_axis - converged.cameras[c].angle_axis).norm() +
+        f * (ruled.cameras[c].C - converged.cameras[c].C).norm() / depth;
+    EXPECT_LT(image_px, 5e-3) << "camera " << c;
+  }
+  AdjustOptions bad;
+  bad.step_tolerance_px = -1;
+  EXPECT_THROW(Adjust(ruled, bad, Progress::Null()), InputError);
 }
