@@ -72,12 +72,13 @@ RunOptions NonDefaultOptions() {
   a.scene_cell_sigma_m = 7;
   a.max_iterations = 42;
   a.function_tolerance = 1e-9;
+  a.step_tolerance_px = 2e-3;
   a.parameter_tolerance = 1e-9;
   a.gradient_tolerance = 1e-11;
   a.num_threads = 1;
   a.solver = adjust::SolverChoice::kIterativeSchur;
   a.iterative_min_cameras = 77;
-  o.adjustment.outliers = {5, 2.5, 3.5, 3, 1e-5};
+  o.adjustment.outliers = {5, 2.5, 3.5, 3, 1e-5, 0.02};
   o.adjustment.compute_precision = false;
   o.adjustment.precision = {false, false, false};
   o.adjustment.variance_components = {false, 2, 0.05};
