@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <cstdio>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -34,13 +35,11 @@ Blocks Split(Block& block, internal::ProblemBuilder& builder) {
     if (builder.point_in_problem(int(p)) && !problem.IsParameterBlockConstant(x))
       out.points.push_back(x);
   }
+  const std::set<const double*> points(out.points.begin(), out.points.end());
   std::vector<double*> all;
   problem.GetParameterBlocks(&all);
   for (double* b : all) {
-    if (problem.IsParameterBlockConstant(b)) continue;
-    bool point = false;
-    for (double* x : out.points) point |= x == b;
-    if (!point) out.kept.push_back(b);
+    if (!problem.IsParameterBlockConstant(b) && !points.count(b)) out.kept.push_back(b);
   }
   return out;
 }
