@@ -17,6 +17,13 @@
 
 namespace aerotri::matching {
 
+// Bounds of a height-field surface over an XY region: every surface point (x, y, h) there has
+// min_z <= h <= max_z, and |h(p) - h(q)| <= max_slope |p - q| along any XY segment in it.
+struct SurfaceBound {
+  double min_z = 0.0, max_z = 0.0;
+  double max_slope = 0.0;  // metres per metre
+};
+
 // The scene approximation used for prediction: ground plane or DEM.
 // Implementations must be thread-safe for concurrent const calls.
 class SceneModel {
@@ -27,6 +34,11 @@ class SceneModel {
                                                    const Eigen::Vector3d& direction) const = 0;
   // Surface height (ENU z) at (x, y), nullopt outside the model.
   virtual std::optional<double> Height(double x, double y) const = 0;
+  // Bounds of the surface over the XY box (the part of it inside the model); nullopt: none
+  // known. IntersectHeightField (matcher.h) needs them; without, rays take Intersect.
+  virtual std::optional<SurfaceBound> Bound(const Eigen::AlignedBox2d& /*box*/) const {
+    return std::nullopt;
+  }
   virtual std::string Name() const = 0;
 };
 
@@ -37,6 +49,9 @@ class PlaneScene final : public SceneModel {
   std::optional<Eigen::Vector3d> Intersect(const Eigen::Vector3d& origin,
                                            const Eigen::Vector3d& direction) const override;
   std::optional<double> Height(double, double) const override { return height_; }
+  std::optional<SurfaceBound> Bound(const Eigen::AlignedBox2d&) const override {
+    return SurfaceBound{height_, height_, 0.0};
+  }
   std::string Name() const override { return "plane"; }
   double height() const { return height_; }
 

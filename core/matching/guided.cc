@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "core/matching/bucketing.h"
 #include "core/matching/cpu_timer.h"
@@ -132,12 +133,6 @@ PairResult NewResult(const MatchImage& a, const MatchImage& b, const char* metho
   r.matches.image2 = b.name;
   r.matches.method = method;
   return r;
-}
-
-// Back-projects feature i of `im` (pose) onto the scene.
-std::optional<Eigen::Vector3d> BackProject(const MatchImage& im, const Pose& pose,
-                                           const SceneModel& scene, uint32_t i) {
-  return scene.Intersect(pose.C, UndistortedPixelRay(im.K_inv, pose, P(im, i)));
 }
 
 }  // namespace
@@ -302,28 +297,84 @@ PairResult MatchPairHomography(const MatchImage& a, const MatchImage& b, double 
 
 std::vector<std::optional<Eigen::Vector3d>> BackProjectAll(const MatchImage& a,
                                                            const SceneModel& scene) {
+  // Each ray starts its height-field iteration at the previous hit's height (the features of an
+  // image see the same terrain); the start only changes how fast it converges, not where to.
   std::vector<std::optional<Eigen::Vector3d>> X(a.features.size());
-  for (uint32_t i = 0; i < X.size(); ++i) X[i] = BackProject(a, a.pose, scene, i);
+  double start_z = std::numeric_limits<double>::quiet_NaN();
+  for (uint32_t i = 0; i < X.size(); ++i) {
+    const Eigen::Vector3d ray = UndistortedPixelRay(a.K_inv, a.pose, P(a, i));
+    X[i] = IntersectHeightField(scene, a.pose.C, ray, start_z);
+    if (!X[i]) X[i] = scene.Intersect(a.pose.C, ray);
+    if (X[i]) start_z = X[i]->z();
+  }
   return X;
+}
+
+std::optional<Eigen::Vector3d> IntersectHeightField(const SceneModel& scene,
+                                                    const Eigen::Vector3d& C,
+                                                    const Eigen::Vector3d& ray, double start_z) {
+  // Along the downward unit ray d the point at height z is X(z) = C + (z - C.z) / d.z d; its
+  // XY moves by t = |d.xy| / |d.z| per metre of z. Let g(z) = h(xy(X(z))) - z. Every hit lies
+  // in the segment S of the ray between the heights max_z and min_z of the surface under it
+  // (above S the ray is over all of the surface, below S under it). With L the slope bound over
+  // S's XY box and q = L t < 1, for z1 > z2 on S
+  //   g(z1) - g(z2) <= L |xy(z1) - xy(z2)| - (z1 - z2) = -(1 - q) (z1 - z2) < 0:
+  // g is strictly decreasing, so the ray meets the surface exactly once (no point of the
+  // surface can occlude another along it: the root is the first hit), and
+  // |g(z)| >= (1 - q) |z - z*|. A sample with |g| <= (1 - q) |d.z| kTol therefore lies within
+  // kTol (3D) of the hit, whichever way it was found. Rays that do not meet the slope condition
+  // (q >= kMaxQ), leave the model or do not converge in kMaxSteps return nullopt.
+  constexpr double kTol = 1e-3;  // metres, 3D distance to the true hit
+  constexpr double kMaxQ = 0.8;
+  constexpr int kMaxSteps = 24;
+  const double n = ray.norm();
+  if (!(n > 0) || !C.allFinite()) return std::nullopt;
+  const Eigen::Vector3d d = ray / n;
+  if (!(d.z() < -1e-3)) return std::nullopt;
+  const double t = d.head<2>().norm() / -d.z();
+  auto at = [&](double z) -> Eigen::Vector3d { return C + ((z - C.z()) / d.z()) * d; };
+  const double big = std::numeric_limits<double>::max();
+  const auto global =
+      scene.Bound(Eigen::AlignedBox2d(Eigen::Vector2d(-big, -big), Eigen::Vector2d(big, big)));
+  if (!global || !(global->min_z < C.z())) return std::nullopt;
+  double hi = std::min(global->max_z, C.z()), lo = global->min_z;
+  Eigen::AlignedBox2d box(at(hi).head<2>());
+  box.extend(at(lo).head<2>());
+  const auto local = scene.Bound(box);
+  // A camera below the surface under S may see it from underneath: the full ray cast decides.
+  if (!local || !(local->max_z < C.z())) return std::nullopt;
+  hi = std::min(hi, local->max_z);
+  lo = std::max(lo, local->min_z);
+  const double q = local->max_slope * t;
+  if (!(q < kMaxQ) || !(lo <= hi)) return std::nullopt;
+  const double tol_g = (1 - q) * -d.z() * kTol;
+  // Bracketed secant: g(lo) >= 0 >= g(hi). The first step is the fixed point z <- h; later ones
+  // the secant through the last two samples (exact within one face of a TIN), its slope clamped
+  // to g's range [-1 - q, -1 + q]; a step leaving the bracket bisects instead.
+  double z = std::isfinite(start_z) ? std::clamp(start_z, lo, hi) : 0.5 * (lo + hi);
+  double z_prev = 0, g_prev = 0;
+  for (int k = 0; k < kMaxSteps; ++k) {
+    const Eigen::Vector3d X = at(z);
+    const auto h = scene.Height(X.x(), X.y());
+    if (!h) return std::nullopt;
+    const double g = *h - z;
+    if (std::abs(g) <= tol_g) return X;
+    (g > 0 ? lo : hi) = z;
+    double slope = -1;
+    if (k > 0 && z != z_prev) slope = std::clamp((g - g_prev) / (z - z_prev), -1 - q, -1 + q);
+    double next = z - g / slope;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    z_prev = z;
+    g_prev = g;
+    z = next;
+  }
+  return std::nullopt;
 }
 
 std::optional<Eigen::Vector3d> IntersectNear(const SceneModel& scene, const Eigen::Vector3d& C,
                                              const Eigen::Vector3d& ray,
                                              const Eigen::Vector3d& hint) {
-  // Fixed point z <- H(xy(ray at height z)): converges fast for steep (near-nadir) rays over
-  // moderate slopes; accepted when the point lies on the surface within 1 cm.
-  if (std::abs(ray.z()) > 0.2) {
-    double z = hint.z();
-    for (int k = 0; k < 6; ++k) {
-      const double s = (z - C.z()) / ray.z();
-      if (!(s > 0)) break;
-      const Eigen::Vector3d X = C + s * ray;
-      const auto h = scene.Height(X.x(), X.y());
-      if (!h) break;
-      if (std::abs(*h - X.z()) < 0.01) return X;
-      z = *h;
-    }
-  }
+  if (auto X = IntersectHeightField(scene, C, ray, hint.z())) return X;
   return scene.Intersect(C, ray);
 }
 

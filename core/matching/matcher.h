@@ -153,7 +153,15 @@ PairResult MatchPairDem(const MatchImage& a, const MatchImage& b, const SceneMod
 // Every feature of a intersected with the scene along its ray from the measured pose.
 std::vector<std::optional<Eigen::Vector3d>> BackProjectAll(const MatchImage& a,
                                                            const SceneModel& scene);
-// The ray's scene intersection starting from a nearby surface point (a previous hit).
+// The ray's first scene intersection by iterating on the height field (Height() and Bound()
+// only), started at height start_z (NaN: mid-range). Returns a point within 1 mm of the hit,
+// or nullopt when the scene gives no bound or the ray is not steep enough against the slopes
+// under it for the hit to be unique (then the caller casts the ray: scene.Intersect).
+std::optional<Eigen::Vector3d> IntersectHeightField(const SceneModel& scene,
+                                                    const Eigen::Vector3d& C,
+                                                    const Eigen::Vector3d& ray, double start_z);
+// The ray's scene intersection starting from a nearby surface point (a previous hit):
+// IntersectHeightField from the hint's height, scene.Intersect when it returns nullopt.
 std::optional<Eigen::Vector3d> IntersectNear(const SceneModel& scene, const Eigen::Vector3d& C,
                                              const Eigen::Vector3d& ray,
                                              const Eigen::Vector3d& hint);

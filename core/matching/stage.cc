@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "core/dem/surface.h"
@@ -128,7 +129,65 @@ const schema::Schema<MatchingOptions>& MatchingSchema() {
   return s;
 }
 
-DemScene::DemScene(std::shared_ptr<const dem::DemSurface> surface) : surface_(std::move(surface)) {}
+DemScene::DemScene(std::shared_ptr<const dem::DemSurface> surface)
+    : surface_(std::move(surface)), extent_(surface_->extent()) {
+  const auto& v = surface_->vertices();
+  const auto& faces = surface_->faces();
+  if (faces.empty() || extent_.isEmpty()) return;
+  const Eigen::Vector2d size = extent_.sizes();
+  const double area = std::max(size.x() * size.y(), 1e-12);
+  cell_ = std::max(std::sqrt(16.0 * area / double(faces.size())), 1e-6);
+  cols_ = std::max(1, static_cast<int>(std::ceil(size.x() / cell_)));
+  rows_ = std::max(1, static_cast<int>(std::ceil(size.y() / cell_)));
+  const double inf = std::numeric_limits<double>::infinity();
+  cells_.assign(static_cast<size_t>(cols_) * rows_, SurfaceBound{inf, -inf, 0.0});
+  for (const auto& f : faces) {
+    const Eigen::Vector3d &a = v[f[0]], &b = v[f[1]], &c = v[f[2]];
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    // |grad h| of the face's plane; a face standing vertical (or folded) has no bound.
+    const double slope = n.z() > 0 ? n.head<2>().norm() / n.z() : inf;
+    const double lo = std::min({a.z(), b.z(), c.z()}), hi = std::max({a.z(), b.z(), c.z()});
+    const int x0 = CellX(std::min({a.x(), b.x(), c.x()})),
+              x1 = CellX(std::max({a.x(), b.x(), c.x()}));
+    const int y0 = CellY(std::min({a.y(), b.y(), c.y()})),
+              y1 = CellY(std::max({a.y(), b.y(), c.y()}));
+    for (int r = y0; r <= y1; ++r)
+      for (int col = x0; col <= x1; ++col) {
+        SurfaceBound& cb = cells_[static_cast<size_t>(r) * cols_ + col];
+        cb.min_z = std::min(cb.min_z, lo);
+        cb.max_z = std::max(cb.max_z, hi);
+        cb.max_slope = std::max(cb.max_slope, slope);
+      }
+  }
+  all_ = Bound(extent_);
+}
+
+int DemScene::CellX(double x) const {
+  return std::clamp(static_cast<int>(std::floor((x - extent_.min().x()) / cell_)), 0, cols_ - 1);
+}
+
+int DemScene::CellY(double y) const {
+  return std::clamp(static_cast<int>(std::floor((y - extent_.min().y()) / cell_)), 0, rows_ - 1);
+}
+
+std::optional<SurfaceBound> DemScene::Bound(const Eigen::AlignedBox2d& box) const {
+  if (cells_.empty() || !box.intersects(extent_)) return std::nullopt;
+  if (all_ && box.contains(extent_)) return all_;
+  const Eigen::AlignedBox2d in = box.intersection(extent_);
+  const double inf = std::numeric_limits<double>::infinity();
+  SurfaceBound out{inf, -inf, 0.0};
+  const int x0 = CellX(in.min().x()), x1 = CellX(in.max().x());
+  const int y0 = CellY(in.min().y()), y1 = CellY(in.max().y());
+  for (int r = y0; r <= y1; ++r)
+    for (int c = x0; c <= x1; ++c) {
+      const SurfaceBound& cb = cells_[static_cast<size_t>(r) * cols_ + c];
+      out.min_z = std::min(out.min_z, cb.min_z);
+      out.max_z = std::max(out.max_z, cb.max_z);
+      out.max_slope = std::max(out.max_slope, cb.max_slope);
+    }
+  if (!(out.min_z <= out.max_z)) return std::nullopt;
+  return out;
+}
 
 std::optional<Eigen::Vector3d> DemScene::Intersect(const Eigen::Vector3d& origin,
                                                    const Eigen::Vector3d& direction) const {

@@ -23,6 +23,11 @@ class WavyScene final : public matching::SceneModel {
     return base_ + amp_ * std::sin(x / wl_) * std::cos(y / wl_);
   }
   std::optional<double> Height(double x, double y) const override { return H(x, y); }
+  // |grad H| = amp / wl * sqrt(cos^2 u cos^2 v + sin^2 u sin^2 v) <= amp / wl.
+  std::optional<matching::SurfaceBound> Bound(const Eigen::AlignedBox2d&) const override {
+    return matching::SurfaceBound{base_ - std::abs(amp_), base_ + std::abs(amp_),
+                                  std::abs(amp_ / wl_)};
+  }
   std::optional<Eigen::Vector3d> Intersect(const Eigen::Vector3d& o,
                                            const Eigen::Vector3d& d) const override {
     // March down the ray in 1 m steps, then bisect the sign change of z - H.
@@ -61,6 +66,12 @@ class ErroneousDem final : public matching::SceneModel {
     return truth_.H(x, y) + bias_ + amp_ * std::sin(x / wl_ + 1.0) * std::cos(y / wl_);
   }
   std::optional<double> Height(double x, double y) const override { return H(x, y); }
+  std::optional<matching::SurfaceBound> Bound(const Eigen::AlignedBox2d& box) const override {
+    const auto t = truth_.Bound(box);
+    const double a = std::abs(amp_);
+    return matching::SurfaceBound{t->min_z + bias_ - a, t->max_z + bias_ + a,
+                                  t->max_slope + std::abs(amp_ / wl_)};
+  }
   std::optional<Eigen::Vector3d> Intersect(const Eigen::Vector3d& o,
                                            const Eigen::Vector3d& d) const override {
     if (o.z() - H(o.x(), o.y()) <= 0) return std::nullopt;
