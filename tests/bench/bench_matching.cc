@@ -6,10 +6,15 @@
 // Run: ctest -L bench -R bench_matching --output-on-failure   (or the binary directly)
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <memory>
 
+#include "core/dem/surface.h"
 #include "core/matching/matcher.h"
+#include "core/matching/stage.h"
 #include "tests/unit/test_matching_support.h"
 
 namespace aerotri::matching {
@@ -26,23 +31,88 @@ void PrintTable(const std::vector<MatchingStatistics>& stats) {
                 s.prediction_after_median_px);
 }
 
-// The wavy terrain intersected by IntersectNear's height-field iteration (accepted within 1 cm
-// of the surface; WavyScene's 1 m ray march as the fallback). At 85k features the test
-// scene's ray march (about 500 steps with a sin and a cos each per feature) is most of the DEM
-// matcher's time; this scene separates the matcher's own cost from the test scene's.
-class HeightFieldWavy final : public SceneModel {
+// The product's scene for the wavy terrain: a DEM raster of it (2 m nodes over the block and a
+// margin) triangulated by core/dem and wrapped as the pipeline does (ProjectScene::ForMatching).
+struct ProductDem {
+  std::shared_ptr<const dem::DemSurface> surface;
+  std::unique_ptr<DemScene> scene;
+  double build_s = 0;
+};
+
+ProductDem MakeProductDem(const testing::WavyScene& wavy, const dem::EnuBox& box) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ProductDem p;
+  const dem::DemGrid grid =
+      dem::DemGrid::FromFunction(box, 2.0, [&](double x, double y) { return wavy.H(x, y); });
+  p.surface = std::make_shared<const dem::DemSurface>(
+      dem::DemSurface::FromGrid(grid, dem::TinOptions{}, Progress::Null()));
+  p.scene = std::make_unique<DemScene>(p.surface);
+  p.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return p;
+}
+
+// Forwards to a scene and counts the Height calls (single-threaded use).
+class CountingScene final : public SceneModel {
  public:
-  explicit HeightFieldWavy(const testing::WavyScene& s) : s_(s) {}
+  explicit CountingScene(const SceneModel& s) : s_(s) {}
   std::optional<Eigen::Vector3d> Intersect(const Eigen::Vector3d& o,
                                            const Eigen::Vector3d& d) const override {
-    return IntersectNear(s_, o, d.normalized(), Eigen::Vector3d(0, 0, s_.H(o.x(), o.y())));
+    return s_.Intersect(o, d);
   }
-  std::optional<double> Height(double x, double y) const override { return s_.Height(x, y); }
-  std::string Name() const override { return "wavy (height-field iteration)"; }
+  std::optional<double> Height(double x, double y) const override {
+    ++heights;
+    return s_.Height(x, y);
+  }
+  std::optional<SurfaceBound> Bound(const Eigen::AlignedBox2d& box) const override {
+    return s_.Bound(box);
+  }
+  std::string Name() const override { return s_.Name(); }
+  mutable size_t heights = 0;
 
  private:
-  const testing::WavyScene& s_;
+  const SceneModel& s_;
 };
+
+// Per-call cost of the scene queries on the nadir-ish rays of a view (microseconds): Height at
+// the hits, the full ray cast (Intersect) and the height-field iteration from the previous hit.
+void PrintSceneCosts(const SceneModel& scene, const MatchImage& im) {
+  const size_t n = std::min<size_t>(im.features.size(), 20000);
+  std::vector<Eigen::Vector3d> rays(n);
+  for (size_t i = 0; i < n; ++i)
+    rays[i] = UndistortedPixelRay(im.K_inv, im.pose, im.points[i].cast<double>());
+  auto time = [&](auto&& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (size_t i = 0; i < n; ++i) f(i);
+    return 1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
+           double(n);
+  };
+  std::vector<std::optional<Eigen::Vector3d>> hits(n);
+  const double intersect_us =
+      time([&](size_t i) { hits[i] = scene.Intersect(im.pose.C, rays[i]); });
+  double sink = 0;
+  const double height_us = time([&](size_t i) {
+    if (hits[i]) sink += scene.Height(hits[i]->x(), hits[i]->y()).value_or(0);
+  });
+  size_t fast = 0;
+  double worst = 0, start = std::numeric_limits<double>::quiet_NaN();
+  const double field_us = time([&](size_t i) {
+    const auto X = IntersectHeightField(scene, im.pose.C, rays[i], start);
+    if (X) {
+      ++fast;
+      start = X->z();
+      if (hits[i]) worst = std::max(worst, (*X - *hits[i]).norm());
+    }
+  });
+  const CountingScene counting(scene);
+  start = std::numeric_limits<double>::quiet_NaN();
+  for (size_t i = 0; i < n; ++i)
+    if (const auto X = IntersectHeightField(counting, im.pose.C, rays[i], start)) start = X->z();
+  std::printf(
+      "%s scene, %zu rays: Intersect %.2f us, Height %.3f us, height-field iteration %.2f us "
+      "(%.2f Height calls; %zu converged, worst %.2e m from Intersect; mean hit height %.2f m)\n",
+      scene.Name().c_str(), n, intersect_us, height_us, field_us,
+      double(counting.heights) / double(n), fast, worst, sink / double(n));
+}
 
 TEST(BenchMatching, GuidedVersusFlannAt20kFeatures) {
   const testing::WavyScene scene(20, 15, 60);
@@ -92,7 +162,9 @@ TEST(BenchMatching, GuidedVersusFlannAt20kFeatures) {
 // takes tens of seconds). Prints the table and the acceptance's two ratios (DEM matcher >= 50x
 // faster than flann-kdtree in matching time with >= 1.2x its verified correspondences); asserts
 // only the guided matcher's sanity (at least FLANN's verified correspondences, a refined
-// prediction), since timings on a shared machine are noisy.
+// prediction), since timings on a shared machine are noisy. Two DEM matcher rows: on the test's
+// analytic wavy scene, and on the product's DemScene of a 2 m DEM raster of the same terrain
+// (core/dem TIN; the acceptance's figure), after the per-call costs of both scenes' queries.
 TEST(BenchMatching, GuidedVersusFlannAt85kFeatures) {
   const testing::WavyScene scene(20, 15, 60);
   constexpr double kScale = 13.5;
@@ -127,10 +199,18 @@ TEST(BenchMatching, GuidedVersusFlannAt85kFeatures) {
   std::vector<MatchingStatistics> stats;
   for (MatcherKind kind : {MatcherKind::kFlannKdTree, MatcherKind::kDem})
     stats.push_back(MatchPairs(images, pairs, kind, &scene, 20, o, Progress::Null()).statistics);
-  const HeightFieldWavy fast_scene(scene);
-  stats.push_back(MatchPairs(images, pairs, MatcherKind::kDem, &fast_scene, 20, o, Progress::Null())
-                      .statistics);
-  stats.back().method = "dem (h-field)";
+  stats.back().method = "dem (wavy)";
+  // The product path: the DEM matcher on the DemScene of a DEM raster of the same terrain.
+  const ProductDem product =
+      MakeProductDem(scene, dem::EnuBox(Eigen::Vector2d(-400, -350), Eigen::Vector2d(650, 350)));
+  std::printf("DemScene: %zu TIN faces, built in %.2f s (scene stage, not matching)\n",
+              product.surface->num_faces(), product.build_s);
+  PrintSceneCosts(scene, images[0]);
+  PrintSceneCosts(*product.scene, images[0]);
+  stats.push_back(
+      MatchPairs(images, pairs, MatcherKind::kDem, product.scene.get(), 20, o, Progress::Null())
+          .statistics);
+  stats.back().method = "dem (DemScene)";
   PrintTable(stats);
   const MatchingStatistics& flann = stats[0];
   const MatchingStatistics& dem = stats[1];
