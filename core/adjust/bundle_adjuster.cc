@@ -179,6 +179,8 @@ AdjustSummary Adjust(Block& block, const AdjustOptions& options, Progress& progr
   ceres::Problem& problem = builder.problem();
 
   AdjustSummary out;
+  out.function_tolerance = options.function_tolerance;
+  out.step_tolerance_px = options.step_tolerance_px;
   out.cameras = builder.num_cameras();
   out.points = builder.num_points();
   out.observations = builder.num_observations();
@@ -384,7 +386,8 @@ std::string Metres(double v) {
 }  // namespace
 
 OutlierLoopResult AdjustWithOutlierRemoval(Block& block, const AdjustOptions& options,
-                                           const OutlierOptions& outliers, Progress& progress) {
+                                           const OutlierOptions& outliers, Progress& progress,
+                                           FinalAdjustment final) {
   if (auto problems = outliers.Check(); !problems.empty())
     throw InputError(Location{"", 0, "outlier options"}, problems.front());
   if (outliers.max_scene_distance_m > 0 && !options.scene_surface)
@@ -465,7 +468,10 @@ OutlierLoopResult AdjustWithOutlierRemoval(Block& block, const AdjustOptions& op
       }
       if (final_round) break;
       // Nothing removed: the remaining removal rounds would not change the set either.
-      if (r.removed_reprojection + r.removed_scene == 0) final_round = true;
+      if (r.removed_reprojection + r.removed_scene == 0) {
+        if (final == FinalAdjustment::kAfterRemoval) break;
+        final_round = true;
+      }
     }
   } catch (const Cancelled&) {
     block = backup;

@@ -133,6 +133,9 @@ struct AdjustSummary {
   int iterations = 0;
   double initial_cost = 0, final_cost = 0;  // Ceres cost (1/2 sum rho)
   double time_s = 0;
+  // The stopping rules this solve ran with: AdjustOptions::function_tolerance and
+  // step_tolerance_px, or an outlier round's looser removal ones (OutlierOptions).
+  double function_tolerance = 0, step_tolerance_px = 0;
   int cameras = 0, points = 0, observations = 0;  // in the problem
   int residuals = 0;                              // scalar residuals
   int parameters = 0;                             // free parameters (tangent space)
@@ -183,11 +186,22 @@ struct OutlierLoopResult {
   int removed_total = 0;
 };
 
+enum class FinalAdjustment {
+  kAlways,  // a final Adjust with the full stopping rules follows the removal rounds
+  // When the last round removed nothing, its adjustment (at the removal tolerances) stands as
+  // the final one: for a caller that re-adjusts anyway. EstimateTieVariance does (with new tie
+  // sigmas), and converges a loose final adjustment when it has nothing to re-weight. On the
+  // demo this saves one of five solves (1.4 s of the stage).
+  kAfterRemoval,
+};
+
 // N rounds of Adjust + removal (the scene distance tested against tau_m is the distance to the
 // offset surface when the adjustment estimated DEM offsets), then a final Adjust that only
-// measures. A round that removes nothing skips the remaining removal rounds.
+// measures (see FinalAdjustment). A round that removes nothing skips the remaining removal
+// rounds.
 OutlierLoopResult AdjustWithOutlierRemoval(Block& block, const AdjustOptions& options,
-                                           const OutlierOptions& outliers, Progress& progress);
+                                           const OutlierOptions& outliers, Progress& progress,
+                                           FinalAdjustment final = FinalAdjustment::kAlways);
 
 // ---- variance components ------------------------------------------------------------------
 //
@@ -220,7 +234,9 @@ struct VarianceComponentResult {
 
 // After the outlier loop (final = its last adjustment, replaced by the last re-adjustment):
 // scales every active tie observation's sigma_px by sqrt(Omega_tie / r_tie) and re-adjusts,
-// until the factor is within the tolerance. Throws Cancelled (block unchanged) when asked to.
+// until the factor is within the tolerance. A final adjustment that stopped at looser rules
+// than options' (FinalAdjustment::kAfterRemoval) is re-adjusted with options' even when no
+// sigma changes. Throws Cancelled (block unchanged) when asked to.
 VarianceComponentResult EstimateTieVariance(Block& block, const AdjustOptions& options,
                                             const VarianceComponentOptions& vc,
                                             AdjustSummary* final, Progress& progress);

@@ -24,6 +24,8 @@ ProblemBuilder::ProblemBuilder(Block& block, const AdjustOptions& options, bool 
   }
   ceres::Problem::Options po;
   po.enable_fast_removal = false;
+  po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // costs_ and losses_ own them
+  po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   problem_ = std::make_unique<ceres::Problem>(po);
   camera_used_.assign(block.cameras.size(), 0);
   point_used_.assign(block.points.size(), 0);
@@ -52,6 +54,13 @@ double* ProblemBuilder::P(double* x, int size) {
   double* p = storage_.data() + at;
   packed_of_.emplace(x, p);
   return p;
+}
+
+ceres::LossFunction* ProblemBuilder::Loss(const LossOptions& loss) {
+  auto it = losses_.find(&loss);
+  if (it == losses_.end())
+    it = losses_.emplace(&loss, std::unique_ptr<ceres::LossFunction>(MakeLoss(loss))).first;
+  return it->second.get();
 }
 
 double* ProblemBuilder::packed(const double* x) const {
@@ -97,9 +106,9 @@ int ProblemBuilder::AddImageObservations(const std::vector<int>& observations, P
     if (!ob.active) continue;
     Camera& cam = block_.cameras[ob.camera];
     Sensor& s = block_.sensors[cam.sensor];
-    problem_->AddResidualBlock(CreateReprojectionCost(ob.pixel, ob.sigma_px, s.intrinsics.skew),
-                               MakeLoss(loss), P(s.params.data(), kIntrinsicsParams),
-                               P(cam.C.data(), 3), P(cam.angle_axis.data(), 3), P(pt.X.data(), 3));
+    Add(CreateReprojectionCost(ob.pixel, ob.sigma_px, s.intrinsics.skew), loss,
+        P(s.params.data(), kIntrinsicsParams), P(cam.C.data(), 3), P(cam.angle_axis.data(), 3),
+        P(pt.X.data(), 3));
     camera_used_[ob.camera] = 1;
     sensor_used_[cam.sensor] = 1;
     ++num_observations_;
@@ -120,8 +129,7 @@ void ProblemBuilder::AddControl(const AdjustOptions& options) {
     if (pt.sigma.maxCoeff() > 0) {
       // A zero sigma on one axis only would be a singular weight: floor it at 1 mm.
       const Eigen::Vector3d sigma = pt.sigma.cwiseMax(1e-3);
-      problem_->AddResidualBlock(CreateDeviationPrior(pt.known, sigma), MakeLoss(options.gcp.loss),
-                                 P(pt.X.data(), 3));
+      Add(CreateDeviationPrior(pt.known, sigma), options.gcp.loss, P(pt.X.data(), 3));
     } else {
       pt.X = pt.known;
       double* x = P(pt.X.data(), 3);
@@ -147,24 +155,21 @@ void ProblemBuilder::AddNavigation(const AdjustOptions& options) {
       }
       double* bias = bias_block(g.flight);
       bias_used_[bias_mode_ == GpsBiasMode::kBlock ? 0 : g.flight] = 1;
-      problem_->AddResidualBlock(
-          CreateGpsCost(g.antenna, g.sigma, m.lever_arm_ins_cam, m.R_cam_from_ins_nominal, dt),
-          MakeLoss(options.gps.loss), P(cam.C.data(), 3), P(cam.angle_axis.data(), 3),
+      Add(CreateGpsCost(g.antenna, g.sigma, m.lever_arm_ins_cam, m.R_cam_from_ins_nominal, dt),
+          options.gps.loss, P(cam.C.data(), 3), P(cam.angle_axis.data(), 3),
           P(m.lever_arm_gps_ins.data(), 3), P(m.boresight_deg.data(), 3), P(bias, 3), P(drift, 3));
       lever_arm_used_ = boresight_used_ = true;
     }
     if (options.ins.enabled && cam.ins) {
-      problem_->AddResidualBlock(
-          CreateInsCost(cam.ins->R_world_from_ins, cam.ins->sigma_deg, m.R_cam_from_ins_nominal),
-          MakeLoss(options.ins.loss), P(cam.angle_axis.data(), 3), P(m.boresight_deg.data(), 3));
+      Add(CreateInsCost(cam.ins->R_world_from_ins, cam.ins->sigma_deg, m.R_cam_from_ins_nominal),
+          options.ins.loss, P(cam.angle_axis.data(), 3), P(m.boresight_deg.data(), 3));
       boresight_used_ = true;
     }
   }
   if (!options.mounting_priors.enabled) return;
   auto prior = [&](double* x, const Eigen::Vector3d& value, const Eigen::Vector3d& sigma) {
     if (sigma.minCoeff() > 0)
-      problem_->AddResidualBlock(CreateDeviationPrior(value, sigma),
-                                 MakeLoss(options.mounting_priors.loss), x);
+      Add(CreateDeviationPrior(value, sigma), options.mounting_priors.loss, x);
   };
   if (options.estimate_lever_arm && lever_arm_used_)
     prior(P(m.lever_arm_gps_ins.data(), 3), block_.mounting_prior.lever_arm_gps_ins,
@@ -201,10 +206,9 @@ void ProblemBuilder::AddGroups(const AdjustOptions& options) {
     const Eigen::Matrix3d R_ij = W_i.transpose() * W_j;
     const Eigen::Vector3d t_ij = W_j.transpose() * (cam.measured->C - ref.measured->C);
     Mounting& m = block_.mounting;
-    problem_->AddResidualBlock(
-        CreateRelativePoseCost(R_ij, t_ij, W_j, m.R_cam_from_ins_nominal, options.group_sigma_m,
+    Add(CreateRelativePoseCost(R_ij, t_ij, W_j, m.R_cam_from_ins_nominal, options.group_sigma_m,
                                options.group_sigma_deg),
-        MakeLoss(options.camera_groups.loss), P(cam.C.data(), 3), P(cam.angle_axis.data(), 3),
+        options.camera_groups.loss, P(cam.C.data(), 3), P(cam.angle_axis.data(), 3),
         P(ref.C.data(), 3), P(ref.angle_axis.data(), 3), P(m.boresight_deg.data(), 3));
     boresight_used_ = true;
   }
@@ -219,8 +223,8 @@ void ProblemBuilder::AddScene(const AdjustOptions& options) {
     if (point_used_[p] && block_.points[p].kind == PointKind::kTie) points.push_back(int(p));
   if (!(options.scene_cell_m > 0)) {
     for (int p : points)
-      problem_->AddResidualBlock(CreateSceneCost(options.scene_surface, options.scene_sigma_m),
-                                 MakeLoss(options.scene.loss), P(block_.points[p].X.data(), 3));
+      Add(CreateSceneCost(options.scene_surface, options.scene_sigma_m), options.scene.loss,
+          P(block_.points[p].X.data(), 3));
     return;
   }
   // Cells on a grid anchored at the world origin, from the points' current plan positions
@@ -244,12 +248,11 @@ void ProblemBuilder::AddScene(const AdjustOptions& options) {
       std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
       offset = d[d.size() / 2];
     }
-    problem_->AddResidualBlock(CreateScalarPrior(options.scene_cell_sigma_m), nullptr,
-                               P(&offset, 1));
+    static const LossOptions plain;  // squared: no loss object
+    Add(CreateScalarPrior(options.scene_cell_sigma_m), plain, P(&offset, 1));
     for (int p : members)
-      problem_->AddResidualBlock(
-          CreateSceneOffsetCost(options.scene_surface, options.scene_sigma_m),
-          MakeLoss(options.scene.loss), P(block_.points[p].X.data(), 3), P(&offset, 1));
+      Add(CreateSceneOffsetCost(options.scene_surface, options.scene_sigma_m), options.scene.loss,
+          P(block_.points[p].X.data(), 3), P(&offset, 1));
   }
 }
 

@@ -3,6 +3,8 @@
 // blocks are the Block's own storage. Used by Adjust and ComputePrecision so both see exactly
 // the same problem.
 
+#include <ceres/cost_function.h>
+#include <ceres/loss_function.h>
 #include <ceres/problem.h>
 
 #include <map>
@@ -60,11 +62,24 @@ class ProblemBuilder {
 
   // The parameter block Ceres sees for x (size doubles): x, or its packed copy.
   double* P(double* x, int size);
+  // problem_->AddResidualBlock with the cost owned by the builder and one shared loss object per
+  // term (losses are stateless). Ceres's own ownership keeps a reference count per cost and per
+  // loss in a std::map: 137k insertions and a tree walk on destruction, 0.2 s per solve on the
+  // demo.
+  template <typename... Blocks>
+  void Add(ceres::CostFunction* cost, const LossOptions& loss, Blocks*... blocks) {
+    costs_.emplace_back(cost);
+    problem_->AddResidualBlock(cost, Loss(loss), blocks...);
+  }
+  ceres::LossFunction* Loss(const LossOptions& loss);
 
   Block& block_;
   bool packed_ = false;
   std::vector<double> storage_;                 // packed copies (reserved once)
   std::map<const double*, double*> packed_of_;  // block pointer -> copy
+  // Declared before problem_, which refers to them and is destroyed first.
+  std::vector<std::unique_ptr<ceres::CostFunction>> costs_;
+  std::map<const LossOptions*, std::unique_ptr<ceres::LossFunction>> losses_;  // per term
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<char> camera_used_, point_used_, sensor_used_;
   int num_cameras_ = 0, num_points_ = 0, num_observations_ = 0;

@@ -46,7 +46,17 @@ VarianceComponentResult EstimateTieVariance(Block& block, const AdjustOptions& o
     throw InputError(Location{"", 0, "adjustment options"}, problems.front());
   VarianceComponentResult out;
   out.stated_tie_sigma_px = out.estimated_tie_sigma_px = MedianTieSigma(block);
-  if (!vc.tie_points || !final || !options.reprojection.enabled) return out;
+  // The outlier loop's last adjustment may have stopped at its removal tolerances
+  // (FinalAdjustment::kAfterRemoval): converge it when no re-adjustment does.
+  const auto converge = [&] {
+    if (final && (final->function_tolerance > options.function_tolerance ||
+                  final->step_tolerance_px > options.step_tolerance_px))
+      *final = Adjust(block, options, progress);
+  };
+  if (!vc.tie_points || !final || !options.reprojection.enabled) {
+    converge();
+    return out;
+  }
   const Block backup = block;
   try {
     for (int it = 0; it <= vc.max_iterations; ++it) {
@@ -78,6 +88,7 @@ VarianceComponentResult EstimateTieVariance(Block& block, const AdjustOptions& o
       *final = Adjust(block, options, *sub);
       ++out.iterations;
     }
+    if (out.iterations == 0) converge();
   } catch (const Cancelled&) {
     block = backup;
     throw;

@@ -31,7 +31,9 @@ AdjustmentSummary run_adjustment(const Project& project, Workspace& workspace,
   // Work on a copy: a cancelled adjustment leaves the state as it was.
   adjust::Block block = state.block;
   auto sub = progress.Sub(0.0, 0.75, "");
-  out.loop = adjust::AdjustWithOutlierRemoval(block, ao, oo, *sub);
+  // The variance components below re-adjust (or converge) the loop's final adjustment.
+  out.loop =
+      adjust::AdjustWithOutlierRemoval(block, ao, oo, *sub, adjust::FinalAdjustment::kAfterRemoval);
   auto vsub = progress.Sub(0.75, 0.85, "variance components ");
   out.variance =
       adjust::EstimateTieVariance(block, ao, checked.variance_components, &out.loop.final, *vsub);

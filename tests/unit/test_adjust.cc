@@ -296,6 +296,46 @@ TEST(Adjust, OutlierLoopRemovesGrossErrorsAndMatchesTheCleanSolution) {
   EXPECT_NEAR(rd.final.sigma0, 1.0, 0.2);
 }
 
+// The pipeline's path (FinalAdjustment::kAfterRemoval, then the variance components) skips the
+// loop's final solve, but must end at the same solution as the loop with its final solve: the
+// stopping rules the last solve ran with are the full ones either way.
+TEST(Adjust, SkippedFinalSolveIsConvergedByTheVarianceComponents) {
+  test::SynthOptions so;
+  so.noise_px = 0.5;
+  so.seed = 31;
+  so.outlier_fraction = 0.05;
+  test::Synth a = test::MakeSynth(so);
+  test::InitialiseFromPriors(a.block);
+  test::Synth b = a;
+  AdjustOptions o;
+  OutlierOptions oo;
+  oo.max_reprojection_px = 4 * so.noise_px;
+  const auto full = AdjustWithOutlierRemoval(a.block, o, oo, Progress::Null());
+  auto skipped =
+      AdjustWithOutlierRemoval(b.block, o, oo, Progress::Null(), FinalAdjustment::kAfterRemoval);
+  ASSERT_EQ(skipped.rounds.size() + 1, full.rounds.size());
+  EXPECT_EQ(skipped.removed_total, full.removed_total);
+  EXPECT_EQ(full.final.step_tolerance_px, o.step_tolerance_px);
+  EXPECT_EQ(skipped.final.step_tolerance_px, oo.removal_step_tolerance_px);
+  // No tie sigma to estimate: the variance components only converge the loose final solve.
+  VarianceComponentOptions vc;
+  vc.tie_points = false;
+  EstimateTieVariance(b.block, o, vc, &skipped.final, Progress::Null());
+  EXPECT_EQ(skipped.final.step_tolerance_px, o.step_tolerance_px);
+  EXPECT_EQ(skipped.final.function_tolerance, o.function_tolerance);
+  // The convergence is the loop's own final solve, from the same state with the same rules:
+  // the same cameras bit for bit (the solver runs on one thread).
+  ASSERT_EQ(a.block.cameras.size(), b.block.cameras.size());
+  double worst = 0, error = 0;
+  for (size_t c = 0; c < a.block.cameras.size(); ++c) {
+    worst = std::max(worst, (a.block.cameras[c].C - b.block.cameras[c].C).norm());
+    error = std::max(error, (a.block.cameras[c].C - a.true_poses[c].C).norm());
+  }
+  EXPECT_EQ(worst, 0.0);
+  EXPECT_GT(error, 0.01) << "noisy data: the solves have something to converge";
+  EXPECT_NEAR(skipped.final.sigma0, full.final.sigma0, 1e-3 * full.final.sigma0);
+}
+
 TEST(Adjust, CheckPointErrorsAgreeWithPropagatedCovariance) {
   test::SynthOptions so;
   so.noise_px = 0.5;
