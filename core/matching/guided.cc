@@ -300,12 +300,10 @@ std::vector<std::optional<Eigen::Vector3d>> BackProjectAll(const MatchImage& a,
   // Each ray starts its height-field iteration at the previous hit's height (the features of an
   // image see the same terrain); the start only changes how fast it converges, not where to.
   std::vector<std::optional<Eigen::Vector3d>> X(a.features.size());
-  double start_z = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Vector3d start(0, 0, std::numeric_limits<double>::quiet_NaN());
   for (uint32_t i = 0; i < X.size(); ++i) {
-    const Eigen::Vector3d ray = UndistortedPixelRay(a.K_inv, a.pose, P(a, i));
-    X[i] = IntersectHeightField(scene, a.pose.C, ray, start_z);
-    if (!X[i]) X[i] = scene.Intersect(a.pose.C, ray);
-    if (X[i]) start_z = X[i]->z();
+    X[i] = IntersectNear(scene, a.pose.C, UndistortedPixelRay(a.K_inv, a.pose, P(a, i)), start);
+    if (X[i]) start = *X[i];
   }
   return X;
 }

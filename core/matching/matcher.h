@@ -161,7 +161,8 @@ std::optional<Eigen::Vector3d> IntersectHeightField(const SceneModel& scene,
                                                     const Eigen::Vector3d& C,
                                                     const Eigen::Vector3d& ray, double start_z);
 // The ray's scene intersection starting from a nearby surface point (a previous hit):
-// IntersectHeightField from the hint's height, scene.Intersect when it returns nullopt.
+// IntersectHeightField from the hint's height (NaN: none), scene.Intersect when it returns
+// nullopt.
 std::optional<Eigen::Vector3d> IntersectNear(const SceneModel& scene, const Eigen::Vector3d& C,
                                              const Eigen::Vector3d& ray,
                                              const Eigen::Vector3d& hint);

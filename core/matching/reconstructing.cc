@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <map>
 
 #include "core/matching/bucketing.h"
@@ -84,12 +85,15 @@ ReconstructingRun MatchReconstructing(const std::vector<MatchImage>& images,
 
   auto seed_points = [&](int j, const std::vector<uint8_t>& matched) {
     const MatchImage& im = images[j];
+    // Each ray's height-field iteration starts at the previous hit's height (BackProjectAll).
+    Eigen::Vector3d start(0, 0, std::numeric_limits<double>::quiet_NaN());
     for (uint32_t f = 0; f < im.features.size(); ++f) {
       if (matched[f]) continue;
       const Eigen::Vector3d ray =
           UndistortedPixelRay(im.K_inv, out.refined[j], im.points[f].cast<double>());
-      const auto X = scene.Intersect(out.refined[j].C, ray);
+      const auto X = IntersectNear(scene, out.refined[j].C, ray, start);
       if (!X) continue;
+      start = *X;
       points.push_back({*X, {{j, f}}});
       point_desc.Add(im.features.keypoints[f], im.features.Descriptor(f));
     }
