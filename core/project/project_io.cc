@@ -445,6 +445,15 @@ Project ParseProject(const std::string& original, const fs::path& file) {
 }
 
 Project LoadProject(const fs::path& path) {
+  // A folder opens as an empty stream on Linux, which would read as "not valid JSON".
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    const fs::path inside = path / "project.json";
+    throw InputError(Location{path.string(), 0, ""},
+                     fs::exists(inside, ec)
+                         ? "is a folder, not a project file: give " + inside.string()
+                         : std::string("is a folder, not a project file (it has no project.json)"));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw InputError(Location{path.string(), 0, ""},

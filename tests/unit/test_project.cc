@@ -195,6 +195,22 @@ TEST(ProjectFile, ErrorsNameFileAndJsonPath) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("missing.json"), std::string::npos);
   }
+  // A folder (an operator's `aerotri-cli run survey/`) is named as such, with the file to give.
+  const auto folder_error = [](const fs::path& dir) {
+    try {
+      LoadProject(dir);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  fs::create_directories(tmp.path() / "survey");
+  EXPECT_NE(folder_error(tmp.path() / "survey").find("no project.json"), std::string::npos);
+  WriteText(tmp.path() / "survey" / "project.json", "{}");
+  EXPECT_NE(folder_error(tmp.path() / "survey")
+                .find("give " + (tmp.path() / "survey" / "project.json").string()),
+            std::string::npos)
+      << folder_error(tmp.path() / "survey");
 }
 
 TEST(ProjectFile, UnknownKeysWarnWithSuggestionAndNeverFail) {
