@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "core/camera/intrinsics.h"
 
@@ -58,6 +59,55 @@ void WhitenedRotationVector(const Mat3<T>& dR, const Eigen::Vector3d& inv_sigma_
 //   d = X - C, x = R(aa) d, (xn, yn) = (x0 / x2, x1 / x2), (u, v) = NormalizedToPixel(p, xn, yn)
 //   dx/dX = R, dx/dC = -R, dx/daa = -[x]_x J_l(aa) (J_l: left Jacobian of SO(3), since
 //   R(aa + e) = Exp(J_l(aa) e) R(aa) to first order).
+// R(aa) and J_l(aa) of the cameras, cached per thread. One evaluation of the problem visits
+// each camera's angle-axis once per observation (137k times for 21 cameras on the demo), and
+// both need a square root and a sine and cosine. The entries are keyed by the angle-axis values
+// themselves, so a hit returns exactly what a recomputation would (results stay bit-identical);
+// the block's address only picks the slot.
+class RotationCache {
+ public:
+  struct Entry {
+    double aa[3] = {NAN, NAN, NAN};
+    Eigen::Matrix3d R, Jl;
+    bool has_jl = false;
+  };
+  static const Entry& Get(const double* aa, bool need_jl) {
+    thread_local Entry slots[kSlots];
+    Entry& e = slots[(reinterpret_cast<std::uintptr_t>(aa) / sizeof(double)) % kSlots];
+    if (!(e.aa[0] == aa[0] && e.aa[1] == aa[1] && e.aa[2] == aa[2])) {
+      std::copy_n(aa, 3, e.aa);
+      ceres::AngleAxisToRotationMatrix(aa, ceres::ColumnMajorAdapter3x3(e.R.data()));
+      e.has_jl = false;
+    }
+    if (need_jl && !e.has_jl) {
+      e.Jl = LeftJacobianSO3(Eigen::Map<const Eigen::Vector3d>(aa));
+      e.has_jl = true;
+    }
+    return e;
+  }
+
+ private:
+  static constexpr std::size_t kSlots = 251;  // prime: block addresses are 24 bytes apart
+
+  // J_l(w) = I + (1 - cos t) / t^2 [w]_x + (t - sin t) / t^3 [w]_x^2, t = |w|; below t = 1e-3
+  // the coefficients come from their Taylor series (the closed forms cancel there).
+  static Eigen::Matrix3d LeftJacobianSO3(const Eigen::Vector3d& w) {
+    const double t2 = w.squaredNorm();
+    double a, b;
+    if (t2 < 1e-6) {
+      a = 0.5 - t2 / 24;
+      b = 1.0 / 6 - t2 / 120;
+    } else {
+      const double t = std::sqrt(t2);
+      a = (1 - std::cos(t)) / t2;
+      b = (t - std::sin(t)) / (t2 * t);
+    }
+    Eigen::Matrix3d W;
+    W << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
+    return Eigen::Matrix3d::Identity() + a * W + b * W * W;
+  }
+};
+
 class ReprojectionCost : public ceres::SizedCostFunction<2, kIntrinsicsParams, 3, 3, 3> {
  public:
   ReprojectionCost(const Eigen::Vector2d& pixel, double sigma, double skew)
@@ -65,9 +115,9 @@ class ReprojectionCost : public ceres::SizedCostFunction<2, kIntrinsicsParams, 3
 
   bool Evaluate(double const* const* p, double* residuals, double** jacobians) const override {
     const double* k = p[0];
-    const Eigen::Map<const Eigen::Vector3d> C(p[1]), aa(p[2]), X(p[3]);
-    Eigen::Matrix3d R;
-    ceres::AngleAxisToRotationMatrix(aa.data(), ceres::ColumnMajorAdapter3x3(R.data()));
+    const Eigen::Map<const Eigen::Vector3d> C(p[1]), X(p[3]);
+    const RotationCache::Entry& rot = RotationCache::Get(p[2], jacobians && jacobians[2]);
+    const Eigen::Matrix3d& R = rot.R;
     const Eigen::Vector3d x = R * (X - C);
     if (!(x.z() > 0)) {  // behind the camera: zero residual, zero Jacobian (STYLE E.21)
       residuals[0] = residuals[1] = 0;
@@ -121,30 +171,12 @@ class ReprojectionCost : public ceres::SizedCostFunction<2, kIntrinsicsParams, 3
     if (jacobians[2]) {
       Eigen::Matrix3d xx;
       xx << 0, -x.z(), x.y(), x.z(), 0, -x.x(), -x.y(), x.x(), 0;
-      Block23{jacobians[2]} = -A * xx * LeftJacobianSO3(aa);
+      Block23{jacobians[2]} = -A * xx * rot.Jl;
     }
     return true;
   }
 
  private:
-  // J_l(w) = I + (1 - cos t) / t^2 [w]_x + (t - sin t) / t^3 [w]_x^2, t = |w|; below t = 1e-3
-  // the coefficients come from their Taylor series (the closed forms cancel there).
-  static Eigen::Matrix3d LeftJacobianSO3(const Eigen::Vector3d& w) {
-    const double t2 = w.squaredNorm();
-    double a, b;
-    if (t2 < 1e-6) {
-      a = 0.5 - t2 / 24;
-      b = 1.0 / 6 - t2 / 120;
-    } else {
-      const double t = std::sqrt(t2);
-      a = (1 - std::cos(t)) / t2;
-      b = (t - std::sin(t)) / (t2 * t);
-    }
-    Eigen::Matrix3d W;
-    W << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
-    return Eigen::Matrix3d::Identity() + a * W + b * W * W;
-  }
-
   Eigen::Vector2d pixel_;
   double inv_sigma_, skew_;
 };
