@@ -289,6 +289,12 @@ AdjustSummary Adjust(Block& block, const AdjustOptions& options, Progress& progr
     // with the crept results to 1.3e-5 m.
     so.use_inner_iterations = true;
     so.inner_iteration_ordering = points;
+    // Ceres stops the inner iterations of a solve once a sweep lowers the cost by less than
+    // this fraction (its default 1e-3). One sweep costs ~0.18 s on the demo (4.4 us per point,
+    // a small Ceres minimizer each); at 1e-2 the first variance-component solve makes one sweep
+    // fewer (0.38 -> 0.19 s) in the same iterations, with CPs within 2e-6 m and cameras within
+    // 1e-4 m of 1e-3's.
+    so.inner_iteration_tolerance = 1e-2;
   }
   if (!any_point) {
     so.linear_solver_type = ceres::DENSE_QR;

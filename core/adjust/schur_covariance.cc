@@ -59,6 +59,21 @@ bool SchurCovariance::Compute(ceres::Problem& problem, const std::vector<double*
   Eigen::MatrixXd S = Eigen::MatrixXd::Zero(n, n);
   std::vector<Eigen::Matrix3d> hpp(num_points, Eigen::Matrix3d::Zero());
   std::vector<std::vector<std::pair<int, Eigen::Vector3d>>> hpt(num_points);
+  {
+    // Sized once: growing 41k vectors entry by entry was a quarter of the covariance's time.
+    std::vector<int> entries(num_points, 0);
+    for (int r = 0; r < J.num_rows; ++r) {
+      int point = -1, count = 0;
+      for (int k = J.rows[r]; k < J.rows[r + 1]; ++k) {
+        if (J.cols[k] >= point_cols)
+          ++count;
+        else
+          point = J.cols[k] / 3;
+      }
+      if (point >= 0) entries[point] += count;
+    }
+    for (int p = 0; p < num_points; ++p) hpt[p].reserve(entries[p]);
+  }
   std::vector<std::pair<int, double>> theta;
   for (int r = 0; r < J.num_rows; ++r) {
     int point = -1;
@@ -85,7 +100,7 @@ bool SchurCovariance::Compute(ceres::Problem& problem, const std::vector<double*
   }
 
   // S = H_tt - sum_p H_tp H_pp^-1 H_pt.
-  std::vector<Eigen::Vector3d> w;
+  std::vector<Eigen::Vector3d> w, hw;
   std::vector<int> cols;
   for (int p = 0; p < num_points; ++p) {
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
@@ -109,7 +124,7 @@ bool SchurCovariance::Compute(ceres::Problem& problem, const std::vector<double*
         w.push_back(v);
       }
     }
-    std::vector<Eigen::Vector3d> hw(w.size());
+    hw.resize(w.size());
     for (size_t i = 0; i < w.size(); ++i) hw[i] = hinv * w[i];
     for (size_t i = 0; i < w.size(); ++i)
       for (size_t j = 0; j < w.size(); ++j) S(cols[i], cols[j]) -= w[i].dot(hw[j]);
