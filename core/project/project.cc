@@ -32,7 +32,8 @@ bool GpsFix::operator==(const GpsFix& o) const {
 }
 
 bool Observation::operator==(const Observation& o) const {
-  return image == o.image && SameVector(px, o.px) && SameDouble(sigma_px, o.sigma_px);
+  return image == o.image && SameVector(px, o.px) && SameDouble(sigma_px, o.sigma_px) &&
+         source == o.source;
 }
 
 bool ControlPoint::operator==(const ControlPoint& o) const {

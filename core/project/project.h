@@ -100,6 +100,10 @@ struct Observation {
   std::string image;                             // Image::name
   Eigen::Vector2d px = Eigen::Vector2d::Zero();  // pixels
   double sigma_px = 1.0;                         // pixels
+  // Who placed it: "" (not recorded: older files, a manual click), "manual", "auto-target"
+  // (target detection, core/measure) or "auto-lsm" (least-squares matching, core/measure).
+  // `aerotri-cli measure` replaces only observations whose source starts with "auto-".
+  std::string source;
 
   bool operator==(const Observation&) const;
 };

@@ -288,11 +288,12 @@ ControlPoint ReadControlPoint(const Ctx& ctx, const json& j, const std::string& 
       const json& o = (*obs)[i];
       const std::string op = At(p, i);
       RequireObject(ctx, o, op);
-      WarnUnknownKeys(ctx, o, op, {"image", "x", "y", "sigma_px"});
+      WarnUnknownKeys(ctx, o, op, {"image", "x", "y", "sigma_px", "source"});
       Observation ob;
       ob.image = RequireString(ctx, o, "image", op);
       ob.px = {RequireNumber(ctx, o, "x", op, true), RequireNumber(ctx, o, "y", op, true)};
       ob.sigma_px = NumberOr(ctx, o, "sigma_px", op, 1.0);
+      ob.source = StringOr(ctx, o, "source", op, "");
       cp.observations.push_back(std::move(ob));
     }
   }
@@ -529,11 +530,14 @@ ordered_json ProjectToJson(const Project& p, const fs::path& dir) {
   ordered_json cps = ordered_json::array();
   for (const ControlPoint& cp : p.control_points) {
     ordered_json obs = ordered_json::array();
-    for (const Observation& o : cp.observations)
-      obs.push_back({{"image", o.image},
-                     {"x", Num(o.px.x())},
-                     {"y", Num(o.px.y())},
-                     {"sigma_px", Num(o.sigma_px)}});
+    for (const Observation& o : cp.observations) {
+      ordered_json jo = {{"image", o.image},
+                         {"x", Num(o.px.x())},
+                         {"y", Num(o.px.y())},
+                         {"sigma_px", Num(o.sigma_px)}};
+      if (!o.source.empty()) jo["source"] = o.source;
+      obs.push_back(std::move(jo));
+    }
     cps.push_back({{"id", cp.id},
                    {"type", ToString(cp.type)},
                    {"x", Num(cp.xyz.x())},

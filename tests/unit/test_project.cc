@@ -55,6 +55,7 @@ Project SampleProject() {
   ControlPoint g{"G1", PointType::kGcp, {601240.0, 5340100.0, 181.0}, {0.01, 0.01, 0.02}, {}};
   g.observations.push_back(Observation{"IMG_0.tif", {12.25, 30.5}, 0.5});
   g.observations.push_back(Observation{"IMG_1.tif", {13.0, 31.0}, 1.0});
+  g.observations.push_back(Observation{"IMG_2.tif", {14.125, 32.0}, 0.03, "auto-lsm"});
   p.control_points.push_back(g);
   p.control_points.push_back(
       ControlPoint{"C1", PointType::kCp, {601250.0, 5340110.0, 182.0}, {0.02, 0.02, 0.03}, {}});
@@ -81,6 +82,9 @@ TEST(ProjectFile, SaveLoadRoundTripIsEqual) {
   ASSERT_TRUE(q.images[1].attitude->opk.has_value());
   EXPECT_FALSE(q.images[1].attitude->rph.has_value());
   EXPECT_EQ(q.settings.at("features").at("tile_px"), 2048);
+  // The observation's source tag survives; observations without one load with "" (older files).
+  EXPECT_EQ(q.control_points[0].observations[2].source, "auto-lsm");
+  EXPECT_EQ(q.control_points[0].observations[0].source, "");
   // Saving what was loaded gives the identical file.
   const fs::path again = tmp.path() / "again.json";
   SaveProject(q, again);
@@ -101,6 +105,9 @@ TEST(ProjectFile, ChangesTheFieldWhenTheModelDiffers) {
   EXPECT_FALSE(a == b);
   b = a;
   b.control_points[0].observations[1].sigma_px = 2.0;
+  EXPECT_FALSE(a == b);
+  b = a;
+  b.control_points[0].observations[2].source = "manual";
   EXPECT_FALSE(a == b);
   b = a;
   b.mounting.boresight_deg.z() = 0;
