@@ -3,7 +3,7 @@
 add_subdirectory(util)
 add_subdirectory(geo)
 add_subdirectory(camera)
-foreach(module project store dem selection features matching sfm adjust pipeline synth)
+foreach(module project store dem selection features matching sfm measure adjust pipeline synth)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
@@ -11,7 +11,7 @@ endforeach()
 
 # The aggregate target named by the foundation issue: everything in core.
 add_library(aerotri_core INTERFACE)
-foreach(module util geo camera project store dem selection features matching sfm adjust pipeline synth)
+foreach(module util geo camera project store dem selection features matching sfm measure adjust pipeline synth)
   if(TARGET aerotri_${module})
     target_link_libraries(aerotri_core INTERFACE aerotri_${module})
   endif()
