@@ -59,27 +59,30 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
   }
   progress.Report(0.0, "covariance");
   Block block = block_in;  // the builder needs mutable storage; values are not changed
-  // Packed (problem_builder.h): the covariance's own order below never depends on addresses,
-  // and one buffer keeps it that way for anything Ceres orders by address. The code below
-  // names blocks by their pointers into `block`; builder.packed() translates them.
-  internal::ProblemBuilder builder(block, options, /*packed=*/true);
+  // Nothing below depends on where the block's arrays lie in memory: the covariance takes its
+  // parameter order explicitly (eliminated, kept) and sums in the problem's residual order.
+  internal::ProblemBuilder builder(block, options);
   ceres::Problem& problem = builder.problem();
 
   // Sums, block lists and the orientation of off-diagonal covariance blocks follow this fixed
   // order (sensors, cameras, mounting, GPS biases and drifts), never the address order: where
-  // the allocator put the copies' storage depends on the run's history, and Ceres lifts a
+  // the allocator put the block's arrays depends on the run's history, and Ceres lifts a
   // block (a, b) of a manifold parameter (the sensors' SubsetManifold) to the ambient space
   // with products that are not bitwise symmetric to those of (b, a).
   std::map<const double*, int> rank;
-  for (const Sensor& s : block.sensors) rank.emplace(s.params.data(), int(rank.size()));
-  for (const Camera& cam : block.cameras) {
-    rank.emplace(cam.C.data(), int(rank.size()));
-    rank.emplace(cam.angle_axis.data(), int(rank.size()));
+  std::vector<double*> in_rank_order;  // the blocks of `rank`, each once, by rank
+  const auto add_rank = [&](double* x) {
+    if (rank.emplace(x, int(rank.size())).second) in_rank_order.push_back(x);
+  };
+  for (Sensor& s : block.sensors) add_rank(s.params.data());
+  for (Camera& cam : block.cameras) {
+    add_rank(cam.C.data());
+    add_rank(cam.angle_axis.data());
   }
-  rank.emplace(block.mounting.lever_arm_gps_ins.data(), int(rank.size()));
-  rank.emplace(block.mounting.boresight_deg.data(), int(rank.size()));
-  for (const Eigen::Vector3d& b : block.gps_bias) rank.emplace(b.data(), int(rank.size()));
-  for (const Eigen::Vector3d& d : block.gps_drift) rank.emplace(d.data(), int(rank.size()));
+  add_rank(block.mounting.lever_arm_gps_ins.data());
+  add_rank(block.mounting.boresight_deg.data());
+  for (Eigen::Vector3d& b : block.gps_bias) add_rank(b.data());
+  for (Eigen::Vector3d& d : block.gps_drift) add_rank(d.data());
   const auto by_rank = [&rank](const double* a, const double* b) {
     return rank.at(a) < rank.at(b);
   };
@@ -105,8 +108,8 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
         const Camera& cam = block.cameras[ob.camera];
         for (const double* q : {static_cast<const double*>(block.sensors[cam.sensor].params.data()),
                                 cam.C.data(), cam.angle_axis.data()})
-          if (problem.HasParameterBlock(builder.packed(q)) &&
-              !problem.IsParameterBlockConstant(builder.packed(q)) && have.insert(q).second)
+          if (problem.HasParameterBlock(q) && !problem.IsParameterBlockConstant(q) &&
+              have.insert(q).second)
             info.params.push_back(q);
       }
       if (info.obs.size() < 2) continue;
@@ -129,22 +132,17 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
   std::vector<double*> eliminated, kept;
   std::set<const double*> is_point;
   for (size_t p = 0; p < block.points.size(); ++p) {
-    double* x = builder.packed(block.points[p].X.data());
+    double* x = block.points[p].X.data();
     if (builder.point_in_problem(int(p)) && problem.HasParameterBlock(x) &&
         !problem.IsParameterBlockConstant(x) && is_point.insert(x).second)
       eliminated.push_back(x);
   }
   {
-    std::vector<std::pair<int, double*>> ranked;
-    for (const auto& [q, r] : rank) {
-      double* x = builder.packed(q);
-      if (problem.HasParameterBlock(x) && !problem.IsParameterBlockConstant(x))
-        ranked.emplace_back(r, x);
-    }
-    std::sort(ranked.begin(), ranked.end());
     std::set<const double*> have;
-    for (const auto& [r, x] : ranked)
-      if (have.insert(x).second) kept.push_back(x);
+    for (double* x : in_rank_order)
+      if (problem.HasParameterBlock(x) && !problem.IsParameterBlockConstant(x) &&
+          have.insert(x).second)
+        kept.push_back(x);
     std::vector<double*> all;
     problem.GetParameterBlocks(&all);
     for (double* x : all)
@@ -163,14 +161,14 @@ Precision ComputePrecision(const Block& block_in, const AdjustOptions& options,
 
   auto get = [&](const double* a, const double* b, int na, int nb) {
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> m(na, nb);
-    const bool a_const = problem.IsParameterBlockConstant(builder.packed(a));
-    const bool b_const = problem.IsParameterBlockConstant(builder.packed(b));
+    const bool a_const = problem.IsParameterBlockConstant(a);
+    const bool b_const = problem.IsParameterBlockConstant(b);
     if (a_const || b_const) return Eigen::MatrixXd(Eigen::MatrixXd::Zero(na, nb));
-    if (!covariance.GetCovarianceBlock(builder.packed(a), builder.packed(b), m.data()))
+    if (!covariance.GetCovarianceBlock(a, b, m.data()))
       return Eigen::MatrixXd(Eigen::MatrixXd::Zero(na, nb));
     return Eigen::MatrixXd(m * var);
   };
-  auto size_of = [&](const double* a) { return problem.ParameterBlockSize(builder.packed(a)); };
+  auto size_of = [&](const double* a) { return problem.ParameterBlockSize(a); };
 
   out.cameras.resize(block.cameras.size());
   if (popt.cameras)

@@ -12,16 +12,8 @@
 
 namespace aerotri::adjust::internal {
 
-ProblemBuilder::ProblemBuilder(Block& block, const AdjustOptions& options, bool packed)
-    : block_(block), packed_(packed) {
+ProblemBuilder::ProblemBuilder(Block& block, const AdjustOptions& options) : block_(block) {
   block_.Validate();
-  if (packed_) {
-    // Every parameter a problem can hold; the buffer never grows (Ceres keeps the pointers).
-    const size_t n = block.points.size() * 4 + block.cameras.size() * 6 +
-                     block.sensors.size() * kIntrinsicsParams + 6 +
-                     3 * (block.gps_bias.size() + block.gps_drift.size() + 1);
-    storage_.reserve(n);
-  }
   ceres::Problem::Options po;
   po.enable_fast_removal = false;
   po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // costs_ and losses_ own them
@@ -44,29 +36,11 @@ ProblemBuilder::ProblemBuilder(Block& block, const AdjustOptions& options, bool 
   SetVariability(options);
 }
 
-double* ProblemBuilder::P(double* x, int size) {
-  if (!packed_) return x;
-  if (auto it = packed_of_.find(x); it != packed_of_.end()) return it->second;
-  if (storage_.size() + size_t(size) > storage_.capacity())
-    throw InternalError("ProblemBuilder: packed parameter storage exhausted");
-  const size_t at = storage_.size();
-  storage_.insert(storage_.end(), x, x + size);
-  double* p = storage_.data() + at;
-  packed_of_.emplace(x, p);
-  return p;
-}
-
 ceres::LossFunction* ProblemBuilder::Loss(const LossOptions& loss) {
   auto it = losses_.find(&loss);
   if (it == losses_.end())
     it = losses_.emplace(&loss, std::unique_ptr<ceres::LossFunction>(MakeLoss(loss))).first;
   return it->second.get();
-}
-
-double* ProblemBuilder::packed(const double* x) const {
-  if (!packed_) return const_cast<double*>(x);
-  const auto it = packed_of_.find(x);
-  return it == packed_of_.end() ? const_cast<double*>(x) : it->second;
 }
 
 double* ProblemBuilder::bias_block(int flight) {
@@ -106,9 +80,8 @@ int ProblemBuilder::AddImageObservations(const std::vector<int>& observations, P
     if (!ob.active) continue;
     Camera& cam = block_.cameras[ob.camera];
     Sensor& s = block_.sensors[cam.sensor];
-    Add(CreateReprojectionCost(ob.pixel, ob.sigma_px, s.intrinsics.skew), loss,
-        P(s.params.data(), kIntrinsicsParams), P(cam.C.data(), 3), P(cam.angle_axis.data(), 3),
-        P(pt.X.data(), 3));
+    Add(CreateReprojectionCost(ob.pixel, ob.sigma_px, s.intrinsics.skew), loss, s.params.data(),
+        cam.C.data(), cam.angle_axis.data(), pt.X.data());
     camera_used_[ob.camera] = 1;
     sensor_used_[cam.sensor] = 1;
     ++num_observations_;
@@ -129,12 +102,10 @@ void ProblemBuilder::AddControl(const AdjustOptions& options) {
     if (pt.sigma.maxCoeff() > 0) {
       // A zero sigma on one axis only would be a singular weight: floor it at 1 mm.
       const Eigen::Vector3d sigma = pt.sigma.cwiseMax(1e-3);
-      Add(CreateDeviationPrior(pt.known, sigma), options.gcp.loss, P(pt.X.data(), 3));
+      Add(CreateDeviationPrior(pt.known, sigma), options.gcp.loss, pt.X.data());
     } else {
       pt.X = pt.known;
-      double* x = P(pt.X.data(), 3);
-      std::copy(pt.X.data(), pt.X.data() + 3, x);  // the packed copy too
-      problem_->SetParameterBlockConstant(x);
+      problem_->SetParameterBlockConstant(pt.X.data());
     }
   }
 }
@@ -156,13 +127,13 @@ void ProblemBuilder::AddNavigation(const AdjustOptions& options) {
       double* bias = bias_block(g.flight);
       bias_used_[bias_mode_ == GpsBiasMode::kBlock ? 0 : g.flight] = 1;
       Add(CreateGpsCost(g.antenna, g.sigma, m.lever_arm_ins_cam, m.R_cam_from_ins_nominal, dt),
-          options.gps.loss, P(cam.C.data(), 3), P(cam.angle_axis.data(), 3),
-          P(m.lever_arm_gps_ins.data(), 3), P(m.boresight_deg.data(), 3), P(bias, 3), P(drift, 3));
+          options.gps.loss, cam.C.data(), cam.angle_axis.data(), m.lever_arm_gps_ins.data(),
+          m.boresight_deg.data(), bias, drift);
       lever_arm_used_ = boresight_used_ = true;
     }
     if (options.ins.enabled && cam.ins) {
       Add(CreateInsCost(cam.ins->R_world_from_ins, cam.ins->sigma_deg, m.R_cam_from_ins_nominal),
-          options.ins.loss, P(cam.angle_axis.data(), 3), P(m.boresight_deg.data(), 3));
+          options.ins.loss, cam.angle_axis.data(), m.boresight_deg.data());
       boresight_used_ = true;
     }
   }
@@ -172,20 +143,18 @@ void ProblemBuilder::AddNavigation(const AdjustOptions& options) {
       Add(CreateDeviationPrior(value, sigma), options.mounting_priors.loss, x);
   };
   if (options.estimate_lever_arm && lever_arm_used_)
-    prior(P(m.lever_arm_gps_ins.data(), 3), block_.mounting_prior.lever_arm_gps_ins,
+    prior(m.lever_arm_gps_ins.data(), block_.mounting_prior.lever_arm_gps_ins,
           options.lever_arm_sigma_m);
   if (options.estimate_boresight && boresight_used_)
-    prior(P(m.boresight_deg.data(), 3), block_.mounting_prior.boresight_deg,
-          options.boresight_sigma_deg);
+    prior(m.boresight_deg.data(), block_.mounting_prior.boresight_deg, options.boresight_sigma_deg);
   if (options.gps_bias != GpsBiasMode::kNone)
     for (size_t i = 0; i < bias_used_.size(); ++i)
       if (bias_used_[i])
-        prior(P(block_.gps_bias[i].data(), 3), block_.gps_bias_prior[i], options.gps_bias_sigma_m);
+        prior(block_.gps_bias[i].data(), block_.gps_bias_prior[i], options.gps_bias_sigma_m);
   if (options.estimate_gps_drift)
     for (size_t i = 0; i < drift_used_.size(); ++i)
       if (drift_used_[i])
-        prior(P(block_.gps_drift[i].data(), 3), Eigen::Vector3d::Zero(),
-              options.gps_drift_sigma_m_s);
+        prior(block_.gps_drift[i].data(), Eigen::Vector3d::Zero(), options.gps_drift_sigma_m_s);
 }
 
 void ProblemBuilder::AddGroups(const AdjustOptions& options) {
@@ -208,8 +177,8 @@ void ProblemBuilder::AddGroups(const AdjustOptions& options) {
     Mounting& m = block_.mounting;
     Add(CreateRelativePoseCost(R_ij, t_ij, W_j, m.R_cam_from_ins_nominal, options.group_sigma_m,
                                options.group_sigma_deg),
-        options.camera_groups.loss, P(cam.C.data(), 3), P(cam.angle_axis.data(), 3),
-        P(ref.C.data(), 3), P(ref.angle_axis.data(), 3), P(m.boresight_deg.data(), 3));
+        options.camera_groups.loss, cam.C.data(), cam.angle_axis.data(), ref.C.data(),
+        ref.angle_axis.data(), m.boresight_deg.data());
     boresight_used_ = true;
   }
 }
@@ -224,7 +193,7 @@ void ProblemBuilder::AddScene(const AdjustOptions& options) {
   if (!(options.scene_cell_m > 0)) {
     for (int p : points)
       Add(CreateSceneCost(options.scene_surface, options.scene_sigma_m), options.scene.loss,
-          P(block_.points[p].X.data(), 3));
+          block_.points[p].X.data());
     return;
   }
   // Cells on a grid anchored at the world origin, from the points' current plan positions
@@ -249,10 +218,10 @@ void ProblemBuilder::AddScene(const AdjustOptions& options) {
       offset = d[d.size() / 2];
     }
     static const LossOptions plain;  // squared: no loss object
-    Add(CreateScalarPrior(options.scene_cell_sigma_m), plain, P(&offset, 1));
+    Add(CreateScalarPrior(options.scene_cell_sigma_m), plain, &offset);
     for (int p : members)
       Add(CreateSceneOffsetCost(options.scene_surface, options.scene_sigma_m), options.scene.loss,
-          P(block_.points[p].X.data(), 3), P(&offset, 1));
+          block_.points[p].X.data(), &offset);
   }
 }
 
@@ -261,8 +230,8 @@ void ProblemBuilder::SetVariability(const AdjustOptions& options) {
     if (!camera_used_[c]) continue;
     ++num_cameras_;
     if (block_.cameras[c].fixed) {
-      problem_->SetParameterBlockConstant(P(block_.cameras[c].C.data(), 3));
-      problem_->SetParameterBlockConstant(P(block_.cameras[c].angle_axis.data(), 3));
+      problem_->SetParameterBlockConstant(block_.cameras[c].C.data());
+      problem_->SetParameterBlockConstant(block_.cameras[c].angle_axis.data());
     }
   }
   for (size_t s = 0; s < block_.sensors.size(); ++s) {
@@ -272,23 +241,23 @@ void ProblemBuilder::SetVariability(const AdjustOptions& options) {
     for (int i = 0; i < kIntrinsicsParams; ++i)
       if (sensor.fixed[i]) fixed.push_back(i);
     if (int(fixed.size()) == kIntrinsicsParams)
-      problem_->SetParameterBlockConstant(P(sensor.params.data(), kIntrinsicsParams));
+      problem_->SetParameterBlockConstant(sensor.params.data());
     else if (!fixed.empty())
-      problem_->SetManifold(P(sensor.params.data(), kIntrinsicsParams),
+      problem_->SetManifold(sensor.params.data(),
                             new ceres::SubsetManifold(kIntrinsicsParams, fixed));
   }
   Mounting& m = block_.mounting;
   if (lever_arm_used_ && !options.estimate_lever_arm)
-    problem_->SetParameterBlockConstant(P(m.lever_arm_gps_ins.data(), 3));
+    problem_->SetParameterBlockConstant(m.lever_arm_gps_ins.data());
   if (boresight_used_ && !options.estimate_boresight)
-    problem_->SetParameterBlockConstant(P(m.boresight_deg.data(), 3));
+    problem_->SetParameterBlockConstant(m.boresight_deg.data());
   for (size_t i = 0; i < bias_used_.size(); ++i)
     if (bias_used_[i] && options.gps_bias == GpsBiasMode::kNone)
-      problem_->SetParameterBlockConstant(P(block_.gps_bias[i].data(), 3));
+      problem_->SetParameterBlockConstant(block_.gps_bias[i].data());
   for (size_t i = 0; i < drift_used_.size(); ++i)
     if (drift_used_[i] && !options.estimate_gps_drift)
-      problem_->SetParameterBlockConstant(P(block_.gps_drift[i].data(), 3));
-  if (double* z = packed(zero_drift_.data()); problem_->HasParameterBlock(z))
+      problem_->SetParameterBlockConstant(block_.gps_drift[i].data());
+  if (double* z = zero_drift_.data(); problem_->HasParameterBlock(z))
     problem_->SetParameterBlockConstant(z);
 }
 

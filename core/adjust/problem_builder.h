@@ -18,16 +18,9 @@ namespace aerotri::adjust::internal {
 
 class ProblemBuilder {
  public:
-  // The block must outlive the builder; its storage is modified by solving the problem.
-  //
-  // packed: the parameter blocks are copies of the block's values in one buffer of the builder,
-  // laid out in the order the problem first uses them (the block is not changed by a solve).
-  // Ceres's covariance orders the parameter blocks by address, and the relative addresses of
-  // the block's separate arrays depend on the allocation history of the run; in one buffer
-  // they follow the problem, so the covariance is the same bit for bit on every run.
-  // packed(x) maps a pointer into the block to its copy (x itself when not packed).
-  ProblemBuilder(Block& block, const AdjustOptions& options, bool packed = false);
-  double* packed(const double* x) const;
+  // The block must outlive the builder; its storage is modified by solving the problem (the
+  // parameter blocks are the block's own values).
+  ProblemBuilder(Block& block, const AdjustOptions& options);
 
   ceres::Problem& problem() { return *problem_; }
   bool camera_in_problem(int c) const { return camera_used_[c]; }
@@ -60,8 +53,6 @@ class ProblemBuilder {
   void AddControl(const AdjustOptions& options);
   void SetVariability(const AdjustOptions& options);
 
-  // The parameter block Ceres sees for x (size doubles): x, or its packed copy.
-  double* P(double* x, int size);
   // problem_->AddResidualBlock with the cost owned by the builder and one shared loss object per
   // term (losses are stateless). Ceres's own ownership keeps a reference count per cost and per
   // loss in a std::map: 137k insertions and a tree walk on destruction, 0.2 s per solve on the
@@ -74,9 +65,6 @@ class ProblemBuilder {
   ceres::LossFunction* Loss(const LossOptions& loss);
 
   Block& block_;
-  bool packed_ = false;
-  std::vector<double> storage_;                 // packed copies (reserved once)
-  std::map<const double*, double*> packed_of_;  // block pointer -> copy
   // Declared before problem_, which refers to them and is destroyed first.
   std::vector<std::unique_ptr<ceres::CostFunction>> costs_;
   std::map<const LossOptions*, std::unique_ptr<ceres::LossFunction>> losses_;  // per term
