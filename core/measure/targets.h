@@ -18,6 +18,7 @@
 // rendering / perspective error of treating the projected signal as symmetric).
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 
 #include "core/measure/patch.h"
@@ -42,6 +43,7 @@ struct TargetDetection {
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
   double size_px = 0;   // blob: sqrt(area); circle: mean ellipse diameter
   double contrast = 0;  // bright - dark, grey values
+  double correlation = std::numeric_limits<double>::quiet_NaN();  // model fits: with the window
 };
 
 // `window` holds the image around `predicted` (image pixels). Never throws on image content.

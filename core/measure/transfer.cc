@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "core/camera/pose.h"
+#include "core/measure/target_model.h"
 
 namespace aerotri::measure {
 
@@ -172,6 +173,28 @@ double ExpectedSizePx(const Context& ctx, int camera) {
   return depth > 0 ? ctx.o.target_size_m * c.intrinsics.f / depth : 0;
 }
 
+// The square of known size: the model fit (target_model.h); otherwise the blob or corner
+// detector (targets.h).
+TargetDetection DetectOne(const Context& ctx, const Prediction& p, const GrayPatch& w,
+                          const TargetOptions& t) {
+  if (t.kind != TargetKind::kSquare || !(ctx.o.target_size_m > 0)) return DetectTarget(w, p.px, t);
+  const sfm::SuggestionCamera& c = ctx.cameras[size_t(p.camera)];
+  const auto J = sfm::ProjectionJacobian(c.intrinsics, c.pose, ctx.X);
+  if (!J) {
+    TargetDetection out;
+    out.failure = "the point is behind the camera";
+    return out;
+  }
+  SquareModelOptions so;
+  so.size_m = ctx.o.target_size_m;
+  so.search_radius_px = t.search_radius_px;
+  so.min_contrast = t.min_contrast;
+  so.point_samples = ctx.o.point_samples;
+  TargetDetection d = FitSquareTarget(w, p.px, J->leftCols<2>(), so);
+  d.covariance += t.model_sigma_px * t.model_sigma_px * Eigen::Matrix2d::Identity();
+  return d;
+}
+
 void Detect(const Context& ctx, const Prediction& p, ImageMeasurement& m) {
   TargetOptions t = ctx.o.target;
   t.search_radius_px = SearchRadius(p, ctx.o);
@@ -180,10 +203,19 @@ void Detect(const Context& ctx, const Prediction& p, ImageMeasurement& m) {
   const std::optional<GrayPatch> w = ReadWindow(ctx, p.camera, p.px, half, m);
   if (!w) return;
   if (!PatchUsable(*w, ctx.o, m)) return;
-  const TargetDetection d = DetectTarget(*w, p.px, t);
+  const TargetDetection d = DetectOne(ctx, p, *w, t);
   if (!d.found) {
     m.status = Status::kNoTarget;
     m.detail = d.failure;
+    return;
+  }
+  m.correlation = d.correlation;
+  if (d.correlation < ctx.o.min_correlation) {
+    m.status = Status::kLowCorrelation;
+    char b[96];
+    std::snprintf(b, sizeof b, "target model correlation %.3f (min %.3f)", d.correlation,
+                  ctx.o.min_correlation);
+    m.detail = b;
     return;
   }
   m.source = "auto-target";

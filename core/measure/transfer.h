@@ -67,6 +67,8 @@ struct MeasureOptions {
   Mode mode = Mode::kBoth;
   TargetOptions target;      // kind, contrast, model sigma (search radius: see below)
   double target_size_m = 0;  // ground size of the signal; gives expected_size_px; 0 = unknown
+  // A square of known size is fitted as a model (target_model.h); point_samples as there.
+  int point_samples = 0;
   LsmOptions lsm;
   int search_margin_px = 6;  // LSM: rectified search patch = template + this margin
   // Gates.

@@ -1,0 +1,109 @@
+#include "core/pipeline/measure_points.h"
+
+#include <chrono>
+
+#include "core/features/sift.h"
+#include "core/pipeline/suggestions.h"
+#include "core/util/error.h"
+
+namespace aerotri::pipeline {
+
+bool IsManualObservation(const Observation& o) {
+  return o.source.empty() || o.source == "manual";
+}
+
+namespace {
+
+// The project with only the manual observations of every point (earlier automatic ones must not
+// place the point they are about to be replaced for).
+Project ManualOnly(const Project& project) {
+  Project p = project;
+  for (ControlPoint& cp : p.control_points)
+    std::erase_if(cp.observations, [](const Observation& o) { return !IsManualObservation(o); });
+  return p;
+}
+
+PointMeasurement MeasureOne(const Project& project, const ControlPoint& cp,
+                            const std::vector<sfm::SuggestionCamera>& cameras,
+                            const measure::MeasureOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  PointMeasurement out;
+  out.point = cp.id;
+  const PointSuggestions s = SuggestControlPoint(project, nullptr, cp.id);
+  out.position = s.position;
+  std::vector<measure::Prediction> predictions;
+  for (const sfm::Suggestion& g : s.images) {
+    if (!g.inside) continue;
+    if (g.observed) {
+      out.manual.push_back(g.image);
+      continue;
+    }
+    predictions.push_back({g.camera, g.px, g.sigma_px});
+    out.images.push_back(g.image);
+  }
+  std::vector<measure::Reference> references;
+  for (const Observation& o : cp.observations)
+    for (size_t c = 0; c < cameras.size(); ++c)
+      if (cameras[c].image == o.image) references.push_back({int(c), o.px, o.sigma_px});
+  const measure::WindowReader read = [&](int camera, int x0, int y0, int w, int h) {
+    const Image* im = project.FindImage(cameras[size_t(camera)].image);
+    return measure::GrayPatch::FromBytes(x0, y0, w, h,
+                                         ReadGray(project.Resolve(im->path), x0, y0, w, h));
+  };
+  if (s.position.source != sfm::PointSource::kNone)
+    out.results = measure::MeasurePoint(cameras, s.position.enu, Eigen::Vector3d::UnitZ(),
+                                        predictions, references, read, options);
+  else
+    out.images.clear();
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace
+
+std::vector<PointMeasurement> MeasureControlPoints(const Project& project,
+                                                   const std::vector<std::string>& point_ids,
+                                                   const measure::MeasureOptions& options,
+                                                   Progress& progress) {
+  const auto problems = options.Check();
+  if (!problems.empty()) throw InputError("measure options: " + problems.front());
+  const Project manual = ManualOnly(project);
+  std::vector<const ControlPoint*> points;
+  if (point_ids.empty())
+    for (const ControlPoint& cp : manual.control_points) points.push_back(&cp);
+  for (const std::string& id : point_ids) {
+    const ControlPoint* cp = manual.FindControlPoint(id);
+    if (!cp)
+      throw InputError(Location{project.file.string(), 0, "control point '" + id + "'"},
+                       "no such control point");
+    points.push_back(cp);
+  }
+  const std::vector<sfm::SuggestionCamera> cameras =
+      SuggestionCameras(manual, MakeGeoreference(manual), nullptr);
+  std::vector<PointMeasurement> out;
+  for (size_t i = 0; i < points.size(); ++i) {
+    progress.ThrowIfCancelled();
+    progress.Report(double(i) / double(points.size()), "measuring " + points[i]->id);
+    out.push_back(MeasureOne(manual, *points[i], cameras, options));
+  }
+  progress.Report(1.0, "measured " + std::to_string(points.size()) + " points");
+  return out;
+}
+
+int ApplyMeasurements(Project& project, const std::vector<PointMeasurement>& measurements) {
+  int written = 0;
+  for (const PointMeasurement& pm : measurements) {
+    ControlPoint* cp = project.FindControlPoint(pm.point);
+    if (!cp) continue;
+    std::erase_if(cp->observations, [](const Observation& o) { return !IsManualObservation(o); });
+    for (size_t i = 0; i < pm.results.size(); ++i) {
+      const measure::ImageMeasurement& m = pm.results[i];
+      if (m.status != measure::Status::kMeasured) continue;
+      cp->observations.push_back(Observation{pm.images[i], m.px, m.sigma_px, m.source});
+      ++written;
+    }
+  }
+  return written;
+}
+
+}  // namespace aerotri::pipeline
