@@ -41,6 +41,18 @@ double Percentile(std::vector<float> v, double q) {
   return v[k];
 }
 
+// The window's dark and bright levels (quantiles lo, hi of its grey values); false with the
+// failure set when they differ by less than min_contrast.
+bool HasContrast(const GrayPatch& w, double lo, double hi, const TargetOptions& o,
+                 TargetDetection* out, float* dark, float* bright) {
+  *dark = float(Percentile(w.data, lo));
+  *bright = float(Percentile(w.data, hi));
+  out->contrast = *bright - *dark;
+  if (out->contrast >= o.min_contrast) return true;
+  out->failure = "no contrast in the window";
+  return false;
+}
+
 struct Blob {
   cv::Rect box;
   Eigen::Vector2d centroid;
@@ -98,12 +110,8 @@ Blob PickBlob(const cv::Mat& binary, const GrayPatch& w, const Eigen::Vector2d& 
 TargetDetection DetectBlob(const GrayPatch& w, const Eigen::Vector2d& predicted,
                            const TargetOptions& o) {
   TargetDetection out;
-  const float dark = float(Percentile(w.data, 0.05)), bright = float(Percentile(w.data, 0.995));
-  out.contrast = bright - dark;
-  if (out.contrast < o.min_contrast) {
-    out.failure = "no contrast in the window";
-    return out;
-  }
+  float dark, bright;
+  if (!HasContrast(w, 0.05, 0.995, o, &out, &dark, &bright)) return out;
   cv::Mat binary;
   cv::threshold(ToMat8(w, dark, bright), binary, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
   const Blob blob = PickBlob(binary, w, predicted, o, &out.failure);
@@ -160,12 +168,8 @@ TargetDetection DetectBlob(const GrayPatch& w, const Eigen::Vector2d& predicted,
 TargetDetection DetectCorner(const GrayPatch& w, const Eigen::Vector2d& predicted,
                              const TargetOptions& o) {
   TargetDetection out;
-  const float dark = float(Percentile(w.data, 0.02)), bright = float(Percentile(w.data, 0.98));
-  out.contrast = bright - dark;
-  if (out.contrast < o.min_contrast) {
-    out.failure = "no contrast in the window";
-    return out;
-  }
+  float dark, bright;
+  if (!HasContrast(w, 0.02, 0.98, o, &out, &dark, &bright)) return out;
   cv::Mat img(w.height, w.width, CV_32F, const_cast<float*>(w.data.data()));
   cv::Mat mask = cv::Mat::zeros(w.height, w.width, CV_8U);
   const cv::Point2f pc(float(predicted.x() - w.x0), float(predicted.y() - w.y0));
