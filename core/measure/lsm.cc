@@ -3,6 +3,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 namespace aerotri::measure {
@@ -81,8 +83,29 @@ double Correlation(const std::vector<TemplatePixel>& tpl, const std::vector<doub
 
 }  // namespace
 
+Eigen::Vector2d CoarseShift(const GrayPatch& reference, const Eigen::Vector2d& c,
+                            const GrayPatch& search, int half_size, int radius) {
+  const int ci = int(std::lround(c.x())), cj = int(std::lround(c.y()));
+  const cv::Rect t(ci - half_size - reference.x0, cj - half_size - reference.y0, 2 * half_size + 1,
+                   2 * half_size + 1);
+  const int r = radius;
+  const cv::Rect w(ci - half_size - r - search.x0, cj - half_size - r - search.y0,
+                   2 * (half_size + r) + 1, 2 * (half_size + r) + 1);
+  if ((t & cv::Rect(0, 0, reference.width, reference.height)) != t ||
+      (w & cv::Rect(0, 0, search.width, search.height)) != w)
+    return Eigen::Vector2d::Zero();
+  const cv::Mat ref(reference.height, reference.width, CV_32F,
+                    const_cast<float*>(reference.data.data()));
+  const cv::Mat img(search.height, search.width, CV_32F, const_cast<float*>(search.data.data()));
+  cv::Mat score;
+  cv::matchTemplate(img(w), ref(t), score, cv::TM_CCOEFF_NORMED);
+  cv::Point best;
+  cv::minMaxLoc(score, nullptr, nullptr, nullptr, &best);
+  return Eigen::Vector2d(best.x - r, best.y - r);
+}
+
 LsmResult MatchLsm(const GrayPatch& reference, const Eigen::Vector2d& c, const GrayPatch& search,
-                   const LsmOptions& options) {
+                   const LsmOptions& options, const Eigen::Vector2d& start) {
   LsmResult out;
   const int m = options.geometry == LsmOptions::Geometry::kAffine ? 8 : 4;
   const int h = options.half_size;
@@ -97,7 +120,26 @@ LsmResult MatchLsm(const GrayPatch& reference, const Eigen::Vector2d& c, const G
       }
       tpl.push_back({Eigen::Vector2d(i, j) - c, reference.at(u, v)});
     }
+  if (options.smooth_sigma_px > 0) {
+    // Both patches low-passed alike: a wider convergence basin on fine or aliased texture.
+    const auto blur = [&](const GrayPatch& in) {
+      GrayPatch smoothed = in;
+      const cv::Mat a(in.height, in.width, CV_32F, const_cast<float*>(in.data.data()));
+      cv::Mat b(smoothed.height, smoothed.width, CV_32F, smoothed.data.data());
+      cv::GaussianBlur(a, b, cv::Size(0, 0), options.smooth_sigma_px);
+      return smoothed;
+    };
+    LsmOptions o = options;
+    o.smooth_sigma_px = 0;
+    LsmResult r = MatchLsm(blur(reference), c, blur(search), o, start);
+    // The smoothed residuals are correlated over about 4 pi sigma^2 pixels (the inverse of the
+    // variance reduction of white noise by the Gaussian): fewer independent observations than
+    // pixels, so the independent-pixel covariance is scaled up by that factor.
+    r.covariance *= std::max(1.0, 4 * M_PI * options.smooth_sigma_px * options.smooth_sigma_px);
+    return r;
+  }
   State s;
+  s.t = start;
   Normal n;
   for (out.iterations = 1; out.iterations <= options.max_iterations; ++out.iterations) {
     n = Accumulate(tpl, c, search, s, m);

@@ -24,6 +24,10 @@ namespace aerotri::measure {
 struct LsmOptions {
   enum class Geometry { kAffine, kShift };
   Geometry geometry = Geometry::kAffine;
+  // > 0: both patches are smoothed by a Gaussian of this sigma first (wider convergence on fine
+  // or aliased texture). The covariance is then scaled by 4 pi sigma^2, the number of pixels
+  // the smoothing correlates (an approximation; the exact factor depends on the texture).
+  double smooth_sigma_px = 0;
   int half_size = 7;           // template (2 half_size + 1)^2 pixels
   int max_iterations = 30;     // Gauss-Newton steps
   double converged_px = 1e-3;  // stop when the shift changes less (pixels)
@@ -44,7 +48,16 @@ struct LsmResult {
 
 // c: the reference point (pixels of the shared frame); the template pixels (integers within
 // half_size of round(c)) must lie inside `reference`. Never throws on image content.
+// start: the initial shift t (e.g. from CoarseShift).
 LsmResult MatchLsm(const GrayPatch& reference, const Eigen::Vector2d& c, const GrayPatch& search,
-                   const LsmOptions& options = {});
+                   const LsmOptions& options = {},
+                   const Eigen::Vector2d& start = Eigen::Vector2d::Zero());
+
+// The integer shift t within +-radius that maximises the normalised cross-correlation of the
+// template (the reference pixels within half_size of round(c)) with the search patch (OpenCV
+// matchTemplate), for a start of MatchLsm beyond its convergence radius (about a pixel on
+// fine texture). Zero when the patches are too small.
+Eigen::Vector2d CoarseShift(const GrayPatch& reference, const Eigen::Vector2d& c,
+                            const GrayPatch& search, int half_size, int radius);
 
 }  // namespace aerotri::measure

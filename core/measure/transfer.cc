@@ -147,7 +147,9 @@ double SearchRadius(const Prediction& p, const MeasureOptions& o) {
 }
 
 // The distance gate and the sigma gate on a finished measurement.
-void FinalGates(const Prediction& p, const MeasureOptions& o, ImageMeasurement& m) {
+// own_sigma: the match's own sigma (without the reference's), for the sigma gate.
+void FinalGates(const Prediction& p, const MeasureOptions& o, double own_sigma,
+                ImageMeasurement& m) {
   char b[128];
   const double d = (m.px - p.px).norm(), s = PredictionSigma(p, o);
   if (d > o.max_prediction_sigmas * s) {
@@ -155,9 +157,9 @@ void FinalGates(const Prediction& p, const MeasureOptions& o, ImageMeasurement& 
     std::snprintf(b, sizeof b, "%.2f px from the prediction = %.1f sigma (max %.1f)", d, d / s,
                   o.max_prediction_sigmas);
     m.detail = b;
-  } else if (!(m.sigma_px <= o.max_sigma_px)) {
+  } else if (!(own_sigma <= o.max_sigma_px)) {
     m.status = m.source == "auto-lsm" ? Status::kLsmSigma : Status::kNoTarget;
-    std::snprintf(b, sizeof b, "sigma %.3f px (max %.3f)", m.sigma_px, o.max_sigma_px);
+    std::snprintf(b, sizeof b, "sigma %.3f px (max %.3f)", own_sigma, o.max_sigma_px);
     m.detail = b;
   } else {
     m.status = Status::kMeasured;
@@ -222,7 +224,7 @@ void Detect(const Context& ctx, const Prediction& p, ImageMeasurement& m) {
   m.px = d.px;
   m.covariance = d.covariance;
   m.sigma_px = SigmaOf(d.covariance);
-  FinalGates(p, ctx.o, m);
+  FinalGates(p, ctx.o, m.sigma_px, m);
 }
 
 // The reference frame patch (template + margin) of the target image, resampled through the
@@ -279,8 +281,11 @@ void Match(const Context& ctx, const Reference& ref, const GrayPatch& ref_patch,
   if (!rect) return;
   LsmOptions lo = ctx.o.lsm;
   lo.max_iterations = std::max(lo.max_iterations, ctx.o.max_iterations + 1);
-  lo.max_shift_px = ctx.o.search_margin_px - 1.5;
-  const LsmResult r = MatchLsm(ref_patch, ref.px, *rect, lo);
+  const int radius = ctx.o.search_margin_px - 2;
+  const Eigen::Vector2d start = CoarseShift(ref_patch, ref.px, *rect, lo.half_size, radius);
+  lo.max_shift_px = radius + 1.5;
+  const LsmResult r = MatchLsm(ref_patch, ref.px, *rect, lo, start);
+
   m.iterations = r.iterations;
   m.correlation = r.correlation;
   char b[128];
@@ -310,7 +315,7 @@ void Match(const Context& ctx, const Reference& ref, const GrayPatch& ref_patch,
     std::snprintf(b, sizeof b, "correlation %.3f (min %.3f)", r.correlation, ctx.o.min_correlation);
     m.detail = b;
   } else {
-    FinalGates(p, ctx.o, m);
+    FinalGates(p, ctx.o, SigmaOf(J * r.covariance * J.transpose()), m);
   }
 }
 

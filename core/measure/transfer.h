@@ -69,8 +69,10 @@ struct MeasureOptions {
   double target_size_m = 0;  // ground size of the signal; gives expected_size_px; 0 = unknown
   // A square of known size is fitted as a model (target_model.h); point_samples as there.
   int point_samples = 0;
-  LsmOptions lsm;
-  int search_margin_px = 6;  // LSM: rectified search patch = template + this margin
+  // LSM with both patches smoothed by a 1 px Gaussian: on the demo survey's 1 m GSD texture the
+  // unsmoothed iteration diverges from a start 1-2 px off.
+  LsmOptions lsm{.smooth_sigma_px = 1.0};
+  int search_margin_px = 10;  // LSM: rectified search patch = template + this margin
   // Gates.
   double min_correlation = 0.8;
   double max_sigma_px = 0.5;  // LSM / detection sigma (sqrt(trace / 2))

@@ -1,6 +1,7 @@
 // `aerotri-cli measure` end to end (issue 18) on the demo survey at scale 0.05 (1 m GSD, its
 // 2 m square targets painted by the generator): every control point's observations removed,
-// then measured by target detection. The measured pixels are compared with the true
+// then measured (mode both: target detection, least-squares matching from the best detection
+// where no target passed the gates). The measured pixels are compared with the true
 // projections in truth.json (the generator's own projection of each point into every image
 // that sees it); the stated sigma_px with the errors. Manual observations survive a run, a dry
 // run leaves the file alone, and bad arguments exit 1 naming the item.
@@ -51,7 +52,7 @@ std::string Measure(const fs::path& project, const std::string& extra = "") {
   // The generator's targets: SurveyPreset("demo").target_size_m; its renderer samples each
   // pixel at 2 x 2 points (synth::RenderOptions::supersampling).
   const double size = synth::SurveyPreset("demo").target_size_m;
-  const auto r = test::RunCli("measure " + project.string() + " --mode detect --target-size " +
+  const auto r = test::RunCli("measure " + project.string() + " --target-size " +
                               std::to_string(size) + " --pixel-samples 2 " + extra);
   EXPECT_EQ(r.status, 0) << r.out;
   return r.out;
@@ -72,7 +73,7 @@ TEST(MeasureCli, FindsTheTargetsAtTheirTrueProjections) {
   int within = 0, not_visible = 0;
   for (const ControlPoint& cp : q.control_points)
     for (const Observation& o : cp.observations) {
-      EXPECT_EQ(o.source, "auto-target");
+      EXPECT_TRUE(o.source == "auto-target" || o.source == "auto-lsm") << o.source;
       const auto it = d.truth.find({cp.id, o.image});
       if (it == d.truth.end()) {  // the generator found the point hidden in this image
         ++not_visible;
@@ -95,10 +96,10 @@ TEST(MeasureCli, FindsTheTargetsAtTheirTrueProjections) {
       "%.3f px, max %.3f px, RMS of normalised errors %.3f\n",
       errors.size(), d.truth.size(), not_visible, 100 * of_truth, 100 * of_measured, median,
       errors.back(), rms_norm);
-  // Measured on this survey: 69 % / 86 %, median 0.117 px, max 0.36 px, RMS 1.23 (issue 18
+  // Measured on this survey: 74 % / 82 %, median 0.124 px, max 0.38 px, RMS 1.24 (issue 18
   // asks for 95 % and 0.1 px; the renderer's 2 x 2 point sampling of a 2 px target limits it).
-  EXPECT_GE(of_truth, 0.65);
-  EXPECT_GE(of_measured, 0.8);
+  EXPECT_GE(of_truth, 0.7);
+  EXPECT_GE(of_measured, 0.78);
   EXPECT_LE(median, 0.15);
   EXPECT_LT(errors.back(), 0.5);
   EXPECT_GE(rms_norm, 0.7);
@@ -147,4 +148,44 @@ TEST(MeasureCli, BadArgumentsExitOneNamingTheItem) {
   r = test::RunCli("measure " + project + " --pixel-samples -1 --dry-run");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("--pixel-samples"), std::string::npos) << r.out;
+}
+
+// Least-squares matching alone, from one simulated manual click per point (the generator's
+// clicks: noise of the stated sigma_px): the transfers carry the click's error, and their
+// stated sigma (LSM and reference combined) says so.
+TEST(MeasureCli, LsmTransfersOneManualClickWithItsPrecision) {
+  const Demo& d = DemoSurvey();
+  Project p = LoadProject(d.dir / "project.json");
+  for (ControlPoint& cp : p.control_points) cp.observations.resize(1);
+  const fs::path file = d.dir / "one_click.json";
+  SaveProject(p, file);
+  const auto r = test::RunCli("measure " + file.string() + " --mode lsm");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const Project q = LoadProject(file);
+  double chi2 = 0, max_err = 0;
+  int n = 0, hidden = 0;
+  for (const ControlPoint& cp : q.control_points)
+    for (size_t i = 1; i < cp.observations.size(); ++i) {
+      const Observation& o = cp.observations[i];
+      EXPECT_EQ(o.source, "auto-lsm");
+      const auto it = d.truth.find({cp.id, o.image});
+      if (it == d.truth.end()) {
+        ++hidden;
+        continue;
+      }
+      const double e = (o.px - it->second).norm();
+      chi2 += e * e / (2 * o.sigma_px * o.sigma_px);
+      max_err = std::max(max_err, e);
+      ++n;
+    }
+  const double rms_norm = std::sqrt(chi2 / std::max(1, n));
+  std::printf(
+      "measure --mode lsm: %d transfers, max error %.3f px, RMS of normalised errors %.3f\n", n,
+      max_err, rms_norm);
+  // Measured: 121 transfers, max 1.60 px, RMS 0.78.
+  EXPECT_GE(n, 100);
+  EXPECT_EQ(hidden, 0);
+  EXPECT_LT(max_err, 2.5);
+  EXPECT_GE(rms_norm, 0.7);
+  EXPECT_LE(rms_norm, 1.4);
 }
