@@ -130,13 +130,31 @@ TargetDetection DetectBlob(const GrayPatch& w, const Eigen::Vector2d& predicted,
     out.failure = "the blob has too little contrast to its surround";
     return out;
   }
-  double sw = 0, sx = 0, sy = 0;
-  for (int j = region.y; j < region.y + region.height; ++j)
-    for (int i = region.x; i < region.x + region.width; ++i) {
-      const double wt = std::clamp((w.at(i, j) - lo) / (hi - lo), 0.0, 1.0);
-      sw += wt, sx += wt * (w.x0 + i), sy += wt * (w.y0 + j);
-    }
-  const Eigen::Vector2d c(sx / sw, sy / sw);
+  // The centroid over a square window centred on the current estimate (edge pixels weighted by
+  // the fraction inside), three passes: a window fixed on the pixel grid would weigh the noise
+  // of the dark surround asymmetrically about the centre.
+  const double R = 0.5 * std::max(region.width, region.height) - 0.5;
+  Eigen::Vector2d c(w.x0 + region.x + 0.5 * (region.width - 1),
+                    w.y0 + region.y + 0.5 * (region.height - 1));
+  double sw = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    double sx = 0, sy = 0;
+    sw = 0;
+    for (int j = 0; j < w.height; ++j)
+      for (int i = 0; i < w.width; ++i) {
+        const double fx = std::clamp(R + 0.5 - std::fabs(w.x0 + i - c.x()), 0.0, 1.0),
+                     fy = std::clamp(R + 0.5 - std::fabs(w.y0 + j - c.y()), 0.0, 1.0);
+        if (fx * fy <= 0) continue;
+        const double wt = fx * fy * std::clamp((w.at(i, j) - lo) / (hi - lo), 0.0, 1.0);
+        sw += wt, sx += wt * (w.x0 + i), sy += wt * (w.y0 + j);
+      }
+    if (!(sw > 0)) break;
+    c = Eigen::Vector2d(sx / sw, sy / sw);
+  }
+  if (!(sw > 0)) {
+    out.failure = "the blob has no weight above its surround";
+    return out;
+  }
   // Noise of the grey values from the dark ring (median absolute deviation).
   std::vector<float> dev;
   for (float v : ring) dev.push_back(std::fabs(v - float(lo)));
