@@ -7,6 +7,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -14,6 +15,7 @@
 
 #include "core/camera/pose.h"
 #include "core/measure/lsm.h"
+#include "core/measure/target_model.h"
 #include "core/measure/targets.h"
 #include "core/measure/transfer.h"
 
@@ -170,6 +172,59 @@ TEST(Targets, DetectsEachKindAtItsSubpixelCentre) {
       std::printf("target %-12s error %.4f px, sigma %.4f px\n", ToString(sc.kind), err,
                   std::sqrt(0.5 * d.covariance.trace()));
       EXPECT_LT(err, 0.1) << ToString(sc.kind);
+    }
+}
+
+// The generator's signal (white square of side s, black dot of diameter s / 5, black surround of
+// side 2 s) on a textured background, s = 2 px, rendered sRGB-encoded as core/synth does:
+// linear mix of n x n point samples per pixel, then the sRGB curve. The model fit finds the
+// centre within 0.1 px with area integration (n = 8); with the renderer's 2 x 2 point samples
+// within 3 of its stated sigma (per axis).
+TEST(Targets, SquareModelFitsSmallTargetsAtTheirSubpixelCentre) {
+  const Texture bg(33);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> sub(-0.5, 0.5);
+  std::normal_distribution<double> noise(0, 1.0);
+  const auto srgb = [](double l) {
+    l = std::clamp(l, 0.0, 1.0);
+    return 255 * (l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1 / 2.4) - 0.055);
+  };
+  for (int samples : {8, 2})
+    for (int trial = 0; trial < 6; ++trial) {
+      const Eigen::Vector2d truth(130 + sub(rng), 230 + sub(rng));
+      const double s = 2.0;
+      GrayPatch w(110, 210, 41, 41);
+      for (int j = 0; j < w.height; ++j)
+        for (int i = 0; i < w.width; ++i) {
+          double sum = 0;
+          for (int sj = 0; sj < samples; ++sj)
+            for (int si = 0; si < samples; ++si) {
+              const double x = w.x0 + i + (si + 0.5) / samples - 0.5,
+                           y = w.y0 + j + (sj + 0.5) / samples - 0.5;
+              const double dx = std::fabs(x - truth.x()), dy = std::fabs(y - truth.y());
+              double v = 0.3 + (bg(x, y) - 120) / 2000;  // background reflectance 0.3 +- 0.1
+              if (std::max(dx, dy) <= s) v = 0.04;
+              if (std::max(dx, dy) <= 0.5 * s && std::hypot(dx, dy) > 0.1 * s) v = 0.92;
+              sum += v;
+            }
+          w.at(i, j) = float(srgb(sum / (samples * samples)) + noise(rng));
+        }
+      SquareModelOptions o;
+      o.size_m = s;  // 1 px per metre
+      o.point_samples = samples == 2 ? 2 : 0;
+      o.search_radius_px = 6;
+      const TargetDetection d =
+          FitSquareTarget(w, truth + Eigen::Vector2d(1.3, -0.8), Eigen::Matrix2d::Identity(), o);
+      ASSERT_TRUE(d.found) << d.failure;
+      const double err = (d.px - truth).norm();
+      std::printf("square model, %d x %d samples: error %.4f px, sigma %.4f px, correlation %.3f\n",
+                  samples, samples, err, std::sqrt(0.5 * d.covariance.trace()), d.correlation);
+      // Area sampling: within 0.1 px. Point sampling (2 x 2) leaves a plateau of equally good
+      // shifts (up to +-0.25 px per axis for a 2 px target); its spread is in the sigma.
+      const double sigma = std::sqrt(0.5 * d.covariance.trace());
+      const double bound = samples == 8 ? 0.1 : std::max(0.1, 3 * std::sqrt(2.0) * sigma);
+      EXPECT_LT(err, bound) << samples << " x " << samples << " samples";
+      EXPECT_GT(d.correlation, 0.9);
     }
 }
 
