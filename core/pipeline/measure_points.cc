@@ -1,10 +1,13 @@
 #include "core/pipeline/measure_points.h"
 
 #include <chrono>
+#include <optional>
 
 #include "core/features/sift.h"
+#include "core/pipeline/scene.h"
 #include "core/pipeline/suggestions.h"
 #include "core/util/error.h"
+#include "core/util/log.h"
 
 namespace aerotri::pipeline {
 
@@ -23,9 +26,19 @@ Project ManualOnly(const Project& project) {
   return p;
 }
 
+// The DEM's upward unit normal at X (central differences of its height over +-baseline metres);
+// the vertical when there is no DEM or it has no height there.
+Eigen::Vector3d SceneNormal(const dem::DemSurface* dem, const Eigen::Vector3d& X, double baseline) {
+  if (!dem) return Eigen::Vector3d::UnitZ();
+  const auto e = dem->HeightAt(X.x() + baseline, X.y()), w = dem->HeightAt(X.x() - baseline, X.y()),
+             n = dem->HeightAt(X.x(), X.y() + baseline), s = dem->HeightAt(X.x(), X.y() - baseline);
+  if (!e || !w || !n || !s) return Eigen::Vector3d::UnitZ();
+  return Eigen::Vector3d(-(*e - *w) / (2 * baseline), -(*n - *s) / (2 * baseline), 1).normalized();
+}
+
 PointMeasurement MeasureOne(const Project& project, const ControlPoint& cp,
                             const std::vector<sfm::SuggestionCamera>& cameras,
-                            const measure::MeasureOptions& options) {
+                            const dem::DemSurface* dem, const measure::MeasureOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   PointMeasurement out;
   out.point = cp.id;
@@ -51,8 +64,9 @@ PointMeasurement MeasureOne(const Project& project, const ControlPoint& cp,
                                          ReadGray(project.Resolve(im->path), x0, y0, w, h));
   };
   if (s.position.source != sfm::PointSource::kNone)
-    out.results = measure::MeasurePoint(cameras, s.position.enu, Eigen::Vector3d::UnitZ(),
-                                        predictions, references, read, options);
+    out.results =
+        measure::MeasurePoint(cameras, s.position.enu, SceneNormal(dem, s.position.enu, 5.0),
+                              predictions, references, read, options);
   else
     out.images.clear();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -80,11 +94,20 @@ std::vector<PointMeasurement> MeasureControlPoints(const Project& project,
   }
   const std::vector<sfm::SuggestionCamera> cameras =
       SuggestionCameras(manual, MakeGeoreference(manual), nullptr);
+  // The DEM's tangent plane rectifies the LSM patches; without a DEM (or when it cannot be
+  // loaded: `check` names why) the horizontal plane.
+  std::optional<ProjectScene> scene;
+  if (project.dem) try {
+      scene = BuildProjectScene(manual, selection::SceneKind::kDem, Progress::Null());
+    } catch (const InputError& e) {
+      LogWarning(std::string("measure: the DEM is not used: ") + e.what());
+    }
+  const dem::DemSurface* dem = scene && scene->surface ? scene->surface.get() : nullptr;
   std::vector<PointMeasurement> out;
   for (size_t i = 0; i < points.size(); ++i) {
     progress.ThrowIfCancelled();
     progress.Report(double(i) / double(points.size()), "measuring " + points[i]->id);
-    out.push_back(MeasureOne(manual, *points[i], cameras, options));
+    out.push_back(MeasureOne(manual, *points[i], cameras, dem, options));
   }
   progress.Report(1.0, "measured " + std::to_string(points.size()) + " points");
   return out;

@@ -4,7 +4,8 @@
 // from its manual observations only, with the measured GPS/INS poses), predicted in every image
 // it falls inside, and measured there by target detection and/or least-squares matching from
 // its best manual observation. Image pixels are read as windows through GDAL (ReadGray), never
-// whole images. The scene plane at the point is the horizontal plane through it.
+// whole images. The scene plane at the point (rectification for LSM) is the DEM's tangent plane
+// there (height differences over +-5 m), else the horizontal plane through it.
 //
 // Manual observations (source "" or "manual") are never replaced: their images are skipped.
 // ApplyMeasurements replaces a point's earlier automatic observations ("auto-*") by the new
