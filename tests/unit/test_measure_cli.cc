@@ -96,7 +96,7 @@ TEST(MeasureCli, FindsTheTargetsAtTheirTrueProjections) {
       "%.3f px, max %.3f px, RMS of normalised errors %.3f\n",
       errors.size(), d.truth.size(), not_visible, 100 * of_truth, 100 * of_measured, median,
       errors.back(), rms_norm);
-  // Measured on this survey: 74 % / 82 %, median 0.124 px, max 0.38 px, RMS 1.24 (issue 18
+  // Measured on this survey: 74 % / 83 %, median 0.124 px, max 0.38 px, RMS 1.24 (issue 18
   // asks for 95 % and 0.1 px; the renderer's 2 x 2 point sampling of a 2 px target limits it).
   EXPECT_GE(of_truth, 0.7);
   EXPECT_GE(of_measured, 0.78);
@@ -182,7 +182,7 @@ TEST(MeasureCli, LsmTransfersOneManualClickWithItsPrecision) {
   std::printf(
       "measure --mode lsm: %d transfers, max error %.3f px, RMS of normalised errors %.3f\n", n,
       max_err, rms_norm);
-  // Measured: 121 transfers, max 1.60 px, RMS 0.78.
+  // Measured: 120 transfers, max 1.60 px, RMS 0.78.
   EXPECT_GE(n, 100);
   EXPECT_EQ(hidden, 0);
   EXPECT_LT(max_err, 2.5);
