@@ -309,6 +309,12 @@ void Document::SetObservation(const std::string& point_id, const std::string& im
                          [&](const Observation& o) { return o.image == image; });
   if (it != after.observations.end()) {
     it->px = px;
+    // A measured observation the operator moves is the operator's now: `measure` never
+    // replaces a manual one, and the matcher's sigma no longer describes it.
+    if (it->source.rfind("auto-", 0) == 0) {
+      it->source = "manual";
+      it->sigma_px = Observation{}.sigma_px;
+    }
   } else {
     Observation o;
     o.image = image;

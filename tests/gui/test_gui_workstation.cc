@@ -311,6 +311,32 @@ class GuiWorkstationTest : public QObject {
     QVERIFY(*doc()->project().FindControlPoint(block_.gcp) == original);
   }
 
+  void movingAMeasuredObservationMakesItManual() {
+    // An observation `aerotri-cli measure` wrote (source auto-lsm, its LSM sigma), then the
+    // operator drags it: it must become manual, or the next `measure` would overwrite it.
+    const ControlPoint original = *doc()->project().FindControlPoint(block_.cp);
+    ControlPoint measured = original;
+    Observation o;
+    o.image = block_.images[2];
+    o.px = TrueProjection(2, block_.cp_enu) + Eigen::Vector2d(0.4, -0.3);
+    o.sigma_px = 0.05;
+    o.source = "auto-lsm";
+    measured.observations.push_back(o);
+    doc()->UpdatePoint(block_.cp, measured);
+    doc()->SetObservation(block_.cp, block_.images[2], TrueProjection(2, block_.cp_enu));
+    const Observation* moved = FindObservation(doc()->project(), block_.cp, block_.images[2]);
+    QVERIFY(moved);
+    QCOMPARE(QString::fromStdString(moved->source), QStringLiteral("manual"));
+    QCOMPARE(moved->sigma_px, Observation{}.sigma_px);
+    QVERIFY((moved->px - TrueProjection(2, block_.cp_enu)).norm() < 1e-12);
+    doc()->undoStack()->undo();
+    const Observation* back = FindObservation(doc()->project(), block_.cp, block_.images[2]);
+    QVERIFY(back);
+    QCOMPARE(QString::fromStdString(back->source), QStringLiteral("auto-lsm"));
+    doc()->undoStack()->undo();
+    QVERIFY(*doc()->project().FindControlPoint(block_.cp) == original);
+  }
+
   void saveAndReopenKeepsObservation() {
     const std::string image = block_.images[1];
     QVERIFY(WaitImage(image));
