@@ -76,6 +76,18 @@ Blob PickBlob(const cv::Mat& binary, const GrayPatch& w, const Eigen::Vector2d& 
                                  w.y0 + box.y + 0.5 * (box.height - 1));
     const double d = (centre - predicted).norm();
     if (d > best_d) continue;
+    // The window holds the search radius plus the target: a blob that runs out of it is
+    // background (an edge, a stripe, a field boundary), and a target is compact in any view
+    // up to about 65 degrees off nadir.
+    if (box.x == 0 || box.y == 0 || box.x + box.width == binary.cols ||
+        box.y + box.height == binary.rows) {
+      *why = "the blob near the prediction runs out of the window (an edge, not a target)";
+      continue;
+    }
+    if (std::max(box.width, box.height) > 2.5 * std::min(box.width, box.height)) {
+      *why = "the blob near the prediction is elongated";
+      continue;
+    }
     if (o.expected_size_px > 0) {
       const double s = std::sqrt(area);
       if (s < 0.4 * o.expected_size_px || s > 2.5 * o.expected_size_px + 2) {
