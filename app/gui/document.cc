@@ -6,6 +6,7 @@
 #include <QUndoCommand>
 #include <algorithm>
 
+#include "core/pipeline/measure_points.h"
 #include "core/pipeline/run_store.h"
 #include "core/pipeline/suggestions.h"
 #include "core/util/error.h"
@@ -311,7 +312,7 @@ void Document::SetObservation(const std::string& point_id, const std::string& im
     it->px = px;
     // A measured observation the operator moves is the operator's now: `measure` never
     // replaces a manual one, and the matcher's sigma no longer describes it.
-    if (it->source.rfind("auto-", 0) == 0) {
+    if (!pipeline::IsManualObservation(*it)) {
       it->source = "manual";
       it->sigma_px = Observation{}.sigma_px;
     }
