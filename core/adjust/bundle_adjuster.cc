@@ -201,6 +201,15 @@ AdjustSummary Adjust(Block& block, const AdjustOptions& options, Progress& progr
   // where the parallel result does not depend on the order (the covariance, precision.cc).
   so.num_threads = 1;
   so.minimizer_progress_to_stdout = false;
+  // Levenberg-Marquardt damping at the start of a solve: Ceres' default radius 1e4 damps the
+  // normal equations by 1e-4 diag(J^T J), and the radius grows at most 3x per step. Every solve
+  // here starts near its minimum (GPS/INS poses and triangulated points, then the previous
+  // round's result), where that damping only slows the weakly determined directions (datum,
+  // mounting, GPS bias): on the demo the first round took 4 iterations and the first
+  // variance-component solve 6, the last four creeping by 1e-7 of the cost each. From 1e6 they
+  // take 2 and 3, the results agree with 1e8's to 1e-7 m and with 1e4's within 2.2e-5 m (CPs)
+  // and 1e-4 m (cameras). A step that fails still shrinks the radius as before.
+  so.initial_trust_region_radius = 1e6;
   so.logging_type = ceres::SILENT;
 
   SolverChoice solver = options.solver;
