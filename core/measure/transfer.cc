@@ -193,7 +193,7 @@ TargetDetection DetectOne(const Context& ctx, const Prediction& p, const GrayPat
   so.min_contrast = t.min_contrast;
   so.point_samples = ctx.o.point_samples;
   TargetDetection d = FitSquareTarget(w, p.px, J->leftCols<2>(), so);
-  d.covariance += t.model_sigma_px * t.model_sigma_px * Eigen::Matrix2d::Identity();
+  d.covariance += t.square_model_sigma_px * t.square_model_sigma_px * Eigen::Matrix2d::Identity();
   return d;
 }
 
@@ -285,6 +285,19 @@ void Match(const Context& ctx, const Reference& ref, const GrayPatch& ref_patch,
   const Eigen::Vector2d start = CoarseShift(ref_patch, ref.px, *rect, lo.half_size, radius);
   lo.max_shift_px = radius + 1.5;
   const LsmResult r = MatchLsm(ref_patch, ref.px, *rect, lo, start);
+  {
+    // The thumbnail: the template-sized part of the rectified patch around the match.
+    const Eigen::Vector2d c = r.ok && r.position.allFinite() ? r.position : ref.px;
+    const int n = 2 * lo.half_size + 1;
+    const int x0 = std::clamp(int(std::lround(c.x())) - lo.half_size, rect->x0,
+                              rect->x0 + rect->width - n),
+              y0 = std::clamp(int(std::lround(c.y())) - lo.half_size, rect->y0,
+                              rect->y0 + rect->height - n);
+    m.rectified = GrayPatch(x0, y0, n, n);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        m.rectified.at(i, j) = rect->at(x0 - rect->x0 + i, y0 - rect->y0 + j);
+  }
 
   m.iterations = r.iterations;
   m.correlation = r.correlation;

@@ -97,6 +97,10 @@ struct ImageMeasurement {
   double sigma_px = std::numeric_limits<double>::quiet_NaN();     // sqrt(trace / 2)
   double correlation = std::numeric_limits<double>::quiet_NaN();  // LSM only
   int iterations = 0;                                             // LSM only
+  // LSM: the target image's patch rectified into the reference geometry (image coordinates of
+  // the reference image), the template's size centred on the matched pixel (on the reference
+  // pixel when LSM failed): the GUI's thumbnail beside the reference patch. Empty otherwise.
+  GrayPatch rectified;
 };
 
 // Reads the image pixels x0 .. x0 + w - 1, y0 .. y0 + h - 1 of camera `camera` (inside the
