@@ -423,6 +423,18 @@ bool ImageView::DrawImage(QPainter& p, QPointF centre_edge, double scale, const 
   return complete;
 }
 
+QColor MarkerColor(const ImageMarker& m) {
+  switch (m.kind) {
+    case ImageMarker::Kind::kSuggestion:
+      return QColor(40, 230, 60);
+    case ImageMarker::Kind::kCandidate:
+      return QColor(255, 165, 0);
+    case ImageMarker::Kind::kObservation:
+      break;
+  }
+  return m.automatic ? QColor(255, 60, 230) : QColor(0, 235, 255);
+}
+
 void ImageView::DrawMarkers(QPainter& p) {
   p.setRenderHint(QPainter::Antialiasing, true);
   QFont f = font();
@@ -432,29 +444,35 @@ void ImageView::DrawMarkers(QPainter& p) {
     const QPointF c = ImageToWidget(m.px);
     if (!rect().adjusted(-50, -50, 50, 50).contains(c.toPoint())) continue;
     const double w = m.active ? 2.5 : 1.5;
+    const QColor colour = MarkerColor(m);
     if (m.kind == ImageMarker::Kind::kSuggestion) {
-      const QColor green(40, 230, 60);
       p.setPen(QPen(QColor(0, 0, 0, 160), w + 2));
       p.drawEllipse(c, 11, 11);
-      p.setPen(QPen(green, w));
+      p.setPen(QPen(colour, w));
       p.drawEllipse(c, 11, 11);
       p.drawLine(c + QPointF(-4, 0), c + QPointF(4, 0));
       p.drawLine(c + QPointF(0, -4), c + QPointF(0, 4));
-      p.setPen(green);
+    } else if (m.kind == ImageMarker::Kind::kCandidate) {
+      p.setPen(QPen(QColor(0, 0, 0, 160), w + 2));
+      p.drawEllipse(c, 8, 8);
+      p.setPen(QPen(colour, w, Qt::DashLine));
+      p.drawEllipse(c, 8, 8);
+      p.setPen(QPen(colour, w));
+      p.drawLine(c + QPointF(-3, 0), c + QPointF(3, 0));
+      p.drawLine(c + QPointF(0, -3), c + QPointF(0, 3));
     } else {
-      const QColor cyan(0, 235, 255);
       p.setPen(QPen(QColor(0, 0, 0, 160), w + 2));
       for (int s : {-1, 1}) {
         p.drawLine(c + QPointF(s * 4, 0), c + QPointF(s * 16, 0));
         p.drawLine(c + QPointF(0, s * 4), c + QPointF(0, s * 16));
       }
-      p.setPen(QPen(cyan, w));
+      p.setPen(QPen(colour, w));
       for (int s : {-1, 1}) {
         p.drawLine(c + QPointF(s * 4, 0), c + QPointF(s * 16, 0));
         p.drawLine(c + QPointF(0, s * 4), c + QPointF(0, s * 16));
       }
-      p.setPen(cyan);
     }
+    p.setPen(colour);
     if (!m.label.isEmpty()) p.drawText(c + QPointF(14, -14), m.label);
   }
   p.setRenderHint(QPainter::Antialiasing, false);
@@ -475,8 +493,7 @@ void ImageView::DrawLoupe(QPainter& p) {
   for (const ImageMarker& m : markers_) {
     const QPointF c = (m.px + QPointF(0.5, 0.5) - centre_edge) * s + r.center();
     if (!r.contains(c)) continue;
-    p.setPen(QPen(
-        m.kind == ImageMarker::Kind::kSuggestion ? QColor(40, 230, 60) : QColor(0, 235, 255), 2));
+    p.setPen(QPen(MarkerColor(m), 2));
     p.drawEllipse(c, 6, 6);
   }
   p.setPen(QPen(QColor(255, 60, 60), 1));

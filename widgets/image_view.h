@@ -11,7 +11,8 @@
 // yet is drawn from the best coarser level already in the cache, so panning never shows holes
 // for long and never blocks the GUI thread. The cache is an LRU bounded in bytes.
 //
-// Markers (green suggestion, cyan observation) are drawn on top. With placement enabled a left
+// Markers (green suggestion, cyan observation, magenta automatic observation, dashed orange
+// measurement candidate) are drawn on top. With placement enabled a left
 // click (press + release within a few pixels) emits placeRequested(); dragging the active
 // observation marker moves it and emits placeRequested() once on release; any other drag pans.
 //
@@ -31,12 +32,18 @@ namespace widgets {
 class ImagePyramid;
 
 struct ImageMarker {
-  enum class Kind { kSuggestion, kObservation };
+  // kCandidate: a measurement not yet accepted by the operator (drawn as a dashed orange ring).
+  enum class Kind { kSuggestion, kObservation, kCandidate };
   QPointF px;  // image pixel coordinates
   Kind kind = Kind::kSuggestion;
   QString label;        // control point id
   bool active = false;  // marker of the selected control point (drawn larger, draggable)
+  // An observation measured automatically (source auto-*): drawn magenta instead of cyan.
+  bool automatic = false;
 };
+
+// The colour a marker is drawn in.
+QColor MarkerColor(const ImageMarker& m);
 
 class ImageView : public QWidget {
   Q_OBJECT
