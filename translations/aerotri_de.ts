@@ -904,6 +904,14 @@ für den Zusammenhang hinzugefügt: verbindet zwei sonst getrennte Teile des Blo
         <source>Delete point %1</source>
         <translation>Punkt %1 löschen</translation>
     </message>
+    <message>
+        <source>Accept the measurement of %1 in %2</source>
+        <translation>Messung von %1 in %2 übernehmen</translation>
+    </message>
+    <message>
+        <source>Accept %1 measurements of %2</source>
+        <translation>%1 Messungen von %2 übernehmen</translation>
+    </message>
 </context>
 <context>
     <name>aerotri::gui::ImageTab</name>
@@ -1051,6 +1059,34 @@ für den Zusammenhang hinzugefügt: verbindet zwei sonst getrennte Teile des Blo
         <location filename="../app/gui/image_tab.cc" line="358"/>
         <source>Placed %1 in %2 at %3, %4</source>
         <translation>%1 in %2 bei %3, %4 gesetzt</translation>
+    </message>
+    <message>
+        <source>Measurement</source>
+        <translation>Messung</translation>
+    </message>
+    <message>
+        <source>Sigma [px]</source>
+        <translation>Sigma [px]</translation>
+    </message>
+    <message>
+        <source>Correlation</source>
+        <translation>Korrelation</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1, accepted</source>
+        <translation>%1, übernommen</translation>
+    </message>
+    <message>
+        <source>%1, rejected</source>
+        <translation>%1, verworfen</translation>
+    </message>
+    <message>
+        <source>measured (%1)</source>
+        <translation>gemessen (%1)</translation>
     </message>
 </context>
 <context>
@@ -1787,6 +1823,225 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
     <message>
         <source>Loading runs %1 and %2...</source>
         <translation>Läufe %1 und %2 werden geladen...</translation>
+    </message>
+</context>
+<context>
+    <name>aerotri::gui::MeasurePanel</name>
+    <message>
+        <source>Measure in all images</source>
+        <translation>In allen Bildern messen</translation>
+    </message>
+    <message>
+        <source>Measure the selected point in every image where it is predicted: target detection and least-squares matching from its manual observations (Ctrl+M)</source>
+        <translation>Den gewählten Punkt in jedem Bild messen, in dem er vorhergesagt ist: Zielmarkenerkennung und Kleinste-Quadrate-Zuordnung aus seinen manuellen Messungen (Strg+M)</translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <source>Accept the measurement in the current image (A)</source>
+        <translation>Die Messung im aktuellen Bild übernehmen (A)</translation>
+    </message>
+    <message>
+        <source>Reject</source>
+        <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <source>Reject the measurement in the current image (R)</source>
+        <translation>Die Messung im aktuellen Bild verwerfen (R)</translation>
+    </message>
+    <message>
+        <source>Accept all</source>
+        <translation>Alle übernehmen</translation>
+    </message>
+    <message>
+        <source>Accept every measurement not rejected, as one undo step (Ctrl+Shift+A)</source>
+        <translation>Jede nicht verworfene Messung übernehmen, als ein Rückgängig-Schritt (Strg+Umschalt+A)</translation>
+    </message>
+    <message>
+        <source>Reject all</source>
+        <translation>Alle verwerfen</translation>
+    </message>
+    <message>
+        <source>Reject every measurement not accepted yet</source>
+        <translation>Jede noch nicht übernommene Messung verwerfen</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Targets, then matching</source>
+        <translation>Zielmarken, dann Zuordnung</translation>
+    </message>
+    <message>
+        <source>Targets only</source>
+        <translation>Nur Zielmarken</translation>
+    </message>
+    <message>
+        <source>Matching only</source>
+        <translation>Nur Zuordnung</translation>
+    </message>
+    <message>
+        <source>Square</source>
+        <translation>Quadrat</translation>
+    </message>
+    <message>
+        <source>Circle or ring</source>
+        <translation>Kreis oder Ring</translation>
+    </message>
+    <message>
+        <source>Cross</source>
+        <translation>Kreuz</translation>
+    </message>
+    <message>
+        <source>Checkerboard corner</source>
+        <translation>Schachbrettecke</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>unbekannt</translation>
+    </message>
+    <message>
+        <source>Side or diameter of the signal on the ground</source>
+        <translation>Seitenlänge oder Durchmesser der Signalisierung am Boden</translation>
+    </message>
+    <message>
+        <source>area</source>
+        <translation>Fläche</translation>
+    </message>
+    <message>
+        <source>The images sample each pixel at N x N points (a renderer&apos;s supersampling) rather than integrating over it; used by the square model with a known size</source>
+        <translation>Die Bilder tasten jedes Pixel an N x N Punkten ab (Supersampling eines Renderers), statt über das Pixel zu integrieren; genutzt vom Quadratmodell bei bekannter Größe</translation>
+    </message>
+    <message>
+        <source>The reference patch around the best manual observation</source>
+        <translation>Der Referenzausschnitt um die beste manuelle Messung</translation>
+    </message>
+    <message>
+        <source>Measurement</source>
+        <translation>Messung</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modus</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>Zielmarke</translation>
+    </message>
+    <message>
+        <source>Target size</source>
+        <translation>Zielmarkengröße</translation>
+    </message>
+    <message>
+        <source>Pixel samples</source>
+        <translation>Abtastpunkte je Pixel</translation>
+    </message>
+    <message>
+        <source>Select a control point to measure.</source>
+        <translation>Einen Passpunkt zum Messen wählen.</translation>
+    </message>
+    <message>
+        <source>Measuring %1 failed: %2</source>
+        <translation>Messen von %1 fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <source>Measuring %1 in every image ...</source>
+        <translation>%1 wird in jedem Bild gemessen ...</translation>
+    </message>
+    <message>
+        <source>Measuring cancelled.</source>
+        <translation>Messen abgebrochen.</translation>
+    </message>
+    <message>
+        <source>No manual observation: matching starts from the best detected target.</source>
+        <translation>Keine manuelle Messung: die Zuordnung beginnt bei der besten erkannten Zielmarke.</translation>
+    </message>
+    <message>
+        <source>Reference: %1 (manual, sigma %2 px)</source>
+        <translation>Referenz: %1 (manuell, Sigma %2 px)</translation>
+    </message>
+    <message>
+        <source>%1: measured in %2 of %3 images (%4 s)</source>
+        <translation>%1: in %2 von %3 Bildern gemessen (%4 s)</translation>
+    </message>
+    <message>
+        <source>Nothing to accept in %1.</source>
+        <translation>In %1 gibt es nichts zu übernehmen.</translation>
+    </message>
+    <message>
+        <source>Accepted %1 measurements of %2.</source>
+        <translation>%1 Messungen von %2 übernommen.</translation>
+    </message>
+    <message>
+        <source>%1: %2 of %3 images measured; %4 accepted, %5 rejected, %6 open</source>
+        <translation>%1: %2 von %3 Bildern gemessen; %4 übernommen, %5 verworfen, %6 offen</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>gemessen</translation>
+    </message>
+    <message>
+        <source>outside the image</source>
+        <translation>außerhalb des Bildes</translation>
+    </message>
+    <message>
+        <source>at the image border</source>
+        <translation>am Bildrand</translation>
+    </message>
+    <message>
+        <source>no texture</source>
+        <translation>keine Textur</translation>
+    </message>
+    <message>
+        <source>saturated</source>
+        <translation>gesättigt</translation>
+    </message>
+    <message>
+        <source>no target found</source>
+        <translation>keine Zielmarke gefunden</translation>
+    </message>
+    <message>
+        <source>low correlation</source>
+        <translation>geringe Korrelation</translation>
+    </message>
+    <message>
+        <source>sigma too large</source>
+        <translation>Sigma zu groß</translation>
+    </message>
+    <message>
+        <source>too many iterations</source>
+        <translation>zu viele Iterationen</translation>
+    </message>
+    <message>
+        <source>matching failed</source>
+        <translation>Zuordnung fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>too far from the prediction</source>
+        <translation>zu weit von der Vorhersage</translation>
+    </message>
+    <message>
+        <source>no reference observation</source>
+        <translation>keine Referenzmessung</translation>
+    </message>
+    <message>
+        <source>image not readable</source>
+        <translation>Bild nicht lesbar</translation>
+    </message>
+    <message>
+        <source>target</source>
+        <translation>Zielmarke</translation>
+    </message>
+    <message>
+        <source>matching</source>
+        <translation>Zuordnung</translation>
     </message>
 </context>
 <context>

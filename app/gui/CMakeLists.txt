@@ -13,6 +13,7 @@ add_library(aerotri_gui_lib STATIC
   import_actions.cc
   job_runner.cc job_runner.h
   main_window.cc main_window.h
+  measure_panel.cc measure_panel.h
   pair_tab.cc pair_tab.h
   points_tab.cc points_tab.h
   problem_text.cc problem_text.h

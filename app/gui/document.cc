@@ -343,6 +343,38 @@ void Document::RemoveObservation(const std::string& point_id, const std::string&
                        *cp, after));
 }
 
+int Document::AddMeasuredObservations(const std::string& point_id,
+                                      const std::vector<Observation>& measured) {
+  const ControlPoint* cp = project_.FindControlPoint(point_id);
+  if (!cp) return 0;
+  ControlPoint after = *cp;
+  int written = 0;
+  std::string image;  // of the last one written
+  for (const Observation& m : measured) {
+    auto it = std::find_if(after.observations.begin(), after.observations.end(),
+                           [&](const Observation& o) { return o.image == m.image; });
+    if (it == after.observations.end()) {
+      after.observations.push_back(m);
+    } else if (pipeline::IsManualObservation(*it)) {
+      continue;
+    } else if (*it == m) {
+      continue;  // accepted already
+    } else {
+      *it = m;
+    }
+    image = m.image;
+    ++written;
+  }
+  if (written == 0) return 0;
+  const QString id = QString::fromStdString(point_id);
+  undo_.push(new PointCommand(
+      this,
+      written == 1 ? tr("Accept the measurement of %1 in %2").arg(id, QString::fromStdString(image))
+                   : tr("Accept %1 measurements of %2").arg(written).arg(id),
+      *cp, after));
+  return written;
+}
+
 void Document::AddPoint(const ControlPoint& point) {
   undo_.push(new PointCommand(this, tr("Add point %1").arg(QString::fromStdString(point.id)),
                               std::nullopt, point));

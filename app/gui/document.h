@@ -113,6 +113,12 @@ class Document : public QObject {
   // ---- edits (each pushes one undoable command)
   void SetObservation(const std::string& point_id, const std::string& image, Eigen::Vector2d px);
   void RemoveObservation(const std::string& point_id, const std::string& image);
+  // Writes measured observations of one point (core/measure: source auto-*, their sigma_px) as
+  // ONE command: each replaces the point's automatic observation in its image or is added; an
+  // image with a manual observation (pipeline::IsManualObservation) is skipped, never
+  // overwritten. Returns the number written (0: nothing pushed).
+  int AddMeasuredObservations(const std::string& point_id,
+                              const std::vector<Observation>& measured);
   void AddPoint(const ControlPoint& point);
   void UpdatePoint(const std::string& old_id, const ControlPoint& point);
   void RemovePoint(const std::string& point_id);

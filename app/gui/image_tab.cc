@@ -3,16 +3,21 @@
 #include <QAction>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QIcon>
 #include <QLabel>
+#include <QPixmap>
 #include <QProgressBar>
 #include <QSlider>
 #include <QSplitter>
 #include <QToolBar>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "app/gui/document.h"
+#include "app/gui/measure_panel.h"
+#include "core/pipeline/measure_points.h"
 #include "core/util/log.h"
 #include "widgets/image_pyramid.h"
 #include "widgets/image_view.h"
@@ -32,7 +37,8 @@ QString Q(const std::string& s) {
 ImageTab::ImageTab(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   view_ = new widgets::ImageView(this);
   list_ = new QTreeWidget(this);
-  list_->setHeaderLabels({tr("Image"), tr("Status"), tr("From centre [px]")});
+  list_->setHeaderLabels({tr("Image"), tr("Status"), tr("From centre [px]"), tr("Measurement"),
+                          tr("Sigma [px]"), tr("Correlation")});
   list_->setRootIsDecorated(false);
   list_->setUniformRowHeights(true);
   list_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -90,12 +96,22 @@ ImageTab::ImageTab(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) 
              [this] { DeleteObservation(); });
   addAction(loupe_action_);
   loupe_action_->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  // Created before the document connection below: it drops its results of a deleted point
+  // before the list is rebuilt.
+  measure_ = new MeasurePanel(doc_, this);
+  addActions(measure_->shortcutActions());
+  connect(measure_, &MeasurePanel::resultsChanged, this, [this] {
+    RefreshList();
+    RefreshMarkers();
+  });
+  connect(measure_, &MeasurePanel::status, this, &ImageTab::status);
 
   auto* left = new QWidget(this);
   auto* left_layout = new QVBoxLayout(left);
   left_layout->setContentsMargins(0, 0, 0, 0);
   left_layout->addWidget(point_label_);
   left_layout->addWidget(list_, 1);
+  left_layout->addWidget(measure_);
   auto* right = new QWidget(this);
   auto* right_layout = new QVBoxLayout(right);
   right_layout->setContentsMargins(0, 0, 0, 0);
@@ -169,6 +185,7 @@ void ImageTab::Refresh() {
     view_->SetPyramid(nullptr);
   }
   if (!point_.empty() && !p.FindControlPoint(point_)) point_.clear();
+  measure_->SetPoint(point_);
   view_->SetPlacementEnabled(!point_.empty() && !image_.empty());
   RefreshList();
   RefreshMarkers();
@@ -179,6 +196,18 @@ void ImageTab::RefreshList() {
   QSignalBlocker block(list_);
   list_->clear();
   QTreeWidgetItem* current = nullptr;
+  // The measurement results of the selected point (MeasurePanel): every row gets an icon (the
+  // thumbnail or a blank one) so that the uniform rows are as high as the thumbnails.
+  const bool results = !point_.empty() && measure_->resultPoint() == point_;
+  const QSize thumb = measure_->referenceThumbnail().isNull()
+                          ? QSize(48, 48)
+                          : measure_->referenceThumbnail().size();
+  list_->setIconSize(results ? thumb : QSize(16, 16));
+  QPixmap blank;
+  if (results) {
+    blank = QPixmap(thumb);
+    blank.fill(Qt::transparent);
+  }
   auto add = [&](const std::string& name, const QString& status, double dist) {
     auto* item = new QTreeWidgetItem(list_);
     item->setText(0, Q(name));
@@ -186,6 +215,29 @@ void ImageTab::RefreshList() {
     item->setText(1, status);
     if (dist >= 0) item->setText(2, QString::number(dist, 'f', 0));
     if (name == image_) current = item;
+    if (!results) return;
+    const MeasurePanel::Result* r = measure_->ResultFor(name);
+    item->setIcon(
+        0, r && !r->thumbnail.isNull() ? QIcon(QPixmap::fromImage(r->thumbnail)) : QIcon(blank));
+    if (!r) return;
+    QString text = MeasurePanel::StatusText(r->m.status);
+    if (r->m.status == measure::Status::kMeasured)
+      text = tr("%1 (%2)").arg(text, MeasurePanel::SourceText(r->m.source));
+    switch (measure_->DecisionOf(*r)) {
+      case MeasurePanel::Decision::kOpen:
+        break;
+      case MeasurePanel::Decision::kAccepted:
+        text = tr("%1, accepted").arg(text);
+        break;
+      case MeasurePanel::Decision::kRejected:
+        text = tr("%1, rejected").arg(text);
+        break;
+    }
+    item->setText(3, text);
+    item->setToolTip(3, Q(r->m.detail));
+    if (std::isfinite(r->m.sigma_px)) item->setText(4, QString::number(r->m.sigma_px, 'f', 3));
+    if (std::isfinite(r->m.correlation))
+      item->setText(5, QString::number(r->m.correlation, 'f', 3));
   };
   if (point_.empty()) {
     point_label_->setText(tr("No control point selected: all images."));
@@ -208,10 +260,26 @@ void ImageTab::RefreshList() {
         break;
     }
     point_label_->setText(tr("Point %1: suggestions %2").arg(Q(point_), source));
+    const ControlPoint* cp = p.FindControlPoint(point_);
+    auto placed = [&](const std::string& image) {
+      for (const Observation& o : cp->observations)
+        if (o.image == image)
+          return pipeline::IsManualObservation(o)
+                     ? tr("placed")
+                     : tr("measured (%1)").arg(MeasurePanel::SourceText(o.source));
+      return tr("placed");
+    };
+    std::vector<std::string> listed;
     for (const Suggestion& s : doc_->Suggestions(point_)) {
       if (!s.inside && !s.observed) continue;
-      add(s.image, s.observed ? tr("placed") : tr("suggested"), s.centre_distance);
+      add(s.image, s.observed ? placed(s.image) : tr("suggested"), s.centre_distance);
+      listed.push_back(s.image);
     }
+    // Measured images the suggestions (perhaps from adjusted poses) do not list.
+    if (results)
+      for (const MeasurePanel::Result& r : measure_->results())
+        if (std::find(listed.begin(), listed.end(), r.image) == listed.end())
+          add(r.image, QString(), -1);
   }
   if (current) list_->setCurrentItem(current);
 }
@@ -236,6 +304,7 @@ void ImageTab::RefreshMarkers() {
       m.kind = widgets::ImageMarker::Kind::kObservation;
       m.label = Q(cp.id);
       m.active = active;
+      m.automatic = !pipeline::IsManualObservation(o);
       markers.push_back(m);
     }
     // Suggestions of the selected point always; of other points only where not yet placed.
@@ -251,6 +320,17 @@ void ImageTab::RefreshMarkers() {
       markers.push_back(m);
     }
   }
+  // The selected point's measurement in this image, not accepted or rejected yet.
+  if (!point_.empty() && measure_->resultPoint() == point_)
+    if (const MeasurePanel::Result* r = measure_->ResultFor(image_);
+        r && r->m.status == measure::Status::kMeasured &&
+        measure_->DecisionOf(*r) == MeasurePanel::Decision::kOpen) {
+      widgets::ImageMarker m;
+      m.px = QPointF(r->m.px.x(), r->m.px.y());
+      m.kind = widgets::ImageMarker::Kind::kCandidate;
+      m.active = true;
+      markers.push_back(m);
+    }
   view_->SetMarkers(std::move(markers));
 }
 
@@ -259,6 +339,7 @@ bool ImageTab::OpenImage(const std::string& name) {
   if (!img) return false;
   image_ = name;
   image_error_.clear();
+  measure_->SetCurrentImage(name);
   view_->SetPlacementEnabled(!point_.empty());
   RefreshList();
   for (auto& [n, pyr] : open_) {
@@ -339,6 +420,7 @@ void ImageTab::ShowPyramid(const std::string& name, std::shared_ptr<widgets::Ima
 void ImageTab::SetCurrentPoint(const std::string& id) {
   if (id == point_) return;
   point_ = id;
+  measure_->SetPoint(id);
   Refresh();
   emit currentPointChanged(Q(id));
   if (!point_.empty()) JumpToSuggestion();
@@ -351,6 +433,10 @@ bool ImageTab::JumpToSuggestion() {
   QPointF target(qQNaN(), qQNaN());
   for (const Observation& o : cp->observations)
     if (o.image == image_) target = QPointF(o.px.x(), o.px.y());
+  if (const MeasurePanel::Result* r = measure_->ResultFor(image_);
+      std::isnan(target.x()) && r && measure_->resultPoint() == point_ &&
+      r->m.status == measure::Status::kMeasured)
+    target = QPointF(r->m.px.x(), r->m.px.y());  // the candidate
   if (std::isnan(target.x())) {
     const auto pose = doc_->ImagePose(image_);
     const Intrinsics* k = doc_->ImageIntrinsics(image_);

@@ -12,6 +12,12 @@
 // previous image, J / Space jump to the suggestion (auto-zoom), Delete remove the observation,
 // L loupe; the view itself handles + / - / arrows / Home / 1.
 //
+// Measuring (issue 18): below the list, the MeasurePanel measures the selected point in every
+// image (Ctrl+M, a job); its results fill the list's Measurement, Sigma and Correlation columns
+// with a thumbnail per image, the view draws a not yet accepted measurement as a dashed orange
+// candidate and automatic observations (source auto-*) in magenta. A accepts the current
+// image's measurement, R rejects it, Ctrl+Shift+A accepts all (one undo step).
+//
 // Pyramids are opened (and built once) off the GUI thread by the tab's JobRunner, one job per
 // image; imageShown() fires when an image is on screen.
 
@@ -40,6 +46,7 @@ namespace aerotri {
 namespace gui {
 
 class Document;
+class MeasurePanel;
 
 class ImageTab : public QWidget {
   Q_OBJECT
@@ -48,6 +55,8 @@ class ImageTab : public QWidget {
   ~ImageTab() override;
 
   widgets::ImageView* view() const { return view_; }
+  MeasurePanel* measurePanel() const { return measure_; }
+  QTreeWidget* imageList() const { return list_; }
   const std::string& currentImage() const { return image_; }
   const std::string& currentPoint() const { return point_; }
 
@@ -97,6 +106,7 @@ class ImageTab : public QWidget {
   QSlider* brightness_;
   QSlider* contrast_;
   QAction* loupe_action_;
+  MeasurePanel* measure_;
   std::string image_, point_;
   QString image_error_;
   bool jump_on_show_ = false;
