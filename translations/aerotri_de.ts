@@ -1061,10 +1061,6 @@ für den Zusammenhang hinzugefügt: verbindet zwei sonst getrennte Teile des Blo
         <translation>%1 in %2 bei %3, %4 gesetzt</translation>
     </message>
     <message>
-        <source>Measurement</source>
-        <translation>Messung</translation>
-    </message>
-    <message>
         <source>Sigma [px]</source>
         <translation>Sigma [px]</translation>
     </message>

@@ -37,8 +37,10 @@ QString Q(const std::string& s) {
 ImageTab::ImageTab(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   view_ = new widgets::ImageView(this);
   list_ = new QTreeWidget(this);
-  list_->setHeaderLabels({tr("Image"), tr("Status"), tr("From centre [px]"), tr("Measurement"),
-                          tr("Sigma [px]"), tr("Correlation")});
+  // Status: placed / suggested, or the measurement's result (MeasurePanel) with its sigma and
+  // correlation.
+  list_->setHeaderLabels(
+      {tr("Image"), tr("Status"), tr("Sigma [px]"), tr("Correlation"), tr("From centre [px]")});
   list_->setRootIsDecorated(false);
   list_->setUniformRowHeights(true);
   list_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -126,7 +128,7 @@ ImageTab::ImageTab(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) 
   split->addWidget(left);
   split->addWidget(right);
   split->setStretchFactor(1, 4);
-  split->setSizes({260, 1000});
+  split->setSizes({380, 1000});
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(split);
@@ -213,7 +215,7 @@ void ImageTab::RefreshList() {
     item->setText(0, Q(name));
     item->setData(0, Qt::UserRole, Q(name));
     item->setText(1, status);
-    if (dist >= 0) item->setText(2, QString::number(dist, 'f', 0));
+    if (dist >= 0) item->setText(4, QString::number(dist, 'f', 0));
     if (name == image_) current = item;
     if (!results) return;
     const MeasurePanel::Result* r = measure_->ResultFor(name);
@@ -233,11 +235,11 @@ void ImageTab::RefreshList() {
         text = tr("%1, rejected").arg(text);
         break;
     }
-    item->setText(3, text);
-    item->setToolTip(3, Q(r->m.detail));
-    if (std::isfinite(r->m.sigma_px)) item->setText(4, QString::number(r->m.sigma_px, 'f', 3));
+    item->setText(1, text);
+    item->setToolTip(1, Q(r->m.detail));
+    if (std::isfinite(r->m.sigma_px)) item->setText(2, QString::number(r->m.sigma_px, 'f', 3));
     if (std::isfinite(r->m.correlation))
-      item->setText(5, QString::number(r->m.correlation, 'f', 3));
+      item->setText(3, QString::number(r->m.correlation, 'f', 3));
   };
   if (point_.empty()) {
     point_label_->setText(tr("No control point selected: all images."));

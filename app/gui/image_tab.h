@@ -13,7 +13,7 @@
 // L loupe; the view itself handles + / - / arrows / Home / 1.
 //
 // Measuring (issue 18): below the list, the MeasurePanel measures the selected point in every
-// image (Ctrl+M, a job); its results fill the list's Measurement, Sigma and Correlation columns
+// image (Ctrl+M, a job); its results fill the list's Status, Sigma and Correlation columns
 // with a thumbnail per image, the view draws a not yet accepted measurement as a dashed orange
 // candidate and automatic observations (source auto-*) in magenta. A accepts the current
 // image's measurement, R rejects it, Ctrl+Shift+A accepts all (one undo step).
