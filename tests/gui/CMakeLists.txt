@@ -130,3 +130,18 @@ add_test(NAME test_gui_report_parity
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(test_gui_report_parity PROPERTIES LABELS gui TIMEOUT 600
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
+
+# Issue 18: "Measure in all images" on the Image tab (a job), the results in the image list,
+# accept all as one undo step, on a small demo survey with painted targets (scale 0.05).
+add_executable(test_gui_measure test_gui_measure.cc)
+set_target_properties(test_gui_measure PROPERTIES AUTOMOC ON)
+target_link_libraries(test_gui_measure PRIVATE aerotri_gui_lib Qt6::Test GDAL::GDAL aerotri_warnings)
+target_include_directories(test_gui_measure PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_gui_measure PRIVATE AEROTRI_CLI="$<TARGET_FILE:aerotri-cli>"
+  AEROTRI_GUI_TEST_OUTPUT="${AEROTRI_GUI_TEST_OUTPUT}")
+add_dependencies(test_gui_measure aerotri-cli)
+add_test(NAME test_gui_measure
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:test_gui_measure>
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(test_gui_measure PROPERTIES LABELS gui TIMEOUT 600
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
