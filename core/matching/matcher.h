@@ -215,4 +215,19 @@ MatchingRun MatchPairs(const std::vector<MatchImage>& images,
                        const SceneModel* scene, double plane_height, const MatchingOptions& options,
                        Progress& progress);
 
+// The two halves of MatchPairs for the pairwise matchers (every kind but kReconstructing), so a
+// run's pairs can be matched in parts elsewhere (core/distributed) with the same results:
+// MatchPairList matches the pairs (results in the order of pairs); seed_index[p] is pair p's
+// index in the whole run, which seeds its bucketing draws (empty: p itself). setup_s receives
+// the CPU seconds of the FLANN indices and DEM back-projections (once per image).
+std::vector<PairResult> MatchPairList(
+    const std::vector<MatchImage>& images, const std::vector<std::pair<int, int>>& pairs,
+    MatcherKind kind, const SceneModel* scene, double plane_height, const MatchingOptions& options,
+    Progress& progress, const std::vector<size_t>& seed_index = {}, double* setup_s = nullptr);
+// SummarizePairs: the statistics of all pair results of a run (sums, prediction-error medians,
+// tracks; logs the pairs that were not verified); setup_s is added to matching_s, wall_s is 0.
+MatchingStatistics SummarizePairs(const std::vector<MatchImage>& images,
+                                  const std::vector<std::pair<int, int>>& pairs, MatcherKind kind,
+                                  const std::vector<PairResult>& results, double setup_s = 0);
+
 }  // namespace aerotri::matching

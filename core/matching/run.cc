@@ -114,23 +114,45 @@ MatchingRun MatchPairs(const std::vector<MatchImage>& images,
                        const std::vector<std::pair<int, int>>& pairs, MatcherKind kind,
                        const SceneModel* scene, double plane_height, const MatchingOptions& o,
                        Progress& progress) {
+  if (kind == MatcherKind::kReconstructing) {
+    const auto problems = o.Check();
+    if (!problems.empty()) throw InputError("matching settings: " + problems.front());
+    if (!scene)
+      throw InputError(std::string("matching: the ") + MatcherName(kind) +
+                       " matcher needs a scene (DEM or ground plane)");
+    return MatchReconstructing(images, pairs, *scene, o, progress).run;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  MatchingRun run;
+  double setup_s = 0;
+  run.pairs = MatchPairList(images, pairs, kind, scene, plane_height, o, progress, {}, &setup_s);
+  run.statistics = SummarizePairs(images, pairs, kind, run.pairs, setup_s);
+  run.statistics.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return run;
+}
+
+std::vector<PairResult> MatchPairList(const std::vector<MatchImage>& images,
+                                      const std::vector<std::pair<int, int>>& pairs,
+                                      MatcherKind kind, const SceneModel* scene,
+                                      double plane_height, const MatchingOptions& o,
+                                      Progress& progress, const std::vector<size_t>& seed_index,
+                                      double* setup_s) {
   const auto problems = o.Check();
   if (!problems.empty()) throw InputError("matching settings: " + problems.front());
-  if ((kind == MatcherKind::kDem || kind == MatcherKind::kReconstructing) && !scene)
+  if (kind == MatcherKind::kReconstructing)
+    throw InternalError("MatchPairList: the reconstructing matcher is not pairwise");
+  if (kind == MatcherKind::kDem && !scene)
     throw InputError(std::string("matching: the ") + MatcherName(kind) +
                      " matcher needs a scene (DEM or ground plane)");
-  if (kind == MatcherKind::kReconstructing)
-    return MatchReconstructing(images, pairs, *scene, o, progress).run;
+  if (!seed_index.empty() && seed_index.size() != pairs.size())
+    throw InternalError("MatchPairList: one seed index per pair");
   for (const auto& [i, j] : pairs)
     if (i < 0 || j < 0 || i >= static_cast<int>(images.size()) ||
         j >= static_cast<int>(images.size()) || i == j)
       throw InputError("matching: invalid image pair (" + std::to_string(i) + ", " +
                        std::to_string(j) + ")");
-  const auto t0 = std::chrono::steady_clock::now();
-  MatchingRun run;
-  run.pairs.resize(pairs.size());
-  run.statistics.method = MatcherName(kind);
-  run.statistics.pairs = pairs.size();
+  std::vector<PairResult> results(pairs.size());
 
   // FLANN: one index per image that appears as the second image of a pair, built lazily.
   std::vector<std::unique_ptr<FlannIndex>> indices(images.size());
@@ -155,7 +177,7 @@ MatchingRun MatchPairs(const std::vector<MatchImage>& images,
       try {
         progress.ThrowIfCancelled();
         const auto [i, j] = pairs[p];
-        const uint64_t seed = o.seed * 1000003ull + p;
+        const uint64_t seed = o.seed * 1000003ull + (seed_index.empty() ? p : seed_index[p]);
         if (IsFlann(kind)) {
           std::call_once(built[j], [&, j = j] {
             indices[j] = std::make_unique<FlannIndex>(images[j].features, kind, o.flann);
@@ -163,16 +185,16 @@ MatchingRun MatchPairs(const std::vector<MatchImage>& images,
             while (!index_seconds.compare_exchange_weak(cur, cur + indices[j]->build_seconds())) {
             }
           });
-          run.pairs[p] = MatchPairFlann(images[i], images[j], *indices[j], kind, o);
+          results[p] = MatchPairFlann(images[i], images[j], *indices[j], kind, o);
         } else if (kind == MatcherKind::kHomography) {
-          run.pairs[p] = MatchPairHomography(images[i], images[j], plane_height, o, seed);
+          results[p] = MatchPairHomography(images[i], images[j], plane_height, o, seed);
         } else {
           std::call_once(projected[i], [&, i = i] {
             const double t = ThreadCpuSeconds();
             backprojected[i] = BackProjectAll(images[i], *scene);
             add_seconds(ThreadCpuSeconds() - t);
           });
-          run.pairs[p] = MatchPairDem(images[i], images[j], *scene, o, seed, &backprojected[i]);
+          results[p] = MatchPairDem(images[i], images[j], *scene, o, seed, &backprojected[i]);
         }
         const size_t n = ++done;
         progress.Report(
@@ -194,14 +216,23 @@ MatchingRun MatchPairs(const std::vector<MatchImage>& images,
   if (nthreads > 0) worker();
   for (auto& th : threads) th.join();
   if (error) std::rethrow_exception(error);
+  if (setup_s) *setup_s = index_seconds.load();
+  return results;
+}
 
-  MatchingStatistics& s = run.statistics;
+MatchingStatistics SummarizePairs(const std::vector<MatchImage>& images,
+                                  const std::vector<std::pair<int, int>>& pairs, MatcherKind kind,
+                                  const std::vector<PairResult>& results, double setup_s) {
+  if (results.size() != pairs.size()) throw InternalError("SummarizePairs: one result per pair");
+  MatchingStatistics s;
+  s.method = MatcherName(kind);
+  s.pairs = pairs.size();
   // FLANN index builds and DEM back-projections (once per image) are part of matching.
-  s.matching_s = index_seconds.load();
+  s.matching_s = setup_s;
   std::vector<double> before, after;
   std::vector<sfm::PairMatches> for_tracks;
   for (size_t p = 0; p < pairs.size(); ++p) {
-    const PairResult& r = run.pairs[p];
+    const PairResult& r = results[p];
     s.matching_s += r.matching_s;
     s.adjustment_s += r.adjustment_s;
     s.verification_s += r.verification_s;
@@ -230,8 +261,7 @@ MatchingRun MatchPairs(const std::vector<MatchImage>& images,
     s.tracks = ts.tracks;
     s.mean_observations_per_point = ts.mean_track_length;
   }
-  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return run;
+  return s;
 }
 
 }  // namespace aerotri::matching

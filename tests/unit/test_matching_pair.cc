@@ -214,6 +214,43 @@ TEST_F(SyntheticPair, MatchPairsRunsAllMatchersWithStatistics) {
                Cancelled);
 }
 
+// Issue 19: a part of a run's pairs matched alone (on another rank, on its own image list) gives
+// the run's results when seeded by the pairs' indices in the run, and the statistics over all
+// results are MatchPairs' statistics.
+TEST_F(SyntheticPair, APartOfTheRunMatchedAloneGivesTheRunsResults) {
+  const std::vector<MatchImage> images = {a_, b_};
+  const std::vector<std::pair<int, int>> pairs = {{0, 1}, {1, 0}};
+  for (MatcherKind kind : {MatcherKind::kHomography, MatcherKind::kDem}) {
+    const MatchingRun run =
+        MatchPairs(images, pairs, kind, &scene_, 20, options_, Progress::Null());
+    const std::vector<MatchImage> part = {b_, a_};  // the second pair, b first
+    const std::vector<PairResult> r =
+        MatchPairList(part, {{0, 1}}, kind, &scene_, 20, options_, Progress::Null(), {1});
+    ASSERT_EQ(r.size(), 1u);
+    const PairResult& want = run.pairs[1];
+    EXPECT_EQ(r[0].ok, want.ok);
+    EXPECT_GT(want.matches.matches.size(), 100u);
+    ASSERT_EQ(r[0].matches.matches.size(), want.matches.matches.size());
+    for (size_t m = 0; m < want.matches.matches.size(); ++m) {
+      EXPECT_EQ(r[0].matches.matches[m].index1, want.matches.matches[m].index1);
+      EXPECT_EQ(r[0].matches.matches[m].index2, want.matches.matches[m].index2);
+    }
+    EXPECT_EQ(r[0].correspondences_all, want.correspondences_all);
+    EXPECT_EQ(r[0].error_before_px, want.error_before_px);
+    EXPECT_EQ(r[0].error_after_px, want.error_after_px);
+    const MatchingStatistics s = SummarizePairs(images, pairs, kind, run.pairs);
+    EXPECT_EQ(s.correspondences_all, run.statistics.correspondences_all);
+    EXPECT_EQ(s.correspondences_verified, run.statistics.correspondences_verified);
+    EXPECT_EQ(s.pairs_verified, run.statistics.pairs_verified);
+    EXPECT_EQ(s.prediction_before_median_px, run.statistics.prediction_before_median_px);
+    EXPECT_EQ(s.prediction_after_median_px, run.statistics.prediction_after_median_px);
+    EXPECT_EQ(s.tracks, run.statistics.tracks);
+  }
+  EXPECT_THROW(
+      MatchPairList(images, pairs, MatcherKind::kDem, &scene_, 20, options_, Progress::Null(), {0}),
+      InternalError);
+}
+
 }  // namespace
 }  // namespace aerotri::matching
 
