@@ -10,6 +10,8 @@
 
 namespace aerotri::pipeline {
 
+class StageExecutor;
+
 struct ExtractionSummary {
   size_t extracted = 0;  // images processed now
   size_t skipped = 0;    // images already in the workspace with the same settings hash
@@ -22,7 +24,9 @@ struct ExtractionSummary {
 // it is first written and later stages read matches in id order, so the ids, and through them
 // the run, do not depend on thread timing. On cancellation or error nothing is written (the
 // workspace is unchanged) and the exception propagates (Cancelled, InputError naming the file).
+// executor: where the features are computed (stage_executor.h); nullptr: ExtractSiftFiles here.
 ExtractionSummary ExtractFeatures(const std::vector<ImageToExtract>& images, Workspace& workspace,
-                                  const SiftOptions& options, Progress& progress);
+                                  const SiftOptions& options, Progress& progress,
+                                  StageExecutor* executor = nullptr);
 
 }  // namespace aerotri::pipeline

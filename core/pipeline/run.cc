@@ -68,13 +68,20 @@ Correspondences LoadCorrespondences(const Project& project, Workspace& workspace
 RunCancelled::RunCancelled(std::string kept)
     : kept_(std::move(kept)), what_("cancelled; " + kept_) {}
 
+SceneOptions RunSceneOptions(const Project& project, const RunOptions& options) {
+  SceneOptions so = options.scene_options;
+  so.selection_tin = pipeline::ProjectSelectionOptions::FromProject(project).tin;
+  return so;
+}
+
 RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOptions& options,
-                      Progress& progress, Stage last) {
+                      Progress& progress, Stage last, StageExecutor* executor) {
   if (auto p = options.Check(); !p.empty())
     throw InputError(Location{"", 0, "run options"}, p.front());
   RunResult result;
   RunContext c(project, workspace, options, result);
   c.plan = PlanStages(options, last);
+  c.executor = executor;
   RunReport& r = result.report;
   r.project = project.file.string();
   r.images = int(project.images.size());

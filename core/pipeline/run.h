@@ -23,6 +23,8 @@
 
 namespace aerotri::pipeline {
 
+class StageExecutor;  // stage_executor.h
+
 // Every option as JSON (project "settings" sections, stored with each run): settings.h.
 // A finished run is stored in the workspace with SaveRun (run_store.h).
 struct RunOptions {
@@ -87,7 +89,13 @@ class RunCancelled : public Cancelled {
 // transaction); everything else of the run is stored by SaveRun. A run that stops before the
 // report stage (last < Stage::kReport, e.g. matching only) is not a run to store: SaveRun needs
 // the adjustment. Cancelled: RunCancelled, its kept() from the stages that completed.
+// executor: where features and matching compute (stage_executor.h; nullptr: this process).
 RunResult RunPipeline(const Project& project, Workspace& workspace, const RunOptions& options,
-                      Progress& progress, Stage last = Stage::kReport);
+                      Progress& progress, Stage last = Stage::kReport,
+                      StageExecutor* executor = nullptr);
+
+// The scene options of a run: options.scene_options with the project's view-selection TIN
+// (settings.selection); what the scene stage builds the run's scene with.
+SceneOptions RunSceneOptions(const Project& project, const RunOptions& options);
 
 }  // namespace aerotri::pipeline

@@ -25,7 +25,8 @@ struct RunContext {
   const RunOptions& options;
   RunResult& result;
   StagePlan plan;
-  Progress* progress = nullptr;  // the running stage's share of the run's progress
+  StageExecutor* executor = nullptr;  // features and matching elsewhere (nullptr: here)
+  Progress* progress = nullptr;       // the running stage's share of the run's progress
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 
   SceneKind scene_kind = SceneKind::kPlane;

@@ -14,6 +14,7 @@
 #include "core/pipeline/matching_inputs.h"
 #include "core/pipeline/project_selection.h"
 #include "core/pipeline/run_context.h"
+#include "core/pipeline/stage_executor.h"
 #include "core/util/error.h"
 
 namespace aerotri::pipeline {
@@ -46,8 +47,9 @@ std::optional<nlohmann::json> LatestMatchingStatistics(const Workspace& workspac
 
 void RunFeatures(RunContext& c) {
   const auto t = Clock::now();
-  const ExtractionSummary s = ExtractFeatures(ImagesToExtract(c.project), c.workspace,
-                                              SiftOptionsFromProject(c.project), *c.progress);
+  const ExtractionSummary s =
+      ExtractFeatures(ImagesToExtract(c.project), c.workspace, SiftOptionsFromProject(c.project),
+                      *c.progress, c.executor);
   if (s.extracted)
     c.kept.push_back("features of " + std::to_string(s.extracted) +
                      (s.extracted == 1 ? " image" : " images"));
@@ -101,8 +103,7 @@ void RunScene(RunContext& c) {
   if (const auto note = AttitudeNote(c.project)) r.notes.push_back(*note);
   c.scene_kind = ResolveScene(c.options.scene, c.project);
   const std::optional<double> estimated_z = EstimatedGroundZ(c);
-  SceneOptions so = c.options.scene_options;
-  so.selection_tin = pipeline::ProjectSelectionOptions::FromProject(c.project).tin;
+  const SceneOptions so = RunSceneOptions(c.project, c.options);
   auto sub = c.progress->Sub(0.8, 1.0, "");
   c.result.scene = std::make_shared<const ProjectScene>(
       BuildProjectScene(c.project, *c.result.state.georef, c.scene_kind, so, *sub, estimated_z));
@@ -138,9 +139,11 @@ void RunMatching(RunContext& c) {
                      "unknown matcher (" + matching::MatcherNameList() + ")");
   c.method = matching::MatcherName(*kind);
   const MatchingInputs& in = *c.matching_inputs;
+  const matching::MatchingOptions options = MatchingOptionsFromProject(c.project);
   const matching::MatchingRun run =
-      matching::MatchPairs(in.images, c.pairs, *kind, in.scene.get(), in.plane_height,
-                           MatchingOptionsFromProject(c.project), *c.progress);
+      c.executor ? c.executor->MatchPairs(in, c.pairs, *kind, *c.result.scene, options, *c.progress)
+                 : matching::MatchPairs(in.images, c.pairs, *kind, in.scene.get(), in.plane_height,
+                                        options, *c.progress);
   StoreMatches(c.workspace, run);
   c.kept.push_back("matches (method " + c.method + ")");
   RunReport& r = c.result.report;
