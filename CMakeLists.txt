@@ -21,6 +21,16 @@ include(AerotriSanitize)
 include(AerotriDependencies)
 include(AerotriHelpers)
 
+# MPI (issue 19): `aerotri-cli run --distributed` spreads features and matching over MPI ranks
+# (core/distributed). On when MPI for C++ is found; without it aerotri-cli and the tests are the
+# single-process ones.
+find_package(MPI QUIET COMPONENTS CXX)
+option(AEROTRI_MPI "Distributed features and matching over MPI (aerotri-cli run --distributed)"
+       ${MPI_CXX_FOUND})
+if(AEROTRI_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "AEROTRI_MPI=ON needs MPI for C++ (Debian: openmpi-bin libopenmpi-dev)")
+endif()
+
 add_subdirectory(core)
 aerotri_sanitize_exceptions()
 if(AEROTRI_BUILD_GUI)

@@ -7,6 +7,10 @@ add_executable(aerotri-cli cli/main.cc cli/args.cc cli/commands.cc cli/overwrite
 target_link_libraries(aerotri-cli PRIVATE aerotri_core aerotri_warnings)
 target_include_directories(aerotri-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(aerotri-cli PRIVATE AEROTRI_VERSION="${PROJECT_VERSION}")
+if(TARGET aerotri_distributed)  # AEROTRI_MPI: run --distributed
+  target_link_libraries(aerotri-cli PRIVATE aerotri_distributed)
+  target_compile_definitions(aerotri-cli PRIVATE AEROTRI_MPI=1)
+endif()
 
 if(AEROTRI_BUILD_GUI)
   add_subdirectory(gui)

@@ -3,7 +3,8 @@
 add_subdirectory(util)
 add_subdirectory(geo)
 add_subdirectory(camera)
-foreach(module project store dem selection features matching sfm measure adjust pipeline synth)
+foreach(module project store dem selection features matching sfm measure adjust pipeline synth
+               distributed)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

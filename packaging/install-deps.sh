@@ -17,6 +17,7 @@ PACKAGES=(
   colmap  # tests only: e2e checks that COLMAP reads and re-projects the exported model
   dpkg-dev file appstream  # the .deb: cpack's dpkg-shlibdeps, ctest package_deb's checks
   clang libclang-rt-14-dev  # the sanitizer/fuzz build (README): ASan, UBSan, libFuzzer
+  openmpi-bin libopenmpi-dev  # run --distributed over MPI ranks (CMake AEROTRI_MPI, issue 19)
 )
 
 SUDO=""

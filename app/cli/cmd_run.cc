@@ -6,6 +6,10 @@
 // project's workspace (run_store.h). --until STAGE stops after that stage of the stage table
 // (core/pipeline/stage_table.h; e.g. "matching": features, view selection and matching into the
 // workspace, no report and no stored run), the same subset the GUI runs with its adjustment off.
+// --distributed (builds with AEROTRI_MPI): the command is one rank of an MPI job (mpirun -np N,
+// srun); rank 0 runs the pipeline and alone opens the workspace, the other ranks compute the
+// features and the matches rank 0 sends them (core/distributed/executor.h). MPI is initialised
+// only with --distributed.
 
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +17,7 @@
 #include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -27,6 +32,10 @@
 #include "core/store/workspace.h"
 #include "core/store/workspace_lock.h"
 #include "core/util/error.h"
+#ifdef AEROTRI_MPI
+#include "core/distributed/executor.h"
+#include "core/distributed/session.h"
+#endif
 
 namespace aerotri::cli {
 namespace {
@@ -34,12 +43,15 @@ namespace {
 // The flags that set settings come from the schema (settings.h RunSchema; docs/settings.md).
 const std::string kUsage =
     "run PROJECT [--out DIR] [--settings FILE.json] [--label TEXT] "
-    "[--until STAGE]" +
+    "[--until STAGE] [--distributed]" +
     pipeline::RunFlagsUsage() +
     "\n\nflags (each sets one settings key, after the project's "
     "settings and the settings file):\n" +
     pipeline::RunFlagsHelp() + "\n--until STAGE  stop after this stage (" +
-    pipeline::StageNameList() + "); before the report nothing is stored as a run";
+    pipeline::StageNameList() +
+    "); before the report nothing is stored as a run\n--distributed  one rank of an MPI job "
+    "(mpirun -np N aerotri-cli run PROJECT --distributed): features and matching over the "
+    "ranks, rank 0 writes the workspace";
 
 // A run stopped after `last`: what its stages did (nothing is stored as a run).
 int PrintPartialRun(const pipeline::RunReport& r, pipeline::Stage last) {
@@ -65,7 +77,9 @@ int RunRun(const Argv& argv, Progress& progress) {
   std::set<std::string> value_flags = {"out", "settings", "label", "until"};
   for (const std::string& f : pipeline::RunValueFlags()) value_flags.insert(f);
   const std::vector<std::string> switches = pipeline::RunSwitches();
-  Args args("run", argv, value_flags, {switches.begin(), switches.end()});
+  std::set<std::string> flags(switches.begin(), switches.end());
+  flags.insert("distributed");
+  Args args("run", argv, value_flags, flags);
   args.RequirePositional(1, kUsage);
   const Project project = LoadProject(args.positional()[0]);
 
@@ -91,6 +105,24 @@ int RunRun(const Argv& argv, Progress& progress) {
     throw InputError(Location{"", 0, "--until '" + *until + "'"},
                      "unknown stage (" + pipeline::StageNameList() + ")");
   if (const auto p = o.Check(); !p.empty()) throw InputError("aerotri-cli run: " + p.front());
+#ifdef AEROTRI_MPI
+  // Rank 0 goes on below; the other ranks serve it until it is done (the Session's destructor
+  // on rank 0 ends them, also when rank 0 fails).
+  std::optional<distributed::Session> session;
+  std::optional<distributed::MpiStageExecutor> executor;
+  if (args.Has("distributed")) {
+    session.emplace();
+    if (session->rank() != 0) return distributed::RunWorker(*session, project, o, progress);
+    executor.emplace(*session);
+  }
+  pipeline::StageExecutor* const stage_executor = executor ? &*executor : nullptr;
+#else
+  if (args.Has("distributed"))
+    throw InputError(Location{"", 0, "--distributed"},
+                     "this aerotri-cli is built without MPI (configure with -DAEROTRI_MPI=ON; "
+                     "Debian: openmpi-bin libopenmpi-dev)");
+  pipeline::StageExecutor* const stage_executor = nullptr;
+#endif
   // The gate: what `check` reports as an error stops the run before any stage (exit 1).
   for (const Problem& w : pipeline::GateBeforeRun(project, o, &progress))
     std::fprintf(stderr, "%s\n", w.ToString().c_str());
@@ -99,7 +131,8 @@ int RunRun(const Argv& argv, Progress& progress) {
   // One writer per workspace for the whole run ("workspace in use by PID n" otherwise).
   const WorkspaceLock lock(Workspace::PathForProject(project.file));
   Workspace workspace(Workspace::PathForProject(project.file));
-  const pipeline::RunResult r = pipeline::RunPipeline(project, workspace, o, progress, last);
+  const pipeline::RunResult r =
+      pipeline::RunPipeline(project, workspace, o, progress, last, stage_executor);
   if (last != pipeline::Stage::kReport) return PrintPartialRun(r.report, last);
   if (const auto failed = pipeline::FailedRunReason(r.report)) throw InputError(*failed);
   pipeline::WriteReport(r.report, r.state, out);
