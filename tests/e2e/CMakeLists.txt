@@ -1,6 +1,7 @@
 # e2e tests: each module adds tests/e2e/<module>.cmake (included here when present), calling
 # aerotri_add_gtest(... LABELS e2e) or add_test + set_tests_properties(LABELS e2e).
-foreach(module project store dem selection features matching sfm adjust pipeline synth gui)
+foreach(module project store dem selection features matching sfm adjust pipeline synth gui
+               distributed)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${module}.cmake)
   endif()
@@ -22,6 +23,14 @@ if(TARGET aerotri_synth)
   aerotri_add_gtest(test_e2e_recovery SOURCES test_e2e_recovery.cc
                     LINK aerotri_pipeline aerotri_synth nlohmann_json::nlohmann_json LABELS e2e
                          TIMEOUT 900)
+endif()
+# Issue 18's acceptance on the demo survey: `aerotri-cli measure` against truth.json, and the
+# adjustment on the measured observations against the simulated clicks.
+if(TARGET aerotri_synth)
+  aerotri_add_gtest(test_e2e_measure SOURCES test_e2e_measure.cc
+                    LINK aerotri_project aerotri_synth nlohmann_json::nlohmann_json LABELS e2e
+                         TIMEOUT 900)
+  add_dependencies(test_e2e_measure aerotri-cli)
 endif()
 # The reduced e2e set of the sanitizer build (labels only; keep this last): the CLI pipeline on
 # small surveys. The accuracy, recovery and real-block tests take too long under ASan.
