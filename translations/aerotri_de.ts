@@ -2039,6 +2039,10 @@ Die automatisch gesicherten Änderungen wiederherstellen?</translation>
         <source>matching</source>
         <translation>Zuordnung</translation>
     </message>
+    <message>
+        <source>%1 is predicted in no image without a manual observation: it has no position, or it falls outside every other image.</source>
+        <translation>%1 ist in keinem Bild ohne manuelle Messung vorhergesagt: der Punkt hat keine Position oder liegt außerhalb aller anderen Bilder.</translation>
+    </message>
 </context>
 <context>
     <name>aerotri::gui::PairTab</name>

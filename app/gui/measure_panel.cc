@@ -421,7 +421,11 @@ void MeasurePanel::UpdateControls() {
   reference_image_->setVisible(have && !reference_thumb_.isNull());
   if (have) {
     reference_->setText(reference_text_);
-    if (!running)
+    if (!running && results_.empty())
+      summary_->setText(tr("%1 is predicted in no image without a manual observation: it has no "
+                           "position, or it falls outside every other image.")
+                            .arg(Q(result_point_)));
+    else if (!running)
       summary_->setText(tr("%1: %2 of %3 images measured; %4 accepted, %5 rejected, %6 open")
                             .arg(Q(result_point_))
                             .arg(measured)

@@ -8,7 +8,8 @@
 // point in every image as a job; the measured pixels are compared with the generator's true
 // projections (truth.json); Ctrl+Shift+A accepts them all as ONE undo command; one undo removes
 // them all and leaves the manual observation. A manual observation placed after the measurement
-// is not overwritten by "accept all", and rejecting writes nothing.
+// is not overwritten by "accept all", and rejecting writes nothing. A point outside every image
+// is measured in none.
 
 #include <gdal_priv.h>
 
@@ -117,14 +118,14 @@ class GuiMeasureTest : public QObject {
       if (!pipeline::IsManualObservation(o)) out.push_back(o.image);
     return out;
   }
-  void Measure() {
+  void Measure(const std::string& id) {
     QVERIFY(window_->isActiveWindow());
     tab()->imageList()->setFocus();
     QTest::keyClick(tab()->imageList(), Qt::Key_M, Qt::ControlModifier);
     // A job: the shortcut returned at once and the GUI thread did not wait for it.
     QVERIFY(panel()->IsRunning());
     QVERIFY(WaitFor([&] { return !panel()->IsRunning(); }, 120000));
-    QCOMPARE(panel()->resultPoint(), point_);
+    QCOMPARE(panel()->resultPoint(), id);
   }
 
  private slots:
@@ -212,7 +213,8 @@ class GuiMeasureTest : public QObject {
   void measureAcceptAllUndo() {
     QElapsedTimer timer;
     timer.start();
-    Measure();
+    Measure(point_);
+    if (QTest::currentTestFailed()) return;
     const double seconds = timer.elapsed() / 1000.0;
     const auto& results = panel()->results();
     std::vector<double> errors;
@@ -353,6 +355,27 @@ class GuiMeasureTest : public QObject {
     doc()->undoStack()->undo();  // the click
     QCOMPARE(cp().observations.size(), size_t(1));
     QVERIFY(cp().observations.front() == manual_);
+  }
+
+  // Bad input (issue 18): a point predicted outside every image is measured in none, with no
+  // crash and nothing written.
+  void pointOutsideEveryImage() {
+    ControlPoint far = cp();
+    far.id = "FAR";
+    far.observations.clear();
+    far.xyz.x() += 20000;  // UTM easting: 20 km east of the block
+    doc()->AddPoint(far);
+    tab()->SetCurrentPoint("FAR");
+    const Project before = doc()->project();
+    Measure("FAR");
+    if (QTest::currentTestFailed()) return;
+    QVERIFY(panel()->results().empty());
+    QCOMPARE(panel()->AcceptAll(), 0);
+    QVERIFY(doc()->project() == before);
+    doc()->undoStack()->undo();  // the point
+    QVERIFY(!doc()->project().FindControlPoint("FAR"));
+    QVERIFY(panel()->resultPoint().empty());  // the results of a deleted point are dropped
+    tab()->SetCurrentPoint(point_);
   }
 
   void cleanupTestCase() {
