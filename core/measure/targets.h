@@ -34,6 +34,12 @@ struct TargetOptions {
   double expected_size_px = 0;   // side / diameter / arm span of the signal; 0 = unknown
   double min_contrast = 20;      // bright - dark, grey values
   double model_sigma_px = 0.03;  // added in quadrature to the propagated sigma
+  // The same for the model fit of a square of known size (target_model.h), whose propagated
+  // sigma misses the local affine map's error, the ground texture under the pattern's edge and
+  // the point-sampling plateau's edges. Measured against truth.json on the demo survey: RMS of
+  // the normalised errors 0.62 (scale 0.2, 8 px targets) and 1.24 (scale 0.05, 2 px) with 0.03,
+  // 0.82 and 1.35 with 0.02, 0.96 and 1.40 with 0.015.
+  double square_model_sigma_px = 0.02;
 };
 
 struct TargetDetection {

@@ -96,8 +96,9 @@ TEST(MeasureCli, FindsTheTargetsAtTheirTrueProjections) {
       "%.3f px, max %.3f px, RMS of normalised errors %.3f\n",
       errors.size(), d.truth.size(), not_visible, 100 * of_truth, 100 * of_measured, median,
       errors.back(), rms_norm);
-  // Measured on this survey: 74 % / 83 %, median 0.124 px, max 0.38 px, RMS 1.24 (issue 18
-  // asks for 95 % and 0.1 px; the renderer's 2 x 2 point sampling of a 2 px target limits it).
+  // Measured on this survey: 74 % / 83 %, median 0.124 px, max 0.38 px, RMS 1.35 (issue 18's
+  // 95 % and 0.1 px hold on the demo at its own scale, tests/e2e/test_e2e_measure: here the
+  // renderer's 2 x 2 point sampling of a 2 px target limits it).
   EXPECT_GE(of_truth, 0.7);
   EXPECT_GE(of_measured, 0.78);
   EXPECT_LE(median, 0.15);
