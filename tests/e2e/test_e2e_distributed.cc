@@ -9,7 +9,9 @@
 //  - a rank whose image cannot be read ends the job with a message naming the rank, its host
 //    and the image file, and nothing is stored;
 //  - a worker rank killed (SIGKILL) mid-matching ends the job, and the workspace is as it was
-//    before: the previous run, its features and matches byte for byte, integrity_check ok.
+//    before: the previous run, its features and matches byte for byte, integrity_check ok;
+//  - SIGTERM to rank 0 mid-matching cancels the stage on every rank, all ranks end, exit 1,
+//    the workspace as it was.
 // The adjustment is shortened as in the determinism test (the same settings in every run).
 
 #include <gtest/gtest.h>
@@ -249,16 +251,22 @@ TEST(Distributed, AFailingRankIsNamedWithItsHostAndItem) {
   // One image whose header is fine (so the gate before the run, which opens headers, passes)
   // but whose pixels cannot be read: its tile offsets point past the end of the file.
   const fs::path images = dir / "images";
+  // The second largest file: images are handed out largest first, each to the rank with the
+  // fewest bytes so far, so it is the first image of rank 1, a worker.
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(images)) files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
+    return fs::file_size(a) > fs::file_size(b);
+  });
   ASSERT_GT(files.size(), 3u);
-  const fs::path broken = files[files.size() / 2];
+  ASSERT_GT(fs::file_size(files[0]), fs::file_size(files[1]));
+  ASSERT_GT(fs::file_size(files[1]), fs::file_size(files[2]));
+  const fs::path broken = files[1];
   ASSERT_TRUE(PointTilesPastTheEnd(broken)) << broken;
   const auto r = RunShell(MpiCommand(3, "run " + (dir / "project.json").string() +
                                             " --distributed --out " + (dir / "out").string()));
   EXPECT_EQ(r.status, 1) << r.out;
-  const std::regex named("rank [0-2] on host " + Host() + ": [^\n]*" + broken.filename().string());
+  const std::regex named("rank 1 on host " + Host() + ": [^\n]*" + broken.filename().string());
   EXPECT_TRUE(std::regex_search(r.out, named)) << r.out;
   EXPECT_FALSE(fs::exists(dir / "out" / "report.json"));
   const auto d = DumpTables(Db(dir), {"keypoints", "matches", "pipeline_runs"});
@@ -266,65 +274,98 @@ TEST(Distributed, AFailingRankIsNamedWithItsHostAndItem) {
   EXPECT_EQ(d.at("#rows pipeline_runs"), "0");
 }
 
-TEST(Distributed, AKilledRankLeavesTheWorkspaceAsItWas) {
-  const fs::path& dir = SingleProcessRun();  // the previous run
-  ASSERT_TRUE(fs::exists(dir / "out" / "report.json"));
-  const std::string project = (dir / "project.json").string();
-  const std::vector<std::string> tables = {"images",        "keypoints",        "descriptors",
-                                           "matches",       "tracks",           "runs",
-                                           "pipeline_runs", "pipeline_run_data"};
-  const auto before = DumpTables(Db(dir), tables);
+struct SignalledRun {
+  bool exited = false;  // mpirun ended within the time limit
+  pid_t signalled = 0;  // the rank's PID that got the signal (0: matching never started)
+  int status = 0;       // mpirun's wait status
+  std::string log;      // its output
+};
 
-  // A distributed rerun with the slower FLANN matcher (features are cached, so the run is in
-  // matching within seconds); SIGKILL rank 1 when rank 0 reports matching progress (its log
-  // names every rank's PID).
-  const fs::path log = dir / "mpirun.log";
-  const std::string cmd = MpiCommand(3, "run " + project + " --distributed --matcher flann --out " +
-                                            (dir / "out2").string()) +
-                          " > " + log.string() + " 2>&1";
+// A distributed rerun of the project with the slower FLANN matcher (features are cached, so the
+// run is in matching within seconds): `signal` goes to rank `rank` when rank 0 reports matching
+// progress (its log names every rank's PID).
+SignalledRun RunAndSignal(const fs::path& dir, int rank, int signal) {
+  // A fresh log per call: a PID from an earlier job's log would be signalled otherwise.
+  const fs::path log =
+      dir / ("mpirun_" + std::to_string(rank) + "_" + std::to_string(signal) + ".log");
+  fs::remove(log);
+  const std::string cmd =
+      MpiCommand(3, "run " + (dir / "project.json").string() +
+                        " --distributed --matcher flann --out " + (dir / "out2").string()) +
+      " > " + log.string() + " 2>&1";
+  SignalledRun r;
   const pid_t child = fork();
-  ASSERT_GE(child, 0);
+  if (child < 0) return r;
   if (child == 0) {
     execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  const std::regex rank1(", 1 [^ ]+ \\(pid ([0-9]+)\\)");
+  const std::regex pid_of(std::string(rank == 0 ? "ranks: " : ", ") + std::to_string(rank) +
+                          " [^ ]+ \\(pid ([0-9]+)\\)");
   const auto t0 = std::chrono::steady_clock::now();
-  pid_t killed = 0;
-  int status = 0;
-  bool exited = false;
   while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120)) {
-    if (waitpid(child, &status, WNOHANG) == child) {
-      exited = true;
+    if (waitpid(child, &r.status, WNOHANG) == child) {
+      r.exited = true;
       break;
     }
-    if (!killed) {
+    if (!r.signalled) {
       const std::string text = test::ReadBytes(log);
       std::smatch m;
-      if (text.find("] matching: ") != std::string::npos && std::regex_search(text, m, rank1)) {
-        killed = static_cast<pid_t>(std::stol(m[1]));
-        kill(killed, SIGKILL);
+      if (text.find("] matching: ") != std::string::npos && std::regex_search(text, m, pid_of)) {
+        r.signalled = static_cast<pid_t>(std::stol(m[1]));
+        kill(r.signalled, signal);
       }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  if (!exited) {
+  if (!r.exited) {
     kill(child, SIGKILL);
-    waitpid(child, &status, 0);
+    waitpid(child, &r.status, 0);
   }
-  const std::string text = test::ReadBytes(log);
-  ASSERT_TRUE(exited) << "mpirun did not end after a rank was killed\n" << text;
-  ASSERT_NE(killed, 0) << "matching never started\n" << text;
-  EXPECT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text;
-  EXPECT_FALSE(fs::exists(dir / "out2" / "report.json")) << text;
+  r.log = test::ReadBytes(log);
+  return r;
+}
+
+const std::vector<std::string> kAllRunTables = {"images",        "keypoints",        "descriptors",
+                                                "matches",       "tracks",           "runs",
+                                                "pipeline_runs", "pipeline_run_data"};
+
+void ExpectUnchanged(const fs::path& dir, const std::map<std::string, std::string>& before) {
   EXPECT_EQ(IntegrityCheck(Db(dir)), "ok");
-  const auto after = DumpTables(Db(dir), tables);
-  for (const std::string& t : tables) {
+  const auto after = DumpTables(Db(dir), kAllRunTables);
+  for (const std::string& t : kAllRunTables) {
     EXPECT_EQ(before.at("#rows " + t), after.at("#rows " + t)) << t;
     EXPECT_TRUE(before.at(t) == after.at(t)) << "table " << t << " changed";
   }
-  const auto runs = test::RunCli("runs " + project);
+  EXPECT_FALSE(fs::exists(dir / "out2" / "report.json"));
+  const auto runs = test::RunCli("runs " + (dir / "project.json").string());
   EXPECT_EQ(runs.status, 0) << runs.out;
+}
+
+TEST(Distributed, AKilledRankLeavesTheWorkspaceAsItWas) {
+  const fs::path& dir = SingleProcessRun();  // the previous run
+  ASSERT_TRUE(fs::exists(dir / "out" / "report.json"));
+  const auto before = DumpTables(Db(dir), kAllRunTables);
+  const SignalledRun r = RunAndSignal(dir, 1, SIGKILL);
+  ASSERT_TRUE(r.exited) << "mpirun did not end after a rank was killed\n" << r.log;
+  ASSERT_NE(r.signalled, 0) << "matching never started\n" << r.log;
+  EXPECT_FALSE(WIFEXITED(r.status) && WEXITSTATUS(r.status) == 0) << r.log;
+  ExpectUnchanged(dir, before);
+}
+
+// SIGTERM (what scancel and mpirun send) to rank 0 mid-matching: rank 0 cancels the stage on
+// every rank, ends the workers and exits 1 saying what the workspace kept.
+TEST(Distributed, CancellingRankZeroEndsEveryRankAndKeepsTheWorkspace) {
+  const fs::path& dir = SingleProcessRun();
+  ASSERT_TRUE(fs::exists(dir / "out" / "report.json"));
+  const auto before = DumpTables(Db(dir), kAllRunTables);
+  const SignalledRun r = RunAndSignal(dir, 0, SIGTERM);
+  ASSERT_TRUE(r.exited) << "mpirun did not end after rank 0 was cancelled\n" << r.log;
+  ASSERT_NE(r.signalled, 0) << "matching never started\n" << r.log;
+  ASSERT_TRUE(WIFEXITED(r.status)) << r.log;
+  EXPECT_EQ(WEXITSTATUS(r.status), 1) << r.log;
+  EXPECT_NE(r.log.find("aerotri-cli run: cancelled; "), std::string::npos) << r.log;
+  ExpectUnchanged(dir, before);
 }
 
 }  // namespace
