@@ -191,6 +191,13 @@ void Gather(Session& session, std::vector<char> busy, const std::function<void(P
   if (local_error) std::rethrow_exception(local_error);
 }
 
+// Every worker must still be in the job (one that left after a signal cannot take a task).
+void RequireAllRanks(const Session& session) {
+  for (int r = 1; r < session.size(); ++r)
+    if (session.IsGone(r))
+      throw InputError(session.Describe(r) + " has left the job (signal); restart the job");
+}
+
 std::string PerImage(uint64_t bytes, size_t images) {
   char b[160];
   std::snprintf(b, sizeof b, "%.1f MB (%.0f kB per image)", bytes / 1e6,
@@ -234,6 +241,7 @@ void MpiStageExecutor::ExtractSift(
     load[r] += size[i];
     share[r].push_back(i);
   }
+  RequireAllRanks(session_);
   const std::string options_json = schema::Write(matching::SiftSchema(), options).dump();
   const uint64_t received0 = session_.bytes_received();
   std::vector<char> busy(ranks, 0);
@@ -323,6 +331,7 @@ matching::MatchingRun MpiStageExecutor::MatchPairs(const pipeline::MatchingInput
   // One contiguous range of the pairs per rank.
   std::vector<size_t> begin(ranks + 1);
   for (int r = 0; r <= ranks; ++r) begin[r] = pairs.size() * r / ranks;
+  RequireAllRanks(session_);
   const std::string options_json = schema::Write(matching::MatchingSchema(), options).dump();
   const uint64_t sent0 = session_.bytes_sent(), received0 = session_.bytes_received();
   size_t images_sent = 0;
