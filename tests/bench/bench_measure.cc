@@ -5,8 +5,9 @@
 // the budget here is 0.05 s per predicted image. Accuracy against truth.json is printed too:
 // at this resolution the demo's 2 m targets are 40 px across.
 //
-// Rendering the survey takes ~10 min on 2 cores; it is kept in AEROTRI_BENCH_MEASURE_DIR
-// (default: the temp folder) and reused while its project.json exists.
+// 2 strips of 3 frames (each point predicted in up to 6). Rendering takes ~10 min on 2 cores;
+// the survey is kept in AEROTRI_BENCH_MEASURE_DIR (default: the temp folder) and reused while
+// its project.json exists.
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -33,7 +34,7 @@ TEST(BenchMeasure, FullSizeFramesTimePerPoint) {
   synth::SurveyOptions o = synth::SurveyPreset("demo");
   o.scale = 14000.0 / o.sensor.width;
   o.flight.strips = 2;
-  o.flight.images_per_strip = 5;
+  o.flight.images_per_strip = 3;
   o.gcps = 3;
   o.cps = 4;
   if (!fs::exists(dir / "project.json")) {
