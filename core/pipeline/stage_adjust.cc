@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/adjust/memory.h"
 #include "core/pipeline/stages.h"
 #include "core/util/error.h"
 #include "core/util/log.h"
@@ -28,6 +29,27 @@ AdjustmentSummary run_adjustment(const Project& project, Workspace& workspace,
   adjust::AdjustOptions ao = checked.adjust;
   adjust::OutlierOptions oo = checked.outliers;
 
+  // The adjustment runs on this machine alone (rank 0 of a distributed run too): refuse a block
+  // that cannot fit before building it.
+  {
+    int64_t observations = 0, points = 0;
+    for (const auto& o : state.block.observations) observations += o.active;
+    for (const auto& p : state.block.points) points += p.active;
+    const int64_t systematic = 6 + 10 * int64_t(state.block.sensors.size()) +
+                               3 * int64_t(state.block.gps_bias.size()) +
+                               3 * int64_t(state.block.gps_drift.size());
+    const adjust::MemoryEstimate m =
+        adjust::EstimateAdjustmentMemory(observations, points, int64_t(state.block.cameras.size()),
+                                         systematic, ao.solver, options.compute_precision);
+    const auto available = adjust::AvailableMemoryBytes();
+    LogInfo("adjustment: estimated memory " + adjust::FormatBytes(m.total()) + " (solver " +
+            adjust::FormatBytes(m.solver_bytes) + ", precision " +
+            adjust::FormatBytes(m.precision_bytes) + ")" +
+            (available ? ", available " + adjust::FormatBytes(*available) : ""));
+    if (available)
+      if (const std::string why = adjust::MemoryRefusal(m, *available); !why.empty())
+        throw InputError(Location{"", 0, "adjustment"}, why);
+  }
   // Work on a copy: a cancelled adjustment leaves the state as it was.
   adjust::Block block = state.block;
   auto sub = progress.Sub(0.0, 0.75, "");
