@@ -37,62 +37,15 @@
 #include "core/synth/survey.h"
 #include "tests/support/run_cli.h"
 #include "tests/support/temp_files.h"
+#include "tests/support/workspace_dump.h"
 
 using namespace aerotri;
 namespace fs = std::filesystem;
 
 namespace {
 
-// table -> every row, every column's type and bytes; "#rows table" -> its row count.
-using Dump = std::map<std::string, std::string>;
-
-// Every table of the database, row by row (rowid order), each value with its type and bytes.
-Dump DumpTables(const fs::path& db_file) {
-  Dump out;
-  sqlite3* db = nullptr;
-  const std::string uri = "file:" + fs::absolute(db_file).string() + "?mode=ro";
-  if (sqlite3_open_v2(uri.c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr) !=
-      SQLITE_OK) {
-    ADD_FAILURE() << "cannot open " << db_file;
-    sqlite3_close(db);
-    return out;
-  }
-  std::vector<std::string> tables;
-  {
-    sqlite3_stmt* s = nullptr;
-    sqlite3_prepare_v2(db, "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name", -1,
-                       &s, nullptr);
-    while (sqlite3_step(s) == SQLITE_ROW)
-      tables.emplace_back(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)));
-    sqlite3_finalize(s);
-  }
-  for (const std::string& t : tables) {
-    sqlite3_stmt* s = nullptr;
-    const std::string sql = "SELECT * FROM \"" + t + "\" ORDER BY rowid";
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK) {
-      ADD_FAILURE() << sql << ": " << sqlite3_errmsg(db);
-      continue;
-    }
-    std::string& rows = out[t];
-    size_t count = 0;
-    while (sqlite3_step(s) == SQLITE_ROW) {
-      ++count;
-      for (int c = 0; c < sqlite3_column_count(s); ++c) {
-        const int type = sqlite3_column_type(s, c);
-        const auto* p = static_cast<const char*>(sqlite3_column_blob(s, c));
-        const int n = sqlite3_column_bytes(s, c);
-        rows += std::to_string(type) + ":" + std::to_string(n) + ":";
-        if (p) rows.append(p, size_t(n));
-        rows += '|';
-      }
-      rows += '\n';
-    }
-    out["#rows " + t] = std::to_string(count);
-    sqlite3_finalize(s);
-  }
-  sqlite3_close(db);
-  return out;
-}
+using Dump = std::map<std::string, std::string>;  // test::DumpTables
+using test::DumpTables;
 
 size_t Rows(const Dump& d, const std::string& table) {
   const auto it = d.find("#rows " + table);

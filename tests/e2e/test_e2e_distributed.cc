@@ -37,6 +37,7 @@
 #include "core/util/progress.h"
 #include "tests/support/run_cli.h"
 #include "tests/support/temp_files.h"
+#include "tests/support/workspace_dump.h"
 
 using namespace aerotri;
 namespace fs = std::filesystem;
@@ -48,44 +49,7 @@ namespace {
 const std::vector<std::string> kStageTables = {"images", "keypoints", "descriptors", "matches",
                                                "tracks"};
 
-// table -> every row's values (type, byte count, bytes), rowid order.
-std::map<std::string, std::string> DumpTables(const fs::path& db_file,
-                                              const std::vector<std::string>& tables) {
-  std::map<std::string, std::string> out;
-  sqlite3* db = nullptr;
-  const std::string uri = "file:" + fs::absolute(db_file).string() + "?mode=ro";
-  if (sqlite3_open_v2(uri.c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr) !=
-      SQLITE_OK) {
-    ADD_FAILURE() << "cannot open " << db_file;
-    sqlite3_close(db);
-    return out;
-  }
-  for (const std::string& t : tables) {
-    sqlite3_stmt* s = nullptr;
-    const std::string sql = "SELECT * FROM \"" + t + "\" ORDER BY rowid";
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK) {
-      ADD_FAILURE() << sql << ": " << sqlite3_errmsg(db);
-      continue;
-    }
-    std::string& rows = out[t];
-    size_t count = 0;
-    while (sqlite3_step(s) == SQLITE_ROW) {
-      ++count;
-      for (int c = 0; c < sqlite3_column_count(s); ++c) {
-        const auto* p = static_cast<const char*>(sqlite3_column_blob(s, c));
-        const int n = sqlite3_column_bytes(s, c);
-        rows += std::to_string(sqlite3_column_type(s, c)) + ":" + std::to_string(n) + ":";
-        if (p) rows.append(p, size_t(n));
-        rows += '|';
-      }
-      rows += '\n';
-    }
-    out["#rows " + t] = std::to_string(count);
-    sqlite3_finalize(s);
-  }
-  sqlite3_close(db);
-  return out;
-}
+using test::DumpTables;
 
 std::string IntegrityCheck(const fs::path& db_file) {
   sqlite3* db = nullptr;
