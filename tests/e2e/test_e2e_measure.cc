@@ -19,6 +19,7 @@
 
 #include "core/project/project.h"
 #include "core/synth/survey.h"
+#include "tests/support/measure_truth.h"
 #include "tests/support/run_cli.h"
 #include "tests/support/temp_files.h"
 
@@ -55,12 +56,7 @@ TEST(MeasureDemo, MeasuresTheDemoTargetsAndTheAdjustmentGainsFromThem) {
   const fs::path survey = dir / "survey";
   const auto clicked = CheckPointRmse(ReadJson(dir / "report.json"));
 
-  std::map<std::pair<std::string, std::string>, Eigen::Vector2d> truth;  // (point, image)
-  const nlohmann::json truth_json = ReadJson(survey / "truth.json");
-  for (const auto& p : truth_json["points"])
-    for (const auto& o : p["observations"])
-      truth[{p["id"].get<std::string>(), o["image"].get<std::string>()}] =
-          Eigen::Vector2d(o["x"].get<double>(), o["y"].get<double>());
+  const test::TrueProjections truth = test::ReadTrueProjections(survey / "truth.json");
 
   Project p = LoadProject(survey / "project.json");
   for (ControlPoint& cp : p.control_points) cp.observations.clear();
@@ -73,37 +69,19 @@ TEST(MeasureDemo, MeasuresTheDemoTargetsAndTheAdjustmentGainsFromThem) {
                    " --pixel-samples 2");
   ASSERT_EQ(r.status, 0) << r.out;
 
-  const Project q = LoadProject(bare);
-  std::vector<double> errors;
-  double chi2 = 0;
-  int within = 0, hidden = 0;
-  for (const ControlPoint& cp : q.control_points)
-    for (const Observation& o : cp.observations) {
-      const auto it = truth.find({cp.id, o.image});
-      if (it == truth.end()) {  // the generator found the point hidden in this image
-        ++hidden;
-        continue;
-      }
-      const double e = (o.px - it->second).norm();
-      errors.push_back(e);
-      within += e <= 0.2;
-      chi2 += e * e / (2 * o.sigma_px * o.sigma_px);
-    }
-  ASSERT_FALSE(errors.empty());
-  std::sort(errors.begin(), errors.end());
-  const double median = errors[errors.size() / 2];
-  const double rms_norm = std::sqrt(chi2 / double(errors.size()));
-  const double of_truth = double(within) / double(truth.size());
+  const test::MeasureErrors m = test::CompareWithTruth(LoadProject(bare), truth);
+  ASSERT_FALSE(m.errors.empty());
+  const double of_truth = double(m.within_02) / double(truth.size());
   std::printf(
       "measure on the demo: %zu of %zu true observations measured, %.1f %% of the true ones "
       "within 0.2 px, median %.3f px, max %.3f px, RMS of normalised errors %.3f\n",
-      errors.size(), truth.size(), 100 * of_truth, median, errors.back(), rms_norm);
+      m.errors.size(), truth.size(), 100 * of_truth, m.median(), m.errors.back(), m.rms_normalised);
   // Issue 18: >= 95 % within 0.2 px, median <= 0.1 px, RMS of normalised errors in [0.7, 1.4].
   EXPECT_GE(of_truth, 0.95);
-  EXPECT_LE(median, 0.1);
-  EXPECT_GE(rms_norm, 0.7);
-  EXPECT_LE(rms_norm, 1.4);
-  EXPECT_EQ(hidden, 0);
+  EXPECT_LE(m.median(), 0.1);
+  EXPECT_GE(m.rms_normalised, 0.7);
+  EXPECT_LE(m.rms_normalised, 1.4);
+  EXPECT_EQ(m.hidden, 0);
 
   // The adjustment with the measured observations, on the demo run's stored matches.
   const fs::path out = dir / "measured_run";

@@ -18,6 +18,7 @@
 
 #include "core/project/project.h"
 #include "core/synth/survey.h"
+#include "tests/support/measure_truth.h"
 #include "tests/support/run_cli.h"
 #include "tests/support/temp_files.h"
 
@@ -28,7 +29,7 @@ namespace {
 
 struct Demo {
   fs::path dir;
-  std::map<std::pair<std::string, std::string>, Eigen::Vector2d> truth;  // (point, image)
+  test::TrueProjections truth;
 };
 
 const Demo& DemoSurvey() {
@@ -37,12 +38,7 @@ const Demo& DemoSurvey() {
     r.dir = test::FreshTempDir("measure_cli");
     const auto s = test::RunCli("synth --preset demo --scale 0.05 --out " + r.dir.string());
     EXPECT_EQ(s.status, 0) << s.out;
-    std::ifstream in(r.dir / "truth.json");
-    const nlohmann::json t = nlohmann::json::parse(in);
-    for (const auto& p : t["points"])
-      for (const auto& o : p["observations"])
-        r.truth[{p["id"].get<std::string>(), o["image"].get<std::string>()}] =
-            Eigen::Vector2d(o["x"].get<double>(), o["y"].get<double>());
+    r.truth = test::ReadTrueProjections(r.dir / "truth.json");
     return r;
   }();
   return d;
@@ -68,44 +64,29 @@ TEST(MeasureCli, FindsTheTargetsAtTheirTrueProjections) {
   SaveProject(p, bare);
   Measure(bare);
   const Project q = LoadProject(bare);
-  std::vector<double> errors;
-  double chi2 = 0;
-  int within = 0, not_visible = 0;
   for (const ControlPoint& cp : q.control_points)
-    for (const Observation& o : cp.observations) {
+    for (const Observation& o : cp.observations)
       EXPECT_TRUE(o.source == "auto-target" || o.source == "auto-lsm") << o.source;
-      const auto it = d.truth.find({cp.id, o.image});
-      if (it == d.truth.end()) {  // the generator found the point hidden in this image
-        ++not_visible;
-        continue;
-      }
-      const double e = (o.px - it->second).norm();
-      errors.push_back(e);
-      within += e <= 0.2;
-      chi2 += e * e / (2 * o.sigma_px * o.sigma_px);
-    }
-  ASSERT_FALSE(errors.empty());
-  std::sort(errors.begin(), errors.end());
-  const double median = errors[errors.size() / 2];
-  const double rms_norm = std::sqrt(chi2 / double(errors.size()));
-  const double of_truth = double(within) / double(d.truth.size());
-  const double of_measured = double(within) / double(errors.size());
+  const test::MeasureErrors m = test::CompareWithTruth(q, d.truth);
+  ASSERT_FALSE(m.errors.empty());
+  const double of_truth = double(m.within_02) / double(d.truth.size());
+  const double of_measured = double(m.within_02) / double(m.errors.size());
   std::printf(
       "measure: %zu of %zu true observations measured (%d in images where the point is "
       "hidden), %.1f %% of the true ones within 0.2 px (%.1f %% of the measured), median "
       "%.3f px, max %.3f px, RMS of normalised errors %.3f\n",
-      errors.size(), d.truth.size(), not_visible, 100 * of_truth, 100 * of_measured, median,
-      errors.back(), rms_norm);
+      m.errors.size(), d.truth.size(), m.hidden, 100 * of_truth, 100 * of_measured, m.median(),
+      m.errors.back(), m.rms_normalised);
   // Measured on this survey: 74 % / 83 %, median 0.124 px, max 0.38 px, RMS 1.35 (issue 18's
   // 95 % and 0.1 px hold on the demo at its own scale, tests/e2e/test_e2e_measure: here the
   // renderer's 2 x 2 point sampling of a 2 px target limits it).
   EXPECT_GE(of_truth, 0.7);
   EXPECT_GE(of_measured, 0.78);
-  EXPECT_LE(median, 0.15);
-  EXPECT_LT(errors.back(), 0.5);
-  EXPECT_GE(rms_norm, 0.7);
-  EXPECT_LE(rms_norm, 1.4);
-  EXPECT_EQ(not_visible, 0);
+  EXPECT_LE(m.median(), 0.15);
+  EXPECT_LT(m.errors.back(), 0.5);
+  EXPECT_GE(m.rms_normalised, 0.7);
+  EXPECT_LE(m.rms_normalised, 1.4);
+  EXPECT_EQ(m.hidden, 0);
 }
 
 TEST(MeasureCli, KeepsManualObservationsAndDryRunWritesNothing) {
