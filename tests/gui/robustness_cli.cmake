@@ -12,15 +12,18 @@ if(CASE STREQUAL "size-huge")
 endif()
 
 function(run_aerotri out_rc out_err)
-  # xvfb-run exits 5 when it cannot remove its temporary directory (a race under ctest -j): that
-  # is not aerotri's exit code, so such a run is repeated once.
-  foreach(attempt 1 2)
+  # xvfb-run exits 5 when it cannot remove its temporary directory after the command ended (a
+  # race under ctest -j): that is not aerotri's exit code, so such a run is repeated. One repeat
+  # was not enough on the loaded CI machine (two 5s in a row, 2026-12-18): up to four attempts,
+  # a pause between them.
+  foreach(attempt 1 2 3 4)
     execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24" ${AEROTRI} ${ARGN}
                     RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out
                     TIMEOUT ${RUN_TIMEOUT})
     if(NOT rc EQUAL 5)
       break()
     endif()
+    execute_process(COMMAND ${CMAKE_COMMAND} -E sleep 2)
   endforeach()
   set(${out_rc} ${rc} PARENT_SCOPE)
   set(${out_err} "${err}" PARENT_SCOPE)
