@@ -18,6 +18,7 @@
 
 #include "core/synth/survey.h"
 #include "core/util/progress.h"
+#include "tests/support/run_cli.h"
 #include "tests/support/temp_files.h"
 
 using namespace aerotri;
@@ -25,21 +26,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Output {
-  int status = -1;
-  std::string out;
-};
-
-Output Shell(const std::string& cmd) {
-  Output r;
-  FILE* pipe = popen(("AEROTRI_QUIET=1 " + cmd + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  while (fgets(buf, sizeof buf, pipe)) r.out += buf;
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Output = test::CliOutput;
+using test::RunShell;
 
 std::string Find(const std::string& text, const std::string& pattern) {
   std::smatch m;
@@ -66,7 +54,7 @@ TEST(BenchDistributed, FeaturesAndMatchingOverRanks) {
                                 : std::string(AEROTRI_MPIEXEC) + " -np " + std::to_string(ranks) +
                                       " --oversubscribe --allow-run-as-root " + AEROTRI_CLI + " " +
                                       args + " --distributed";
-    const Output r = Shell(cmd);
+    const Output r = RunShell(cmd);
     ASSERT_EQ(r.status, 0) << r.out;
     const std::string features = Find(r.out, "features ([0-9.]+) s");
     const std::string matching = Find(r.out, "matching ([0-9.]+) s");

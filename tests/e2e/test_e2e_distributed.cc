@@ -124,16 +124,7 @@ std::string MpiCommand(int ranks, const std::string& args) {
          " --oversubscribe --allow-run-as-root " + AEROTRI_CLI + " " + args;
 }
 
-test::CliOutput RunShell(const std::string& cmd) {
-  test::CliOutput r;
-  FILE* pipe = popen(("AEROTRI_QUIET=1 " + cmd + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  while (fgets(buf, sizeof buf, pipe)) r.out += buf;
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::RunShell;
 
 std::string Host() {
   char b[256] = {};

@@ -15,9 +15,9 @@ struct CliOutput {
   std::string out;  // stdout and stderr, interleaved
 };
 
-inline CliOutput RunCli(const std::string& args, bool merge_stderr = true) {
-  const std::string cmd = std::string("AEROTRI_QUIET=1 ") + AEROTRI_CLI + " " + args +
-                          (merge_stderr ? " 2>&1" : " 2>/dev/null");
+// Any shell command (e.g. mpirun ... aerotri-cli ...), with AEROTRI_QUIET=1 and stderr merged.
+inline CliOutput RunShell(const std::string& command, bool merge_stderr = true) {
+  const std::string cmd = "AEROTRI_QUIET=1 " + command + (merge_stderr ? " 2>&1" : " 2>/dev/null");
   FILE* pipe = popen(cmd.c_str(), "r");
   CliOutput r;
   if (!pipe) return r;
@@ -26,6 +26,10 @@ inline CliOutput RunCli(const std::string& args, bool merge_stderr = true) {
   const int status = pclose(pipe);
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+inline CliOutput RunCli(const std::string& args, bool merge_stderr = true) {
+  return RunShell(std::string(AEROTRI_CLI) + " " + args, merge_stderr);
 }
 
 }  // namespace aerotri::test
