@@ -45,8 +45,12 @@ std::optional<double> AvailableMemoryBytes() {
 }
 
 std::string FormatBytes(double bytes) {
+  // Small blocks in MB: "0.00 GB" for a 4-image block said nothing.
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f GB", bytes / 1e9);
+  if (bytes < 1e9)
+    std::snprintf(buf, sizeof buf, "%.0f MB", bytes / 1e6);
+  else
+    std::snprintf(buf, sizeof buf, "%.2f GB", bytes / 1e9);
   return buf;
 }
 

@@ -40,7 +40,7 @@ std::optional<double> AvailableMemoryBytes();
 // with both numbers and what to change.
 std::string MemoryRefusal(const MemoryEstimate& estimate, double available);
 
-// "1.23 GB" (decimal units).
+// "1.23 GB", below 1 GB "230 MB" (decimal units).
 std::string FormatBytes(double bytes);
 
 }  // namespace aerotri::adjust
