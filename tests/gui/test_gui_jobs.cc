@@ -25,6 +25,7 @@
 #include <QThread>
 #include <QThreadPool>
 #include <QTimer>
+#include <algorithm>
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -304,30 +305,44 @@ class GuiJobsTest : public QObject {
     QVERIFY(!delivered);
   }
 
-  // Review of a stored run with 500,000 observations: the window keeps its event loop running
-  // (max gap of a 10 ms timer < 100 ms) while the run loads, says that it is loading, and
+  // Review of a stored run with 500,000 or more observations: the window keeps its event loop
+  // running (max gap of a 10 ms timer < 100 ms) while the run loads, says that it is loading, and
   // switches tabs meanwhile; the run under review is then the big one.
   void reviewOfABigRunKeepsTheGuiResponsive() {
     QTemporaryDir tmp;
     QVERIFY(tmp.isValid());
     const testing::TestBlock block = testing::MakeTestBlock(tmp.path().toStdString() + "/block");
-    const size_t kObservations = 500000;
+    // The event-loop gap allowed while the run loads in the background.
+    constexpr qint64 kMaxGapMs = 100;
+    // The run must be big enough that a synchronous LoadRun on the GUI thread would break that
+    // limit clearly, or the measurement below could not fail. How long 500,000 observations take
+    // depends on the machine (106 ms on a fast CI machine, 150-300 ms here), so the run grows
+    // until the reference load takes at least twice the limit.
+    size_t observations = 500000;
     int64_t id = 0;
     qint64 sync_load_ms = 0;
     {
       Workspace ws(Workspace::PathForProject(block.project_file));
-      const pipeline::StoredRun big = test::SyntheticStoredRun(kObservations, block.images);
-      id = pipeline::SaveRun(ws, big);
-      // The reference: a synchronous LoadRun (what the window did on the GUI thread before).
-      QElapsedTimer t;
-      t.start();
-      const pipeline::StoredRun back = pipeline::LoadRun(ws, id);
-      sync_load_ms = t.elapsed();
-      QCOMPARE(back.residuals.size(), kObservations);
+      for (int attempt = 0; attempt < 4; ++attempt) {
+        const pipeline::StoredRun big = test::SyntheticStoredRun(observations, block.images);
+        id = pipeline::SaveRun(ws, big);
+        // The reference: a synchronous LoadRun (what the window did on the GUI thread before).
+        QElapsedTimer t;
+        t.start();
+        const pipeline::StoredRun back = pipeline::LoadRun(ws, id);
+        sync_load_ms = t.elapsed();
+        QCOMPARE(back.residuals.size(), observations);
+        qInfo("synchronous LoadRun of %zu observations: %lld ms", observations, sync_load_ms);
+        if (sync_load_ms >= 2 * kMaxGapMs) break;
+        // Aim at 3x the limit; loading time is linear in the observation count.
+        const double grow = 3.0 * double(kMaxGapMs) / double(std::max<qint64>(sync_load_ms, 10));
+        // Whole tens of thousands: the synthetic run has one tie point per 5 observations.
+        const double wanted = double(observations) * std::max(grow, 1.5);
+        observations = std::min<size_t>(size_t(wanted / 1e4 + 1) * 10000, 8000000);
+      }
     }
-    qInfo("synchronous LoadRun of %zu observations: %lld ms", kObservations, sync_load_ms);
     // The measurement below can tell: LoadRun on the GUI thread would make a gap this long.
-    QVERIFY2(sync_load_ms > 150, qPrintable(QString::number(sync_load_ms)));
+    QVERIFY2(sync_load_ms > kMaxGapMs + kMaxGapMs / 2, qPrintable(QString::number(sync_load_ms)));
 
     gui::MainWindow window;
     window.SetInteractive(false);
@@ -372,8 +387,8 @@ class GuiJobsTest : public QObject {
     QVERIFY(tab_switched);
     QVERIFY(!LoadingLabel(&window));
     QCOMPARE(window.currentRun()->info.id, id);
-    QCOMPARE(window.currentRun()->residuals.size(), kObservations);
-    QVERIFY2(max_gap < 100, qPrintable(QString::number(max_gap)));
+    QCOMPARE(window.currentRun()->residuals.size(), observations);
+    QVERIFY2(max_gap < kMaxGapMs, qPrintable(QString::number(max_gap)));
     const qint64 handover = probe.NextTickAfter(arrived);
     QVERIFY2(handover < 250, qPrintable(QString::number(handover)));
     // The load took several timer periods, so the gaps were sampled during it.
