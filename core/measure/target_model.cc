@@ -3,10 +3,12 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace aerotri::measure {
@@ -19,7 +21,13 @@ double Soft(double signed_distance, double edge) {
 // Coverage fractions (background, black, white) of image pixel (x, y) for a pattern centred at c.
 struct Coverage {
   double bg = 0, black = 0, white = 0;
+  Eigen::Vector3d vec() const { return {bg, black, white}; }
 };
+
+// The pattern's extent in pixels (half width of the surround's image).
+double HalfExtentPx(const Eigen::Matrix2d& A, double size_m) {
+  return size_m * (A.cwiseAbs() * Eigen::Vector2d(1, 1)).maxCoeff();
+}
 
 class SquareModel {
  public:
@@ -48,9 +56,17 @@ class SquareModel {
     out.bg *= k, out.black *= k, out.white *= k;
     return out;
   }
-  // The pattern's extent in pixels (half width of the surround's image).
-  double HalfExtentPx(const Eigen::Matrix2d& A) const {
-    return o_.size_m * (A.cwiseAbs() * Eigen::Vector2d(1, 1)).maxCoeff();
+  // Whether pixel (x, y) has the same coverage for every pattern centre within `range` (max
+  // norm) of c: no edge of the pattern (widened by the soft edge) comes within reach of any of
+  // its samples. A sample moves against the pattern by at most sqrt(2) (0.5 + range) pixels,
+  // |A^-1| (Frobenius, >= the spectral norm) times that on the ground; the distances tested
+  // (max norm for the squares, Euclidean for the dot) change by no more than that.
+  bool Static(double x, double y, const Eigen::Vector2d& c, double range) const {
+    const Eigen::Vector2d g = Ainv_ * Eigen::Vector2d(x - c.x(), y - c.y());
+    const double reach = Ainv_.norm() * std::sqrt(2.0) * (0.5 + range) + edge_;
+    const double m = std::max(std::fabs(g.x()), std::fabs(g.y())), s = o_.size_m;
+    return std::fabs(m - s) > reach && std::fabs(m - 0.5 * s) > reach &&
+           std::fabs(g.norm() - 0.1 * s) > reach;
   }
 
  private:
@@ -65,25 +81,51 @@ struct Fit {
   bool ok = false;
 };
 
-// Pixels of the window within `radius` of c (the fit region).
-std::vector<Eigen::Vector2i> Region(const GrayPatch& w, const Eigen::Vector2d& c, double radius) {
-  std::vector<Eigen::Vector2i> out;
+// The fit region: the window's pixels within `radius` (max norm) of `centre`. Those whose
+// coverage cannot change while the pattern centre stays within `range` of `centre`
+// (SquareModel::Static) enter every sum below as constants, summed here once; only the others
+// (the pattern's edges) are evaluated per centre. Exact: the split only saves work, which on a
+// 40 px target is most of it (the plain loop spent 95 % of `measure` there).
+struct Region {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double range = 0;
+  int count = 0;                       // all pixels of the region
+  std::vector<Eigen::Vector2i> edges;  // window indices of the pixels evaluated per centre
+  // Sums over the static pixels of a a^T, a, a g, g and g^2 (a: coverage, g: grey value).
+  Eigen::Matrix3d saa = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d sa = Eigen::Vector3d::Zero(), sag = Eigen::Vector3d::Zero();
+  double sg = 0, sgg = 0;
+};
+
+Region MakeRegion(const GrayPatch& w, const SquareModel& m, const Eigen::Vector2d& centre,
+                  double radius, double range) {
+  Region r;
+  r.centre = centre;
+  r.range = range;
   for (int j = 0; j < w.height; ++j)
-    for (int i = 0; i < w.width; ++i)
-      if (std::max(std::fabs(w.x0 + i - c.x()), std::fabs(w.y0 + j - c.y())) <= radius)
-        out.emplace_back(i, j);
-  return out;
+    for (int i = 0; i < w.width; ++i) {
+      const double x = w.x0 + i, y = w.y0 + j;
+      if (std::max(std::fabs(x - centre.x()), std::fabs(y - centre.y())) > radius) continue;
+      ++r.count;
+      if (!m.Static(x, y, centre, range)) {
+        r.edges.emplace_back(i, j);
+        continue;
+      }
+      const Eigen::Vector3d a = m.At(x, y, centre).vec();
+      const double g = w.at(i, j);
+      r.saa += a * a.transpose(), r.sa += a, r.sag += a * g, r.sg += g, r.sgg += g * g;
+    }
+  return r;
 }
 
-// Least-squares grey levels for the pattern at c, and the residual sum of squares.
-Fit Levels(const GrayPatch& w, const SquareModel& m, const std::vector<Eigen::Vector2i>& px,
-           const Eigen::Vector2d& c) {
-  Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
-  double gg = 0;
-  for (const auto& p : px) {
-    const Coverage f = m.At(w.x0 + p.x(), w.y0 + p.y(), c);
-    const Eigen::Vector3d a(f.bg, f.black, f.white);
+// Least-squares grey levels for the pattern at c (within the region's range), and the residual
+// sum of squares.
+Fit Levels(const GrayPatch& w, const SquareModel& m, const Region& r, const Eigen::Vector2d& c) {
+  Eigen::Matrix3d N = r.saa;
+  Eigen::Vector3d b = r.sag;
+  double gg = r.sgg;
+  for (const auto& p : r.edges) {
+    const Eigen::Vector3d a = m.At(w.x0 + p.x(), w.y0 + p.y(), c).vec();
     const double g = w.at(p.x(), p.y());
     N += a * a.transpose(), b += a * g, gg += g * g;
   }
@@ -123,50 +165,160 @@ std::optional<Eigen::Vector2d> CoarseStart(const GrayPatch& w, const SquareModel
   return out;
 }
 
+// sRGB to linear grey values (0..255); 8-bit input through a table.
 GrayPatch Linearised(const GrayPatch& in) {
+  const auto linear = [](double v) {
+    const double s = std::clamp(v / 255.0, 0.0, 1.0);
+    return 255.0 * (s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4));
+  };
+  static const std::array<float, 256> table = [&] {
+    std::array<float, 256> t{};
+    for (int v = 0; v < 256; ++v) t[size_t(v)] = float(linear(v));
+    return t;
+  }();
   GrayPatch out = in;
   for (float& v : out.data) {
-    const double s = std::clamp(v / 255.0, 0.0, 1.0);
-    v = float(255.0 * (s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4)));
+    const long i = std::lround(v);
+    v = i >= 0 && i <= 255 && float(i) == v ? table[size_t(i)] : float(linear(v));
   }
   return out;
 }
 
+// The mean of k x k pixel blocks: pixel (I, J) of the result covers window pixels
+// k I .. k I + k - 1 (x0 = y0 = 0). Of linear grey values, that mean is what a k times larger
+// pixel integrates, so the area model holds on this level as on the full one.
+GrayPatch Downsampled(const GrayPatch& w, int k) {
+  GrayPatch out(0, 0, w.width / k, w.height / k);
+  for (int J = 0; J < out.height; ++J)
+    for (int I = 0; I < out.width; ++I) {
+      double sum = 0;
+      for (int j = 0; j < k; ++j)
+        for (int i = 0; i < k; ++i) sum += w.at(k * I + i, k * J + j);
+      out.at(I, J) = float(sum / (k * k));
+    }
+  return out;
+}
+
 // Correlation of the fitted model with the window over the fit region.
-double ModelCorrelation(const GrayPatch& w, const SquareModel& m,
-                        const std::vector<Eigen::Vector2i>& px, const Eigen::Vector2d& c) {
-  const Fit f = Levels(w, m, px, c);
+double ModelCorrelation(const GrayPatch& w, const SquareModel& m, const Region& r,
+                        const Eigen::Vector2d& c) {
+  const Fit f = Levels(w, m, r, c);
   if (!f.ok) return 0;
-  double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
-  for (const auto& p : px) {
-    const Coverage v = m.At(w.x0 + p.x(), w.y0 + p.y(), c);
-    const double a = f.levels.dot(Eigen::Vector3d(v.bg, v.black, v.white)), b = w.at(p.x(), p.y());
+  const Eigen::Vector3d& l = f.levels;
+  double sa = l.dot(r.sa), sb = r.sg, saa = l.dot(r.saa * l), sbb = r.sgg, sab = l.dot(r.sag);
+  for (const auto& p : r.edges) {
+    const double a = l.dot(m.At(w.x0 + p.x(), w.y0 + p.y(), c).vec()), b = w.at(p.x(), p.y());
     sa += a, sb += b, saa += a * a, sbb += b * b, sab += a * b;
   }
-  const double n = double(px.size());
+  const double n = double(r.count);
   const double va = saa - sa * sa / n, vb = sbb - sb * sb / n;
   return va > 0 && vb > 0 ? (sab - sa * sb / n) / std::sqrt(va * vb) : 0.0;
 }
 
+// The area model's Gauss-Newton fit from `start` (the header comment).
+struct AreaFit {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
+  Fit fit;
+  bool converged = false;
+};
+
+AreaFit FitArea(const GrayPatch& w, const SquareModel& model, const Eigen::Vector2d& start,
+                double radius, int max_iterations) {
+  constexpr double kStep = 0.05;  // numeric derivative
+  // The region moves only with whole pixels (a region following c would flip pixels in and
+  // out at every step and make the iteration oscillate): c stays within 0.75 px of its centre,
+  // a trial step adds at most 1 px, a derivative kStep.
+  constexpr double kRange = 0.75 + 1.0 + kStep + 0.05;
+  AreaFit out;
+  Eigen::Vector2d& c = out.c;
+  c = start;
+  Fit& fit = out.fit;
+  Eigen::Matrix<double, 5, 5> N;
+  Region region = MakeRegion(w, model, c, radius, kRange);
+  for (int it = 0; it < max_iterations && !out.converged; ++it) {
+    if ((c - region.centre).cwiseAbs().maxCoeff() > 0.75)
+      region = MakeRegion(w, model, c.array().round(), radius, kRange);
+    if (region.count < 9) break;
+    fit = Levels(w, model, region, c);
+    if (!fit.ok) break;
+    // Gauss-Newton on (tx, ty, b, d, w): numeric derivatives of the coverage in the shift. The
+    // static pixels have none; they add only to the levels' block.
+    N.setZero();
+    Eigen::Matrix<double, 5, 1> rhs = Eigen::Matrix<double, 5, 1>::Zero();
+    const Eigen::Vector3d& l = fit.levels;
+    N.bottomRightCorner<3, 3>() = region.saa;
+    rhs.tail<3>() = region.sag - region.saa * l;
+    fit.ss = region.sgg - 2 * l.dot(region.sag) + l.dot(region.saa * l);
+    for (const auto& p : region.edges) {
+      const double x = w.x0 + p.x(), y = w.y0 + p.y();
+      const auto value = [&](const Eigen::Vector2d& cc) { return l.dot(model.At(x, y, cc).vec()); };
+      const Eigen::Vector3d a = model.At(x, y, c).vec();
+      Eigen::Matrix<double, 5, 1> j;
+      j(0) = (value(c + Eigen::Vector2d(kStep, 0)) - value(c - Eigen::Vector2d(kStep, 0))) /
+             (2 * kStep);
+      j(1) = (value(c + Eigen::Vector2d(0, kStep)) - value(c - Eigen::Vector2d(0, kStep))) /
+             (2 * kStep);
+      j.tail<3>() = a;
+      const double r = w.at(p.x(), p.y()) - l.dot(a);
+      N += j * j.transpose(), rhs += j * r, fit.ss += r * r;
+    }
+    const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> ldlt(N);
+    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-12)) break;
+    const Eigen::Matrix<double, 5, 1> dp = ldlt.solve(rhs);
+    if (!dp.allFinite()) break;
+    // Step halving: a step must lower the residual (the background under the pattern's edge
+    // is not in the model, so plain Gauss-Newton can oscillate).
+    Eigen::Vector2d step2 = dp.head<2>().cwiseMax(-1.0).cwiseMin(1.0);
+    const double ss0 = Levels(w, model, region, c).ss;
+    for (int k = 0; k < 6 && Levels(w, model, region, c + step2).ss > ss0; ++k) step2 *= 0.5;
+    c += step2;
+    out.converged = step2.norm() < 1e-3;
+    if (out.converged)
+      out.covariance = std::max(0.0, fit.ss) / std::max(1.0, double(region.count) - 5) *
+                       N.inverse().topLeftCorner<2, 2>();
+  }
+  return out;
+}
+
+// coarse_to_fine: the grid is first searched in 0.06 px steps, then in 0.02 px steps within
+// +-0.1 px of the best (for big targets, whose plateau is far below a step; a small target's
+// plateau can span the whole grid, which the plain 0.02 px grid covers).
 Eigen::Vector2d PointSampledRefinement(const GrayPatch& w, const Eigen::Matrix2d& A,
                                        const SquareModelOptions& o, const Eigen::Vector2d& c0,
-                                       double radius, Eigen::Matrix2d* plateau_covariance) {
+                                       double radius, bool coarse_to_fine,
+                                       Eigen::Matrix2d* plateau_covariance) {
   SquareModelOptions po = o;
   po.subsamples = o.point_samples;
   const SquareModel model(A, po, /*hard_edges=*/true);
-  const std::vector<Eigen::Vector2i> px = Region(w, c0.array().round(), radius);
-  constexpr int kSteps = 15;
+  // c0 is within 0.5 px of the region's centre, the grids reach 0.3 + 0.1 px beyond it.
+  const Region region = MakeRegion(w, model, c0.array().round(), radius, 0.5 + 0.4 + 0.05);
+  const auto search = [&](const Eigen::Vector2d& centre, int steps, double step,
+                          std::vector<std::pair<double, Eigen::Vector2d>>& ss) {
+    double best = 1e300;
+    for (int j = -steps; j <= steps; ++j)
+      for (int i = -steps; i <= steps; ++i) {
+        const Eigen::Vector2d c = centre + step * Eigen::Vector2d(i, j);
+        const Fit f = Levels(w, model, region, c);
+        if (!f.ok) continue;
+        ss.emplace_back(f.ss, c);
+        best = std::min(best, f.ss);
+      }
+    return best;
+  };
   constexpr double kStep = 0.02;
   std::vector<std::pair<double, Eigen::Vector2d>> ss;
-  double best = 1e300;
-  for (int j = -kSteps; j <= kSteps; ++j)
-    for (int i = -kSteps; i <= kSteps; ++i) {
-      const Eigen::Vector2d c = c0 + kStep * Eigen::Vector2d(i, j);
-      const Fit f = Levels(w, model, px, c);
-      if (!f.ok) continue;
-      ss.emplace_back(f.ss, c);
-      best = std::min(best, f.ss);
-    }
+  double best = 0;
+  if (coarse_to_fine) {
+    std::vector<std::pair<double, Eigen::Vector2d>> coarse;
+    const double b = search(c0, 5, 0.06, coarse);
+    Eigen::Vector2d centre = c0;
+    for (const auto& [s, c] : coarse)
+      if (s == b) centre = c;
+    best = search(centre, 5, kStep, ss);
+  } else {
+    best = search(c0, 15, kStep, ss);
+  }
   // The positions of the smallest residual: their mean, and their spread as a uniform
   // distribution over the plateau (one grid step wide at least): variance extent^2 / 12.
   Eigen::Vector2d sum = Eigen::Vector2d::Zero(), lo(1e300, 1e300), hi(-1e300, -1e300);
@@ -189,71 +341,45 @@ TargetDetection FitSquareTarget(const GrayPatch& window, const Eigen::Vector2d& 
     out.failure = "no usable ground-to-image map for the target model";
     return out;
   }
-  const SquareModel model(A, o);
-  const double half = model.HalfExtentPx(A);
-  const std::optional<Eigen::Vector2d> start =
-      CoarseStart(w, model, predicted, half, o.search_radius_px);
+  const double half = HalfExtentPx(A, o.size_m);
+  // A big target (on 100 MP frames the demo's 2 m squares are 40 px) is found on the pyramid
+  // level where it is ~8 px, and the area fit there starts the one at full resolution, which
+  // then needs few subsamples: its pixels are small against the pattern.
+  constexpr double kLevelHalfExtentPx = 8;
+  const int k = half >= 2 * kLevelHalfExtentPx ? int(half / kLevelHalfExtentPx) : 1;
+  SquareModelOptions full = o;
+  if (k > 1) full.subsamples = std::max(2, o.subsamples / k);
+  const SquareModel model(A, full);
+  std::optional<Eigen::Vector2d> start;
+  if (k > 1) {
+    const GrayPatch coarse = Downsampled(w, k);
+    // Centre of coarse pixel (0, 0) in image pixels.
+    const Eigen::Vector2d origin = Eigen::Vector2d(w.x0, w.y0).array() + 0.5 * (k - 1);
+    const SquareModel coarse_model(A / k, o);
+    start = CoarseStart(coarse, coarse_model, (predicted - origin) / k, half / k,
+                        o.search_radius_px / k);
+    if (start) {
+      const AreaFit f = FitArea(coarse, coarse_model, *start, half / k + 1.5, o.max_iterations);
+      if (!f.converged) {
+        out.failure =
+            "the target model fit did not converge (at 1/" + std::to_string(k) + " resolution)";
+        return out;
+      }
+      start = origin + k * f.c;
+    }
+  } else {
+    start = CoarseStart(w, model, predicted, half, o.search_radius_px);
+  }
   if (!start) {
     out.failure = "the window is smaller than the target";
     return out;
   }
-  Eigen::Vector2d c = *start;
   const double radius = half + 1.5;
-  const double step = 0.05;
-  bool converged = false;
-  Fit fit;
-  Eigen::Matrix<double, 5, 5> N;
-  // The fit region moves only with whole pixels (a region following c would flip pixels in and
-  // out at every step and make the iteration oscillate).
-  Eigen::Vector2d region_centre = c;
-  std::vector<Eigen::Vector2i> px = Region(w, c, radius);
-  for (int it = 0; it < o.max_iterations && !converged; ++it) {
-    if ((c - region_centre).cwiseAbs().maxCoeff() > 0.75) {
-      region_centre = c.array().round();
-      px = Region(w, region_centre, radius);
-    }
-    if (int(px.size()) < 9) break;
-    fit = Levels(w, model, px, c);
-    if (!fit.ok) break;
-    // Gauss-Newton on (tx, ty, b, d, w): numeric derivatives of the coverage in the shift.
-    N.setZero();
-    Eigen::Matrix<double, 5, 1> rhs = Eigen::Matrix<double, 5, 1>::Zero();
-    fit.ss = 0;
-    for (const auto& p : px) {
-      const double x = w.x0 + p.x(), y = w.y0 + p.y();
-      const auto value = [&](const Eigen::Vector2d& cc) {
-        const Coverage f = model.At(x, y, cc);
-        return fit.levels.dot(Eigen::Vector3d(f.bg, f.black, f.white));
-      };
-      const Coverage f0 = model.At(x, y, c);
-      Eigen::Matrix<double, 5, 1> j;
-      j(0) =
-          (value(c + Eigen::Vector2d(step, 0)) - value(c - Eigen::Vector2d(step, 0))) / (2 * step);
-      j(1) =
-          (value(c + Eigen::Vector2d(0, step)) - value(c - Eigen::Vector2d(0, step))) / (2 * step);
-      j.tail<3>() << f0.bg, f0.black, f0.white;
-      const double r =
-          w.at(p.x(), p.y()) - fit.levels.dot(Eigen::Vector3d(f0.bg, f0.black, f0.white));
-      N += j * j.transpose(), rhs += j * r, fit.ss += r * r;
-    }
-    const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> ldlt(N);
-    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-12)) break;
-    const Eigen::Matrix<double, 5, 1> dp = ldlt.solve(rhs);
-    if (!dp.allFinite()) break;
-    // Step halving: a step must lower the residual (the background under the pattern's edge
-    // is not in the model, so plain Gauss-Newton can oscillate).
-    Eigen::Vector2d step2 = dp.head<2>().cwiseMax(-1.0).cwiseMin(1.0);
-    const double ss0 = Levels(w, model, px, c).ss;
-    for (int k = 0; k < 6 && Levels(w, model, px, c + step2).ss > ss0; ++k) step2 *= 0.5;
-    c += step2;
-    converged = step2.norm() < 1e-3;
-    if (converged) {
-      out.covariance =
-          fit.ss / std::max(1.0, double(px.size()) - 5) * N.inverse().topLeftCorner<2, 2>();
-    }
-  }
-  out.contrast = fit.levels(2) - fit.levels(1);
-  if (!converged) {
+  const AreaFit f = FitArea(w, model, *start, radius, o.max_iterations);
+  Eigen::Vector2d c = f.c;
+  out.covariance = f.covariance;
+  out.contrast = f.fit.levels(2) - f.fit.levels(1);
+  if (!f.converged) {
     out.failure = "the target model fit did not converge";
     return out;
   }
@@ -267,12 +393,13 @@ TargetDetection FitSquareTarget(const GrayPatch& window, const Eigen::Vector2d& 
   }
   if (o.point_samples > 0) {
     Eigen::Matrix2d plateau = Eigen::Matrix2d::Zero();
-    c = PointSampledRefinement(w, A, o, c, radius, &plateau);
+    c = PointSampledRefinement(w, A, o, c, radius, /*coarse_to_fine=*/k > 1, &plateau);
     out.covariance += plateau;
   }
   out.px = c;
   out.size_px = 0.5 * half;
-  out.correlation = ModelCorrelation(w, model, Region(w, c.array().round(), radius), c);
+  out.correlation =
+      ModelCorrelation(w, model, MakeRegion(w, model, c.array().round(), radius, 0.55), c);
   out.found = out.covariance.allFinite();
   if (!out.found) out.failure = "no finite covariance";
   return out;

@@ -60,9 +60,10 @@ std::vector<std::string> MeasureOptions::Check() const {
   if (lsm.half_size < 2) p.push_back("lsm half_size must be >= 2");
   if (search_margin_px < 1) p.push_back("search_margin_px must be >= 1");
   if (!(max_prediction_sigmas > 0)) p.push_back("max_prediction_sigmas must be > 0");
-  if (!(min_prediction_sigma_px > 0)) p.push_back("min_prediction_sigma_px must be > 0");
+  if (!(min_prediction_sigma_deg > 0)) p.push_back("min_prediction_sigma_deg must be > 0");
   if (!(max_sigma_px > 0)) p.push_back("max_sigma_px must be > 0");
-  if (!(max_search_radius_px >= 1)) p.push_back("max_search_radius_px must be >= 1");
+  if (!(max_search_radius_deg > 0 && max_search_radius_deg < 45))
+    p.push_back("max_search_radius_deg must be in (0, 45)");
   return p;
 }
 
@@ -137,21 +138,27 @@ bool PatchUsable(const GrayPatch& p, const MeasureOptions& o, ImageMeasurement& 
   return true;
 }
 
-double PredictionSigma(const Prediction& p, const MeasureOptions& o) {
-  return std::isfinite(p.sigma_px) ? std::max(p.sigma_px, o.min_prediction_sigma_px)
-                                   : o.min_prediction_sigma_px;
+// An angle seen from camera `camera` in pixels.
+double AnglePx(const Context& ctx, int camera, double deg) {
+  return ctx.cameras[size_t(camera)].intrinsics.f * std::tan(deg * M_PI / 180.0);
 }
 
-double SearchRadius(const Prediction& p, const MeasureOptions& o) {
-  return std::min(o.max_search_radius_px, o.max_prediction_sigmas * PredictionSigma(p, o));
+double PredictionSigma(const Context& ctx, const Prediction& p) {
+  const double floor = AnglePx(ctx, p.camera, ctx.o.min_prediction_sigma_deg);
+  return std::isfinite(p.sigma_px) ? std::max(p.sigma_px, floor) : floor;
+}
+
+double SearchRadius(const Context& ctx, const Prediction& p) {
+  return std::min(AnglePx(ctx, p.camera, ctx.o.max_search_radius_deg),
+                  ctx.o.max_prediction_sigmas * PredictionSigma(ctx, p));
 }
 
 // The distance gate and the sigma gate on a finished measurement.
 // own_sigma: the match's own sigma (without the reference's), for the sigma gate.
-void FinalGates(const Prediction& p, const MeasureOptions& o, double own_sigma,
-                ImageMeasurement& m) {
+void FinalGates(const Context& ctx, const Prediction& p, double own_sigma, ImageMeasurement& m) {
+  const MeasureOptions& o = ctx.o;
   char b[128];
-  const double d = (m.px - p.px).norm(), s = PredictionSigma(p, o);
+  const double d = (m.px - p.px).norm(), s = PredictionSigma(ctx, p);
   if (d > o.max_prediction_sigmas * s) {
     m.status = Status::kFarFromPrediction;
     std::snprintf(b, sizeof b, "%.2f px from the prediction = %.1f sigma (max %.1f)", d, d / s,
@@ -199,7 +206,7 @@ TargetDetection DetectOne(const Context& ctx, const Prediction& p, const GrayPat
 
 void Detect(const Context& ctx, const Prediction& p, ImageMeasurement& m) {
   TargetOptions t = ctx.o.target;
-  t.search_radius_px = SearchRadius(p, ctx.o);
+  t.search_radius_px = SearchRadius(ctx, p);
   t.expected_size_px = ExpectedSizePx(ctx, p.camera);
   const int half = int(std::ceil(t.search_radius_px + std::max(4.0, 1.5 * t.expected_size_px)));
   const std::optional<GrayPatch> w = ReadWindow(ctx, p.camera, p.px, half, m);
@@ -224,7 +231,7 @@ void Detect(const Context& ctx, const Prediction& p, ImageMeasurement& m) {
   m.px = d.px;
   m.covariance = d.covariance;
   m.sigma_px = SigmaOf(d.covariance);
-  FinalGates(p, ctx.o, m.sigma_px, m);
+  FinalGates(ctx, p, m.sigma_px, m);
 }
 
 // The reference frame patch (template + margin) of the target image, resampled through the
@@ -328,7 +335,7 @@ void Match(const Context& ctx, const Reference& ref, const GrayPatch& ref_patch,
     std::snprintf(b, sizeof b, "correlation %.3f (min %.3f)", r.correlation, ctx.o.min_correlation);
     m.detail = b;
   } else {
-    FinalGates(p, ctx.o, SigmaOf(J * r.covariance * J.transpose()), m);
+    FinalGates(ctx, p, SigmaOf(J * r.covariance * J.transpose()), m);
   }
 }
 

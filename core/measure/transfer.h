@@ -77,9 +77,14 @@ struct MeasureOptions {
   double min_correlation = 0.8;
   double max_sigma_px = 0.5;  // LSM / detection sigma (sqrt(trace / 2))
   int max_iterations = 20;
-  double max_prediction_sigmas = 4;    // distance gate; also the detection search radius
-  double min_prediction_sigma_px = 3;  // floor of the prediction sigma (poses are not exact)
-  double max_search_radius_px = 40;
+  double max_prediction_sigmas = 4;  // distance gate; also the detection search radius
+  // Floor of the prediction sigma and cap of the search radius, as angles seen from the camera
+  // (pixels = f tan(angle)): the poses err by angles (attitude noise, an unknown boresight),
+  // so the pixels they cost grow with the focal length. 0.06 deg is 2.9 px on the demo survey
+  // (f 2780 px) and 14 px on its 128 MP frames (f 13475 px), where the unestimated 0.1 deg
+  // boresight puts the prediction 15-23 px off.
+  double min_prediction_sigma_deg = 0.06;
+  double max_search_radius_deg = 0.8;
   double min_texture = 3;               // grey-value standard deviation of the patch
   double max_saturated_fraction = 0.3;  // pixels at <= 0.5 or >= 254.5
 

@@ -326,7 +326,8 @@ TEST(Transfer, GatesNameTheReasonAndNeverCrash) {
   const ImageMeasurement out = run({1, {-50.0, 300.0}, 1.0}, texture);
   EXPECT_EQ(out.status, Status::kOutsideImage);
   EXPECT_NE(out.detail.find("outside"), std::string::npos);
-  // Far from the prediction: a prediction 30 px off with a 1 px sigma (floor 3 px, 4 sigma).
+  // Far from the prediction: a prediction 30 px off with a 1 px sigma (floor 0.06 deg = 4.2 px
+  // at f 4000 px, 4 sigma).
   o.search_margin_px = 40;
   o.lsm.max_shift_px = 40;
   EXPECT_EQ(run({1, truth + Eigen::Vector2d(30, 0), 1.0}, texture).status,
