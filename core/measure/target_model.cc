@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -36,6 +37,7 @@ class SquareModel {
       : Ainv_(A.inverse()), o_(o) {
     // Ground size of one subsample (the soft edge width), metres.
     edge_ = hard_edges ? 1e-9 : std::max(1e-9, Ainv_.norm() / std::sqrt(2.0) / o.subsamples);
+    ainv_norm2_ = Eigen::JacobiSVD<Eigen::Matrix2d>(Ainv_).singularValues()(0);
   }
   Coverage At(double x, double y, const Eigen::Vector2d& c) const {
     Coverage out;
@@ -59,11 +61,11 @@ class SquareModel {
   // Whether pixel (x, y) has the same coverage for every pattern centre within `range` (max
   // norm) of c: no edge of the pattern (widened by the soft edge) comes within reach of any of
   // its samples. A sample moves against the pattern by at most sqrt(2) (0.5 + range) pixels,
-  // |A^-1| (Frobenius, >= the spectral norm) times that on the ground; the distances tested
+  // |A^-1| (the spectral norm) times that on the ground; the distances tested
   // (max norm for the squares, Euclidean for the dot) change by no more than that.
   bool Static(double x, double y, const Eigen::Vector2d& c, double range) const {
     const Eigen::Vector2d g = Ainv_ * Eigen::Vector2d(x - c.x(), y - c.y());
-    const double reach = Ainv_.norm() * std::sqrt(2.0) * (0.5 + range) + edge_;
+    const double reach = ainv_norm2_ * std::sqrt(2.0) * (0.5 + range) + edge_;
     const double m = std::max(std::fabs(g.x()), std::fabs(g.y())), s = o_.size_m;
     return std::fabs(m - s) > reach && std::fabs(m - 0.5 * s) > reach &&
            std::fabs(g.norm() - 0.1 * s) > reach;
@@ -73,6 +75,7 @@ class SquareModel {
   Eigen::Matrix2d Ainv_;
   SquareModelOptions o_;
   double edge_ = 0;
+  double ainv_norm2_ = 0;  // spectral norm of A^-1
 };
 
 struct Fit {
@@ -97,21 +100,23 @@ struct Region {
   double sg = 0, sgg = 0;
 };
 
-Region MakeRegion(const GrayPatch& w, const SquareModel& m, const Eigen::Vector2d& centre,
-                  double radius, double range) {
+// The pixels within `radius` of `select` (a fixed set while the centre moves), split for pattern
+// centres within `range` of `centre` (default: the selection centre).
+Region MakeRegion(const GrayPatch& w, const SquareModel& m, const Eigen::Vector2d& select,
+                  double radius, double range, std::optional<Eigen::Vector2d> pattern = {}) {
   Region r;
-  r.centre = centre;
+  r.centre = pattern.value_or(select);
   r.range = range;
   for (int j = 0; j < w.height; ++j)
     for (int i = 0; i < w.width; ++i) {
       const double x = w.x0 + i, y = w.y0 + j;
-      if (std::max(std::fabs(x - centre.x()), std::fabs(y - centre.y())) > radius) continue;
+      if (std::max(std::fabs(x - select.x()), std::fabs(y - select.y())) > radius) continue;
       ++r.count;
-      if (!m.Static(x, y, centre, range)) {
+      if (!m.Static(x, y, r.centre, range)) {
         r.edges.emplace_back(i, j);
         continue;
       }
-      const Eigen::Vector3d a = m.At(x, y, centre).vec();
+      const Eigen::Vector3d a = m.At(x, y, r.centre).vec();
       const double g = w.at(i, j);
       r.saa += a * a.transpose(), r.sa += a, r.sag += a * g, r.sg += g, r.sgg += g * g;
     }
@@ -242,6 +247,7 @@ AreaFit FitArea(const GrayPatch& w, const SquareModel& model, const Eigen::Vecto
     if (region.count < 9) break;
     fit = Levels(w, model, region, c);
     if (!fit.ok) break;
+    const double ss0 = fit.ss;
     // Gauss-Newton on (tx, ty, b, d, w): numeric derivatives of the coverage in the shift. The
     // static pixels have none; they add only to the levels' block.
     N.setZero();
@@ -270,7 +276,6 @@ AreaFit FitArea(const GrayPatch& w, const SquareModel& model, const Eigen::Vecto
     // Step halving: a step must lower the residual (the background under the pattern's edge
     // is not in the model, so plain Gauss-Newton can oscillate).
     Eigen::Vector2d step2 = dp.head<2>().cwiseMax(-1.0).cwiseMin(1.0);
-    const double ss0 = Levels(w, model, region, c).ss;
     for (int k = 0; k < 6 && Levels(w, model, region, c + step2).ss > ss0; ++k) step2 *= 0.5;
     c += step2;
     out.converged = step2.norm() < 1e-3;
@@ -291,10 +296,11 @@ Eigen::Vector2d PointSampledRefinement(const GrayPatch& w, const Eigen::Matrix2d
   SquareModelOptions po = o;
   po.subsamples = o.point_samples;
   const SquareModel model(A, po, /*hard_edges=*/true);
-  // c0 is within 0.5 px of the region's centre, the grids reach 0.3 + 0.1 px beyond it.
-  const Region region = MakeRegion(w, model, c0.array().round(), radius, 0.5 + 0.4 + 0.05);
+  // Each pass evaluates one fixed pixel set (around c0, rounded), split for its own grid.
+  const Eigen::Vector2d select = c0.array().round();
   const auto search = [&](const Eigen::Vector2d& centre, int steps, double step,
                           std::vector<std::pair<double, Eigen::Vector2d>>& ss) {
+    const Region region = MakeRegion(w, model, select, radius, steps * step + 0.01, centre);
     double best = 1e300;
     for (int j = -steps; j <= steps; ++j)
       for (int i = -steps; i <= steps; ++i) {

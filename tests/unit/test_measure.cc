@@ -176,39 +176,49 @@ TEST(Targets, DetectsEachKindAtItsSubpixelCentre) {
 }
 
 // The generator's signal (white square of side s, black dot of diameter s / 5, black surround of
-// side 2 s) on a textured background, s = 2 px, rendered sRGB-encoded as core/synth does:
-// linear mix of n x n point samples per pixel, then the sRGB curve. The model fit finds the
-// centre within 0.1 px with area integration (n = 8); with the renderer's 2 x 2 point samples
-// within 3 of its stated sigma (per axis).
-TEST(Targets, SquareModelFitsSmallTargetsAtTheirSubpixelCentre) {
+// side 2 s, axis-aligned on the ground) on a textured background, mapped into the image by
+// pixel = truth + A ground, rendered sRGB-encoded as core/synth does: the linear mix of
+// n x n point samples per pixel, then the sRGB curve, plus 1 grey value of noise.
+GrayPatch RenderSquare(const GrayPatch& geometry, const Eigen::Vector2d& truth,
+                       const Eigen::Matrix2d& A, double s, int samples, std::mt19937& rng) {
   const Texture bg(33);
-  std::mt19937 rng(17);
-  std::uniform_real_distribution<double> sub(-0.5, 0.5);
   std::normal_distribution<double> noise(0, 1.0);
   const auto srgb = [](double l) {
     l = std::clamp(l, 0.0, 1.0);
     return 255 * (l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1 / 2.4) - 0.055);
   };
+  const Eigen::Matrix2d Ainv = A.inverse();
+  GrayPatch w = geometry;
+  for (int j = 0; j < w.height; ++j)
+    for (int i = 0; i < w.width; ++i) {
+      double sum = 0;
+      for (int sj = 0; sj < samples; ++sj)
+        for (int si = 0; si < samples; ++si) {
+          const double x = w.x0 + i + (si + 0.5) / samples - 0.5,
+                       y = w.y0 + j + (sj + 0.5) / samples - 0.5;
+          const Eigen::Vector2d g = Ainv * (Eigen::Vector2d(x, y) - truth);
+          const double dx = std::fabs(g.x()), dy = std::fabs(g.y());
+          double v = 0.3 + (bg(x, y) - 120) / 2000;  // background reflectance 0.3 +- 0.1
+          if (std::max(dx, dy) <= s) v = 0.04;
+          if (std::max(dx, dy) <= 0.5 * s && std::hypot(dx, dy) > 0.1 * s) v = 0.92;
+          sum += v;
+        }
+      w.at(i, j) = float(srgb(sum / (samples * samples)) + noise(rng));
+    }
+  return w;
+}
+
+// s = 2 px: the model fit finds the centre within 0.1 px with area integration (n = 8); with the
+// renderer's 2 x 2 point samples within 3 of its stated sigma (per axis).
+TEST(Targets, SquareModelFitsSmallTargetsAtTheirSubpixelCentre) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> sub(-0.5, 0.5);
   for (int samples : {8, 2})
     for (int trial = 0; trial < 6; ++trial) {
       const Eigen::Vector2d truth(130 + sub(rng), 230 + sub(rng));
       const double s = 2.0;
-      GrayPatch w(110, 210, 41, 41);
-      for (int j = 0; j < w.height; ++j)
-        for (int i = 0; i < w.width; ++i) {
-          double sum = 0;
-          for (int sj = 0; sj < samples; ++sj)
-            for (int si = 0; si < samples; ++si) {
-              const double x = w.x0 + i + (si + 0.5) / samples - 0.5,
-                           y = w.y0 + j + (sj + 0.5) / samples - 0.5;
-              const double dx = std::fabs(x - truth.x()), dy = std::fabs(y - truth.y());
-              double v = 0.3 + (bg(x, y) - 120) / 2000;  // background reflectance 0.3 +- 0.1
-              if (std::max(dx, dy) <= s) v = 0.04;
-              if (std::max(dx, dy) <= 0.5 * s && std::hypot(dx, dy) > 0.1 * s) v = 0.92;
-              sum += v;
-            }
-          w.at(i, j) = float(srgb(sum / (samples * samples)) + noise(rng));
-        }
+      const GrayPatch w = RenderSquare(GrayPatch(110, 210, 41, 41), truth,
+                                       Eigen::Matrix2d::Identity(), s, samples, rng);
       SquareModelOptions o;
       o.size_m = s;  // 1 px per metre
       o.point_samples = samples == 2 ? 2 : 0;
@@ -225,6 +235,43 @@ TEST(Targets, SquareModelFitsSmallTargetsAtTheirSubpixelCentre) {
       const double bound = samples == 8 ? 0.1 : std::max(0.1, 3 * std::sqrt(2.0) * sigma);
       EXPECT_LT(err, bound) << samples << " x " << samples << " samples";
       EXPECT_GT(d.correlation, 0.9);
+    }
+}
+
+// A 2 m target at 20 px per metre, turned 30 deg against the image axes (40 px white square,
+// 80 px surround: the demo's targets on 128 MP frames): fitted on the pyramid level at 1/5
+// resolution from a prediction 17 px off, then at full resolution. Within 0.05 px for both
+// samplings, and within 3 stated sigmas per axis.
+TEST(Targets, SquareModelFitsBigTargetsThroughThePyramid) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> sub(-0.5, 0.5);
+  const Eigen::Matrix2d A = 20.0 * Eigen::Rotation2Dd(30 * M_PI / 180).toRotationMatrix() *
+                            Eigen::Vector2d(1, -1).asDiagonal();  // ground north up = image y down
+  for (int samples : {8, 2})
+    for (int trial = 0; trial < 3; ++trial) {
+      const Eigen::Vector2d truth(1500 + sub(rng), 700 + sub(rng));
+      // The window DetectOne reads: search radius + 1.5 x the signal's size, around the
+      // prediction.
+      const Eigen::Vector2d predicted = truth + Eigen::Vector2d(-12.4, 11.9);
+      const int half = 56 + 60;
+      const GrayPatch w = RenderSquare(
+          GrayPatch(int(std::lround(predicted.x())) - half, int(std::lround(predicted.y())) - half,
+                    2 * half + 1, 2 * half + 1),
+          truth, A, 2.0, samples, rng);
+      SquareModelOptions o;
+      o.size_m = 2.0;
+      o.point_samples = samples == 2 ? 2 : 0;
+      o.search_radius_px = 56;
+      const TargetDetection d = FitSquareTarget(w, predicted, A, o);
+      ASSERT_TRUE(d.found) << d.failure;
+      const double err = (d.px - truth).norm();
+      const double sigma = std::sqrt(0.5 * d.covariance.trace());
+      std::printf("big square, %d x %d samples: error %.4f px, sigma %.4f px, correlation %.3f\n",
+                  samples, samples, err, sigma, d.correlation);
+      EXPECT_LT(err, 0.05);
+      EXPECT_LT(std::fabs(d.px.x() - truth.x()), 3 * std::sqrt(d.covariance(0, 0)) + 0.01);
+      EXPECT_LT(std::fabs(d.px.y() - truth.y()), 3 * std::sqrt(d.covariance(1, 1)) + 0.01);
+      EXPECT_GT(d.correlation, 0.95);
     }
 }
 
