@@ -23,11 +23,14 @@ ojson Finite(double v) {
   return std::isfinite(v) ? ojson(v) : ojson(nullptr);
 }
 
-ojson Component(const Stats& s) {
-  return {{"mean", s.mean},
-          {"median", s.median},
-          {"std", s.std},
-          {"max", s.max_abs},
+// Without points the statistics are null, not 0: a script (or an operator) must not read an
+// empty check-point set as a perfect one.
+ojson Component(const Stats& s, size_t count) {
+  const auto v = [&](double x) { return count > 0 ? ojson(x) : ojson(nullptr); };
+  return {{"mean", v(s.mean)},
+          {"median", v(s.median)},
+          {"std", v(s.std)},
+          {"max", v(s.max_abs)},
           {"mean_standard_error", Finite(s.mean_standard_error)}};  // null below 2 points
 }
 
@@ -39,15 +42,16 @@ ojson Control(const ControlEvaluation& e) {
          {"observations", p.observations},
          {"error_m", json_codec::ToJson(p.error)},
          {"predicted_sigma_m", p.sigma ? json_codec::ToJson(*p.sigma) : ojson(nullptr)}});
+  const auto v = [&](double x) { return e.count > 0 ? ojson(x) : ojson(nullptr); };
   return {{"count", e.count},
-          {"x", Component(e.x)},
-          {"y", Component(e.y)},
-          {"z", Component(e.z)},
+          {"x", Component(e.x, e.count)},
+          {"y", Component(e.y, e.count)},
+          {"z", Component(e.z, e.count)},
           {"norm",
-           {{"mean", e.norm.mean},
-            {"median", e.norm.median},
-            {"max", e.norm.max},
-            {"rms", e.norm.rms}}},
+           {{"mean", v(e.norm.mean)},
+            {"median", v(e.norm.median)},
+            {"max", v(e.norm.max)},
+            {"rms", v(e.norm.rms)}}},
           {"predicted_sigma_m",
            e.predicted_sigma ? json_codec::ToJson(*e.predicted_sigma) : ojson(nullptr)},
           {"mean_predicted_sigma_m",

@@ -286,6 +286,13 @@ TEST(Report, JsonHasExactlyTheDesignKeys) {
     EXPECT_TRUE(a[cp]["points"].is_array());
     EXPECT_TRUE(a[cp]["predicted_sigma_m"].is_null());  // no points, no prediction
     EXPECT_TRUE(a[cp]["z"]["mean_standard_error"].is_null());
+    // No points: no statistics, rather than zeros that read as a perfect result.
+    EXPECT_EQ(a[cp]["count"].get<int>(), 0);
+    for (const char* axis : {"x", "y", "z"})
+      for (const char* k : {"mean", "median", "std", "max"})
+        EXPECT_TRUE(a[cp][axis][k].is_null()) << cp << " " << axis << " " << k;
+    for (const char* k : {"mean", "median", "max", "rms"})
+      EXPECT_TRUE(a[cp]["norm"][k].is_null()) << cp << " norm " << k;
   }
   {
     // The per-point object.
