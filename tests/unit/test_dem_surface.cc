@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 #include <thread>
 
@@ -68,6 +69,46 @@ TEST(DemSurface, TiltedPlaneQueriesMatchTheAnalyticPlane) {
   EXPECT_FALSE(s.IntersectRay({0, 0, 1500}, {0, 0, 1}).has_value());
   EXPECT_FALSE(s.IntersectRay({5000, 0, 1500}, {0, 0, -1}).has_value());
   EXPECT_FALSE(s.HeightAt(1001, 0).has_value());
+}
+
+// Rays through the TIN's vertices and along its edges (grid lines and cell diagonals, vertical
+// and oblique), where a ray touches two or more triangles only at their shared border: every
+// one must hit, at the analytic point. With inexact predicates such rays slipped between the
+// triangles (the selection's footprints and single-ray suggestions then had no ground point).
+TEST(DemSurface, RaysThroughVerticesAndEdgesHit) {
+  // Terrain (the height at a border point is the TIN's, HeightAt) and a flat plane, where every
+  // orientation test along a border is exactly zero.
+  for (const auto& terrain : std::vector<std::function<double(double, double)>>{
+           [](double x, double y) {
+             return 300 + 0.13 * x - 0.07 * y + 20 * std::sin(x / 170) * std::cos(y / 130);
+           },
+           [](double, double) { return 250.0; }}) {
+    const DemGrid grid = DemGrid::FromFunction(Box(1000), 50.0, terrain);
+    const DemSurface s = DemSurface::FromGrid(grid, {}, Progress::Null());
+    int rays = 0;
+    for (double x = -950; x <= 950; x += 50.0 * 7)
+      for (double y = -950; y <= 950; y += 50.0 * 5)
+        for (const Eigen::Vector2d& along :
+             {Eigen::Vector2d(0, 0), Eigen::Vector2d(25, 0), Eigen::Vector2d(0, 25),
+              Eigen::Vector2d(25, 25), Eigen::Vector2d(25, -25), Eigen::Vector2d(1.0 / 3, 0)})
+          for (const Eigen::Vector3d& dir :
+               {Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(0.1, 0.1, -1),
+                Eigen::Vector3d(0.2, 0, -1), Eigen::Vector3d(0, -0.3, -1)}) {
+            // The ray passes the ground point (x, y) + along: a vertex, an edge's midpoint or a
+            // point on a grid line, from 1500 m above it.
+            const double gx = x + along.x(), gy = y + along.y();
+            const Eigen::Vector3d g(gx, gy, *s.HeightAt(gx, gy));
+            const Eigen::Vector3d d = dir.normalized();
+            const Eigen::Vector3d o = g - 1500.0 * d;
+            const auto hit = s.IntersectRay(o, d);
+            ++rays;
+            ASSERT_TRUE(hit.has_value())
+                << "ray through (" << g.transpose() << ") along (" << d.transpose() << ")";
+            EXPECT_NEAR((hit->point - g).norm(), 0.0, 1e-6);
+            EXPECT_NEAR(hit->t, 1500.0, 1e-6);
+          }
+    EXPECT_GT(rays, 500);
+  }
 }
 
 TEST(DemSurface, RayTakesTheNearestOfSeveralHits) {
