@@ -60,12 +60,13 @@ class SquareModel {
   }
   // Whether pixel (x, y) has the same coverage for every pattern centre within `range` (max
   // norm) of c: no edge of the pattern (widened by the soft edge) comes within reach of any of
-  // its samples. A sample moves against the pattern by at most sqrt(2) (0.5 + range) pixels,
+  // its samples. A sample (at most 0.5 - 0.5 / n px from the pixel's centre per axis) moves
+  // against the pattern by at most sqrt(2) (0.5 - 0.5 / n + range) pixels,
   // |A^-1| (the spectral norm) times that on the ground; the distances tested
   // (max norm for the squares, Euclidean for the dot) change by no more than that.
   bool Static(double x, double y, const Eigen::Vector2d& c, double range) const {
     const Eigen::Vector2d g = Ainv_ * Eigen::Vector2d(x - c.x(), y - c.y());
-    const double reach = ainv_norm2_ * std::sqrt(2.0) * (0.5 + range) + edge_;
+    const double reach = ainv_norm2_ * std::sqrt(2.0) * (0.5 - 0.5 / o_.subsamples + range) + edge_;
     const double m = std::max(std::fabs(g.x()), std::fabs(g.y())), s = o_.size_m;
     return std::fabs(m - s) > reach && std::fabs(m - 0.5 * s) > reach &&
            std::fabs(g.norm() - 0.1 * s) > reach;
@@ -286,9 +287,9 @@ AreaFit FitArea(const GrayPatch& w, const SquareModel& model, const Eigen::Vecto
   return out;
 }
 
-// coarse_to_fine: the grid is first searched in 0.06 px steps, then in 0.02 px steps within
-// +-0.1 px of the best (for big targets, whose plateau is far below a step; a small target's
-// plateau can span the whole grid, which the plain 0.02 px grid covers).
+// coarse_to_fine: a coarser grid first, then 0.02 px steps near its best (for big targets, whose
+// plateau is far below a step and whose area fit is close; a small target's plateau can span
+// the whole +-0.3 px grid, which the plain 0.02 px grid covers).
 Eigen::Vector2d PointSampledRefinement(const GrayPatch& w, const Eigen::Matrix2d& A,
                                        const SquareModelOptions& o, const Eigen::Vector2d& c0,
                                        double radius, bool coarse_to_fine,
@@ -316,12 +317,18 @@ Eigen::Vector2d PointSampledRefinement(const GrayPatch& w, const Eigen::Matrix2d
   std::vector<std::pair<double, Eigen::Vector2d>> ss;
   double best = 0;
   if (coarse_to_fine) {
-    std::vector<std::pair<double, Eigen::Vector2d>> coarse;
-    const double b = search(c0, 5, 0.06, coarse);
+    // 0.04 px steps within +-0.12 px, moved while the best lies on the grid's border, then
+    // 0.02 px steps within +-0.06 px of it.
     Eigen::Vector2d centre = c0;
-    for (const auto& [s, c] : coarse)
-      if (s == b) centre = c;
-    best = search(centre, 5, kStep, ss);
+    for (int move = 0; move < 5; ++move) {
+      std::vector<std::pair<double, Eigen::Vector2d>> coarse;
+      const double b = search(centre, 3, 0.04, coarse);
+      const Eigen::Vector2d previous = centre;
+      for (const auto& [s, c] : coarse)
+        if (s == b) centre = c;
+      if ((centre - previous).cwiseAbs().maxCoeff() < 0.12 - 1e-9) break;
+    }
+    best = search(centre, 3, kStep, ss);
   } else {
     best = search(c0, 15, kStep, ss);
   }

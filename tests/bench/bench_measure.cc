@@ -5,7 +5,7 @@
 // the budget here is 0.05 s per predicted image. Accuracy against truth.json is printed too:
 // at this resolution the demo's 2 m targets are 40 px across.
 //
-// 2 strips of 3 frames (each point predicted in up to 6). Rendering takes ~10 min on 2 cores;
+// 2 strips of 3 frames (each point predicted in up to 6). Rendering took 44 min on 2 cores;
 // the survey is kept in AEROTRI_BENCH_MEASURE_DIR (default: the temp folder) and reused while
 // its project.json exists.
 
