@@ -237,6 +237,14 @@
         <translation>%1 = %2 ist mehr als die %3 Hardware-Threads dieses Rechners (nicht schneller, mehr Speicher)</translation>
     </message>
     <message>
+        <source>no calibration (focal length from EXIF, lens distortion unknown): run estimates the focal length and k1, k2; give the sensor&apos;s calibration if it has one</source>
+        <translation>keine Kalibrierung (Brennweite aus EXIF, Objektivverzeichnung unbekannt): der Lauf schätzt die Brennweite sowie k1, k2; die Kalibrierung des Sensors angeben, falls es eine gibt</translation>
+    </message>
+    <message>
+        <source>no calibration (focal length from EXIF, lens distortion unknown), and the settings keep it fixed (%1): expect errors of metres</source>
+        <translation>keine Kalibrierung (Brennweite aus EXIF, Objektivverzeichnung unbekannt), und die Einstellungen halten sie fest (%1): Fehler von Metern zu erwarten</translation>
+    </message>
+    <message>
         <source>principal point (%1, %2) lies outside the %3x%4 image</source>
         <translation>Bildhauptpunkt (%1, %2) liegt außerhalb des %3x%4-Bildes</translation>
     </message>

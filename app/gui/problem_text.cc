@@ -79,6 +79,13 @@ const char* const kTexts[] = {
     QT_TRANSLATE_NOOP("Problem",
                       "%1 = %2 is more than the %3 hardware threads of this computer (no faster, "
                       "more memory)"),
+    QT_TRANSLATE_NOOP("Problem",
+                      "no calibration (focal length from EXIF, lens distortion unknown): run "
+                      "estimates the focal length and k1, k2; give the sensor's calibration if it "
+                      "has one"),
+    QT_TRANSLATE_NOOP("Problem",
+                      "no calibration (focal length from EXIF, lens distortion unknown), and the "
+                      "settings keep it fixed (%1): expect errors of metres"),
     QT_TRANSLATE_NOOP("Problem", "principal point (%1, %2) lies outside the %3x%4 image"),
     QT_TRANSLATE_NOOP("Problem",
                       "%1 GPS positions lie a little outside the area of use of %2 and are "

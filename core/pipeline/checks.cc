@@ -28,6 +28,12 @@ constexpr std::string_view kUnreadable = "DEM coverage cannot be checked: %1";
 constexpr std::string_view kSettings = "run settings: %1";
 constexpr std::string_view kThreads =
     "%1 = %2 is more than the %3 hardware threads of this computer (no faster, more memory)";
+constexpr std::string_view kSelfCalibrated =
+    "no calibration (focal length from EXIF, lens distortion unknown): run estimates the focal "
+    "length and k1, k2; give the sensor's calibration if it has one";
+constexpr std::string_view kUncalibratedFixed =
+    "no calibration (focal length from EXIF, lens distortion unknown), and the settings keep "
+    "it fixed (%1): expect errors of metres";
 
 Problem MakeProblem(Problem::Severity severity, std::string kind, std::string id,
                     std::string_view text, std::vector<std::string> args) {
@@ -214,8 +220,9 @@ std::vector<Problem> DemCoverageProblems(const Project& project, const CoverageC
 }
 
 const std::vector<std::string_view>& CheckTexts() {
-  static const std::vector<std::string_view> texts = {kOutside,    kPartlyOutside, kVoids,
-                                                      kUnreadable, kSettings,      kThreads};
+  static const std::vector<std::string_view> texts = {kOutside,        kPartlyOutside,    kVoids,
+                                                      kUnreadable,     kSettings,         kThreads,
+                                                      kSelfCalibrated, kUncalibratedFixed};
   return texts;
 }
 
@@ -255,6 +262,25 @@ std::vector<Problem> SettingsProblems(const Project& project, const RunOptions* 
       problems.push_back(MakeProblem(
           Problem::Severity::kWarning, "project", "settings", kThreads,
           {"settings.adjustment.num_threads", std::to_string(threads), std::to_string(hardware)}));
+    // An uncalibrated sensor: what run does about it (ProjectDefaults self-calibrates unless the
+    // settings say otherwise).
+    const BlockOptions& b = run->block;
+    const auto indices = b.DistortionIndices();
+    const bool k12 = b.estimate_distortion && indices &&
+                     std::count(indices->begin(), indices->end(), kK1) > 0 &&
+                     std::count(indices->begin(), indices->end(), kK2) > 0;
+    std::string fixed;  // the settings that hold it (names, not translated)
+    if (!b.estimate_focal) fixed = "block.estimate_focal false";
+    if (!k12)
+      fixed +=
+          std::string(fixed.empty() ? "" : ", ") +
+          (b.estimate_distortion ? "block.distortion_terms" : "block.estimate_distortion false");
+    for (const Sensor& s : project.sensors)
+      if (s.Uncalibrated())
+        problems.push_back(fixed.empty() ? MakeProblem(Problem::Severity::kWarning, "sensor", s.id,
+                                                       kSelfCalibrated, {})
+                                         : MakeProblem(Problem::Severity::kWarning, "sensor", s.id,
+                                                       kUncalibratedFixed, {fixed}));
   }
   return problems;
 }

@@ -98,11 +98,16 @@ schema::Schema<BlockOptions> BlockSchema() {
               "one GPS bias per image group (flight) instead of per block", T));
   s.Add(Value("drift_per_group", &O::drift_per_group,
               "one GPS drift per image group (strip); needs adjustment.estimate_gps_drift", T));
-  s.Add(Value("estimate_focal", &O::estimate_focal, "estimate the focal length", T));
+  s.Add(Value("estimate_focal", &O::estimate_focal,
+              "estimate the focal length (default true with a sensor of \"calibration\": "
+              "\"exif\")",
+              T));
   s.Add(Value("estimate_principal_point", &O::estimate_principal_point,
               "estimate the principal point", T));
   s.Add(Value("estimate_distortion", &O::estimate_distortion,
-              "estimate the distortion terms of distortion_terms", T));
+              "estimate the distortion terms of distortion_terms (default true, terms "
+              "\"k1,k2\", with a sensor of \"calibration\": \"exif\")",
+              T));
   s.Add(Value("distortion_terms", &O::distortion_terms,
               "distortion coefficients estimate_distortion frees, comma-separated from k1, k2, "
               "k3, p1, p2",
@@ -470,8 +475,19 @@ RunOptions RunOptionsFromProject(const Project& project) {
   (void)SiftOptionsFromProject(project);
   (void)MatchingOptionsFromProject(project);
   (void)pipeline::ProjectSelectionOptions::FromProject(project);
-  return RunOptionsFromJson(project.settings, RunOptions{}, project.file.string(), "settings.",
-                            true);
+  return RunOptionsFromJson(project.settings, ProjectDefaults(project), project.file.string(),
+                            "settings.", true);
+}
+
+RunOptions ProjectDefaults(const Project& project) {
+  RunOptions o;
+  if (std::any_of(project.sensors.begin(), project.sensors.end(),
+                  [](const Sensor& s) { return s.Uncalibrated(); })) {
+    o.block.estimate_focal = true;
+    o.block.estimate_distortion = true;
+    o.block.distortion_terms = "k1,k2";
+  }
+  return o;
 }
 
 }  // namespace aerotri::pipeline

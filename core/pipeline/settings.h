@@ -83,6 +83,15 @@ RunOptions RunOptionsFromJson(const nlohmann::json& settings, const RunOptions& 
 // `aerotri-cli run` starts from these and applies its flags on top.
 RunOptions RunOptionsFromProject(const Project& project);
 
+// The defaults for this project, under its settings (and a settings file and flags): RunOptions{},
+// except that an uncalibrated sensor (Sensor::Uncalibrated: a focal length from EXIF, the lens
+// distortion unknown) turns on self-calibration of f, k1 and k2 (block.estimate_focal,
+// estimate_distortion, distortion_terms "k1,k2"), as Metashape and Pix4D do for a consumer
+// camera. Without it the real DJI block (../shared/data/real) ends 10-23 m from OpenDroneMap's
+// orientation with 347 of ~1,200 observations removed; with it 0.2-0.8 m. The two terms are
+// what a small block determines; k3, p1, p2 and the principal point stay fixed.
+RunOptions ProjectDefaults(const Project& project);
+
 // Names used in the JSON (and by the CLI / GUI combo boxes); the kind's own name is
 // selection::SceneKindName. "plane" | "dem"; nullopt for an unknown name.
 std::optional<SceneKind> SceneKindFromName(const std::string& name);

@@ -47,9 +47,14 @@ std::string RelativeTo(const fs::path& file, const fs::path& dir) {
   return rel.empty() ? a.string() : rel.generic_string();
 }
 
-Intrinsics SensorFor(const NewProjectOptions& o, const ImageSize& size, const fs::path& sample) {
-  if (o.f_px) return Intrinsics::Ideal(size.width, size.height, *o.f_px);
-  if (o.f_mm) return Intrinsics::FromMillimetres(size.width, size.height, *o.f_mm, *o.pixel_um);
+// The sensor of images of this size: --sensor's focal length, else the EXIF one (a nominal value
+// with the lens distortion unknown: calibration "exif").
+Sensor SensorFor(const NewProjectOptions& o, const std::string& id, const ImageSize& size,
+                 const fs::path& sample) {
+  if (o.f_px) return Sensor{id, Intrinsics::Ideal(size.width, size.height, *o.f_px), ""};
+  if (o.f_mm)
+    return Sensor{id, Intrinsics::FromMillimetres(size.width, size.height, *o.f_mm, *o.pixel_um),
+                  ""};
   const ExifFocal f = ReadExifFocal(sample);
   if (const auto focal = FocalLengthFromExif(f, size)) {
     char f_px[32];
@@ -60,7 +65,7 @@ Intrinsics SensorFor(const NewProjectOptions& o, const ImageSize& size, const fs
       LogInfo(line);
     else
       LogWarning(line + "; give --sensor for accuracy");
-    return Intrinsics::Ideal(size.width, size.height, focal->f_px);
+    return Sensor{id, Intrinsics::Ideal(size.width, size.height, focal->f_px), "exif"};
   }
   throw InputError(Location{sample.string(), 0, "sensor"},
                    "no focal length in EXIF; give --sensor f_mm=F,pixel_um=P or --sensor f_px=F");
@@ -95,7 +100,7 @@ Project CreateProject(const NewProjectOptions& o, Progress& progress) {
     auto [it, inserted] = sensor_of_size.emplace(std::pair{size.width, size.height}, "");
     if (inserted) {
       it->second = "cam" + std::to_string(p.sensors.size());
-      p.sensors.push_back(Sensor{it->second, SensorFor(o, size, files[i])});
+      p.sensors.push_back(SensorFor(o, it->second, size, files[i]));
     }
     Image im;
     im.name = files[i].filename().string();

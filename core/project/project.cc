@@ -51,10 +51,10 @@ const char* ToString(DemRef::Vertical v) {
 
 bool Sensor::operator==(const Sensor& o) const {
   const Intrinsics &a = intrinsics, &b = o.intrinsics;
-  return id == o.id && a.width == b.width && a.height == b.height && SameDouble(a.f, b.f) &&
-         SameDouble(a.cx, b.cx) && SameDouble(a.cy, b.cy) && SameDouble(a.skew, b.skew) &&
-         SameDouble(a.k1, b.k1) && SameDouble(a.k2, b.k2) && SameDouble(a.k3, b.k3) &&
-         SameDouble(a.p1, b.p1) && SameDouble(a.p2, b.p2);
+  return id == o.id && calibration == o.calibration && a.width == b.width && a.height == b.height &&
+         SameDouble(a.f, b.f) && SameDouble(a.cx, b.cx) && SameDouble(a.cy, b.cy) &&
+         SameDouble(a.skew, b.skew) && SameDouble(a.k1, b.k1) && SameDouble(a.k2, b.k2) &&
+         SameDouble(a.k3, b.k3) && SameDouble(a.p1, b.p1) && SameDouble(a.p2, b.p2);
 }
 
 Eigen::Vector3d AttitudeFix::Angles() const {

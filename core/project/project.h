@@ -46,6 +46,12 @@ inline constexpr const char* kProjectFormatName = "aerotri-project";
 struct Sensor {
   std::string id;
   Intrinsics intrinsics;
+  // Where the intrinsics come from: "" a calibration (given by the operator, or the
+  // generator's), "exif" the nominal focal length of the image metadata with the lens distortion
+  // unknown (`new` without --sensor). An "exif" sensor makes the run self-calibrate by default
+  // (pipeline::ProjectDefaults). JSON "calibration", written only when not "".
+  std::string calibration;
+  bool Uncalibrated() const { return calibration == "exif"; }
 
   bool operator==(const Sensor&) const;
 };

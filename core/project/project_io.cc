@@ -166,9 +166,9 @@ Eigen::Vector3d Vector3Or(const Ctx& ctx, const json& obj, const char* key, cons
 
 Sensor ReadSensor(const Ctx& ctx, const json& j, const std::string& path) {
   RequireObject(ctx, j, path);
-  WarnUnknownKeys(
-      ctx, j, path,
-      {"id", "width", "height", "f_px", "cx", "cy", "skew", "k1", "k2", "k3", "p1", "p2"});
+  WarnUnknownKeys(ctx, j, path,
+                  {"id", "width", "height", "f_px", "cx", "cy", "skew", "k1", "k2", "k3", "p1",
+                   "p2", "calibration"});
   Sensor s;
   s.id = RequireString(ctx, j, "id", path);
   Intrinsics& k = s.intrinsics;
@@ -184,6 +184,10 @@ Sensor ReadSensor(const Ctx& ctx, const json& j, const std::string& path) {
   k.k3 = NumberOr(ctx, j, "k3", path, 0.0);
   k.p1 = NumberOr(ctx, j, "p1", path, 0.0);
   k.p2 = NumberOr(ctx, j, "p2", path, 0.0);
+  s.calibration = StringOr(ctx, j, "calibration", path, "");
+  if (!s.calibration.empty() && s.calibration != "exif")
+    Fail(ctx, Join(path, "calibration"),
+         "'" + s.calibration + "': expected \"exif\" (nominal, from the image metadata) or \"\"");
   return s;
 }
 
@@ -483,6 +487,7 @@ ordered_json ProjectToJson(const Project& p, const fs::path& dir) {
                        {"k1", Num(k.k1)},  {"k2", Num(k.k2)},  {"k3", Num(k.k3)},
                        {"p1", Num(k.p1)},  {"p2", Num(k.p2)}};
     if (k.skew != 0.0) js["skew"] = Num(k.skew);
+    if (!s.calibration.empty()) js["calibration"] = s.calibration;
     sensors.push_back(std::move(js));
   }
   root["sensors"] = std::move(sensors);

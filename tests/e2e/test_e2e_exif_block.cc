@@ -131,13 +131,12 @@ TEST(ExifOnlyBlock, DroneJpegsWithGpsOnlyRunToAReport) {
   EXPECT_NE(checked.out.find("ground"), std::string::npos) << checked.out;
 
   // The camera is uncalibrated (its EXIF has a focal length only, the lens has the generator's
-  // typical distortion): self-calibrate f, k1, k2 as an operator does with a consumer drone;
-  // without it, the unmodelled k1 bends the strips (a 1.6 m bowl in the heights here).
-  const fs::path settings = dir / "settings.json";
-  std::ofstream(settings) << R"({"block": {"estimate_focal": true, "estimate_distortion": true,
-                                           "distortion_terms": "k1,k2"}})";
-  const auto run = test::RunCli("run " + project.string() + " --settings " + settings.string() +
-                                " --out " + (dir / "out").string());
+  // typical distortion): `new` marks the sensor so, and run self-calibrates f, k1, k2 by
+  // default, as an operator would with a consumer drone; without it, the unmodelled k1 bends the
+  // strips (a 1.6 m bowl in the heights here). `check` says what run will do.
+  EXPECT_NE(checked.out.find("run estimates the focal length and k1, k2"), std::string::npos)
+      << checked.out;
+  const auto run = test::RunCli("run " + project.string() + " --out " + (dir / "out").string());
   ASSERT_EQ(run.status, 0) << made.out << checked.out << run.out;
   std::ifstream rep(dir / "out" / "report.json");
   const nlohmann::json report = nlohmann::json::parse(rep, nullptr, false);

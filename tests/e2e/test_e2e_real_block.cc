@@ -1,7 +1,8 @@
 // The real DJI oblique block (../shared/data/real/uav_oblique_miaoli) through the real CLI, as
 // an operator would run it: `aerotri-cli new` from the images, OpenDroneMap's priors CSV and the
 // DSM (which covers only the centre of the oblique footprints), then `aerotri-cli run` with the
-// default (guided) matcher and self-calibration of f, k1, k2. The result is compared with
+// default (guided) matcher and the default self-calibration of f, k1, k2 (the sensor's focal
+// length comes from EXIF, so the run estimates it and the distortion). The result is compared with
 // OpenDroneMap's own orientation of the block (odm_xyz_opk.csv), without any alignment: both
 // are georeferenced by the same GPS.
 //
@@ -108,13 +109,12 @@ BlockRun RunBlock(const fs::path& dir, const std::string& matcher, const std::st
   const fs::path project = dir / "project.json";
   const fs::path settings = dir / "settings.json";
   {
-    // Self-calibration of f, k1, k2 (the 1" lens has k1 about -0.26). The attitude priors are
-    // the gimbal's (2-3 deg); the positions come from the Phantom 4 RTK's receiver, whose
-    // precision the operator states: OpenSfM used a GPS DOP of 0.045 m for these frames
-    // (reconstruction.json), so 5 cm horizontally, 10 cm vertically.
-    std::ofstream(settings) << R"({"block": {"gps_sigma_m": [0.05, 0.05, 0.10],
-                                             "estimate_focal": true, "estimate_distortion": true,
-                                             "distortion_terms": "k1,k2"}})";
+    // The positions come from the Phantom 4 RTK's receiver, whose precision the operator
+    // states: OpenSfM used a GPS DOP of 0.045 m for these frames (reconstruction.json), so 5 cm
+    // horizontally, 10 cm vertically. The attitude priors are the gimbal's (2-3 deg). The
+    // self-calibration of f, k1, k2 (the 1" lens has k1 about -0.26) is the default for a
+    // sensor whose focal length `new` took from EXIF (pipeline::ProjectDefaults).
+    std::ofstream(settings) << R"({"block": {"gps_sigma_m": [0.05, 0.05, 0.10]}})";
   }
   BlockRun r;
   const auto made = test::RunCli("new " + project.string() + " --images " +
@@ -170,6 +170,9 @@ TEST(RealBlock, DjiObliqueCrossMatchesOpenDroneMapsOrientation) {
   EXPECT_NE(guided.log.find("no check points: the accuracy is not verified"), std::string::npos)
       << guided.log;
   EXPECT_EQ(guided.log.find("check points 0:"), std::string::npos) << guided.log;
+  // The sensor has only its EXIF focal length: new says that run self-calibrates it.
+  EXPECT_NE(guided.log.find("run estimates the focal length and k1, k2"), std::string::npos)
+      << guided.log;
   // All four frames oriented, sub-pixel.
   ASSERT_EQ(guided.cameras.size(), 4u) << guided.log;
   EXPECT_LT(adj["reprojection_px"]["rms"].get<double>(), 1.0);

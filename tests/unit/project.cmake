@@ -7,7 +7,7 @@ aerotri_add_gtest(test_project_validation SOURCES test_project_validation.cc
   LINK aerotri_project aerotri::opencv LABELS unit)
 # Through the real aerotri-cli binary (new, check).
 aerotri_add_gtest(test_project_cli SOURCES test_project_cli.cc
-  LINK aerotri_project aerotri::opencv aerotri::exiv2 GDAL::GDAL LABELS unit)
+  LINK aerotri_pipeline aerotri::opencv aerotri::exiv2 GDAL::GDAL LABELS unit)
 add_dependencies(test_project_cli aerotri-cli)
 # JSON inputs (project.json, truth.json): errors with file, line, column and item; one case
 # through the real aerotri-cli binary.

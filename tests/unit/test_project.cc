@@ -31,6 +31,7 @@ Project SampleProject() {
   s.intrinsics.k1 = -0.0123;
   s.intrinsics.p2 = 1e-5;
   s.intrinsics.skew = 0.25;
+  s.calibration = "exif";
   p.sensors.push_back(s);
   p.mounting.lever_arm_gps_ins = {0.1, -0.2, -1.3};
   p.mounting.boresight_deg = {0.01, -0.02, 0.5};
@@ -111,6 +112,9 @@ TEST(ProjectFile, ChangesTheFieldWhenTheModelDiffers) {
   EXPECT_FALSE(a == b);
   b = a;
   b.mounting.boresight_deg.z() = 0;
+  EXPECT_FALSE(a == b);
+  b = a;
+  b.sensors[0].calibration.clear();
   EXPECT_FALSE(a == b);
 }
 
@@ -196,6 +200,9 @@ TEST(ProjectFile, ErrorsNameFileAndJsonPath) {
       "images[0].attitude: mixes");
   expect_error(R"({"crs":"EPSG:32633","dem":{"path":"d.tif"}})", "dem.vertical: missing");
   expect_error(R"({"images":[]})", "crs: missing");
+  expect_error(
+      R"({"crs":"EPSG:32633","sensors":[{"id":"c","width":9,"height":9,"f_px":9,"calibration":"exf"}]})",
+      "sensors[0].calibration: 'exf': expected \"exif\"");
   try {
     LoadProject(tmp.path() / "missing.json");
     ADD_FAILURE();

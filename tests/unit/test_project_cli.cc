@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/geo/geodesy.h"
+#include "core/pipeline/settings.h"
 #include "core/project/importers.h"
 #include "core/project/project.h"
 #include "tests/support/run_cli.h"
@@ -88,6 +89,9 @@ TEST(CliNew, BuildsAProjectFromImagesPosesAndControl) {
   EXPECT_EQ(p.sensors[0].intrinsics.width, 64);
   EXPECT_EQ(p.sensors[0].intrinsics.height, 48);
   EXPECT_DOUBLE_EQ(p.sensors[0].intrinsics.f, 2000.0);  // 8 mm / 4 um
+  // A sensor the operator gave is taken as calibrated: nothing self-calibrates by default.
+  EXPECT_FALSE(p.sensors[0].Uncalibrated());
+  EXPECT_FALSE(pipeline::RunOptionsFromProject(p).block.estimate_distortion);
   ASSERT_EQ(p.images.size(), 3u);
   EXPECT_EQ(p.images[2].name, "IMG_3.jpg");
   EXPECT_EQ(p.images[2].path, "../images/IMG_3.jpg");  // relative to the project file
@@ -182,6 +186,32 @@ TEST(CliNew, RealDjiTiffFramesIntoAFolderThatDoesNotExistYet) {
   ASSERT_EQ(p.sensors.size(), 1u);
   EXPECT_NEAR(p.sensors[0].intrinsics.f, 911.7, 0.02 * 911.7);
   EXPECT_NE(r.out.find("px from EXIF FocalLengthIn35mmFilm"), std::string::npos) << r.out;
+  // A consumer camera's EXIF has no distortion (this lens: k1 about -0.26): the sensor is
+  // marked uncalibrated, so the run self-calibrates f, k1, k2 unless the settings say otherwise,
+  // and `new` and `check` say so.
+  EXPECT_EQ(p.sensors[0].calibration, "exif");
+  const pipeline::RunOptions defaults = pipeline::RunOptionsFromProject(p);
+  EXPECT_TRUE(defaults.block.estimate_focal);
+  EXPECT_TRUE(defaults.block.estimate_distortion);
+  EXPECT_EQ(defaults.block.distortion_terms, "k1,k2");
+  EXPECT_FALSE(defaults.block.estimate_principal_point);
+  EXPECT_NE(r.out.find("sensor 'cam0': no calibration (focal length from EXIF"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("run estimates the focal length and k1, k2"), std::string::npos) << r.out;
+  {
+    // The operator holds the distortion fixed in the project's settings: the default gives way,
+    // and `check` warns of what that costs.
+    Project fixed = p;
+    fixed.settings["block"] = {{"estimate_distortion", false}};
+    SaveProject(fixed, project);
+    EXPECT_FALSE(pipeline::RunOptionsFromProject(LoadProject(project)).block.estimate_distortion);
+    const auto c = RunCli("check " + Q(project));
+    EXPECT_EQ(c.status, 0) << c.out;  // a warning
+    EXPECT_NE(c.out.find("settings keep it fixed (block.estimate_distortion false): expect errors "
+                         "of metres"),
+              std::string::npos)
+        << c.out;
+  }
   // EXIF GPS of every frame; ODM's reading of the same EXIF and GeographicLib's UTM as reference.
   PoseCsvOptions o;
   o.crs = "egm96";
