@@ -10,6 +10,12 @@
 // over the window: the shift t and the three grey levels b, d, w, by Gauss-Newton (numeric
 // derivatives in t) from the best matchTemplate peak near the prediction. The background under
 // the pattern's edge is treated as noise. Covariance sigma0^2 [(J^T J)^-1]_tt.
+//
+// Cost: a big signal (surround half width >= 16 px, as on 100 MP frames) is found and fitted
+// first on the pyramid level where it is ~8 px (k x k means of the linearised grey values, which
+// the area model integrates as on the full level), then at full resolution from there with few
+// subsamples. Pixels whose coverage cannot change over the centres a step tries are summed once
+// (exactly); only the edge band is evaluated per centre.
 
 #include <Eigen/Core>
 
