@@ -596,7 +596,8 @@ void RunPanel::OnProjectChanged() {
     settings_ = pipeline::RunOptionsToJson(pipeline::RunOptionsFromProject(doc_->project()));
   } catch (const std::exception& e) {
     LogWarning(std::string("run settings of the project: ") + e.what() + " (using defaults)");
-    settings_ = pipeline::RunOptionsToJson(pipeline::RunOptions{});
+    // The project's defaults (an EXIF camera self-calibrates), as the CLI's base.
+    settings_ = pipeline::RunOptionsToJson(pipeline::ProjectDefaults(doc_->project()));
   }
   LoadForm();
   StoreForm();

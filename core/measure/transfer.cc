@@ -8,6 +8,7 @@
 
 #include "core/camera/pose.h"
 #include "core/measure/target_model.h"
+#include "core/util/error.h"
 
 namespace aerotri::measure {
 
@@ -111,6 +112,8 @@ std::optional<GrayPatch> ReadWindow(const Context& ctx, int camera, const Eigen:
   }
   try {
     return ctx.read(camera, x0, y0, n, n);
+  } catch (const Cancelled&) {
+    throw;  // the operator's stop, not a property of this image
   } catch (const std::exception& e) {
     m.status = Status::kReadFailed;
     m.detail = e.what();

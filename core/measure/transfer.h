@@ -109,11 +109,14 @@ struct ImageMeasurement {
 };
 
 // Reads the image pixels x0 .. x0 + w - 1, y0 .. y0 + h - 1 of camera `camera` (inside the
-// image: the caller checks). Throws on I/O problems (reported as kReadFailed).
+// image: the caller checks). Throws on I/O problems (reported as kReadFailed); a Cancelled it
+// throws (core/util/error.h) ends MeasurePoint, so a reader that checks the job's Progress
+// stops the measurement between two windows.
 using WindowReader = std::function<GrayPatch(int camera, int x0, int y0, int w, int h)>;
 
 // Measures the point X (ENU, on the plane with unit normal `normal`) in every predicted image.
-// One result per prediction, in their order. Never throws on image content.
+// One result per prediction, in their order. Never throws on image content (only the reader's
+// Cancelled passes through).
 std::vector<ImageMeasurement> MeasurePoint(const std::vector<sfm::SuggestionCamera>& cameras,
                                            const Eigen::Vector3d& X, const Eigen::Vector3d& normal,
                                            const std::vector<Prediction>& predictions,

@@ -38,7 +38,8 @@ Eigen::Vector3d SceneNormal(const dem::DemSurface* dem, const Eigen::Vector3d& X
 
 PointMeasurement MeasureOne(const Project& project, const ControlPoint& cp,
                             const std::vector<sfm::SuggestionCamera>& cameras,
-                            const dem::DemSurface* dem, const measure::MeasureOptions& options) {
+                            const dem::DemSurface* dem, const measure::MeasureOptions& options,
+                            const Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   PointMeasurement out;
   out.point = cp.id;
@@ -58,7 +59,9 @@ PointMeasurement MeasureOne(const Project& project, const ControlPoint& cp,
   for (const Observation& o : cp.observations)
     for (size_t c = 0; c < cameras.size(); ++c)
       if (cameras[c].image == o.image) references.push_back({int(c), o.px, o.sigma_px});
+  // A stop between two windows (each a few milliseconds), not only between points.
   const measure::WindowReader read = [&](int camera, int x0, int y0, int w, int h) {
+    progress.ThrowIfCancelled();
     const Image* im = project.FindImage(cameras[size_t(camera)].image);
     return measure::GrayPatch::FromBytes(x0, y0, w, h,
                                          ReadGray(project.Resolve(im->path), x0, y0, w, h));
@@ -107,7 +110,7 @@ std::vector<PointMeasurement> MeasureControlPoints(const Project& project,
   for (size_t i = 0; i < points.size(); ++i) {
     progress.ThrowIfCancelled();
     progress.Report(double(i) / double(points.size()), "measuring " + points[i]->id);
-    out.push_back(MeasureOne(manual, *points[i], cameras, dem, options));
+    out.push_back(MeasureOne(manual, *points[i], cameras, dem, options, progress));
   }
   progress.Report(1.0, "measured " + std::to_string(points.size()) + " points");
   return out;

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <functional>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "core/camera/pose.h"
@@ -18,6 +19,7 @@
 #include "core/measure/target_model.h"
 #include "core/measure/targets.h"
 #include "core/measure/transfer.h"
+#include "core/util/error.h"
 
 namespace aerotri::measure {
 namespace {
@@ -344,6 +346,36 @@ TEST(Transfer, MatchesThroughTheScenePlaneFromAReference) {
   EXPECT_EQ(m[0].source, "auto-lsm");
   EXPECT_LT((m[0].px - truth).norm(), 0.05);
   EXPECT_GT(m[0].correlation, 0.95);
+}
+
+// The operator's stop: a reader that throws Cancelled (as MeasureControlPoints' does once the
+// job is cancelled) ends MeasurePoint at that window instead of being reported as a read error
+// of the image; any other exception of the reader is that image's read-failed.
+TEST(Transfer, ACancelledReadStopsTheMeasurement) {
+  const TwoViews v;
+  const Eigen::Vector3d X(30, -20, 0);
+  const auto texture = [&](int c, double x, double y) { return v.Value(c, x, y); };
+  MeasureOptions o;
+  o.mode = Mode::kLsm;
+  const std::vector<Reference> refs = {{0, v.Project(0, X), 0.02}};
+  const std::vector<Prediction> pred = {{1, v.Project(1, X), 1.0}};
+  int reads = 0;
+  const WindowReader base = v.Reader(texture);
+  const WindowReader cancelling = [&](int cam, int x0, int y0, int w, int h) {
+    if (++reads == 2) throw Cancelled();
+    return base(cam, x0, y0, w, h);
+  };
+  EXPECT_THROW(MeasurePoint(v.cameras, X, Eigen::Vector3d::UnitZ(), pred, refs, cancelling, o),
+               Cancelled);
+  EXPECT_EQ(reads, 2);
+  const WindowReader failing = [&](int cam, int x0, int y0, int w, int h) {
+    if (cam == 1) throw std::runtime_error("disk gone");
+    return base(cam, x0, y0, w, h);
+  };
+  const auto m = MeasurePoint(v.cameras, X, Eigen::Vector3d::UnitZ(), pred, refs, failing, o);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].status, Status::kReadFailed);
+  EXPECT_EQ(m[0].detail, "disk gone");
 }
 
 TEST(Transfer, GatesNameTheReasonAndNeverCrash) {
