@@ -348,36 +348,6 @@ TEST(Transfer, MatchesThroughTheScenePlaneFromAReference) {
   EXPECT_GT(m[0].correlation, 0.95);
 }
 
-// The operator's stop: a reader that throws Cancelled (as MeasureControlPoints' does once the
-// job is cancelled) ends MeasurePoint at that window instead of being reported as a read error
-// of the image; any other exception of the reader is that image's read-failed.
-TEST(Transfer, ACancelledReadStopsTheMeasurement) {
-  const TwoViews v;
-  const Eigen::Vector3d X(30, -20, 0);
-  const auto texture = [&](int c, double x, double y) { return v.Value(c, x, y); };
-  MeasureOptions o;
-  o.mode = Mode::kLsm;
-  const std::vector<Reference> refs = {{0, v.Project(0, X), 0.02}};
-  const std::vector<Prediction> pred = {{1, v.Project(1, X), 1.0}};
-  int reads = 0;
-  const WindowReader base = v.Reader(texture);
-  const WindowReader cancelling = [&](int cam, int x0, int y0, int w, int h) {
-    if (++reads == 2) throw Cancelled();
-    return base(cam, x0, y0, w, h);
-  };
-  EXPECT_THROW(MeasurePoint(v.cameras, X, Eigen::Vector3d::UnitZ(), pred, refs, cancelling, o),
-               Cancelled);
-  EXPECT_EQ(reads, 2);
-  const WindowReader failing = [&](int cam, int x0, int y0, int w, int h) {
-    if (cam == 1) throw std::runtime_error("disk gone");
-    return base(cam, x0, y0, w, h);
-  };
-  const auto m = MeasurePoint(v.cameras, X, Eigen::Vector3d::UnitZ(), pred, refs, failing, o);
-  ASSERT_EQ(m.size(), 1u);
-  EXPECT_EQ(m[0].status, Status::kReadFailed);
-  EXPECT_EQ(m[0].detail, "disk gone");
-}
-
 TEST(Transfer, GatesNameTheReasonAndNeverCrash) {
   const TwoViews v;
   const Eigen::Vector3d X(30, -20, 0);
@@ -416,6 +386,27 @@ TEST(Transfer, GatesNameTheReasonAndNeverCrash) {
   const ImageMeasurement none = MeasurePoint(v.cameras, X, Eigen::Vector3d::UnitZ(),
                                              {{1, truth, 1.0}}, {}, v.Reader(texture), o)[0];
   EXPECT_EQ(none.status, Status::kNoReference);
+  // A reader's exception is that image's read-failed, with its message; but the operator's stop
+  // (the Cancelled that MeasureControlPoints' reader throws once the job is cancelled) ends
+  // MeasurePoint at that window.
+  const WindowReader base = v.Reader(texture);
+  const WindowReader failing = [&](int cam, int x0, int y0, int w, int h) {
+    if (cam == 1) throw std::runtime_error("disk gone");
+    return base(cam, x0, y0, w, h);
+  };
+  const ImageMeasurement unread =
+      MeasurePoint(v.cameras, X, Eigen::Vector3d::UnitZ(), {{1, truth, 1.0}}, refs, failing, o)[0];
+  EXPECT_EQ(unread.status, Status::kReadFailed);
+  EXPECT_EQ(unread.detail, "disk gone");
+  int reads = 0;
+  const WindowReader cancelling = [&](int cam, int x0, int y0, int w, int h) {
+    if (++reads == 2) throw Cancelled();
+    return base(cam, x0, y0, w, h);
+  };
+  EXPECT_THROW(
+      MeasurePoint(v.cameras, X, Eigen::Vector3d::UnitZ(), {{1, truth, 1.0}}, refs, cancelling, o),
+      Cancelled);
+  EXPECT_EQ(reads, 2);
   // Detection where the image has contrast but no target: vertical stripes 3 px wide, and a
   // straight edge through the prediction. (On the random test texture the verdict is left to
   // chance: Otsu's blobs there can pass as a small square. Rejecting look-alikes in textured
