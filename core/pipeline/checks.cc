@@ -264,17 +264,7 @@ std::vector<Problem> SettingsProblems(const Project& project, const RunOptions* 
           {"settings.adjustment.num_threads", std::to_string(threads), std::to_string(hardware)}));
     // An uncalibrated sensor: what run does about it (ProjectDefaults self-calibrates unless the
     // settings say otherwise).
-    const BlockOptions& b = run->block;
-    const auto indices = b.DistortionIndices();
-    const bool k12 = b.estimate_distortion && indices &&
-                     std::count(indices->begin(), indices->end(), kK1) > 0 &&
-                     std::count(indices->begin(), indices->end(), kK2) > 0;
-    std::string fixed;  // the settings that hold it (names, not translated)
-    if (!b.estimate_focal) fixed = "block.estimate_focal false";
-    if (!k12)
-      fixed +=
-          std::string(fixed.empty() ? "" : ", ") +
-          (b.estimate_distortion ? "block.distortion_terms" : "block.estimate_distortion false");
+    const std::string fixed = UncalibratedSensorFixedBy(run->block);
     for (const Sensor& s : project.sensors)
       if (s.Uncalibrated())
         problems.push_back(fixed.empty() ? MakeProblem(Problem::Severity::kWarning, "sensor", s.id,

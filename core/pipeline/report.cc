@@ -23,14 +23,17 @@ ojson Finite(double v) {
   return std::isfinite(v) ? ojson(v) : ojson(nullptr);
 }
 
-// Without points the statistics are null, not 0: a script (or an operator) must not read an
-// empty check-point set as a perfect one.
+// A statistic of `count` points; null without points, not 0: a script (or an operator) must not
+// read an empty check-point set as a perfect one.
+ojson OfPoints(size_t count, double v) {
+  return count > 0 ? ojson(v) : ojson(nullptr);
+}
+
 ojson Component(const Stats& s, size_t count) {
-  const auto v = [&](double x) { return count > 0 ? ojson(x) : ojson(nullptr); };
-  return {{"mean", v(s.mean)},
-          {"median", v(s.median)},
-          {"std", v(s.std)},
-          {"max", v(s.max_abs)},
+  return {{"mean", OfPoints(count, s.mean)},
+          {"median", OfPoints(count, s.median)},
+          {"std", OfPoints(count, s.std)},
+          {"max", OfPoints(count, s.max_abs)},
           {"mean_standard_error", Finite(s.mean_standard_error)}};  // null below 2 points
 }
 
@@ -42,16 +45,15 @@ ojson Control(const ControlEvaluation& e) {
          {"observations", p.observations},
          {"error_m", json_codec::ToJson(p.error)},
          {"predicted_sigma_m", p.sigma ? json_codec::ToJson(*p.sigma) : ojson(nullptr)}});
-  const auto v = [&](double x) { return e.count > 0 ? ojson(x) : ojson(nullptr); };
   return {{"count", e.count},
           {"x", Component(e.x, e.count)},
           {"y", Component(e.y, e.count)},
           {"z", Component(e.z, e.count)},
           {"norm",
-           {{"mean", v(e.norm.mean)},
-            {"median", v(e.norm.median)},
-            {"max", v(e.norm.max)},
-            {"rms", v(e.norm.rms)}}},
+           {{"mean", OfPoints(e.count, e.norm.mean)},
+            {"median", OfPoints(e.count, e.norm.median)},
+            {"max", OfPoints(e.count, e.norm.max)},
+            {"rms", OfPoints(e.count, e.norm.rms)}}},
           {"predicted_sigma_m",
            e.predicted_sigma ? json_codec::ToJson(*e.predicted_sigma) : ojson(nullptr)},
           {"mean_predicted_sigma_m",

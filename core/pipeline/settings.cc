@@ -490,4 +490,17 @@ RunOptions ProjectDefaults(const Project& project) {
   return o;
 }
 
+std::string UncalibratedSensorFixedBy(const BlockOptions& b) {
+  const auto indices = b.DistortionIndices();
+  const auto frees = [&](int k) {
+    return indices && std::find(indices->begin(), indices->end(), k) != indices->end();
+  };
+  std::string fixed;
+  if (!b.estimate_focal) fixed = "block.estimate_focal false";
+  if (!b.estimate_distortion || !frees(kK1) || !frees(kK2))
+    fixed += std::string(fixed.empty() ? "" : ", ") +
+             (b.estimate_distortion ? "block.distortion_terms" : "block.estimate_distortion false");
+  return fixed;
+}
+
 }  // namespace aerotri::pipeline

@@ -91,6 +91,9 @@ RunOptions RunOptionsFromProject(const Project& project);
 // orientation with 347 of ~1,200 observations removed; with it 0.2-0.8 m. The two terms are
 // what a small block determines; k3, p1, p2 and the principal point stay fixed.
 RunOptions ProjectDefaults(const Project& project);
+// The settings of `block` that hold an uncalibrated sensor's focal length or k1, k2 fixed
+// (setting names, e.g. "block.estimate_distortion false"); empty when it self-calibrates.
+std::string UncalibratedSensorFixedBy(const BlockOptions& block);
 
 // Names used in the JSON (and by the CLI / GUI combo boxes); the kind's own name is
 // selection::SceneKindName. "plane" | "dem"; nullopt for an unknown name.
